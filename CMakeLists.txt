@@ -1,0 +1,134 @@
+cmake_minimum_required(VERSION 3.22)
+project(proxnav VERSION 0.1.0 LANGUAGES CXX)
+
+# proxnav: activity-aware social navigation. One static library per module (include/proxnav/<m>,
+# src/<m>), each linking only the modules on lower floors (README "Architecture").
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PROXNAV_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PROXNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PROXNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ompl 1.5 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PUGIXML IMPORTED_TARGET pugixml)
+if(NOT PUGIXML_FOUND)
+  find_package(pugixml REQUIRED)
+  add_library(PkgConfig::PUGIXML ALIAS pugixml::pugixml)
+endif()
+
+# OMPL exports variables only; wrap libompl alone so Boost's .so names are not needed at link time.
+find_library(PROXNAV_OMPL_LIB NAMES ompl HINTS ${OMPL_LIBRARY_DIRS} REQUIRED)
+add_library(proxnav_ompl INTERFACE)
+target_link_libraries(proxnav_ompl INTERFACE ${PROXNAV_OMPL_LIB})
+target_include_directories(proxnav_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+if(TARGET yaml-cpp::yaml-cpp)
+  set(PROXNAV_YAML yaml-cpp::yaml-cpp)
+else()
+  set(PROXNAV_YAML yaml-cpp)
+endif()
+
+add_library(proxnav_warnings INTERFACE)
+target_compile_options(proxnav_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(PROXNAV_SANITIZE)
+  target_compile_options(proxnav_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(proxnav_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(PROXNAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# proxnav_module(NAME DEPS...): library from src/NAME/*.cpp, tests from test/NAME/*.cpp.
+function(proxnav_module name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(proxnav_${name} STATIC ${srcs})
+    target_link_libraries(proxnav_${name} PUBLIC ${ARGN} PRIVATE proxnav_warnings)
+    target_include_directories(proxnav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  else()
+    add_library(proxnav_${name} INTERFACE)
+    target_link_libraries(proxnav_${name} INTERFACE ${ARGN})
+    target_include_directories(proxnav_${name} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+  endif()
+  if(PROXNAV_BUILD_TESTS)
+    file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${name}/*.cpp)
+    if(tests)
+      add_executable(test_${name} ${tests})
+      target_link_libraries(test_${name} PRIVATE proxnav_${name} proxnav_testing GTest::gtest_main
+                            proxnav_warnings)
+      gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                           PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
+endfunction()
+
+if(PROXNAV_BUILD_TESTS)
+  # Shared test helpers (tiny grids, ASCII printer, temp dirs), header-only.
+  add_library(proxnav_testing INTERFACE)
+  target_include_directories(proxnav_testing INTERFACE ${PROJECT_SOURCE_DIR}/test)
+  target_compile_definitions(proxnav_testing INTERFACE
+                             PROXNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# Floors (SPEC §10): a module links only modules below it.
+proxnav_module(common)
+proxnav_module(geometry proxnav_common Eigen3::Eigen)
+proxnav_module(costmap proxnav_geometry)
+proxnav_module(pddl proxnav_common)
+proxnav_module(proxemics proxnav_costmap)
+proxnav_module(navigation proxnav_costmap proxnav_ompl)
+proxnav_module(simulation proxnav_geometry)
+proxnav_module(execution proxnav_pddl)
+proxnav_module(actions proxnav_proxemics proxnav_navigation proxnav_execution)
+proxnav_module(metrics proxnav_simulation proxnav_costmap)
+proxnav_module(mission proxnav_actions proxnav_metrics proxnav_simulation)
+proxnav_module(io proxnav_mission ${PROXNAV_YAML} PNG::PNG PkgConfig::CAIRO PkgConfig::PUGIXML
+               nlohmann_json::nlohmann_json)
+
+# The thin command-line front end. Each src/cli/cmd_*.cpp registers its subcommands itself.
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(proxnav ${cli_srcs})
+target_link_libraries(proxnav PRIVATE proxnav_io CLI11::CLI11 spdlog::spdlog proxnav_warnings)
+target_compile_definitions(proxnav PRIVATE PROXNAV_VERSION="${PROJECT_VERSION}")
+
+if(PROXNAV_BUILD_TESTS)
+  # End-to-end tests of the proxnav executable (test/cli/*.cpp), run against the built binary.
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/cli/*.cpp)
+  if(cli_tests)
+    add_executable(test_cli ${cli_tests})
+    target_link_libraries(test_cli PRIVATE proxnav_io proxnav_testing GTest::gtest_main proxnav_warnings)
+    target_compile_definitions(test_cli PRIVATE PROXNAV_EXE="$<TARGET_FILE:proxnav>")
+    add_dependencies(test_cli proxnav)
+    gtest_discover_tests(test_cli WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+  endif()
+endif()
+
+if(PROXNAV_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  foreach(b ${bench_srcs})
+    get_filename_component(bname ${b} NAME_WE)
+    add_executable(${bname} ${b})
+    target_link_libraries(${bname} PRIVATE proxnav_io benchmark::benchmark_main proxnav_warnings)
+    target_compile_definitions(${bname} PRIVATE PROXNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

@@ -1,0 +1,50 @@
+// Atomic file writing: write to a temporary file beside the target, then rename over it.
+// Every result proxnav writes to disk goes through this, so a crash never leaves half a file.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <unistd.h>
+
+namespace proxnav {
+
+/// Path of the temporary file used while writing `target` (same directory, so rename is atomic).
+inline std::filesystem::path temp_path_for(const std::filesystem::path& target) {
+  auto tmp = target;
+  tmp += ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  return tmp;
+}
+
+/// Renames `tmp` over `target`; on failure removes `tmp` and throws std::runtime_error.
+inline void commit_temp_file(const std::filesystem::path& tmp, const std::filesystem::path& target) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + target.string() + ": rename failed");
+  }
+}
+
+/// Writes `content` to `target` atomically. Throws std::runtime_error on I/O failure.
+inline void write_file_atomic(const std::filesystem::path& target, std::string_view content) {
+  const auto tmp = temp_path_for(target);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot open " + tmp.string() + " for writing");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  commit_temp_file(tmp, target);
+}
+
+}  // namespace proxnav

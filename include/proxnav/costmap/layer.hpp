@@ -1,0 +1,50 @@
+// Layer: one plugin of the layered costmap (static, obstacle, people filter, inflation, social).
+// Nav2's two-pass contract: grow an update window (world metres), then write costs inside it.
+#pragma once
+
+#include <string>
+
+#include "proxnav/costmap/costmap_2d.hpp"
+#include "proxnav/costmap/observations.hpp"
+
+namespace proxnav::costmap {
+
+class LayeredCostmap;
+
+class Layer {
+ public:
+  explicit Layer(std::string name) : name_(std::move(name)) {}
+  virtual ~Layer() = default;
+  Layer(const Layer&) = delete;
+  Layer& operator=(const Layer&) = delete;
+
+  const std::string& name() const { return name_; }
+  /// The layer's kind as used in configs ("static", "obstacle", "inflation", ...).
+  virtual std::string type() const = 0;
+  bool enabled() const { return enabled_; }
+  void set_enabled(bool e) { enabled_ = e; }
+
+  /// Called once when added to a LayeredCostmap (lets a layer find its siblings).
+  virtual void on_initialize(const LayeredCostmap& parent) { parent_ = &parent; }
+  /// Called when the master grid gets its geometry (and whenever it changes).
+  virtual void match_size(const Costmap2D& /*master*/) {}
+  /// Pass 1: grow `bounds` [m] to cover every cell this layer will change, including where it
+  /// drew last time (so nothing it drew earlier goes stale).
+  virtual void update_bounds(const UpdateInput& input, Bounds& bounds) = 0;
+  /// Pass 2: write this layer's costs into `master`, touching cells inside `window` only.
+  virtual void update_costs(Costmap2D& master, const CellWindow& window) = 0;
+  /// Forgets dynamic state; the next update redraws everything the layer owns.
+  virtual void reset() {}
+  /// The layer's own grid, when it keeps one (used to render a single layer).
+  virtual const Costmap2D* own_grid() const { return nullptr; }
+
+ protected:
+  const LayeredCostmap* parent() const { return parent_; }
+
+ private:
+  std::string name_;
+  bool enabled_ = true;
+  const LayeredCostmap* parent_ = nullptr;
+};
+
+}  // namespace proxnav::costmap

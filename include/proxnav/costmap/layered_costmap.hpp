@@ -1,0 +1,49 @@
+// LayeredCostmap: the master grid and the ordered layers that write into it.
+// Each update grows one window from every layer's bounds, resets it, then lets each layer write.
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "proxnav/costmap/layer.hpp"
+
+namespace proxnav::costmap {
+
+class LayeredCostmap {
+ public:
+  /// `geometry` gives the master's size, resolution, origin and default value.
+  explicit LayeredCostmap(Costmap2D geometry);
+
+  /// Appends a layer (order = call order); calls on_initialize and match_size.
+  Layer& add_layer(std::unique_ptr<Layer> layer);
+  /// Runs both passes of every enabled layer. The first call (and the call after reset())
+  /// covers the whole map.
+  void update(const UpdateInput& input);
+  /// Resets every layer and forces the next update to redraw the whole map.
+  void reset();
+
+  const Costmap2D& master() const { return master_; }
+  /// Window (cells) written by the last update.
+  const CellWindow& last_window() const { return last_window_; }
+  const std::vector<std::unique_ptr<Layer>>& layers() const { return layers_; }
+  /// Layer by name, or nullptr.
+  Layer* find(std::string_view name) const;
+  /// First layer of dynamic type T (by name when given), or nullptr.
+  template <class T>
+  T* find_as(std::string_view name = {}) const {
+    for (const auto& l : layers_) {
+      if (!name.empty() && l->name() != name) continue;
+      if (auto* t = dynamic_cast<T*>(l.get())) return t;
+    }
+    return nullptr;
+  }
+
+ private:
+  Costmap2D master_;
+  std::vector<std::unique_ptr<Layer>> layers_;
+  CellWindow last_window_;
+  bool full_update_pending_ = true;
+};
+
+}  // namespace proxnav::costmap

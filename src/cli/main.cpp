@@ -1,0 +1,49 @@
+// proxnav: command-line front end. Parses arguments, dispatches to a registered subcommand and
+// turns loader errors into one-line messages with a non-zero exit code.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "command_registry.hpp"
+#include "proxnav/common/load_error.hpp"
+
+namespace proxnav::cli {
+std::vector<Registrar>& registrars() {
+  static std::vector<Registrar> r;
+  return r;
+}
+}  // namespace proxnav::cli
+
+int main(int argc, char** argv) {
+  using namespace proxnav::cli;
+  CLI::App app{"proxnav: activity-aware social navigation (costmaps, PDDL missions, experiments)"};
+  app.set_version_flag("--version", std::string(PROXNAV_VERSION));
+  app.require_subcommand(1);
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level, "trace|debug|info|warn|error|off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+  spdlog::set_pattern("[%l] %v");
+
+  Context ctx;
+  for (Registrar r : registrars()) r(app, ctx);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitInputError;
+  } catch (const proxnav::LoadError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInputError;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return ctx.exit_code;
+}
