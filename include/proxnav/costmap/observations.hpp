@@ -5,20 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "proxnav/geometry/laser_scan.hpp"
 #include "proxnav/geometry/pose.hpp"
 
 namespace proxnav::costmap {
 
-/// A planar laser scan (ROS LaserScan conventions). Beam i points at sensor.yaw + angle_min +
-/// i * angle_increment; a range >= range_max (or non-finite) means "no return".
-struct LaserScan {
-  geometry::Pose2D sensor;      ///< sensor pose in the world [m, rad]
-  double angle_min = 0.0;       ///< [rad], relative to sensor.yaw
-  double angle_increment = 0.0; ///< [rad]
-  double range_min = 0.0;       ///< [m]
-  double range_max = 6.0;       ///< [m]
-  std::vector<double> ranges;   ///< [m]
-};
+using geometry::LaserScan;
 
 /// A person as the costmap sees them: pose, velocity and current activity (profile name).
 struct TrackedPerson {
