@@ -1,0 +1,35 @@
+// Reads a layered costmap description (Nav2-like layout) from YAML into proxemics::CostmapConfig.
+// Used by the scenario loader (`costmap:` section) and by render configs.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "proxnav/proxemics/costmap_config.hpp"
+
+namespace proxnav::io {
+
+/// `node` is a mapping like
+///   plugins: [static_layer, obstacle_layer, people_filter, inflation_layer, social_layer]
+///   static_layer:   {plugin: static}
+///   obstacle_layer: {plugin: obstacle, raytrace_range: 6.0, ...}
+///   people_filter:  {plugin: people_filter, filter_radius: 0.45}
+///   inflation_layer: {plugin: inflation, inflation_radius: 0.55, cost_scaling_factor: 3.0}
+///   social_layer:   {plugin: social, intimate_radius: 0.45, ...}
+/// `plugins` absent: CostmapConfig::defaults(), with any block named like a default layer applied
+/// on top. Every block may have `enabled: false`. Null/absent node gives defaults().
+/// `file` and `key_path` (e.g. "costmap") locate errors: LoadError with line/column.
+proxemics::CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& file,
+                                              const std::string& key_path);
+
+/// Parses the keys of a social layer block (intimate_radius, personal_radius, robot_radius,
+/// intimate_cost, amplitude, cutoff, speed_adaptive, speed_gain_s, combine) over `defaults`.
+proxemics::SocialLayer::Params parse_social_params(const YAML::Node& node, const std::string& file,
+                                                   proxemics::SocialLayer::Params defaults = {});
+
+/// Parses `filter_radius` of a people filter block.
+proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node& node,
+                                                                const std::string& file);
+
+}  // namespace proxnav::io

@@ -1,0 +1,49 @@
+// CostmapConfig: typed description of a whole layered costmap (layer names, order, parameters).
+// build_costmap() turns it into a LayeredCostmap; io/costmap_config_yaml.hpp reads it from YAML.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "proxnav/costmap/inflation_layer.hpp"
+#include "proxnav/costmap/layered_costmap.hpp"
+#include "proxnav/costmap/obstacle_layer.hpp"
+#include "proxnav/proxemics/people_filter_layer.hpp"
+#include "proxnav/proxemics/profile_catalog.hpp"
+#include "proxnav/proxemics/social_layer.hpp"
+
+namespace proxnav::proxemics {
+
+/// The static layer takes the map given to build_costmap (the scenario's map).
+struct StaticLayerConfig {};
+
+struct LayerConfig {
+  std::string name;
+  bool enabled = true;
+  std::variant<StaticLayerConfig, costmap::ObstacleLayer::Params, PeopleFilterLayer::Params,
+               costmap::InflationLayer::Params, SocialLayer::Params>
+      params;
+  /// "static", "obstacle", "people_filter", "inflation" or "social".
+  std::string type() const;
+};
+
+struct CostmapConfig {
+  std::vector<LayerConfig> layers;
+  /// static_layer -> obstacle_layer -> people_filter -> inflation_layer -> social_layer,
+  /// every layer with its default parameters (SPEC §2, the paper's order).
+  static CostmapConfig defaults();
+  /// First layer with this name, or nullptr.
+  LayerConfig* find(const std::string& name);
+  const LayerConfig* find(const std::string& name) const;
+};
+
+/// Builds the layered costmap: the master takes static_map's geometry (size, resolution, origin;
+/// default value free); the static layer copies static_map; social layers get a copy of `catalog`.
+/// Disabled layers are added but disabled.
+std::unique_ptr<costmap::LayeredCostmap> build_costmap(const CostmapConfig& config,
+                                                       const costmap::Costmap2D& static_map,
+                                                       const ProfileCatalog& catalog);
+
+}  // namespace proxnav::proxemics

@@ -1,0 +1,83 @@
+// SocialLayer (type "social"): the activity-aware proxemic zones of every tracked person.
+// Asymmetric Gaussian per person with their activity's profile, cooperation sectors, intimate zone.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "proxnav/costmap/combine.hpp"
+#include "proxnav/costmap/layer.hpp"
+#include "proxnav/proxemics/profile_catalog.hpp"
+
+namespace proxnav::proxemics {
+
+class SocialLayer : public costmap::Layer {
+ public:
+  struct Params {
+    double intimate_radius = 0.45;  ///< r_i [m] (reference YAML 0.45; the paper's experiment 0.4)
+    double personal_radius = 1.2;   ///< outer radius of cooperation sectors [m]
+    double robot_radius = 0.22;     ///< width of the inscribed (253) ring outside r_i [m]
+    /// Cost inside r_i: 254 (lethal, default; the ring r_i..r_i+robot_radius is then 253).
+    /// 252 reproduces the reference (no ring; planners may pass through).
+    int intimate_cost = costmap::kLethalObstacle;
+    double amplitude = 254.0;  ///< A of the Gaussian
+    double cutoff = 20.0;      ///< cells with g <= cutoff are left untouched
+    /// Speed-adaptive front: sigma_front_eff = max(profile sigma_front, speed_gain_s * |v|)
+    /// (Kirby 2010: sigma_h = max(2 v, 0.5)). Off by default (the reference had none).
+    bool speed_adaptive = false;
+    double speed_gain_s = 2.0;  ///< [s]
+    costmap::CombineMode combine = costmap::CombineMode::kMax;
+  };
+
+  SocialLayer(std::string name, Params params, ProfileCatalog catalog = ProfileCatalog::builtin());
+
+  std::string type() const override { return "social"; }
+  void match_size(const costmap::Costmap2D& master) override;
+  void update_bounds(const costmap::UpdateInput& input, costmap::Bounds& bounds) override;
+  void update_costs(costmap::Costmap2D& master, const costmap::CellWindow& window) override;
+  void reset() override;
+  const costmap::Costmap2D* own_grid() const override { return &grid_; }
+
+  /// The profiles this layer draws with. Changing them takes effect at the next update
+  /// (every person whose effective zone changed is redrawn).
+  ProfileCatalog& catalog() { return catalog_; }
+  const ProfileCatalog& catalog() const { return catalog_; }
+  const Params& params() const { return params_; }
+  /// Replaces the parameters; every zone is redrawn at the next update.
+  void set_params(const Params& p);
+
+  /// Radius [m] beyond which the zone of `profile` has no cost (cut-off, max_radius, intimate
+  /// zone and ring all considered), for a person moving at `speed` [m/s].
+  double zone_radius(const ActivityProfile& profile, double speed = 0.0) const;
+
+  /// What one person's zone looks like (everything the drawing depends on).
+  struct Footprint {
+    std::string id;
+    double x = 0.0, y = 0.0, yaw = 0.0;
+    bool circular = false;
+    double sigma_front = 0.0, sigma_side = 0.0, sigma_rear = 0.0;
+    double max_radius = 0.0;  ///< <= 0: none
+    std::array<CooperationZone, kMaxCooperationZones> zones{};
+    std::size_t n_zones = 0;
+    double radius = 0.0;       ///< drawing extent [m]
+    costmap::CellWindow cells;  ///< cells it may touch
+    bool same_shape(const Footprint& o) const;
+  };
+
+ private:
+  Footprint make_footprint(const costmap::TrackedPerson& p) const;
+  void draw(const Footprint& f, const costmap::CellWindow& clip);
+  void mark_dirty(const costmap::CellWindow& w);
+
+  Params params_;
+  ProfileCatalog catalog_;
+  costmap::Costmap2D grid_;
+  std::vector<Footprint> drawn_;    ///< zones currently in grid_
+  std::vector<Footprint> next_;     ///< scratch for the next set (reused, no allocation)
+  costmap::CellWindow dirty_;       ///< cells of grid_ to redraw in update_costs
+  bool redraw_all_ = true;
+};
+
+}  // namespace proxnav::proxemics
