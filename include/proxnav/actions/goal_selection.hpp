@@ -1,0 +1,95 @@
+// Goal selectors for the social actions: pure functions from (costmap, person pose, robot radius,
+// parameters) to ranked candidate poses, each with the reason it was accepted or rejected.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "proxnav/costmap/costmap_2d.hpp"
+#include "proxnav/geometry/pose.hpp"
+
+namespace proxnav::actions {
+
+enum class Verdict {
+  kAccepted,     ///< cheap, the robot fits, reachable (when a reachability check was given)
+  kOffMap,       ///< the point is outside the costmap
+  kOccupied,     ///< cost >= 253 at the centre (lethal or inscribed: the robot cannot stand there)
+  kUnknown,      ///< cost 255
+  kTooCostly,    ///< cost >= threshold
+  kUnreachable,  ///< the reachability check (e.g. a global plan) failed
+  kNotTried,     ///< a better-ranked candidate was accepted first
+};
+
+std::string to_string(Verdict v);
+
+struct Candidate {
+  std::string label;        ///< e.g. "front r_i+r_robot", "right 0.62", "behind 0.62"
+  geometry::Pose2D pose;    ///< where the robot should stand, facing as the action needs
+  std::uint8_t cost = 0;    ///< costmap value at the pose (0 when off map)
+  Verdict verdict = Verdict::kNotTried;
+  /// Accept when cost < this (the selector's threshold unless the candidate relaxes it).
+  std::uint8_t cost_threshold = 20;
+  /// Unit direction [world] in which an occupied candidate may be moved (e.g. away from the
+  /// person) by up to SelectorParams::max_nudge_m, so grid rounding of the intimate ring does not
+  /// reject a point that lies exactly on its edge. Zero vector: never moved.
+  geometry::Vec2 nudge_direction{0.0, 0.0};
+  double nudged_by_m = 0.0;  ///< how far it was moved [m]
+};
+
+struct Selection {
+  std::vector<Candidate> candidates;  ///< in the order tried
+  std::optional<std::size_t> chosen;  ///< index into candidates
+  bool ok() const { return chosen.has_value(); }
+  const Candidate& best() const { return candidates.at(*chosen); }
+  /// One-line summary, e.g. "no free candidate: front r_i: occupied (253); ...".
+  std::string explain() const;
+};
+
+/// True when the robot can get from where it is to `goal` (e.g. a global plan exists).
+using ReachabilityCheck = std::function<bool(const geometry::Pose2D& goal)>;
+
+struct SelectorParams {
+  double robot_radius = 0.22;     ///< [m]
+  double intimate_radius = 0.4;   ///< r_i [m]
+  std::uint8_t cost_threshold = 20;  ///< accept when cost < threshold (reference: 20)
+  /// Largest outward move of a candidate whose cell is occupied [m]; negative = one cell
+  /// diagonal of the map (default), 0 = off.
+  double max_nudge_m = -1.0;
+};
+
+/// Approach: three points on the person's heading ray at r_i, r_i + r_robot, r_i + 2 r_robot,
+/// the robot facing the person, tried nearest first (SPEC §4).
+Selection select_approach_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
+                               const SelectorParams& p, const ReachabilityCheck& reachable = {});
+
+/// Points in the person frame (x forward, y left) for escorting: right side first, then behind.
+struct EscortParams : SelectorParams {
+  std::vector<geometry::Vec2> side_points{{0.22, -0.62}, {0.22, -0.40}, {0.22, -0.84}};
+  std::vector<geometry::Vec2> fallback_points{{-0.62, 0.0}};
+  /// The fall-back behind lies in the escorting profile's rear lobe by design; it is accepted
+  /// when the robot can stand there (cost below inscribed), not only when the cost is low.
+  std::uint8_t fallback_cost_threshold = 253;
+};
+
+/// Escort: the right-side points (robot facing the person's heading), then the fall-back behind
+/// for narrow passages such as doors. Candidate labels start with "side" or "behind".
+Selection select_escort_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
+                             const EscortParams& p, const ReachabilityCheck& reachable = {});
+
+struct FollowParams : SelectorParams {
+  std::vector<double> behind_distances{0.62, 0.84, 0.40};  ///< [m] behind the person
+};
+
+/// Follow: points behind the person on the heading ray, robot facing the person's heading.
+Selection select_follow_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
+                             const FollowParams& p, const ReachabilityCheck& reachable = {});
+
+/// Evaluates an ordered list of candidates (each with its own threshold): the first acceptable
+/// one is chosen; the rest are marked kNotTried.
+Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
+                              double max_nudge_m, const ReachabilityCheck& reachable);
+
+}  // namespace proxnav::actions

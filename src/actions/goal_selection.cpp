@@ -1,0 +1,146 @@
+#include "proxnav/actions/goal_selection.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "proxnav/costmap/cost_values.hpp"
+
+namespace proxnav::actions {
+
+using geometry::Pose2D;
+using geometry::Vec2;
+
+std::string to_string(Verdict v) {
+  switch (v) {
+    case Verdict::kAccepted: return "accepted";
+    case Verdict::kOffMap: return "off map";
+    case Verdict::kOccupied: return "occupied";
+    case Verdict::kUnknown: return "unknown";
+    case Verdict::kTooCostly: return "too costly";
+    case Verdict::kUnreachable: return "unreachable";
+    case Verdict::kNotTried: return "not tried";
+  }
+  return "?";
+}
+
+std::string Selection::explain() const {
+  std::string s = ok() ? "chose " + best().label : std::string("no free candidate");
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const auto& c = candidates[i];
+    s += i == 0 ? ": " : "; ";
+    s += c.label + ": " + to_string(c.verdict) + " (" + std::to_string(c.cost) + ")";
+  }
+  return s;
+}
+
+namespace {
+Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
+  if (cost == costmap::kNoInformation) return Verdict::kUnknown;
+  if (cost >= costmap::kInscribedInflatedObstacle) return Verdict::kOccupied;
+  if (cost >= threshold) return Verdict::kTooCostly;
+  return Verdict::kAccepted;
+}
+}  // namespace
+
+Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
+                              double max_nudge_m, const ReachabilityCheck& reachable) {
+  Selection sel;
+  sel.candidates = std::move(candidates);
+  if (max_nudge_m < 0) max_nudge_m = map.resolution() * std::sqrt(2.0);
+  const double step = map.resolution() / 4.0;
+  for (std::size_t i = 0; i < sel.candidates.size(); ++i) {
+    Candidate& c = sel.candidates[i];
+    const auto cost = map.cost_at(c.pose.x, c.pose.y);
+    if (!cost) {
+      c.verdict = sel.chosen ? Verdict::kNotTried : Verdict::kOffMap;
+      continue;
+    }
+    c.cost = *cost;
+    if (sel.chosen) {
+      c.verdict = Verdict::kNotTried;
+      continue;
+    }
+    c.verdict = judge(c.cost, c.cost_threshold);
+    if (c.verdict == Verdict::kOccupied && c.nudge_direction.norm() > 0 && max_nudge_m > 0) {
+      // Walk outward in quarter cells until the cell is no longer occupied (grid rounding only).
+      for (double d = step; d <= max_nudge_m + 1e-12; d += step) {
+        const double x = c.pose.x + c.nudge_direction.x() * d;
+        const double y = c.pose.y + c.nudge_direction.y() * d;
+        const auto moved = map.cost_at(x, y);
+        if (!moved || *moved >= costmap::kInscribedInflatedObstacle) continue;
+        c.pose.x = x;
+        c.pose.y = y;
+        c.cost = *moved;
+        c.nudged_by_m = d;
+        c.verdict = judge(c.cost, c.cost_threshold);
+        break;
+      }
+    }
+    if (c.verdict == Verdict::kAccepted && reachable && !reachable(c.pose)) {
+      c.verdict = Verdict::kUnreachable;
+    }
+    if (c.verdict == Verdict::kAccepted) sel.chosen = i;
+  }
+  return sel;
+}
+
+namespace {
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+Candidate make(std::string label, const Pose2D& person, const Vec2& local, double yaw,
+               std::uint8_t threshold) {
+  Candidate c;
+  c.label = std::move(label);
+  const Vec2 w = person.to_world(local);
+  c.pose = {w.x(), w.y(), geometry::normalize_angle(yaw)};
+  c.cost_threshold = threshold;
+  const Vec2 away = w - person.position();
+  if (away.norm() > 1e-9) c.nudge_direction = away.normalized();
+  return c;
+}
+}  // namespace
+
+Selection select_approach_goal(const costmap::Costmap2D& map, const Pose2D& person,
+                               const SelectorParams& p, const ReachabilityCheck& reachable) {
+  const double ri = p.intimate_radius, rr = p.robot_radius;
+  const struct {
+    const char* name;
+    double d;
+  } points[] = {{"front r_i", ri}, {"front r_i+r_robot", ri + rr}, {"front r_i+2r_robot", ri + 2 * rr}};
+  std::vector<Candidate> cands;
+  for (const auto& pt : points) {
+    // The robot stands on the heading ray and faces the person (yaw = heading + pi).
+    cands.push_back(make(std::string(pt.name) + " " + metres(pt.d), person, {pt.d, 0.0},
+                         person.yaw + geometry::kPi, p.cost_threshold));
+  }
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, reachable);
+}
+
+Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person,
+                             const EscortParams& p, const ReachabilityCheck& reachable) {
+  std::vector<Candidate> cands;
+  for (const Vec2& v : p.side_points) {
+    cands.push_back(make("side (" + metres(v.x()) + ", " + metres(v.y()) + ")", person, v,
+                         person.yaw, p.cost_threshold));
+  }
+  for (const Vec2& v : p.fallback_points) {
+    cands.push_back(make("behind (" + metres(v.x()) + ", " + metres(v.y()) + ")", person, v,
+                         person.yaw, p.fallback_cost_threshold));
+  }
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, reachable);
+}
+
+Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person,
+                             const FollowParams& p, const ReachabilityCheck& reachable) {
+  std::vector<Candidate> cands;
+  for (double d : p.behind_distances) {
+    cands.push_back(make("behind " + metres(d), person, {-d, 0.0}, person.yaw, p.cost_threshold));
+  }
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, reachable);
+}
+
+}  // namespace proxnav::actions

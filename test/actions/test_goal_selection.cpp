@@ -1,0 +1,185 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "proxnav/actions/goal_selection.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using namespace proxnav::actions;
+using costmap::Costmap2D;
+using geometry::kPi;
+using geometry::Pose2D;
+
+namespace {
+// 3 m x 3 m at 0.05 m, origin (-1.5, -1.5): the person stands at the centre.
+Costmap2D open_map() { return Costmap2D(60, 60, 0.05, -1.5, -1.5); }
+
+// Paints the intimate zone the way the social layer does: lethal for centre distance < r_i,
+// inscribed for < r_i + r_robot.
+void paint_intimate(Costmap2D& m, const Pose2D& p, double ri, double rr) {
+  for (int y = 0; y < m.size_y(); ++y)
+    for (int x = 0; x < m.size_x(); ++x) {
+      const auto c = m.map_to_world(x, y);
+      const double d = std::hypot(c.x() - p.x, c.y() - p.y);
+      if (d < ri) m.set_cost(x, y, 254);
+      else if (d < ri + rr) m.set_cost(x, y, 253);
+    }
+}
+
+void paint_box(Costmap2D& m, double x0, double y0, double x1, double y1, std::uint8_t v) {
+  for (int y = 0; y < m.size_y(); ++y)
+    for (int x = 0; x < m.size_x(); ++x) {
+      const auto c = m.map_to_world(x, y);
+      if (c.x() >= x0 && c.x() <= x1 && c.y() >= y0 && c.y() <= y1) m.set_cost(x, y, v);
+    }
+}
+}  // namespace
+
+TEST(ApproachSelector, FirstCandidateOnFreeMapFacesThePerson) {
+  const auto m = open_map();
+  const Selection s = select_approach_goal(m, {0, 0, 0}, SelectorParams{});
+  ASSERT_TRUE(s.ok());
+  ASSERT_EQ(s.candidates.size(), 3u);
+  EXPECT_EQ(*s.chosen, 0u);
+  EXPECT_NEAR(s.best().pose.x, 0.40, 1e-12);
+  EXPECT_NEAR(s.best().pose.y, 0.0, 1e-12);
+  EXPECT_NEAR(s.best().pose.yaw, kPi, 1e-12);
+  EXPECT_EQ(s.candidates[1].verdict, Verdict::kNotTried);
+  EXPECT_NEAR(s.candidates[2].pose.x, 0.84, 1e-12);
+}
+
+TEST(ApproachSelector, IntimateRingPushesToRiPlusRobotRadius) {
+  auto m = open_map();
+  const Pose2D person{0, 0, 0};
+  paint_intimate(m, person, 0.4, 0.22);
+  const Selection s = select_approach_goal(m, person, SelectorParams{});
+  ASSERT_TRUE(s.ok()) << s.explain();
+  EXPECT_EQ(s.candidates[0].verdict, Verdict::kOccupied);
+  EXPECT_EQ(s.candidates[0].cost, 254);
+  EXPECT_EQ(*s.chosen, 1u);
+  // (0.62, 0) lies in the cell centred at (0.625, 0.025): 0.6255 m from the person, outside.
+  EXPECT_NEAR(s.best().pose.x, 0.62, 1e-12);
+  EXPECT_DOUBLE_EQ(s.best().nudged_by_m, 0.0);
+  EXPECT_EQ(s.best().cost, 0);
+}
+
+TEST(ApproachSelector, GridRoundingOfTheRingIsNudgedOutwardByLessThanACell) {
+  auto m = open_map();
+  // Person heading +y at (0, 0.01): the point 0.62 m ahead is (0, 0.63), in the cell centred at
+  // (0.025, 0.625), 0.6155 m from the person: inside the ring by rounding only. A quarter-cell
+  // step (0.6425) is still in that cell; two steps (0.655) reach the cell centred at 0.675.
+  const Pose2D person{0.0, 0.01, kPi / 2};
+  paint_intimate(m, person, 0.4, 0.22);
+  const Selection s = select_approach_goal(m, person, SelectorParams{});
+  ASSERT_TRUE(s.ok()) << s.explain();
+  EXPECT_EQ(*s.chosen, 1u);
+  EXPECT_NEAR(s.best().nudged_by_m, 0.025, 1e-9);
+  EXPECT_NEAR(s.best().pose.y, 0.655, 1e-9);
+  EXPECT_NEAR(s.best().pose.yaw, -kPi / 2, 1e-12);
+  EXPECT_LT(s.best().cost, 253);
+}
+
+TEST(ApproachSelector, BlockedSecondFallsBackToThird) {
+  auto m = open_map();
+  const Pose2D person{0, 0, kPi};  // facing -x: candidates at x = -0.40, -0.62, -0.84
+  paint_intimate(m, person, 0.4, 0.22);
+  paint_box(m, -0.75, -0.1, -0.6, 0.1, 120);  // a costly blob on the second point
+  const Selection s = select_approach_goal(m, person, SelectorParams{});
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.candidates[1].verdict, Verdict::kTooCostly);
+  EXPECT_EQ(s.candidates[1].cost, 120);
+  EXPECT_EQ(*s.chosen, 2u);
+  EXPECT_NEAR(s.best().pose.x, -0.84, 1e-12);
+  EXPECT_NEAR(s.best().pose.yaw, 0.0, 1e-12);
+}
+
+TEST(ApproachSelector, AllBlockedGivesTheReason) {
+  auto m = open_map();
+  paint_box(m, -1.5, -1.5, 1.5, 1.5, 254);
+  SelectorParams no_nudge;
+  no_nudge.max_nudge_m = 0.0;
+  const Selection s = select_approach_goal(m, {0, 0, 0}, no_nudge);
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.explain(),
+            "no free candidate: front r_i 0.40: occupied (254); front r_i+r_robot 0.62: occupied "
+            "(254); front r_i+2r_robot 0.84: occupied (254)");
+}
+
+TEST(ApproachSelector, OffMapAndUnreachableAreReported) {
+  const auto m = open_map();
+  int calls = 0;
+  const ReachabilityCheck only_far = [&](const Pose2D& g) {
+    ++calls;
+    return g.x > 0.8;
+  };
+  const Selection s = select_approach_goal(m, {1.3, 0, 0}, SelectorParams{}, only_far);
+  // 1.70 and 1.92 and 2.14 are all beyond x = 1.5: off the map.
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.candidates[0].verdict, Verdict::kOffMap);
+  const Selection s2 = select_approach_goal(m, {0.0, 0, 0}, SelectorParams{}, only_far);
+  ASSERT_TRUE(s2.ok());
+  EXPECT_EQ(s2.candidates[0].verdict, Verdict::kUnreachable);
+  EXPECT_EQ(s2.candidates[1].verdict, Verdict::kUnreachable);
+  EXPECT_EQ(*s2.chosen, 2u);
+  EXPECT_EQ(calls, 3);
+}
+
+TEST(EscortSelector, OpenSpaceChoosesTheRightSide) {
+  auto m = open_map();
+  const Pose2D person{0, 0, 0};
+  paint_intimate(m, person, 0.4, 0.22);
+  const Selection s = select_escort_goal(m, person, EscortParams{});
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(*s.chosen, 0u);
+  EXPECT_EQ(s.best().label, "side (0.22, -0.62)");
+  EXPECT_NEAR(s.best().pose.x, 0.22, 1e-12);
+  EXPECT_NEAR(s.best().pose.y, -0.62, 1e-12);
+  EXPECT_NEAR(s.best().pose.yaw, 0.0, 1e-12);
+}
+
+TEST(EscortSelector, DoorwaySwitchesToBehindAndBackAfterIt) {
+  // A 0.8 m wide gap in a wall at x in [0.4, 0.6]: walls (with inflation) fill y < -0.4 and
+  // y > 0.4 there. A person in the gap heading +x has no room on the right.
+  auto m = open_map();
+  paint_box(m, 0.0, -1.5, 0.6, -0.4, 254);
+  paint_box(m, 0.0, 0.4, 0.6, 1.5, 254);
+  paint_box(m, -0.2, -1.5, 0.8, -0.25, 253);  // inscribed inflation around the gap's walls
+  const Pose2D in_door{0.1, 0.0, 0.0};
+  const Selection s = select_escort_goal(m, in_door, EscortParams{});
+  ASSERT_TRUE(s.ok()) << s.explain();
+  EXPECT_EQ(s.best().label, "behind (-0.62, 0.00)");
+  EXPECT_NEAR(s.best().pose.x, 0.1 - 0.62, 1e-12);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(s.candidates[i].verdict, Verdict::kOccupied);
+  // Past the door the side is free again.
+  const Pose2D after{1.2, 0.2, 0.0};
+  const Selection s2 = select_escort_goal(m, after, EscortParams{});
+  ASSERT_TRUE(s2.ok());
+  EXPECT_EQ(*s2.chosen, 0u);
+  EXPECT_NEAR(s2.best().pose.y, 0.2 - 0.62, 1e-12);
+}
+
+TEST(EscortSelector, FallbackBehindAcceptsPersonalZoneCostButNotInscribed) {
+  auto m = open_map();
+  paint_box(m, -1.5, -1.5, 1.5, -0.2, 254);         // right side blocked
+  paint_box(m, -0.7, -0.1, -0.5, 0.1, 150);         // rear lobe cost behind the person
+  Selection s = select_escort_goal(m, {0, 0, 0}, EscortParams{});
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(*s.chosen, 3u);
+  EXPECT_EQ(s.best().cost, 150);
+  paint_box(m, -0.7, -0.1, -0.5, 0.1, 253);
+  s = select_escort_goal(m, {0, 0, 0}, EscortParams{});
+  EXPECT_FALSE(s.ok());
+}
+
+TEST(FollowSelector, ChoosesBehindFacingTheHeading) {
+  auto m = open_map();
+  const Pose2D person{0, 0, kPi / 2};
+  paint_intimate(m, person, 0.4, 0.22);
+  const Selection s = select_follow_goal(m, person, FollowParams{});
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.best().label, "behind 0.62");
+  EXPECT_NEAR(s.best().pose.x, 0.0, 1e-12);
+  EXPECT_NEAR(s.best().pose.y, -0.62, 1e-12);
+  EXPECT_NEAR(s.best().pose.yaw, kPi / 2, 1e-12);
+}
