@@ -1,0 +1,51 @@
+// ObstacleLayer: marks laser end points as lethal and clears the cells along each beam.
+// Nav2 semantics: marks persist in the layer's own grid until a later beam passes through them.
+#pragma once
+
+#include <string>
+
+#include "proxnav/costmap/combine.hpp"
+#include "proxnav/costmap/layer.hpp"
+
+namespace proxnav::costmap {
+
+class ObstacleLayer : public Layer {
+ public:
+  /// Nav2 parameter names (obstacle_layer and its observation source).
+  struct Params {
+    double obstacle_max_range = 5.5;   ///< [m] a return farther than this is not marked
+    double obstacle_min_range = 0.0;   ///< [m] a return nearer than this is not marked
+    double raytrace_max_range = 6.0;   ///< [m] beams clear free space up to this range
+    double raytrace_min_range = 0.0;   ///< [m] clearing starts this far from the sensor
+    CombineMode combination_method = CombineMode::kMax;
+    bool footprint_clearing_enabled = true;  ///< clear the robot's own disc each update
+    double robot_radius = 0.22;              ///< [m] footprint disc for footprint clearing
+    bool track_unknown_space = false;        ///< own grid starts unknown (255) instead of free
+  };
+
+  explicit ObstacleLayer(std::string name);
+  ObstacleLayer(std::string name, Params params);
+
+  std::string type() const override { return "obstacle"; }
+  void match_size(const Costmap2D& master) override;
+  /// Raytraces every scan in input.scans: first clears all beams, then marks all end points
+  /// (so one beam never erases another beam's mark of the same update). Grows `bounds` by
+  /// every cell touched, and by the robot footprint when footprint clearing is on.
+  void update_bounds(const UpdateInput& input, Bounds& bounds) override;
+  void update_costs(Costmap2D& master, const CellWindow& window) override;
+  /// Forgets all marks.
+  void reset() override;
+  const Costmap2D* own_grid() const override { return &grid_; }
+
+  const Params& params() const { return params_; }
+  void set_params(const Params& p) { params_ = p; }
+
+ private:
+  Params params_;
+  Costmap2D grid_;
+  geometry::Pose2D robot_;
+  bool have_robot_ = false;
+  bool need_full_ = true;
+};
+
+}  // namespace proxnav::costmap
