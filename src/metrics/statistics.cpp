@@ -1,0 +1,78 @@
+// Mean / sample-std summaries of runs (issue 6).
+#include "proxnav/metrics/statistics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace proxnav::metrics {
+
+MeanStd mean_std(std::span<const double> values) {
+  MeanStd r;
+  double sum = 0.0;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    sum += v;
+    ++r.n;
+  }
+  if (r.n == 0) {
+    r.mean = r.std = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  r.mean = sum / static_cast<double>(r.n);
+  if (r.n == 1) {
+    r.std = 0.0;
+    return r;
+  }
+  // Two-pass: sum of squared deviations from the mean (stable for values far from 0).
+  double ss = 0.0;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    ss += (v - r.mean) * (v - r.mean);
+  }
+  r.std = std::sqrt(ss / static_cast<double>(r.n - 1));
+  return r;
+}
+
+namespace {
+template <class F>
+MeanStd over(std::span<const RunMetrics> runs, F field) {
+  std::vector<double> v;
+  v.reserve(runs.size());
+  for (const RunMetrics& r : runs) v.push_back(field(r));
+  return mean_std(v);
+}
+}  // namespace
+
+ConditionSummary summarise(std::string condition, std::span<const RunMetrics> runs) {
+  ConditionSummary s;
+  s.condition = std::move(condition);
+  s.runs = runs.size();
+  s.tau = over(runs, [](const RunMetrics& r) { return r.tau_s; });
+  s.d_t = over(runs, [](const RunMetrics& r) { return r.path_length_m; });
+  s.d_min = over(runs, [](const RunMetrics& r) { return r.d_min_m; });
+  s.clearance = over(runs, [](const RunMetrics& r) { return r.clearance_min_m; });
+  s.psi_personal = over(runs, [](const RunMetrics& r) { return r.psi_personal_percent; });
+  s.psi_intimate = over(runs, [](const RunMetrics& r) { return r.psi_intimate_percent; });
+  s.psi_personal_geometric =
+      over(runs, [](const RunMetrics& r) { return r.psi_personal_geometric_percent; });
+  s.psi_intimate_geometric =
+      over(runs, [](const RunMetrics& r) { return r.psi_intimate_geometric_percent; });
+  s.success_rate = over(runs, [](const RunMetrics& r) { return r.success ? 1.0 : 0.0; });
+  s.collisions =
+      over(runs, [](const RunMetrics& r) { return static_cast<double>(r.collisions()); });
+  if (!runs.empty()) {
+    s.intimate_radius_m = runs.front().intimate_radius_m;
+    s.personal_radius_m = runs.front().personal_radius_m;
+    s.sample_rate_hz = runs.front().sample_rate_hz;
+    for (const RunMetrics& r : runs) {
+      if (r.intimate_radius_m != s.intimate_radius_m ||
+          r.personal_radius_m != s.personal_radius_m || r.sample_rate_hz != s.sample_rate_hz) {
+        s.radii_consistent = false;
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace proxnav::metrics
