@@ -1,0 +1,164 @@
+// Grid rasterisation: Bresenham line traversal with a visitor, thick segments, discs and boxes.
+// Used by the obstacle layer's ray clearing and by map generation from wall segments.
+#pragma once
+
+#include <algorithm>
+#include <cstdlib>
+#include <type_traits>
+#include <utility>
+
+#include "proxnav/geometry/pose.hpp"
+
+namespace proxnav::geometry {
+
+/// The geometry of a grid without its data: size [cells], resolution [m/cell], origin [m] (outer
+/// corner of cell (0,0)). Cell (x, y) has its centre at origin + (i + 0.5) * resolution.
+struct GridGeometry {
+  int size_x = 0;
+  int size_y = 0;
+  double resolution = 0.05;
+  double origin_x = 0.0;
+  double origin_y = 0.0;
+
+  bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < size_x && y < size_y; }
+  Vec2 centre(int x, int y) const {
+    return {origin_x + (x + 0.5) * resolution, origin_y + (y + 0.5) * resolution};
+  }
+};
+
+/// Visits every cell of the Bresenham line from (x0, y0) to (x1, y1), both ends included, in
+/// order from the start. `visit(int x, int y)` returns void, or bool (false stops the walk).
+/// Cells are not bounds-checked: the visitor decides what to do with cells off the grid.
+/// Returns false when the visitor stopped the walk.
+template <class Visitor>
+bool for_each_cell_on_line(int x0, int y0, int x1, int y1, Visitor&& visit) {
+  const int dx = std::abs(x1 - x0);
+  const int dy = std::abs(y1 - y0);
+  const int sx = x0 < x1 ? 1 : -1;
+  const int sy = y0 < y1 ? 1 : -1;
+  // Walk along the major axis; the error term decides when to step the minor axis.
+  const bool x_major = dx >= dy;
+  const int major = x_major ? dx : dy;
+  const int minor = x_major ? dy : dx;
+  int error = major / 2;
+  int x = x0, y = y0;
+  for (int i = 0;; ++i) {
+    if constexpr (std::is_same_v<std::invoke_result_t<Visitor&, int, int>, bool>) {
+      if (!visit(x, y)) return false;
+    } else {
+      visit(x, y);
+    }
+    if (i == major) break;
+    error += minor;
+    if (error >= major) {
+      error -= major;
+      if (x_major) y += sy; else x += sx;
+    }
+    if (x_major) x += sx; else y += sy;
+  }
+  return true;
+}
+
+/// Same, for any cell type with int members x and y (e.g. costmap::Cell).
+template <class CellT, class Visitor>
+  requires requires(const CellT& c) { c.x + c.y; }
+bool for_each_cell_on_line(const CellT& a, const CellT& b, Visitor&& visit) {
+  return for_each_cell_on_line(a.x, a.y, b.x, b.y, std::forward<Visitor>(visit));
+}
+
+/// Visits (once each) the grid cells of a wall segment of full width `thickness_m`: every cell whose
+/// centre lies within thickness/2 of the segment, plus the Bresenham cells from end to end so a
+/// wall thinner than a cell is never broken. Only cells on the grid are visited.
+/// `visit(int x, int y)` returns void.
+template <class Visitor>
+void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness_m, Visitor&& visit);
+
+/// Visits every grid cell whose centre lies within `radius_m` of `centre` (the cell containing
+/// the centre is always visited when it is on the grid).
+template <class Visitor>
+void rasterise_disc(const GridGeometry& g, const Vec2& centre, double radius_m, Visitor&& visit);
+
+/// Visits every grid cell whose centre lies in the closed box [lo, hi], plus the cells along its
+/// outline (so a box thinner than a cell still appears).
+template <class Visitor>
+void rasterise_box(const GridGeometry& g, const Vec2& lo, const Vec2& hi, Visitor&& visit);
+
+/// Cell containing a world point, not clamped (may be off the grid). floor((w - origin) / res).
+struct CellIndex {
+  int x = 0;
+  int y = 0;
+};
+CellIndex cell_of(const GridGeometry& g, const Vec2& p);
+
+/// Squared distance from p to segment s [m^2].
+double segment_distance_sq(const Vec2& p, const Segment& s);
+
+/// Inclusive range of cells [lo, hi] whose centres may lie in the world interval [a, b] along one
+/// axis, clipped to [0, n). Empty when lo > hi.
+struct CellRange {
+  int lo = 0;
+  int hi = -1;
+};
+CellRange cells_spanning(double a, double b, double origin, double resolution, int n);
+
+// ---- template implementations ----
+
+template <class Visitor>
+void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness_m, Visitor&& visit) {
+  const double h = 0.5 * std::max(0.0, thickness_m);
+  const CellRange rx = cells_spanning(std::min(s.a.x(), s.b.x()) - h, std::max(s.a.x(), s.b.x()) + h,
+                                      g.origin_x, g.resolution, g.size_x);
+  const CellRange ry = cells_spanning(std::min(s.a.y(), s.b.y()) - h, std::max(s.a.y(), s.b.y()) + h,
+                                      g.origin_y, g.resolution, g.size_y);
+  const double h2 = h * h + 1e-12;
+  // Cells already visited by the capsule test, so the Bresenham pass visits each cell once.
+  auto in_capsule = [&](int x, int y) { return segment_distance_sq(g.centre(x, y), s) <= h2; };
+  for (int y = ry.lo; y <= ry.hi; ++y) {
+    for (int x = rx.lo; x <= rx.hi; ++x) {
+      if (in_capsule(x, y)) visit(x, y);
+    }
+  }
+  const CellIndex a = cell_of(g, s.a), b = cell_of(g, s.b);
+  for_each_cell_on_line(a.x, a.y, b.x, b.y, [&](int x, int y) {
+    if (g.contains(x, y) && !in_capsule(x, y)) visit(x, y);
+  });
+}
+
+template <class Visitor>
+void rasterise_disc(const GridGeometry& g, const Vec2& c, double radius_m, Visitor&& visit) {
+  const double r = std::max(0.0, radius_m);
+  const CellRange rx = cells_spanning(c.x() - r, c.x() + r, g.origin_x, g.resolution, g.size_x);
+  const CellRange ry = cells_spanning(c.y() - r, c.y() + r, g.origin_y, g.resolution, g.size_y);
+  const double r2 = r * r + 1e-12;
+  const CellIndex own = cell_of(g, c);
+  for (int y = ry.lo; y <= ry.hi; ++y) {
+    for (int x = rx.lo; x <= rx.hi; ++x) {
+      if ((g.centre(x, y) - c).squaredNorm() <= r2 || (x == own.x && y == own.y)) visit(x, y);
+    }
+  }
+  if (g.contains(own.x, own.y) &&
+      !(own.x >= rx.lo && own.x <= rx.hi && own.y >= ry.lo && own.y <= ry.hi)) {
+    visit(own.x, own.y);
+  }
+}
+
+template <class Visitor>
+void rasterise_box(const GridGeometry& g, const Vec2& lo_in, const Vec2& hi_in, Visitor&& visit) {
+  const Vec2 lo(std::min(lo_in.x(), hi_in.x()), std::min(lo_in.y(), hi_in.y()));
+  const Vec2 hi(std::max(lo_in.x(), hi_in.x()), std::max(lo_in.y(), hi_in.y()));
+  const CellIndex a = cell_of(g, lo), b = cell_of(g, hi);
+  // Every cell from the one containing lo to the one containing hi, tested by centre or outline.
+  const int x0 = std::max(0, a.x), x1 = std::min(g.size_x - 1, b.x);
+  const int y0 = std::max(0, a.y), y1 = std::min(g.size_y - 1, b.y);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const Vec2 c = g.centre(x, y);
+      const bool inside = c.x() >= lo.x() - 1e-9 && c.x() <= hi.x() + 1e-9 &&
+                          c.y() >= lo.y() - 1e-9 && c.y() <= hi.y() + 1e-9;
+      const bool outline = x == a.x || x == b.x || y == a.y || y == b.y;
+      if (inside || outline) visit(x, y);
+    }
+  }
+}
+
+}  // namespace proxnav::geometry

@@ -1,0 +1,163 @@
+#include "proxnav/costmap/inflation_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace proxnav::costmap {
+
+namespace {
+// Distances are compared with a small tolerance so that e.g. 11 cells * 0.05 m counts as 0.55 m.
+constexpr double kDistanceEps = 1e-9;
+}  // namespace
+
+std::uint8_t inflation_cost(double d, double inscribed, double inflation_radius, double k) {
+  if (d <= 0.0) return kLethalObstacle;
+  if (d > inflation_radius + kDistanceEps) return kFreeSpace;
+  if (d <= inscribed + kDistanceEps) return kInscribedInflatedObstacle;
+  // Nav2 InflationLayer::computeCost: truncation of (INSCRIBED - 1) * exp(-k (d - inscribed)).
+  const double factor = std::exp(-1.0 * k * (d - inscribed));
+  return static_cast<std::uint8_t>((kInscribedInflatedObstacle - 1) * factor);
+}
+
+InflationLayer::InflationLayer(std::string name) : InflationLayer(std::move(name), Params{}) {}
+
+InflationLayer::InflationLayer(std::string name, Params params)
+    : Layer(std::move(name)), params_(params) {}
+
+void InflationLayer::set_params(const Params& p) {
+  params_ = p;
+  rebuild_table();
+  need_full_ = true;
+}
+
+void InflationLayer::match_size(const Costmap2D& master) {
+  grid_ = Costmap2D(master.size_x(), master.size_y(), master.resolution(), master.origin_x(),
+                    master.origin_y(), kFreeSpace);
+  sources_.assign(grid_.data().size(), 0);
+  col_dist_.assign(grid_.data().size(), 0);
+  sq_dist_.assign(static_cast<std::size_t>(std::max(grid_.size_x(), grid_.size_y())) + 1, 0);
+  env_v_.assign(sq_dist_.size(), 0);
+  env_z_.assign(sq_dist_.size() + 1, 0.0);
+  row_f_.assign(sq_dist_.size(), 0);
+  rebuild_table();
+  need_full_ = true;
+}
+
+void InflationLayer::rebuild_table() {
+  const double res = grid_.size_x() > 0 ? grid_.resolution() : 0.05;
+  const double r = std::max(0.0, params_.inflation_radius);
+  // Nav2 cellDistance: ceil(world / resolution).
+  cell_radius_ = static_cast<int>(std::ceil(r / res - kDistanceEps));
+  cost_by_sq_.assign(static_cast<std::size_t>(cell_radius_) * cell_radius_ + 1, 0);
+  max_sq_ = 0;
+  for (int s = 0; s <= cell_radius_ * cell_radius_; ++s) {
+    const double d = std::sqrt(static_cast<double>(s)) * res;
+    cost_by_sq_[s] = inflation_cost(d, params_.inscribed_radius, r, params_.cost_scaling_factor);
+    if (d <= r + kDistanceEps) max_sq_ = s;
+  }
+}
+
+void InflationLayer::update_bounds(const UpdateInput& /*input*/, Bounds& bounds) {
+  if (grid_.size_x() == 0) return;
+  if (need_full_) {
+    bounds.expand(grid_.origin_x(), grid_.origin_y());
+    bounds.expand(grid_.origin_x() + grid_.size_x_m(), grid_.origin_y() + grid_.size_y_m());
+    return;
+  }
+  if (bounds.empty()) return;
+  // One extra cell covers cells whose centres lie just outside the incoming rectangle.
+  const double grow = (cell_radius_ + 1) * grid_.resolution();
+  bounds.min_x -= grow;
+  bounds.min_y -= grow;
+  bounds.max_x += grow;
+  bounds.max_y += grow;
+}
+
+void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
+  if (!grid_.same_geometry(master) || w.empty()) return;
+  if (w == master.full_window()) need_full_ = false;
+  const int nx = master.size_x();
+  const auto& m = master.data();
+  const bool around_unknown = params_.inflate_around_unknown;
+
+  // 1. Sources inside the window come from the master as the lower layers left it; outside the
+  //    window the lower layers did not change, so the remembered sources are still right.
+  for (int y = w.min_y; y < w.max_y; ++y) {
+    const std::size_t row = master.index(0, y);
+    for (int x = w.min_x; x < w.max_x; ++x) {
+      const std::uint8_t v = m[row + x];
+      sources_[row + x] = (v == kLethalObstacle || (around_unknown && v == kNoInformation)) ? 1 : 0;
+    }
+  }
+
+  const int R = cell_radius_;
+  const int qx0 = std::max(0, w.min_x - R), qx1 = std::min(nx, w.max_x + R);
+  const int qy0 = std::max(0, w.min_y - R), qy1 = std::min(master.size_y(), w.max_y + R);
+  const int cap = R + 1;  // vertical distances beyond R never give a cost
+
+  // 2. Vertical distance to the nearest source in each column of the region (two sweeps).
+  for (int x = qx0; x < qx1; ++x) col_dist_[master.index(x, qy0)] = sources_[master.index(x, qy0)] ? 0 : cap;
+  for (int y = qy0 + 1; y < qy1; ++y) {
+    const std::size_t row = master.index(0, y), prev = row - nx;
+    for (int x = qx0; x < qx1; ++x) {
+      col_dist_[row + x] = sources_[row + x] ? 0 : std::min(cap, col_dist_[prev + x] + 1);
+    }
+  }
+  for (int y = qy1 - 2; y >= qy0; --y) {
+    const std::size_t row = master.index(0, y), next = row + nx;
+    for (int x = qx0; x < qx1; ++x) {
+      col_dist_[row + x] = std::min(col_dist_[row + x], col_dist_[next + x] + 1);
+    }
+  }
+
+  // 3. Per output row: exact squared distance by the lower envelope of parabolas
+  //    (Felzenszwalb & Huttenlocher 2012), then the cost table.
+  auto& g = grid_.data();
+  auto& out = master.data();
+  const bool inflate_unknown = params_.inflate_unknown;
+  const int n = qx1 - qx0;
+  for (int y = w.min_y; y < w.max_y; ++y) {
+    const std::size_t row = master.index(0, y);
+    int k = -1;
+    for (int i = 0; i < n; ++i) {
+      const int gd = col_dist_[row + qx0 + i];
+      if (gd > R) continue;
+      const int f = gd * gd;
+      row_f_[i] = f;
+      double s = 0.0;
+      while (k >= 0) {
+        const int v = env_v_[k];
+        s = (static_cast<double>(f + i * i) - static_cast<double>(row_f_[v] + v * v)) / (2.0 * (i - v));
+        if (s > env_z_[k]) break;
+        --k;
+      }
+      ++k;
+      env_v_[k] = i;
+      env_z_[k] = k == 0 ? -std::numeric_limits<double>::infinity() : s;
+      env_z_[k + 1] = std::numeric_limits<double>::infinity();
+    }
+    if (k < 0) {
+      std::fill(g.begin() + static_cast<long>(row) + w.min_x, g.begin() + static_cast<long>(row) + w.max_x, kFreeSpace);
+      continue;
+    }
+    int j = 0;
+    for (int x = w.min_x; x < w.max_x; ++x) {
+      const int i = x - qx0;
+      while (env_z_[j + 1] < i) ++j;
+      const int v = env_v_[j];
+      const int d2 = (i - v) * (i - v) + row_f_[v];
+      const std::uint8_t c = d2 <= max_sq_ ? cost_by_sq_[d2] : kFreeSpace;
+      g[row + x] = c;
+      std::uint8_t& mv = out[row + x];
+      // Nav2 InflationLayer::updateCosts write rule.
+      if (mv == kNoInformation) {
+        if (inflate_unknown ? c > kFreeSpace : c >= kInscribedInflatedObstacle) mv = c;
+      } else if (c > mv) {
+        mv = c;
+      }
+    }
+  }
+}
+
+}  // namespace proxnav::costmap

@@ -1,0 +1,111 @@
+#include "proxnav/costmap/obstacle_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "proxnav/geometry/raster.hpp"
+
+namespace proxnav::costmap {
+
+namespace {
+geometry::GridGeometry geometry_of(const Costmap2D& m) {
+  return {m.size_x(), m.size_y(), m.resolution(), m.origin_x(), m.origin_y()};
+}
+}  // namespace
+
+ObstacleLayer::ObstacleLayer(std::string name) : ObstacleLayer(std::move(name), Params{}) {}
+
+ObstacleLayer::ObstacleLayer(std::string name, Params params)
+    : Layer(std::move(name)), params_(params) {}
+
+void ObstacleLayer::match_size(const Costmap2D& master) {
+  grid_ = Costmap2D(master.size_x(), master.size_y(), master.resolution(), master.origin_x(),
+                    master.origin_y(), params_.track_unknown_space ? kNoInformation : kFreeSpace);
+  need_full_ = true;
+}
+
+void ObstacleLayer::reset() {
+  grid_.reset(grid_.default_value());
+  need_full_ = true;
+}
+
+void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
+  if (grid_.size_x() == 0) return;
+  if (need_full_) {
+    bounds.expand(grid_.origin_x(), grid_.origin_y());
+    bounds.expand(grid_.origin_x() + grid_.size_x_m(), grid_.origin_y() + grid_.size_y_m());
+    need_full_ = false;
+  }
+  const geometry::GridGeometry g = geometry_of(grid_);
+  const double half_cell = 0.5 * grid_.resolution();
+  auto touch_cell = [&](int x, int y) {
+    const geometry::Vec2 c = g.centre(x, y);
+    bounds.expand_disc(c.x(), c.y(), half_cell * 0.999);
+  };
+
+  struct Mark {
+    int x, y;
+  };
+  std::vector<Mark> marks;
+  for (const LaserScan& scan : input.scans) {
+    const geometry::Pose2D& s = scan.sensor;
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) continue;
+    const geometry::CellIndex from_cell = geometry::cell_of(g, s.position());
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const double r = scan.ranges[i];
+      if (std::isnan(r) || r < scan.range_min) continue;  // invalid reading
+      const bool hit = std::isfinite(r) && r < scan.range_max;
+      const double angle = s.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+      const geometry::Vec2 dir(std::cos(angle), std::sin(angle));
+      // Clearing: from raytrace_min_range to min(range, raytrace_max_range).
+      const double clear_to = std::min(hit ? r : scan.range_max, params_.raytrace_max_range);
+      if (clear_to > params_.raytrace_min_range) {
+        const geometry::CellIndex a =
+            params_.raytrace_min_range > 0.0
+                ? geometry::cell_of(g, s.position() + params_.raytrace_min_range * dir)
+                : from_cell;
+        const geometry::CellIndex b = geometry::cell_of(g, s.position() + clear_to * dir);
+        bool any = false;
+        geometry::for_each_cell_on_line(a.x, a.y, b.x, b.y, [&](int x, int y) {
+          if (!grid_.contains(x, y)) return;
+          grid_.set_cost(x, y, kFreeSpace);
+          any = true;
+        });
+        if (any) {
+          // The line's cells lie in the bounding box of its two end cells.
+          const int x0 = std::clamp(std::min(a.x, b.x), 0, grid_.size_x() - 1);
+          const int x1 = std::clamp(std::max(a.x, b.x), 0, grid_.size_x() - 1);
+          const int y0 = std::clamp(std::min(a.y, b.y), 0, grid_.size_y() - 1);
+          const int y1 = std::clamp(std::max(a.y, b.y), 0, grid_.size_y() - 1);
+          touch_cell(x0, y0);
+          touch_cell(x1, y1);
+        }
+      }
+      if (hit && r < params_.obstacle_max_range && r >= params_.obstacle_min_range) {
+        const geometry::CellIndex m = geometry::cell_of(g, s.position() + r * dir);
+        if (grid_.contains(m.x, m.y)) marks.push_back({m.x, m.y});
+      }
+    }
+  }
+  for (const Mark& m : marks) {
+    grid_.set_cost(m.x, m.y, kLethalObstacle);
+    touch_cell(m.x, m.y);
+  }
+  if (params_.footprint_clearing_enabled && std::isfinite(input.robot.x) &&
+      std::isfinite(input.robot.y)) {
+    const geometry::Vec2 p = input.robot.position();
+    bool any = false;
+    geometry::rasterise_disc(g, p, params_.robot_radius, [&](int x, int y) {
+      grid_.set_cost(x, y, kFreeSpace);
+      any = true;
+    });
+    if (any) bounds.expand_disc(p.x(), p.y(), params_.robot_radius);
+  }
+}
+
+void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+  if (!grid_.same_geometry(master)) return;
+  combine(master, grid_, window, params_.combination_method);
+}
+
+}  // namespace proxnav::costmap

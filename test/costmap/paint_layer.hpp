@@ -1,0 +1,38 @@
+// Test-only layers for the costmap tests: a PaintLayer whose grid the test changes directly.
+// It reports the changed cells as its bounds, like a real layer would.
+#pragma once
+
+#include "proxnav/costmap/combine.hpp"
+#include "proxnav/costmap/layer.hpp"
+
+namespace proxnav::costmap::testing_layers {
+
+class PaintLayer : public Layer {
+ public:
+  PaintLayer(std::string name, Costmap2D grid, CombineMode mode = CombineMode::kMax)
+      : Layer(std::move(name)), grid_(std::move(grid)), mode_(mode) {}
+  std::string type() const override { return "paint"; }
+  /// Replaces the grid; the cells that differ become the next update's bounds.
+  void paint(const Costmap2D& g) {
+    for (int y = 0; y < g.size_y(); ++y)
+      for (int x = 0; x < g.size_x(); ++x)
+        if (g.cost(x, y) != grid_.cost(x, y)) {
+          const auto c = g.map_to_world(x, y);
+          dirty_.expand_disc(c.x(), c.y(), 0.49 * g.resolution());
+        }
+    grid_ = g;
+  }
+  void update_bounds(const UpdateInput&, Bounds& b) override {
+    b.expand(dirty_);
+    dirty_ = Bounds{};
+  }
+  void update_costs(Costmap2D& master, const CellWindow& w) override { combine(master, grid_, w, mode_); }
+  const Costmap2D* own_grid() const override { return &grid_; }
+
+ private:
+  Costmap2D grid_;
+  CombineMode mode_;
+  Bounds dirty_;
+};
+
+}  // namespace proxnav::costmap::testing_layers

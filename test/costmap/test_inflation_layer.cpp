@@ -1,0 +1,204 @@
+// Inflation layer: Nav2 cost values at hand-checked distances, the unknown-cell rules, and
+// incremental updates that equal a full recomputation on every cell.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+#include "costmap/paint_layer.hpp"
+#include "proxnav/costmap/inflation_layer.hpp"
+#include "proxnav/costmap/layered_costmap.hpp"
+#include "proxnav_test/helpers.hpp"
+
+namespace proxnav::costmap {
+namespace {
+
+using testing_layers::PaintLayer;
+
+TEST(InflationCost, NavTwoFormula) {
+  EXPECT_EQ(inflation_cost(0.0, 0.22, 0.55, 3.0), 254);
+  EXPECT_EQ(inflation_cost(0.1, 0.22, 0.55, 3.0), 253);
+  EXPECT_EQ(inflation_cost(0.22, 0.22, 0.55, 3.0), 253);
+  // 252 * exp(-3 * (0.3 - 0.22)) = 198.23 -> 198 (truncated, as Nav2).
+  EXPECT_EQ(inflation_cost(0.3, 0.22, 0.55, 3.0), 198);
+  EXPECT_EQ(inflation_cost(0.5, 0.22, 0.55, 3.0), 108);
+  EXPECT_EQ(inflation_cost(0.55, 0.22, 0.55, 3.0), 93);  // 252 * exp(-0.99) = 93.6
+  EXPECT_EQ(inflation_cost(0.56, 0.22, 0.55, 3.0), 0);
+}
+
+// One lethal cell in the middle of a 10x10 grid at 0.1 m: expected values at several distances.
+TEST(InflationLayer, SingleLethalCellTenByTen) {
+  Costmap2D paint(10, 10, 0.1, 0.0, 0.0, kFreeSpace);
+  paint.set_cost(5, 5, kLethalObstacle);
+  LayeredCostmap lc(Costmap2D(10, 10, 0.1, 0.0, 0.0));
+  lc.add_layer(std::make_unique<PaintLayer>("paint", paint));
+  lc.add_layer(std::make_unique<InflationLayer>("inflation"));
+  lc.update({});
+  const Costmap2D& m = lc.master();
+  EXPECT_EQ(m.cost(5, 5), 254);
+  EXPECT_EQ(m.cost(6, 5), 253);  // d = 0.1
+  EXPECT_EQ(m.cost(6, 6), 253);  // d = 0.141
+  EXPECT_EQ(m.cost(7, 5), 253);  // d = 0.2
+  EXPECT_EQ(m.cost(7, 6), 249);  // d = 0.224: 252 exp(-3 * 0.0036)
+  EXPECT_EQ(m.cost(7, 7), 208);  // d = 0.283
+  EXPECT_EQ(m.cost(8, 5), 198);  // d = 0.3
+  EXPECT_EQ(m.cost(5, 2), 198);  // d = 0.3 (below)
+  EXPECT_EQ(m.cost(8, 6), 188);  // d = 0.316
+  EXPECT_EQ(m.cost(8, 7), 165);  // d = 0.361
+  EXPECT_EQ(m.cost(9, 5), 146);  // d = 0.4
+  EXPECT_EQ(m.cost(8, 8), 136);  // d = 0.424
+  EXPECT_EQ(m.cost(9, 7), 127);  // d = 0.447
+  EXPECT_EQ(m.cost(0, 5), 108);  // d = 0.5
+  EXPECT_EQ(m.cost(0, 6), 105);  // d = 0.510
+  EXPECT_EQ(m.cost(0, 7), 96);   // d = 0.539
+  EXPECT_EQ(m.cost(1, 1), 0);    // d = 0.566 > 0.55
+  EXPECT_EQ(m.cost(0, 0), 0);
+  // The layer's own grid holds the same inflation values.
+  EXPECT_EQ(lc.find_as<InflationLayer>()->own_grid()->cost(8, 5), 198);
+}
+
+TEST(InflationLayer, NeverLowersACostAndKeepsUnknown) {
+  Costmap2D paint(10, 10, 0.1, 0.0, 0.0, kFreeSpace);
+  paint.set_cost(5, 5, kLethalObstacle);
+  paint.set_cost(9, 5, 200);            // higher than the 146 inflation gives there
+  paint.set_cost(8, 5, kNoInformation);  // 198 from inflation: unknown stays unknown
+  paint.set_cost(6, 5, kNoInformation);  // 253 from inflation: Nav2 overwrites unknown
+  LayeredCostmap lc(Costmap2D(10, 10, 0.1, 0.0, 0.0));
+  lc.add_layer(std::make_unique<PaintLayer>("paint", paint, CombineMode::kTrueOverwrite));
+  lc.add_layer(std::make_unique<InflationLayer>("inflation"));
+  lc.update({});
+  EXPECT_EQ(lc.master().cost(9, 5), 200);
+  EXPECT_EQ(lc.master().cost(8, 5), 255);
+  EXPECT_EQ(lc.master().cost(6, 5), 253);
+
+  InflationLayer::Params p;
+  p.inflate_unknown = true;
+  lc.find_as<InflationLayer>()->set_params(p);
+  lc.update({});
+  EXPECT_EQ(lc.master().cost(8, 5), 198);
+}
+
+TEST(InflationLayer, InflateAroundUnknown) {
+  Costmap2D paint(10, 10, 0.1, 0.0, 0.0, kFreeSpace);
+  paint.set_cost(5, 5, kNoInformation);
+  LayeredCostmap lc(Costmap2D(10, 10, 0.1, 0.0, 0.0));
+  lc.add_layer(std::make_unique<PaintLayer>("paint", paint, CombineMode::kTrueOverwrite));
+  InflationLayer::Params p;
+  lc.add_layer(std::make_unique<InflationLayer>("inflation", p));
+  lc.update({});
+  EXPECT_EQ(lc.master().cost(8, 5), 0);
+  p.inflate_around_unknown = true;
+  lc.find_as<InflationLayer>()->set_params(p);
+  lc.update({});
+  EXPECT_EQ(lc.master().cost(8, 5), 198);
+  EXPECT_EQ(lc.master().cost(5, 5), 254);  // Nav2: the unknown source itself becomes lethal
+}
+
+// Lethal costs written by a layer above inflation (e.g. the social layer's intimate zone) are
+// never inflated, also in incremental updates where the master outside the window holds them.
+TEST(InflationLayer, IgnoresCostsOfLayersAboveIt) {
+  Costmap2D paint(20, 20, 0.1, 0.0, 0.0, kFreeSpace);
+  Costmap2D top(20, 20, 0.1, 0.0, 0.0, kFreeSpace);
+  top.set_cost(10, 10, kLethalObstacle);
+  LayeredCostmap lc(Costmap2D(20, 20, 0.1, 0.0, 0.0));
+  auto& pl = static_cast<PaintLayer&>(lc.add_layer(std::make_unique<PaintLayer>("paint", paint)));
+  lc.add_layer(std::make_unique<InflationLayer>("inflation"));
+  lc.add_layer(std::make_unique<PaintLayer>("top", top));
+  lc.update({});
+  EXPECT_EQ(lc.master().cost(10, 10), 254);
+  EXPECT_EQ(lc.master().cost(11, 10), 0);
+  Costmap2D p2 = paint;
+  p2.set_cost(2, 2, kLethalObstacle);
+  pl.paint(p2);
+  lc.update({});
+  EXPECT_LT(lc.last_window().area(), 400);
+  EXPECT_EQ(lc.master().cost(11, 10), 0);
+  EXPECT_EQ(lc.master().cost(3, 2), 253);
+}
+
+Costmap2D random_obstacles(std::mt19937_64& rng, int nx, int ny, double res) {
+  Costmap2D g(nx, ny, res, -1.0, 2.0, kFreeSpace);
+  std::uniform_int_distribution<int> ux(0, nx - 1), uy(0, ny - 1), len(1, 12), coin(0, 3);
+  for (int i = 0; i < 25; ++i) {
+    const int x = ux(rng), y = uy(rng), l = len(rng), c = coin(rng);
+    for (int t = 0; t < l; ++t) {
+      const int cx = c == 0 ? x + t : x, cy = c == 1 ? y + t : y;
+      if (g.contains(cx, cy)) g.set_cost(cx, cy, c == 3 ? kNoInformation : kLethalObstacle);
+    }
+  }
+  return g;
+}
+
+void stamp_disc(Costmap2D& g, int cx, int cy, int r, std::uint8_t v) {
+  for (int y = cy - r; y <= cy + r; ++y)
+    for (int x = cx - r; x <= cx + r; ++x)
+      if (g.contains(x, y) && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) g.set_cost(x, y, v);
+}
+
+// Random obstacles; a person-sized blob moves; incremental result == full recomputation.
+TEST(InflationLayer, IncrementalEqualsFullRecomputation) {
+  std::mt19937_64 rng(42);
+  const int nx = 90, ny = 70;
+  const double res = 0.05;
+  for (int trial = 0; trial < 3; ++trial) {
+    const Costmap2D base = random_obstacles(rng, nx, ny, res);
+    InflationLayer::Params p;
+    p.inflate_unknown = trial == 1;
+    p.inflate_around_unknown = trial == 2;
+    LayeredCostmap inc(Costmap2D(nx, ny, res, -1.0, 2.0));
+    auto& pl = static_cast<PaintLayer&>(inc.add_layer(std::make_unique<PaintLayer>("paint", base)));
+    inc.add_layer(std::make_unique<InflationLayer>("inflation", p));
+    auto& top = static_cast<PaintLayer&>(inc.add_layer(
+        std::make_unique<PaintLayer>("top", Costmap2D(nx, ny, res, -1.0, 2.0, kFreeSpace))));
+    inc.update({});
+    std::uniform_int_distribution<int> ux(0, nx - 1), uy(0, ny - 1), step(-6, 6);
+    int px = ux(rng), py = uy(rng);
+    for (int move = 0; move < 40; ++move) {
+      px = std::clamp(px + step(rng), 0, nx - 1);
+      py = std::clamp(py + step(rng), 0, ny - 1);
+      Costmap2D now = base;
+      stamp_disc(now, px, py, 5, kLethalObstacle);
+      pl.paint(now);
+      Costmap2D social(nx, ny, res, -1.0, 2.0, kFreeSpace);
+      stamp_disc(social, ux(rng), uy(rng), 3, kLethalObstacle);
+      top.paint(social);
+      inc.update({});
+      ASSERT_LT(inc.last_window().area(), static_cast<long>(nx) * ny) << "not incremental";
+
+      LayeredCostmap full(Costmap2D(nx, ny, res, -1.0, 2.0));
+      full.add_layer(std::make_unique<PaintLayer>("paint", now));
+      full.add_layer(std::make_unique<InflationLayer>("inflation", p));
+      full.add_layer(std::make_unique<PaintLayer>("top", social));
+      full.update({});
+      int diff = 0;
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x) diff += inc.master().cost(x, y) != full.master().cost(x, y);
+      ASSERT_EQ(diff, 0) << "trial " << trial << " move " << move << "\n"
+                         << proxnav::testing::ascii(inc.master());
+    }
+  }
+}
+
+// Brute force check of the distance transform against every source cell.
+TEST(InflationLayer, MatchesBruteForceDistance) {
+  std::mt19937_64 rng(7);
+  const Costmap2D base = random_obstacles(rng, 60, 40, 0.05);
+  LayeredCostmap lc(Costmap2D(60, 40, 0.05, -1.0, 2.0));
+  lc.add_layer(std::make_unique<PaintLayer>("paint", base, CombineMode::kTrueOverwrite));
+  lc.add_layer(std::make_unique<InflationLayer>("inflation"));
+  lc.update({});
+  const Costmap2D* own = lc.find_as<InflationLayer>()->own_grid();
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 60; ++x) {
+      double best = 1e9;
+      for (int sy = 0; sy < 40; ++sy)
+        for (int sx = 0; sx < 60; ++sx)
+          if (base.cost(sx, sy) == kLethalObstacle)
+            best = std::min(best, std::hypot(sx - x, sy - y) * 0.05);
+      ASSERT_EQ(own->cost(x, y), inflation_cost(best, 0.22, 0.55, 3.0)) << x << "," << y;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace proxnav::costmap
