@@ -54,7 +54,6 @@ class SocialLayer : public costmap::Layer {
 
   /// What one person's zone looks like (everything the drawing depends on).
   struct Footprint {
-    std::string id;
     double x = 0.0, y = 0.0, yaw = 0.0;
     bool circular = false;
     double sigma_front = 0.0, sigma_side = 0.0, sigma_rear = 0.0;
@@ -69,14 +68,15 @@ class SocialLayer : public costmap::Layer {
  private:
   Footprint make_footprint(const costmap::TrackedPerson& p) const;
   void draw(const Footprint& f, const costmap::CellWindow& clip);
-  void mark_dirty(const costmap::CellWindow& w);
+  void mark_dirty(const costmap::CellWindow& w, costmap::Bounds& bounds);
 
   Params params_;
   ProfileCatalog catalog_;
   costmap::Costmap2D grid_;
   std::vector<Footprint> drawn_;    ///< zones currently in grid_
   std::vector<Footprint> next_;     ///< scratch for the next set (reused, no allocation)
-  costmap::CellWindow dirty_;       ///< cells of grid_ to redraw in update_costs
+  std::vector<costmap::CellWindow> dirty_;  ///< windows of grid_ to clear and redraw
+  std::vector<unsigned char> matched_;     ///< scratch: drawn_[i] is still present
   bool redraw_all_ = true;
 };
 

@@ -1,0 +1,219 @@
+#include "proxnav/proxemics/social_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "proxnav/geometry/sector.hpp"
+#include "proxnav/proxemics/asymmetric_gaussian.hpp"
+
+namespace proxnav::proxemics {
+
+using costmap::CellWindow;
+
+namespace {
+CellWindow intersect(const CellWindow& a, const CellWindow& b) {
+  return {std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y), std::min(a.max_x, b.max_x),
+          std::min(a.max_y, b.max_y)};
+}
+}  // namespace
+
+bool SocialLayer::Footprint::same_shape(const Footprint& o) const {
+  if (x != o.x || y != o.y || circular != o.circular || n_zones != o.n_zones) return false;
+  if (!circular && yaw != o.yaw) return false;
+  if (sigma_front != o.sigma_front || sigma_side != o.sigma_side || sigma_rear != o.sigma_rear ||
+      max_radius != o.max_radius || radius != o.radius || !(cells == o.cells)) {
+    return false;
+  }
+  for (std::size_t i = 0; i < n_zones; ++i) {
+    if (!(zones[i] == o.zones[i])) return false;
+  }
+  return true;
+}
+
+SocialLayer::SocialLayer(std::string name, Params params, ProfileCatalog catalog)
+    : costmap::Layer(std::move(name)), params_(params), catalog_(std::move(catalog)) {}
+
+void SocialLayer::match_size(const costmap::Costmap2D& master) {
+  grid_ = costmap::Costmap2D(master.size_x(), master.size_y(), master.resolution(),
+                             master.origin_x(), master.origin_y(), costmap::kFreeSpace);
+  drawn_.clear();
+  redraw_all_ = true;
+}
+
+void SocialLayer::reset() {
+  grid_.reset(costmap::kFreeSpace);
+  drawn_.clear();
+  redraw_all_ = true;
+}
+
+void SocialLayer::set_params(const Params& p) {
+  params_ = p;
+  redraw_all_ = true;
+}
+
+double SocialLayer::zone_radius(const ActivityProfile& profile, double speed) const {
+  double sf = profile.sigma_front;
+  if (params_.speed_adaptive && profile.heading_known) sf = std::max(sf, params_.speed_gain_s * speed);
+  const double smax = std::max({sf, profile.sigma_side, profile.sigma_rear});
+  double r = cutoff_radius(smax, params_.cutoff, params_.amplitude);
+  if (profile.max_radius) r = std::min(r, *profile.max_radius);
+  double ri = std::max(0.0, params_.intimate_radius);
+  if (params_.intimate_cost >= costmap::kLethalObstacle) ri += std::max(0.0, params_.robot_radius);
+  return std::max(r, ri);
+}
+
+SocialLayer::Footprint SocialLayer::make_footprint(const costmap::TrackedPerson& p) const {
+  const ActivityProfile& prof = catalog_.get(p.activity);
+  Footprint f;
+  f.x = p.pose.x;
+  f.y = p.pose.y;
+  f.circular = !(p.heading_known && prof.heading_known);
+  f.yaw = f.circular ? 0.0 : p.pose.yaw;
+  const double speed = p.velocity.norm();
+  if (f.circular) {
+    const double s = std::max({prof.sigma_front, prof.sigma_side, prof.sigma_rear});
+    f.sigma_front = f.sigma_side = f.sigma_rear = s;
+  } else {
+    f.sigma_front = prof.sigma_front;
+    if (params_.speed_adaptive) f.sigma_front = std::max(f.sigma_front, params_.speed_gain_s * speed);
+    f.sigma_side = prof.sigma_side;
+    f.sigma_rear = prof.sigma_rear;
+  }
+  f.max_radius = prof.max_radius ? *prof.max_radius : 0.0;
+  // Cooperation sectors are relative to the heading; without a heading there is no "front".
+  if (!f.circular) {
+    f.n_zones = std::min(prof.cooperation_zones.size(), kMaxCooperationZones);
+    for (std::size_t i = 0; i < f.n_zones; ++i) f.zones[i] = prof.cooperation_zones[i];
+  }
+  ActivityProfile eff = prof;
+  eff.sigma_front = f.sigma_front;
+  eff.sigma_side = f.sigma_side;
+  eff.sigma_rear = f.sigma_rear;
+  eff.heading_known = true;
+  f.radius = zone_radius(eff, 0.0);
+  costmap::Bounds b;
+  b.expand_disc(f.x, f.y, f.radius);
+  f.cells = grid_.window_for(b);
+  return f;
+}
+
+void SocialLayer::mark_dirty(const CellWindow& w, costmap::Bounds& bounds) {
+  if (w.empty()) return;
+  dirty_.push_back(w);
+  // Cell centres, so the master's window_for() maps back to exactly these cells.
+  const auto lo = grid_.map_to_world(w.min_x, w.min_y);
+  const auto hi = grid_.map_to_world(w.max_x - 1, w.max_y - 1);
+  bounds.expand(lo.x(), lo.y());
+  bounds.expand(hi.x(), hi.y());
+}
+
+void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::Bounds& bounds) {
+  next_.clear();
+  for (const auto& p : input.people) next_.push_back(make_footprint(p));
+  if (redraw_all_) {
+    for (const auto& f : drawn_) mark_dirty(f.cells, bounds);
+    for (const auto& f : next_) mark_dirty(f.cells, bounds);
+    redraw_all_ = false;
+  } else {
+    matched_.assign(drawn_.size(), 0);
+    for (std::size_t i = 0; i < next_.size(); ++i) {
+      const Footprint& f = next_[i];
+      bool found = false;
+      if (i < drawn_.size() && !matched_[i] && drawn_[i].same_shape(f)) {
+        matched_[i] = 1;
+        found = true;
+      } else {
+        for (std::size_t j = 0; j < drawn_.size() && !found; ++j) {
+          if (!matched_[j] && drawn_[j].same_shape(f)) {
+            matched_[j] = 1;
+            found = true;
+          }
+        }
+      }
+      if (!found) mark_dirty(f.cells, bounds);
+    }
+    for (std::size_t j = 0; j < drawn_.size(); ++j) {
+      if (!matched_[j]) mark_dirty(drawn_[j].cells, bounds);
+    }
+  }
+  std::swap(drawn_, next_);
+}
+
+void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& window) {
+  // Redraw every changed region from scratch: clear it, then draw every zone touching it.
+  for (const auto& d : dirty_) {
+    grid_.reset(d, costmap::kFreeSpace);
+    for (const auto& f : drawn_) {
+      const CellWindow clip = intersect(f.cells, d);
+      if (!clip.empty()) draw(f, clip);
+    }
+  }
+  dirty_.clear();
+  if (master.same_geometry(grid_)) costmap::combine(master, grid_, window, params_.combine);
+}
+
+void SocialLayer::draw(const Footprint& f, const CellWindow& clip) {
+  const double res = grid_.resolution();
+  const double ct = std::cos(f.yaw), st = std::sin(f.yaw);
+  const GaussianForm front = gaussian_form(f.yaw, f.sigma_front, f.sigma_side);
+  const GaussianForm rear = gaussian_form(f.yaw, f.sigma_rear, f.sigma_side);
+  const double amp = params_.amplitude;
+  const double e_cut = params_.cutoff > 0.0 && params_.cutoff < amp ? std::log(amp / params_.cutoff)
+                                                                     : std::log(amp / 0.5);
+  const double ri = std::max(0.0, params_.intimate_radius);
+  const double ri2 = ri * ri;
+  const bool ring = params_.intimate_cost >= costmap::kLethalObstacle && params_.robot_radius > 0.0;
+  const double ring_r = ri + std::max(0.0, params_.robot_radius);
+  const double ring2 = ring ? ring_r * ring_r : -1.0;
+  const auto intimate_cost =
+      static_cast<std::uint8_t>(std::clamp(params_.intimate_cost, 0, int{costmap::kLethalObstacle}));
+  const double rad2 = f.radius * f.radius;
+  const double maxr2 = f.max_radius > 0.0 ? f.max_radius * f.max_radius : 1e300;
+  const double pers2 = params_.personal_radius * params_.personal_radius;
+  double ux[kMaxCooperationZones], uy[kMaxCooperationZones], ch[kMaxCooperationZones];
+  for (std::size_t k = 0; k < f.n_zones; ++k) {
+    const double dir = f.yaw + f.zones[k].direction;
+    ux[k] = std::cos(dir);
+    uy[k] = std::sin(dir);
+    ch[k] = std::cos(std::min(0.5 * f.zones[k].width, geometry::kPi));
+  }
+  auto& data = grid_.data();
+  const double ox = grid_.origin_x(), oy = grid_.origin_y();
+  for (int my = clip.min_y; my < clip.max_y; ++my) {
+    const double dy = oy + (my + 0.5) * res - f.y;
+    const double dy2 = dy * dy;
+    if (dy2 > rad2) continue;
+    // Row-incremental terms: the exponent's dy parts and the front test's dy part are per row.
+    const double side_y = st * dy;
+    std::uint8_t* row = data.data() + grid_.index(0, my);
+    for (int mx = clip.min_x; mx < clip.max_x; ++mx) {
+      const double dx = ox + (mx + 0.5) * res - f.x;
+      const double r2 = dx * dx + dy2;
+      if (r2 > rad2) continue;
+      std::uint8_t c;
+      if (r2 <= ri2) {
+        c = intimate_cost;
+      } else if (r2 <= ring2) {
+        c = costmap::kInscribedInflatedObstacle;
+      } else {
+        if (r2 > maxr2) continue;
+        if (f.n_zones != 0 && r2 < pers2) {
+          bool in = false;
+          for (std::size_t k = 0; k < f.n_zones && !in; ++k) {
+            in = geometry::vector_in_sector(dx, dy, ux[k], uy[k], ch[k]);
+          }
+          if (in) continue;
+        }
+        const double e = (ct * dx + side_y > 0.0) ? front.exponent(dx, dy) : rear.exponent(dx, dy);
+        if (e >= e_cut) continue;
+        const double g = amp * std::exp(-e);
+        c = static_cast<std::uint8_t>(std::min(g, double{costmap::kMaxNonObstacle}));
+        if (c == 0) continue;
+      }
+      std::uint8_t& cell = row[mx];
+      if (cell < c) cell = c;
+    }
+  }
+}
+
+}  // namespace proxnav::proxemics

@@ -1,0 +1,307 @@
+#include "proxnav/proxemics/social_layer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "proxnav/costmap/layered_costmap.hpp"
+#include "proxnav/proxemics/asymmetric_gaussian.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using namespace proxnav::proxemics;
+using costmap::LayeredCostmap;
+using costmap::TrackedPerson;
+using costmap::UpdateInput;
+using geometry::kPi;
+
+namespace {
+// 100 x 100 cells at 0.05 m, origin (-2.5, -2.5): cell (50, 50) has its centre at (0.025, 0.025).
+constexpr double kRes = 0.05;
+constexpr double kC = 0.025;
+
+struct Fixture {
+  LayeredCostmap lc{costmap::Costmap2D(100, 100, kRes, -2.5, -2.5)};
+  SocialLayer* social = nullptr;
+  explicit Fixture(SocialLayer::Params p = {}) {
+    social = static_cast<SocialLayer*>(
+        &lc.add_layer(std::make_unique<SocialLayer>("social_layer", p)));
+  }
+  const costmap::Costmap2D& update(std::vector<TrackedPerson> people) {
+    UpdateInput in;
+    in.people = std::move(people);
+    lc.update(in);
+    return lc.master();
+  }
+  /// Cost of the cell offset (i, j) cells from cell (50, 50).
+  int at(int i, int j) const { return lc.master().cost(50 + i, 50 + j); }
+};
+
+TrackedPerson person(std::string id, double x, double y, double yaw, std::string activity) {
+  TrackedPerson p;
+  p.id = std::move(id);
+  p.pose = {x, y, yaw};
+  p.activity = std::move(activity);
+  return p;
+}
+
+int expected_graded(double dx, double dy, double yaw, const ActivityProfile& p) {
+  const double g = asymmetric_gaussian(dx, dy, yaw, p.sigma_front, p.sigma_side, p.sigma_rear);
+  if (g <= 20.0) return 0;
+  return static_cast<int>(std::min(g, 252.0));
+}
+}  // namespace
+
+TEST(SocialLayer, IntimateDiscLethalRingInscribedThenGaussian) {
+  Fixture f;
+  f.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(f.at(0, 0), 254);
+  EXPECT_EQ(f.at(8, 0), 254);   // 0.40 m < r_i 0.45
+  EXPECT_EQ(f.at(10, 0), 253);  // 0.50 m, ring 0.45..0.67
+  EXPECT_EQ(f.at(0, -13), 253); // 0.65 m
+  EXPECT_EQ(f.at(-13, 0), 253);
+  // 0.70 m in front: standing sigma_front 0.8 -> 254 exp(-0.49/1.28) = 173.
+  EXPECT_EQ(f.at(14, 0), 173);
+  EXPECT_EQ(f.at(14, 0), expected_graded(0.7, 0.0, 0.0, *ProfileCatalog::builtin().find("standing")));
+  // 1.0 m behind: sigma_rear 1.0 -> 254 exp(-0.5) = 154.
+  EXPECT_EQ(f.at(-20, 0), 154);
+}
+
+TEST(SocialLayer, EveryCellMatchesTheFormula) {
+  Fixture f;
+  const double yaw = 0.7;
+  f.update({person("p", kC, kC, yaw, "cooking")});
+  const auto prof = *ProfileCatalog::builtin().find("cooking");
+  const double ring = 0.45 + 0.22;
+  int graded = 0;
+  for (int j = -50; j < 50; ++j) {
+    for (int i = -50; i < 50; ++i) {
+      // Same arithmetic as the layer: cell centre minus person position.
+      const double dx = -2.5 + (50 + i + 0.5) * kRes - kC, dy = -2.5 + (50 + j + 0.5) * kRes - kC;
+      const double r2 = dx * dx + dy * dy;
+      int want;
+      if (r2 <= 0.45 * 0.45) want = 254;
+      else if (r2 <= ring * ring) want = 253;
+      else want = expected_graded(dx, dy, yaw, prof);
+      ASSERT_EQ(f.at(i, j), want) << i << "," << j;
+      graded += (want > 0 && want < 253);
+    }
+  }
+  EXPECT_GT(graded, 1000);
+}
+
+TEST(SocialLayer, CooperationSectorIsFreeWithWidthAlpha) {
+  Fixture f;
+  f.update({person("p", kC, kC, 0.0, "approaching")});
+  // Straight ahead beyond the ring, inside personal radius 1.2 m: free.
+  EXPECT_EQ(f.at(14, 0), 0);
+  EXPECT_EQ(f.at(20, 0), 0);
+  EXPECT_EQ(f.at(23, 0), 0);
+  // The ring and the intimate disc stay.
+  EXPECT_EQ(f.at(12, 0), 253);
+  EXPECT_EQ(f.at(8, 0), 254);
+  // Beside and behind: graded cost.
+  EXPECT_GT(f.at(0, 14), 0);
+  EXPECT_GT(f.at(-14, 0), 0);
+  // Measure the sector's width on the arc r = 0.75 m (every cell outside the sector has cost there): free bearings span alpha within a cell.
+  double lo = 1e9, hi = -1e9;
+  for (int j = -25; j <= 25; ++j) {
+    for (int i = 0; i <= 25; ++i) {
+      const double r = std::hypot(i, j) * kRes;
+      if (std::abs(r - 0.75) > 0.03) continue;
+      if (f.at(i, j) == 0) {
+        const double b = std::atan2(j, i);
+        lo = std::min(lo, b);
+        hi = std::max(hi, b);
+      }
+    }
+  }
+  const double one_cell = kRes / 0.75;  // angle subtended by one cell at 0.75 m
+  EXPECT_NEAR(hi - lo, 0.7853, 2 * one_cell);
+  EXPECT_NEAR(hi + lo, 0.0, one_cell);
+}
+
+TEST(SocialLayer, FollowingSectorBehindEscortingAtSides) {
+  Fixture f;
+  f.update({person("a", kC, kC, kPi / 2, "following")});  // facing +y: behind is -y
+  EXPECT_EQ(f.at(0, -16), 0);
+  EXPECT_GT(f.at(0, 16), 0);
+  Fixture g;
+  g.update({person("b", kC, kC, 0.0, "escorting")});
+  EXPECT_EQ(g.at(0, 16), 0);
+  EXPECT_EQ(g.at(0, -16), 0);
+  EXPECT_GT(g.at(16, 0), 0);
+  EXPECT_GT(g.at(-16, 0), 0);
+  // Side gap is pi/2 wide: 40 degrees off the side axis is free, 50 degrees is not.
+  const auto cell = [](double deg, double r) {
+    return std::pair<int, int>(std::lround(r * std::cos(deg * kPi / 180) / kRes),
+                               std::lround(r * std::sin(deg * kPi / 180) / kRes));
+  };
+  auto [i1, j1] = cell(90 - 40, 0.9);
+  EXPECT_EQ(g.at(i1, j1), 0);
+  auto [i2, j2] = cell(90 - 50, 0.9);
+  EXPECT_GT(g.at(i2, j2), 0);
+}
+
+TEST(SocialLayer, TwoPeopleMergeByMax) {
+  Fixture both, a, b;
+  const auto pa = person("a", kC - 0.6, kC, 0.0, "standing");
+  const auto pb = person("b", kC + 0.6, kC, kPi, "cooking");
+  both.update({pa, pb});
+  a.update({pa});
+  b.update({pb});
+  int overlap = 0;
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      const int ca = a.lc.master().cost(x, y), cb = b.lc.master().cost(x, y);
+      ASSERT_EQ(both.lc.master().cost(x, y), std::max(ca, cb)) << x << "," << y;
+      overlap += (ca > 0 && cb > 0);
+    }
+  }
+  EXPECT_GT(overlap, 100);
+}
+
+TEST(SocialLayer, MovingPeopleLeaveNoStaleCost) {
+  Fixture f;
+  std::vector<std::vector<TrackedPerson>> steps = {
+      {person("a", -1.0, -1.0, 0.0, "running"), person("b", 1.0, 1.0, 1.0, "cooking")},
+      {person("a", -0.8, -1.0, 0.2, "running"), person("b", 1.0, 1.0, 1.0, "cooking")},
+      {person("a", -0.6, -0.9, 0.4, "standing"), person("b", 1.3, 0.7, 2.0, "approaching")},
+      {person("b", 1.3, 0.7, 2.0, "approaching")},  // a left
+      {person("c", 0.0, 0.0, -2.0, "bathroom"), person("b", 2.4, 2.4, 2.0, "following")},
+      {},
+  };
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    f.update(steps[s]);
+    Fixture fresh;
+    fresh.update(steps[s]);
+    ASSERT_EQ(f.lc.master().data(), fresh.lc.master().data())
+        << "step " << s << "\n" << proxnav::testing::ascii(f.lc.master());
+  }
+  // After everyone left the map is free everywhere.
+  EXPECT_EQ(std::count(f.lc.master().data().begin(), f.lc.master().data().end(), 0), 10000);
+}
+
+TEST(SocialLayer, UnchangedPeopleGiveAnEmptyWindow) {
+  Fixture f;
+  const auto p = person("a", 0.0, 0.0, 0.0, "standing");
+  f.update({p});
+  f.update({p});
+  EXPECT_TRUE(f.lc.last_window().empty());
+  auto q = p;
+  q.pose.x += 0.1;
+  f.update({q});
+  EXPECT_FALSE(f.lc.last_window().empty());
+}
+
+TEST(SocialLayer, ProfileSwitchTakesEffectNextUpdate) {
+  Fixture f;
+  auto p = person("p", kC, kC, 0.0, "standing");
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 154);  // 0.8 m ahead, sigma_front 0.8: 254 exp(-0.5)
+  p.activity = "approaching";
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 0);  // now inside the cooperation sector
+  p.activity = "no-such-activity";  // falls back to "default" (0.45 / 0.45 / 0.6)
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 52);  // 254 exp(-0.64 / 0.405)
+  Fixture fresh;
+  fresh.update({p});
+  EXPECT_EQ(f.lc.master().data(), fresh.lc.master().data());
+}
+
+TEST(SocialLayer, CatalogParameterChangeRedrawsExistingZones) {
+  Fixture f;
+  const auto p = person("p", kC, kC, 0.0, "standing");
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 154);
+  EXPECT_EQ(f.at(40, 0), 0);  // 2.0 m ahead: 254 exp(-4 / 1.28) = 11, below the cut-off
+  ASSERT_TRUE(f.social->catalog().set_parameter("standing", "sigma_front", 1.6));
+  f.update({p});  // same person, same pose: the zone must still be redrawn
+  EXPECT_EQ(f.at(16, 0), 224);  // 254 exp(-0.64 / 5.12)
+  EXPECT_EQ(f.at(30, 0), 163);  // 254 exp(-2.25 / 5.12)
+  EXPECT_EQ(f.at(40, 0), 116);  // 254 exp(-4 / 5.12)
+  EXPECT_EQ(f.at(-16, 0), 184);  // rear unchanged: 254 exp(-0.64 / 2)
+  ASSERT_TRUE(f.social->catalog().set_parameter("standing", "max_radius", 1.0));
+  f.update({p});
+  EXPECT_EQ(f.at(19, 0), 212);  // 0.95 m: still inside
+  EXPECT_EQ(f.at(21, 0), 0);    // 1.05 m: clipped
+}
+
+TEST(SocialLayer, CompatIntimateCost252HasNoRing) {
+  SocialLayer::Params prm;
+  prm.intimate_cost = 252;
+  Fixture f(prm);
+  f.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(f.at(0, 0), 252);
+  EXPECT_EQ(f.at(8, 0), 252);
+  // 0.5 m ahead is the Gaussian now: 254 exp(-0.25 / 1.28) = 208.
+  EXPECT_EQ(f.at(10, 0), 208);
+}
+
+TEST(SocialLayer, IntimateRadiusIsAParameter) {
+  SocialLayer::Params prm;
+  prm.intimate_radius = 0.4;  // the paper's experiment
+  Fixture f(prm);
+  f.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(f.at(7, 0), 254);   // 0.35 m
+  EXPECT_EQ(f.at(9, 0), 253);   // 0.45 m
+  EXPECT_EQ(f.at(12, 0), 253);  // 0.60 <= 0.62
+  EXPECT_LT(f.at(13, 0), 253);
+}
+
+TEST(SocialLayer, UnknownHeadingIsCircularWithLargestSigma) {
+  Fixture f;
+  auto p = person("p", kC, kC, 1.0, "standing");
+  p.heading_known = false;
+  f.update({p});
+  // sigma = max(0.8, 1.0, 1.0) = 1.0 in every direction: 1.0 m -> 154.
+  EXPECT_EQ(f.at(20, 0), 154);
+  EXPECT_EQ(f.at(-20, 0), 154);
+  EXPECT_EQ(f.at(0, 20), 154);
+  EXPECT_EQ(f.at(0, -20), 154);
+  // The bathroom profile is circular whatever the tracker says: sigma 2.5 -> at 1 m 254 exp(-0.08).
+  Fixture g;
+  g.update({person("q", kC, kC, 0.5, "bathroom")});
+  EXPECT_EQ(g.at(20, 0), 234);
+  EXPECT_EQ(g.at(0, -20), 234);
+  EXPECT_EQ(g.at(-20, 0), 234);
+}
+
+TEST(SocialLayer, CutoffLeavesWeakCostsUntouched) {
+  Fixture f;
+  f.update({person("p", kC, kC, 0.0, "concentric")});  // sigma 0.5: cut-off radius 1.127 m
+  EXPECT_EQ(f.at(22, 0), 22);  // 1.10 m: 254 exp(-2.42) = 22.6 > 20
+  EXPECT_EQ(f.at(23, 0), 0);   // 1.15 m: 254 exp(-2.645) = 18.0 <= 20
+}
+
+TEST(SocialLayer, SpeedAdaptiveFrontSigma) {
+  SocialLayer::Params prm;
+  prm.speed_adaptive = true;
+  Fixture f(prm);
+  auto p = person("p", kC, kC, 0.0, "standing");
+  p.velocity = {1.0, 0.0};  // 1 m/s -> sigma_front max(0.8, 2.0) = 2.0
+  f.update({p});
+  EXPECT_EQ(f.at(30, 0), 191);  // 1.5 m ahead: 254 exp(-2.25 / 8)
+  EXPECT_EQ(f.at(-20, 0), 154); // rear unchanged
+  p.velocity = {0.1, 0.0};      // slow: profile sigma wins
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 154);
+  Fixture off;  // default: speed ignored
+  p.velocity = {1.0, 0.0};
+  off.update({p});
+  EXPECT_EQ(off.at(30, 0), 43);  // 254 exp(-2.25 / 1.28)
+}
+
+TEST(SocialLayer, OwnGridHoldsTheZonesAndResetRedraws) {
+  Fixture f;
+  const auto p = person("p", kC, kC, 0.0, "standing");
+  f.update({p});
+  ASSERT_NE(f.social->own_grid(), nullptr);
+  EXPECT_EQ(f.social->own_grid()->cost(50 + 16, 50), 154);
+  f.lc.reset();
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 154);
+  EXPECT_EQ(f.social->type(), "social");
+}
