@@ -10,6 +10,7 @@
 #include "proxnav/costmap/inflation_layer.hpp"
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/costmap/obstacle_layer.hpp"
+#include "proxnav/costmap/static_layer.hpp"
 #include "proxnav/proxemics/people_filter_layer.hpp"
 #include "proxnav/proxemics/profile_catalog.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
@@ -17,7 +18,9 @@
 namespace proxnav::proxemics {
 
 /// The static layer takes the map given to build_costmap (the scenario's map).
-struct StaticLayerConfig {};
+struct StaticLayerConfig {
+  costmap::StaticLayer::Params params;
+};
 
 struct LayerConfig {
   std::string name;

@@ -1,0 +1,78 @@
+#include "proxnav/proxemics/costmap_config.hpp"
+
+namespace proxnav::proxemics {
+
+namespace {
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+}  // namespace
+
+std::string LayerConfig::type() const {
+  return std::visit(Overloaded{[](const StaticLayerConfig&) { return std::string("static"); },
+                               [](const costmap::ObstacleLayer::Params&) { return std::string("obstacle"); },
+                               [](const PeopleFilterLayer::Params&) { return std::string("people_filter"); },
+                               [](const costmap::InflationLayer::Params&) { return std::string("inflation"); },
+                               [](const SocialLayer::Params&) { return std::string("social"); }},
+                    params);
+}
+
+CostmapConfig CostmapConfig::defaults() {
+  CostmapConfig c;
+  c.layers.push_back({"static_layer", true, StaticLayerConfig{}});
+  c.layers.push_back({"obstacle_layer", true, costmap::ObstacleLayer::Params{}});
+  c.layers.push_back({"people_filter", true, PeopleFilterLayer::Params{}});
+  c.layers.push_back({"inflation_layer", true, costmap::InflationLayer::Params{}});
+  c.layers.push_back({"social_layer", true, SocialLayer::Params{}});
+  return c;
+}
+
+LayerConfig* CostmapConfig::find(const std::string& name) {
+  for (auto& l : layers) {
+    if (l.name == name) return &l;
+  }
+  return nullptr;
+}
+
+const LayerConfig* CostmapConfig::find(const std::string& name) const {
+  for (const auto& l : layers) {
+    if (l.name == name) return &l;
+  }
+  return nullptr;
+}
+
+std::unique_ptr<costmap::LayeredCostmap> build_costmap(const CostmapConfig& config,
+                                                       const costmap::Costmap2D& static_map,
+                                                       const ProfileCatalog& catalog) {
+  auto lc = std::make_unique<costmap::LayeredCostmap>(
+      costmap::Costmap2D(static_map.size_x(), static_map.size_y(), static_map.resolution(),
+                         static_map.origin_x(), static_map.origin_y(), costmap::kFreeSpace));
+  for (const auto& lcfg : config.layers) {
+    std::unique_ptr<costmap::Layer> layer = std::visit(
+        Overloaded{
+            [&](const StaticLayerConfig& p) -> std::unique_ptr<costmap::Layer> {
+              return std::make_unique<costmap::StaticLayer>(lcfg.name, static_map, p.params);
+            },
+            [&](const costmap::ObstacleLayer::Params& p) -> std::unique_ptr<costmap::Layer> {
+              return std::make_unique<costmap::ObstacleLayer>(lcfg.name, p);
+            },
+            [&](const PeopleFilterLayer::Params& p) -> std::unique_ptr<costmap::Layer> {
+              return std::make_unique<PeopleFilterLayer>(lcfg.name, p);
+            },
+            [&](const costmap::InflationLayer::Params& p) -> std::unique_ptr<costmap::Layer> {
+              return std::make_unique<costmap::InflationLayer>(lcfg.name, p);
+            },
+            [&](const SocialLayer::Params& p) -> std::unique_ptr<costmap::Layer> {
+              return std::make_unique<SocialLayer>(lcfg.name, p, catalog);
+            }},
+        lcfg.params);
+    layer->set_enabled(lcfg.enabled);
+    lc->add_layer(std::move(layer));
+  }
+  return lc;
+}
+
+}  // namespace proxnav::proxemics
