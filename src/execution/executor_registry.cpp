@@ -1,0 +1,53 @@
+#include "proxnav/execution/executor_registry.hpp"
+
+#include <cctype>
+
+namespace proxnav::execution {
+namespace {
+
+std::string lower(const std::string& s) {
+  std::string out = s;
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+}  // namespace
+
+void ExecutorRegistry::add(const std::string& action, std::size_t arity, ExecutorFactory factory) {
+  factories_[{lower(action), arity}] = std::move(factory);
+}
+
+bool ExecutorRegistry::contains(const std::string& action, std::size_t arity) const {
+  auto it = factories_.find({lower(action), arity});
+  return it != factories_.end() && it->second;
+}
+
+std::unique_ptr<ActionExecutor> ExecutorRegistry::create(const std::string& action,
+                                                         std::size_t arity,
+                                                         std::string* why_not) const {
+  const std::string name = lower(action);
+  auto it = factories_.find({name, arity});
+  if (it == factories_.end() || !it->second) {
+    if (why_not) {
+      *why_not = "no executor for action '" + action + "' with " + std::to_string(arity) +
+                 (arity == 1 ? " argument" : " arguments");
+      std::string others;
+      for (const auto& [key, f] : factories_)
+        if (key.first == name && f) others += (others.empty() ? "" : ", ") + std::to_string(key.second);
+      if (!others.empty()) *why_not += " (registered with " + others + ")";
+    }
+    return nullptr;
+  }
+  auto exec = it->second();
+  if (!exec && why_not) *why_not = "the executor factory for action '" + action + "' returned none";
+  return exec;
+}
+
+std::vector<std::pair<std::string, std::size_t>> ExecutorRegistry::entries() const {
+  std::vector<std::pair<std::string, std::size_t>> out;
+  for (const auto& [key, f] : factories_)
+    if (f) out.push_back(key);
+  return out;
+}
+
+}  // namespace proxnav::execution
