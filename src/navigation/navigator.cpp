@@ -1,0 +1,173 @@
+#include "proxnav/navigation/navigator.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "proxnav/geometry/angles.hpp"
+
+namespace proxnav::navigation {
+
+std::string_view to_string(NavStatus s) {
+  switch (s) {
+    case NavStatus::kIdle: return "idle";
+    case NavStatus::kRunning: return "running";
+    case NavStatus::kSucceeded: return "succeeded";
+    case NavStatus::kFailed: return "failed";
+    case NavStatus::kCanceled: return "canceled";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(FailureReason r) {
+  switch (r) {
+    case FailureReason::kNone: return "none";
+    case FailureReason::kNoPath: return "no_path";
+    case FailureReason::kStuck: return "stuck";
+    case FailureReason::kTimeout: return "timeout";
+    case FailureReason::kCollision: return "collision";
+    case FailureReason::kGoalBlocked: return "goal_blocked";
+  }
+  return "unknown";
+}
+
+namespace {
+std::unique_ptr<GlobalPlanner> planner_or_throw(const PlannerParams& p) {
+  auto planner = make_planner(p);
+  if (!planner) throw std::invalid_argument("unknown planner plugin '" + p.plugin + "'");
+  return planner;
+}
+}  // namespace
+
+Navigator::Navigator(NavigatorParams params)
+    : Navigator(params, planner_or_throw(params.planner)) {}
+
+Navigator::Navigator(NavigatorParams params, std::unique_ptr<GlobalPlanner> planner)
+    : params_(std::move(params)), planner_(std::move(planner)), controller_(params_.controller),
+      tolerance_(params_.tolerance) {
+  if (!planner_) throw std::invalid_argument("Navigator needs a planner");
+}
+
+void Navigator::set_goal(const geometry::Pose2D& goal) { set_goal(goal, params_.tolerance); }
+
+void Navigator::set_goal(const geometry::Pose2D& goal, const GoalTolerance& tolerance) {
+  goal_ = goal;
+  tolerance_ = tolerance;
+  status_ = NavStatus::kRunning;
+  path_ = {};
+  need_plan_ = true;
+  goal_started_ = true;
+  collision_ = false;
+  xy_reached_ = false;
+  planning_failures_ = 0;
+  plan_count_ = 0;
+  last_ = {};
+}
+
+void Navigator::update_goal(const geometry::Pose2D& goal) {
+  if (status_ != NavStatus::kRunning) {
+    set_goal(goal, tolerance_);
+    return;
+  }
+  goal_ = goal;
+  need_plan_ = true;
+  xy_reached_ = false;
+}
+
+void Navigator::cancel() {
+  if (status_ == NavStatus::kRunning || status_ == NavStatus::kIdle) {
+    status_ = NavStatus::kCanceled;
+    last_ = {{}, NavStatus::kCanceled, FailureReason::kNone, "canceled"};
+  }
+}
+
+void Navigator::report_collision() { collision_ = true; }
+
+NavCommand Navigator::finish(NavStatus s, FailureReason r, std::string text) {
+  status_ = s;
+  last_ = {{}, s, r, std::move(text)};
+  return last_;
+}
+
+bool Navigator::path_blocked_ahead(const costmap::Costmap2D& map, const geometry::Pose2D& pose) const {
+  if (path_.poses.size() < 2) return false;
+  const std::size_t from = RegulatedPurePursuit::closest_index(path_, pose);
+  // Segments right at the robot are skipped: the robot may sit on an inscribed cell it is
+  // escaping from, and that must not trigger a replan every tick.
+  const double skip = 1.5 * map.resolution();
+  const CostModel& model = params_.planner.cost;
+  for (std::size_t i = from + 1; i < path_.poses.size(); ++i) {
+    const auto& a = path_.poses[i - 1];
+    if (geometry::distance(a, pose) < skip) continue;
+    if (segment_cost(map, a.position(), path_.poses[i].position(), model).blocked) return true;
+  }
+  return false;
+}
+
+NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
+                           const geometry::Twist2D& velocity, const costmap::Costmap2D& costmap) {
+  if (status_ == NavStatus::kIdle) return {};
+  if (status_ != NavStatus::kRunning) return last_;
+  const double dt = have_last_tick_ ? std::max(0.0, time_s - last_tick_s_) : 0.0;
+  last_tick_s_ = time_s;
+  have_last_tick_ = true;
+  if (goal_started_) {
+    goal_started_ = false;
+    goal_start_s_ = time_s;
+    progress_pose_ = pose;
+    progress_time_s_ = time_s;
+    last_plan_s_ = time_s;
+  }
+
+  if (collision_) return finish(NavStatus::kFailed, FailureReason::kCollision, "collision reported");
+  if (params_.goal_timeout_s > 0.0 && time_s - goal_start_s_ >= params_.goal_timeout_s)
+    return finish(NavStatus::kFailed, FailureReason::kTimeout,
+                  "goal not reached within " + std::to_string(params_.goal_timeout_s) + " s");
+
+  // Progress checker.
+  if (geometry::distance(pose, progress_pose_) > params_.required_movement_radius_m) {
+    progress_pose_ = pose;
+    progress_time_s_ = time_s;
+  } else if (time_s - progress_time_s_ > params_.movement_time_allowance_s) {
+    return finish(NavStatus::kFailed, FailureReason::kStuck,
+                  "moved less than " + std::to_string(params_.required_movement_radius_m) +
+                      " m in " + std::to_string(params_.movement_time_allowance_s) + " s");
+  }
+
+  // Goal checker (stateful like Nav2's: once the position is reached, only rotate).
+  if (!xy_reached_ && geometry::distance(pose, goal_) <= tolerance_.xy_m) xy_reached_ = true;
+  if (xy_reached_) {
+    const double yaw_err = geometry::angle_diff(goal_.yaw, pose.yaw);
+    if (!tolerance_.check_yaw || std::abs(yaw_err) <= tolerance_.yaw_rad)
+      return finish(NavStatus::kSucceeded, FailureReason::kNone, "goal reached");
+    progress_time_s_ = time_s;  // turning in place is progress
+    return {controller_.rotate(yaw_err, velocity, dt), NavStatus::kRunning, FailureReason::kNone, {}};
+  }
+
+  // Planning: on a new goal, at the replan rate, or when the path ahead became blocked.
+  const bool blocked = path_blocked_ahead(costmap, pose);
+  if (need_plan_ || blocked || time_s - last_plan_s_ >= params_.replan_period_s) {
+    need_plan_ = false;
+    last_plan_s_ = time_s;
+    ++plan_count_;
+    PlanResult r = planner_->plan(costmap, pose, goal_);
+    if (r.ok) {
+      planning_failures_ = 0;
+      path_ = params_.smooth_path ? smooth_path(costmap, r.path, params_.planner.cost, params_.smoother)
+                                  : std::move(r.path);
+    } else {
+      ++planning_failures_;
+      if (planning_failures_ >= params_.max_planning_failures) {
+        const FailureReason reason = r.reason == PlanFailure::kGoalBlocked ? FailureReason::kGoalBlocked
+                                                                          : FailureReason::kNoPath;
+        return finish(NavStatus::kFailed, reason,
+                      std::string(to_string(r.reason)) + ": " + r.text);
+      }
+      if (blocked) path_ = {};  // keep a still-clear old path, drop a blocked one
+    }
+  }
+  if (path_.empty()) return {{}, NavStatus::kRunning, FailureReason::kNone, "waiting for a path"};
+  return {controller_.compute(pose, velocity, path_, &costmap, dt), NavStatus::kRunning,
+          FailureReason::kNone, {}};
+}
+
+}  // namespace proxnav::navigation

@@ -1,0 +1,224 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <queue>
+#include <random>
+#include <vector>
+
+#include "nav_test_maps.hpp"
+#include "proxnav/navigation/astar_planner.hpp"
+#include "proxnav/navigation/planner_factory.hpp"
+#include "proxnav_test/helpers.hpp"
+
+namespace proxnav::navigation {
+namespace {
+
+using costmap::Costmap2D;
+using geometry::Pose2D;
+
+/// Brute-force Dijkstra with A*'s cost model (enter-cell cost, no corner cutting); -1 = unreachable.
+double dijkstra(const Costmap2D& m, const CostModel& model, int sx, int sy, int gx, int gy) {
+  const int nx = m.size_x(), ny = m.size_y();
+  std::vector<double> d(nx * ny, 1e18);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  d[sy * nx + sx] = 0;
+  q.push({0, sy * nx + sx});
+  auto ok = [&](int x, int y) { return m.contains(x, y) && model.traversable(m.cost(x, y)); };
+  while (!q.empty()) {
+    auto [dist, i] = q.top();
+    q.pop();
+    if (dist > d[i]) continue;
+    const int x = i % nx, y = i / nx;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        if (!ok(x + dx, y + dy)) continue;
+        if (dx && dy && (!ok(x + dx, y) || !ok(x, y + dy))) continue;
+        const double len = (dx && dy ? std::sqrt(2.0) : 1.0) * m.resolution();
+        const double nd = dist + len * model.per_metre(m.cost(x + dx, y + dy));
+        const int j = (y + dy) * nx + x + dx;
+        if (nd < d[j]) {
+          d[j] = nd;
+          q.push({nd, j});
+        }
+      }
+  }
+  return d[gy * nx + gx] >= 1e17 ? -1.0 : d[gy * nx + gx];
+}
+
+Pose2D centre(const Costmap2D& m, int x, int y) {
+  const auto w = m.map_to_world(x, y);
+  return {w.x(), w.y(), 0.0};
+}
+
+TEST(AStarPlanner, StraightLineOnFreeGrid) {
+  Costmap2D m(10, 10, 1.0, 0.0, 0.0);
+  AStarPlanner a;
+  const auto r = a.plan(m, {0.5, 0.5, 0.0}, {9.5, 0.5, 0.3});
+  ASSERT_TRUE(r.ok) << r.text;
+  EXPECT_DOUBLE_EQ(r.cost, 9.0);
+  ASSERT_EQ(r.path.size(), 10u);
+  EXPECT_DOUBLE_EQ(r.path.length(), 9.0);
+  EXPECT_DOUBLE_EQ(r.path.poses.back().yaw, 0.3);  // goal yaw kept
+  EXPECT_DOUBLE_EQ(r.path.poses[3].yaw, 0.0);      // travel direction
+}
+
+TEST(AStarPlanner, DiagonalCostIsOctile) {
+  Costmap2D m(10, 10, 0.5, 0.0, 0.0);
+  AStarPlanner a;
+  const auto r = a.plan(m, centre(m, 0, 0), centre(m, 9, 3));
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.cost, 0.5 * (6 + 3 * std::sqrt(2.0)), 1e-12);
+}
+
+TEST(AStarPlanner, GradedCostFollowsTheModel) {
+  // One row, every cell cost 126: per metre 1 + 2 * 126/252 = 2.
+  Costmap2D m(5, 1, 1.0, 0.0, 0.0, 126);
+  AStarPlanner a;
+  const auto r = a.plan(m, centre(m, 0, 0), centre(m, 4, 0));
+  ASSERT_TRUE(r.ok);
+  EXPECT_DOUBLE_EQ(r.cost, 8.0);
+  AStarPlanner b(AStarParams{CostModel{50.0, 0.8, false}, 0});  // NavFn-like weights
+  EXPECT_NEAR(b.plan(m, centre(m, 0, 0), centre(m, 4, 0)).cost, 4 * (50.0 + 0.8 * 0.5), 1e-9);
+}
+
+TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
+  const CostModel model;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937_64 rng(seed);
+    Costmap2D m(14, 11, 0.25, -1.0, 2.0);
+    std::uniform_int_distribution<int> pick(0, 99), graded(1, 252);
+    for (int y = 0; y < m.size_y(); ++y)
+      for (int x = 0; x < m.size_x(); ++x) {
+        const int p = pick(rng);
+        m.set_cost(x, y, p < 18 ? 254 : p < 24 ? 253 : p < 50 ? graded(rng) : 0);
+      }
+    m.set_cost(0, 0, 0);
+    m.set_cost(13, 10, 0);
+    AStarPlanner a;
+    const auto r = a.plan(m, centre(m, 0, 0), centre(m, 13, 10));
+    const double ref = dijkstra(m, model, 0, 0, 13, 10);
+    if (ref < 0) {
+      EXPECT_FALSE(r.ok) << "seed " << seed;
+      EXPECT_EQ(r.reason, PlanFailure::kNoPath) << "seed " << seed;
+      continue;
+    }
+    ASSERT_TRUE(r.ok) << "seed " << seed << "\n" << testing::ascii(m);
+    EXPECT_NEAR(r.cost, ref, 1e-9) << "seed " << seed;
+    for (const auto& p : r.path.poses) {
+      const auto c = m.cost_at(p.x, p.y);
+      ASSERT_TRUE(c);
+      EXPECT_LT(*c, 253) << "seed " << seed << " pose " << p.x << "," << p.y;
+    }
+    EXPECT_FALSE(path_cost(m, r.path, model).blocked) << "seed " << seed;
+  }
+}
+
+TEST(AStarPlanner, ReusesBuffersAcrossCallsAndMaps) {
+  Costmap2D m1(10, 10, 1.0, 0.0, 0.0), m2(20, 5, 1.0, 0.0, 0.0);
+  AStarPlanner a;
+  EXPECT_DOUBLE_EQ(a.plan(m1, centre(m1, 0, 0), centre(m1, 5, 0)).cost, 5.0);
+  EXPECT_DOUBLE_EQ(a.plan(m1, centre(m1, 0, 0), centre(m1, 5, 0)).cost, 5.0);
+  EXPECT_DOUBLE_EQ(a.plan(m2, centre(m2, 0, 0), centre(m2, 19, 0)).cost, 19.0);
+}
+
+TEST(AStarPlanner, FailureReasons) {
+  Costmap2D m(10, 10, 1.0, 0.0, 0.0);
+  m.set_cost(0, 0, costmap::kLethalObstacle);
+  m.set_cost(9, 9, costmap::kLethalObstacle);
+  m.set_cost(9, 8, costmap::kInscribedInflatedObstacle);
+  m.set_cost(5, 5, costmap::kNoInformation);
+  AStarPlanner a;
+  EXPECT_EQ(a.plan(m, {0.5, 0.5, 0}, {5.5, 0.5, 0}).reason, PlanFailure::kStartBlocked);
+  EXPECT_EQ(a.plan(m, {1.5, 0.5, 0}, {9.5, 9.5, 0}).reason, PlanFailure::kGoalBlocked);
+  EXPECT_EQ(a.plan(m, {1.5, 0.5, 0}, {9.5, 8.5, 0}).reason, PlanFailure::kGoalBlocked);
+  EXPECT_EQ(a.plan(m, {1.5, 0.5, 0}, {5.5, 5.5, 0}).reason, PlanFailure::kGoalBlocked);
+  EXPECT_EQ(a.plan(m, {1.5, 0.5, 0}, {10.5, 0.5, 0}).reason, PlanFailure::kGoalOffMap);
+  EXPECT_EQ(a.plan(m, {-0.5, 0.5, 0}, {1.5, 0.5, 0}).reason, PlanFailure::kStartOffMap);
+  // An inscribed start is allowed (the robot escapes from it).
+  m.set_cost(2, 2, costmap::kInscribedInflatedObstacle);
+  EXPECT_TRUE(a.plan(m, {2.5, 2.5, 0}, {4.5, 2.5, 0}).ok);
+  // A full wall: no path.
+  test::wall(m, 0, 6, 9, 6);
+  const auto r = a.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.reason, PlanFailure::kNoPath);
+  EXPECT_EQ(r.text, "no path from start to goal");
+  // An iteration budget too small: timeout.
+  AStarPlanner small(AStarParams{CostModel{}, 3});
+  EXPECT_EQ(small.plan(m, {1.5, 0.5, 0}, {8.5, 4.5, 0}).reason, PlanFailure::kTimeout);
+}
+
+TEST(AStarPlanner, DiagonalMovesDoNotCutCorners) {
+  // Two lethal cells touching at a corner: the diagonal between them is closed.
+  Costmap2D m(3, 3, 1.0, 0.0, 0.0);
+  m.set_cost(1, 0, 254);
+  m.set_cost(0, 1, 254);
+  AStarPlanner a;
+  EXPECT_EQ(a.plan(m, centre(m, 0, 0), centre(m, 2, 2)).reason, PlanFailure::kNoPath);
+  m.set_cost(0, 1, 0);
+  const auto r = a.plan(m, centre(m, 0, 0), centre(m, 2, 2));
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.cost, 2.0 + std::sqrt(2.0), 1e-12);  // up, diagonal, right
+}
+
+TEST(AStarPlanner, UnknownIsConfigurable) {
+  Costmap2D m(5, 3, 1.0, 0.0, 0.0);
+  test::wall(m, 2, 0, 2, 2);
+  m.set_cost(2, 1, costmap::kNoInformation);
+  AStarPlanner closed;
+  EXPECT_EQ(closed.plan(m, centre(m, 0, 1), centre(m, 4, 1)).reason, PlanFailure::kNoPath);
+  AStarPlanner open(AStarParams{CostModel{1.0, 2.0, true}, 0});
+  const auto r = open.plan(m, centre(m, 0, 1), centre(m, 4, 1));
+  ASSERT_TRUE(r.ok);
+  EXPECT_DOUBLE_EQ(r.cost, 3.0 + 3.0);  // three free cells + one unknown priced as 252 (x3)
+}
+
+// A person zone (Gaussian of graded costs) on the straight line between start and goal.
+TEST(AStarPlanner, GoesAroundAPersonZoneWhenTheDetourIsCheap) {
+  Costmap2D m(40, 30, 0.1, 0.0, 0.0);
+  test::blob(m, 2.0, 1.5, 0.3, 250.0);
+  AStarPlanner a;
+  const auto r = a.plan(m, {0.25, 1.55, 0}, {3.75, 1.55, 0});
+  ASSERT_TRUE(r.ok);
+  double closest = 1e9;
+  for (const auto& p : r.path.poses) closest = std::min(closest, std::hypot(p.x - 2.0, p.y - 1.5));
+  EXPECT_GT(closest, 0.55);  // well outside the 1-sigma core
+  EXPECT_LT(path_cost(m, r.path, a.params().cost).max_cost, 40);
+}
+
+TEST(AStarPlanner, CrossesTheFringeWhenTheDetourIsBlocked) {
+  // Corridor y in [0.7, 1.3] m between walls; the zone sits off-centre at y = 1.15.
+  Costmap2D m(40, 21, 0.1, 0.0, 0.0);
+  test::wall(m, 0, 0, 39, 6);
+  test::wall(m, 0, 14, 39, 20);
+  test::blob(m, 2.0, 1.15, 0.4, 250.0);
+  AStarPlanner a;
+  const auto r = a.plan(m, {0.25, 1.05, 0}, {3.75, 1.05, 0});
+  ASSERT_TRUE(r.ok);
+  // At the zone's x the path runs along the lowest row of the corridor (y = 0.75).
+  for (const auto& p : r.path.poses)
+    if (std::abs(p.x - 2.05) < 1e-9) {
+      EXPECT_NEAR(p.y, 0.75, 1e-9);
+    }
+  const auto pc = path_cost(m, r.path, a.params().cost);
+  EXPECT_FALSE(pc.blocked);
+  EXPECT_GT(pc.max_cost, 100);  // it had to cross graded cost
+  EXPECT_LT(pc.max_cost, m.cost(20, 11));  // but not the zone's centre
+}
+
+TEST(PlannerFactory, CreatesByName) {
+  PlannerParams p;
+  EXPECT_EQ(make_planner(p)->name(), "astar");
+  p.plugin = "ompl_rrtstar";
+  EXPECT_EQ(make_planner(p)->name(), "ompl_rrtstar");
+  p.plugin = "ompl_bitstar";
+  EXPECT_EQ(make_planner(p)->name(), "ompl_bitstar");
+  p.plugin = "dijkstra";
+  EXPECT_EQ(make_planner(p), nullptr);
+  EXPECT_EQ(planner_names().size(), 5u);
+}
+
+}  // namespace
+}  // namespace proxnav::navigation

@@ -1,0 +1,221 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "nav_test_maps.hpp"
+#include "proxnav/navigation/navigator.hpp"
+
+namespace proxnav::navigation {
+namespace {
+
+using costmap::Costmap2D;
+using geometry::Pose2D;
+using geometry::Twist2D;
+
+struct Run {
+  NavCommand last;
+  Pose2D pose;
+  double time_s = 0.0;
+  int ticks = 0;
+};
+
+/// Ticks the navigator at 20 Hz with an exact-arc unicycle until it stops running.
+/// follow = false ignores the commands (a robot that does not move).
+Run drive(Navigator& nav, const Costmap2D& map, Pose2D pose, double max_s = 120.0, bool follow = true,
+          double t0 = 0.0) {
+  Run r;
+  Twist2D vel;
+  const double dt = 0.05;
+  for (int k = 0; k * dt <= max_s; ++k) {
+    r.time_s = t0 + k * dt;
+    r.last = nav.tick(r.time_s, pose, vel, map);
+    ++r.ticks;
+    if (r.last.status != NavStatus::kRunning) break;
+    if (follow) {
+      vel = r.last.twist;
+      pose = test::integrate(pose, vel, dt);
+    }
+  }
+  r.pose = pose;
+  return r;
+}
+
+Costmap2D open_room() {
+  Costmap2D m(100, 60, 0.05, 0.0, 0.0);  // 5 m x 3 m
+  test::wall(m, 0, 0, 99, 0);
+  test::wall(m, 0, 59, 99, 59);
+  test::wall(m, 0, 0, 0, 59);
+  test::wall(m, 99, 0, 99, 59);
+  test::inflate(m);
+  return m;
+}
+
+TEST(Navigator, ReachesAStraightGoalWithItsYaw) {
+  const auto m = open_room();
+  Navigator nav;
+  nav.set_goal({4.0, 1.5, geometry::kPi / 2});
+  const auto r = drive(nav, m, {1.0, 1.5, 0.0});
+  EXPECT_EQ(r.last.status, NavStatus::kSucceeded) << r.last.text;
+  EXPECT_LE(geometry::distance(r.pose, nav.goal()), 0.1);
+  EXPECT_LE(std::abs(geometry::angle_diff(r.pose.yaw, geometry::kPi / 2)), 0.2);
+  EXPECT_GT(r.time_s, 10.0);   // 3 m at <= 0.3 m/s
+  EXPECT_LT(r.time_s, 16.0);
+  EXPECT_EQ(nav.tick(r.time_s + 1, r.pose, {}, m).status, NavStatus::kSucceeded);  // stays done
+}
+
+TEST(Navigator, RotatesFirstForAGoalBehind) {
+  const auto m = open_room();
+  Navigator nav;
+  nav.set_goal({1.0, 1.5, geometry::kPi});
+  Twist2D vel;
+  const auto first = nav.tick(0.0, {3.5, 1.5, 0.0}, vel, m);
+  EXPECT_EQ(first.status, NavStatus::kRunning);
+  EXPECT_DOUBLE_EQ(first.twist.v, 0.0);
+  EXPECT_NE(first.twist.w, 0.0);
+  Navigator nav2;
+  nav2.set_goal({1.0, 1.5, geometry::kPi});
+  const auto r = drive(nav2, m, {3.5, 1.5, 0.0});
+  EXPECT_EQ(r.last.status, NavStatus::kSucceeded) << r.last.text;
+  EXPECT_LE(geometry::distance(r.pose, nav2.goal()), 0.1);
+  EXPECT_LE(std::abs(geometry::angle_diff(r.pose.yaw, geometry::kPi)), 0.2);
+}
+
+TEST(Navigator, DrivesAroundACorner) {
+  // A wall from the bottom up to y = 2 m at x = 2.5 m: the robot has to go around its top.
+  Costmap2D m(100, 60, 0.05, 0.0, 0.0);
+  test::wall(m, 49, 0, 51, 39);
+  test::inflate(m);
+  Navigator nav;
+  nav.set_goal({4.0, 0.5, -geometry::kPi / 2});
+  Pose2D pose{1.0, 0.5, 0.0};
+  Twist2D vel;
+  bool hit = false;
+  NavCommand c;
+  for (int k = 0; k < 2400; ++k) {
+    c = nav.tick(k * 0.05, pose, vel, m);
+    if (c.status != NavStatus::kRunning) break;
+    vel = c.twist;
+    pose = test::integrate(pose, vel, 0.05);
+    const auto cost = m.cost_at(pose.x, pose.y);
+    if (!cost || *cost >= costmap::kInscribedInflatedObstacle) hit = true;
+  }
+  EXPECT_EQ(c.status, NavStatus::kSucceeded) << c.text;
+  EXPECT_FALSE(hit);
+  EXPECT_LE(geometry::distance(pose, nav.goal()), 0.1);
+  EXPECT_LE(std::abs(geometry::angle_diff(pose.yaw, -geometry::kPi / 2)), 0.2);
+}
+
+TEST(Navigator, FailsWithNoPath) {
+  auto m = open_room();
+  test::wall(m, 60, 0, 60, 59);  // splits the room
+  NavigatorParams p;
+  p.max_planning_failures = 1;
+  Navigator nav(p);
+  nav.set_goal({4.0, 1.5, 0.0});
+  const auto c = nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m);
+  EXPECT_EQ(c.status, NavStatus::kFailed);
+  EXPECT_EQ(c.reason, FailureReason::kNoPath);
+  EXPECT_EQ(c.text, "no_path: no path from start to goal");
+  // With the default 3 attempts at the 1 Hz replan rate it fails at t = 2 s.
+  Navigator patient;
+  patient.set_goal({4.0, 1.5, 0.0});
+  const auto r = drive(patient, m, {1.0, 1.5, 0.0});
+  EXPECT_EQ(r.last.reason, FailureReason::kNoPath);
+  EXPECT_NEAR(r.time_s, 2.0, 1e-9);
+  EXPECT_EQ(patient.plan_count(), 3);
+}
+
+TEST(Navigator, FailsWithGoalBlocked) {
+  const auto m = open_room();
+  NavigatorParams p;
+  p.max_planning_failures = 1;
+  Navigator nav(p);
+  nav.set_goal({0.02, 1.5, 0.0});  // in the wall
+  const auto c = nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m);
+  EXPECT_EQ(c.reason, FailureReason::kGoalBlocked);
+}
+
+TEST(Navigator, FailsStuckWhenCommandsAreIgnored) {
+  const auto m = open_room();
+  Navigator nav;
+  nav.set_goal({4.0, 1.5, 0.0});
+  const auto r = drive(nav, m, {1.0, 1.5, 0.0}, 60.0, /*follow=*/false);
+  EXPECT_EQ(r.last.status, NavStatus::kFailed);
+  EXPECT_EQ(r.last.reason, FailureReason::kStuck);
+  EXPECT_NEAR(r.time_s, 10.05, 1e-9);  // first tick past the 10 s movement allowance
+}
+
+TEST(Navigator, FailsWithTimeout) {
+  const auto m = open_room();
+  NavigatorParams p;
+  p.goal_timeout_s = 5.0;
+  Navigator nav(p);
+  nav.set_goal({4.0, 1.5, 0.0});
+  const auto r = drive(nav, m, {1.0, 1.5, 0.0}, 60.0, true, 100.0);
+  EXPECT_EQ(r.last.reason, FailureReason::kTimeout);
+  EXPECT_NEAR(r.time_s, 105.0, 1e-6);
+  EXPECT_GT(r.pose.x, 2.0);  // it was driving
+}
+
+TEST(Navigator, FailsOnReportedCollision) {
+  const auto m = open_room();
+  Navigator nav;
+  nav.set_goal({4.0, 1.5, 0.0});
+  EXPECT_EQ(nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m).status, NavStatus::kRunning);
+  nav.report_collision();
+  const auto c = nav.tick(0.05, {1.0, 1.5, 0.0}, {}, m);
+  EXPECT_EQ(c.status, NavStatus::kFailed);
+  EXPECT_EQ(c.reason, FailureReason::kCollision);
+  EXPECT_DOUBLE_EQ(c.twist.v, 0.0);
+  EXPECT_EQ(to_string(c.reason), "collision");
+}
+
+TEST(Navigator, CancelStops) {
+  const auto m = open_room();
+  Navigator nav;
+  EXPECT_EQ(nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m).status, NavStatus::kIdle);
+  nav.set_goal({4.0, 1.5, 0.0});
+  EXPECT_GT(nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m).twist.v, 0.0);
+  nav.cancel();
+  const auto c = nav.tick(0.05, {1.0, 1.5, 0.0}, {}, m);
+  EXPECT_EQ(c.status, NavStatus::kCanceled);
+  EXPECT_DOUBLE_EQ(c.twist.v, 0.0);
+}
+
+TEST(Navigator, GoalUpdateMidwayChangesThePath) {
+  const auto m = open_room();
+  Navigator nav;
+  nav.set_goal({4.0, 1.5, 0.0});
+  const auto first = drive(nav, m, {1.0, 1.5, 0.0}, 3.0);
+  ASSERT_EQ(first.last.status, NavStatus::kRunning);
+  EXPECT_NEAR(nav.path().poses.back().x, 4.0, 1e-12);
+  const int plans = nav.plan_count();
+  nav.update_goal({2.0, 2.5, geometry::kPi});
+  const auto c = nav.tick(first.time_s + 0.05, first.pose, first.last.twist, m);
+  EXPECT_EQ(c.status, NavStatus::kRunning);
+  EXPECT_EQ(nav.plan_count(), plans + 1);
+  EXPECT_NEAR(nav.path().poses.back().x, 2.0, 1e-12);
+  EXPECT_NEAR(nav.path().poses.back().y, 2.5, 1e-12);
+  const auto r = drive(nav, m, first.pose, 60.0, true, first.time_s + 0.1);
+  EXPECT_EQ(r.last.status, NavStatus::kSucceeded) << r.last.text;
+  EXPECT_LE(geometry::distance(r.pose, Pose2D{2.0, 2.5, 0}), 0.1);
+}
+
+TEST(Navigator, ReplansWhenThePathAheadIsBlocked) {
+  auto m = open_room();
+  Navigator nav;
+  nav.set_goal({4.0, 1.5, 0.0});
+  ASSERT_EQ(nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m).status, NavStatus::kRunning);
+  EXPECT_EQ(nav.plan_count(), 1);
+  EXPECT_EQ(nav.tick(0.05, {1.0, 1.5, 0.0}, {}, m).status, NavStatus::kRunning);
+  EXPECT_EQ(nav.plan_count(), 1);  // not yet time to replan
+  // An obstacle appears on the straight path (a box, inflated): replan at once, around it.
+  test::wall(m, 50, 25, 52, 35);
+  test::inflate(m);
+  EXPECT_EQ(nav.tick(0.10, {1.0, 1.5, 0.0}, {}, m).status, NavStatus::kRunning);
+  EXPECT_EQ(nav.plan_count(), 2);
+  EXPECT_FALSE(path_cost(m, nav.path(), nav.params().planner.cost).blocked);
+}
+
+}  // namespace
+}  // namespace proxnav::navigation
