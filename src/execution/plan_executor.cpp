@@ -125,7 +125,7 @@ void PlanExecutor::tick_running(double now_s) {
     try {
       fb = exec.tick(now_s);
     } catch (const std::exception& e) {
-      fb = ActionFeedback::failed(std::string("exception: ") + e.what(), st.progress);
+      fb = ActionFeedback::failed(std::string("exception: ") + e.what());
     }
     const double progress = std::clamp(fb.progress, 0.0, 1.0);
 
@@ -141,7 +141,6 @@ void PlanExecutor::tick_running(double now_s) {
         if (!fb.text.empty()) st.text = fb.text;
         const std::string unmet = st.step.at_end.first_unmet(kb_);
         if (!unmet.empty()) {
-          st.progress = progress;
           const std::string reason = "at end condition not met: " + unmet;
           emit_step(now_s, EventKind::AtEndFailed, i, reason);
           fail_step(i, now_s, reason);
@@ -156,7 +155,6 @@ void PlanExecutor::tick_running(double now_s) {
         break;
       }
       case ActionStatus::Failed:
-        st.progress = progress;
         fail_step(i, now_s,
                   fb.failure_reason.empty() ? std::string("failed without a reason")
                                             : fb.failure_reason);

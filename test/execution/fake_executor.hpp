@@ -17,7 +17,11 @@ namespace proxnav::execution::testing {
 
 /// How one fake instance behaves.
 struct Behaviour {
-  enum Kind { SucceedAfter, FailAfter, Never, FailStart } kind = SucceedAfter;
+  enum Kind { SucceedAfter, FailAfter, Never, FailStart };
+  Behaviour(Kind k = SucceedAfter, int n = 1, std::string why = {})
+      : kind(k), ticks(n), reason(std::move(why)) {}
+
+  Kind kind = SucceedAfter;
   int ticks = 1;                 ///< ticks until success / failure
   std::string reason;            ///< failure reason (FailAfter, FailStart)
   bool report_text = false;      ///< report "step k/N" as feedback text

@@ -22,7 +22,7 @@ enum class ActionStatus { Running, Succeeded, Failed };
 /// What an action reports on each tick.
 struct ActionFeedback {
   ActionStatus status = ActionStatus::Running;
-  double progress = 0.0;       ///< 0..1 (clamped by the plan executor)
+  double progress = 0.0;       ///< 0..1 while Running (clamped by the plan executor)
   std::string text;            ///< short status text, e.g. "driving to kitchen (3.2 m left)"
   std::string failure_reason;  ///< when Failed, e.g. "navigation failed: no path"
 
@@ -32,8 +32,9 @@ struct ActionFeedback {
   static ActionFeedback succeeded(std::string text = {}) {
     return {ActionStatus::Succeeded, 1.0, std::move(text), {}};
   }
-  static ActionFeedback failed(std::string reason, double progress = 0.0) {
-    return {ActionStatus::Failed, progress, {}, std::move(reason)};
+  /// A failure; the step keeps the last progress it reported while running.
+  static ActionFeedback failed(std::string reason) {
+    return {ActionStatus::Failed, 0.0, {}, std::move(reason)};
   }
 };
 
