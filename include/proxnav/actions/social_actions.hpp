@@ -1,0 +1,77 @@
+// The social actions as plan-step executors: approach, escort, follow, move / return home.
+// Each picks its goal with the pure selectors, switches the person's profile, drives the navigator.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "proxnav/actions/action_context.hpp"
+#include "proxnav/actions/goal_selection.hpp"
+#include "proxnav/execution/action_executor.hpp"
+#include "proxnav/execution/executor_registry.hpp"
+
+namespace proxnav::actions {
+
+struct ApproachActionParams {
+  SelectorParams selector;
+  std::string profile = "approaching";
+  double timeout_s = 120.0;            ///< [s] from start to arrival
+  /// Tight: the approach distance is the point of the action (SPEC §8: 0.54–0.65 m).
+  navigation::GoalTolerance tolerance{0.03, 0.15, true};
+  double reselect_distance_m = 0.15;   ///< re-select when the person moved this far ...
+  double reselect_turn_rad = 0.3;      ///< ... or turned this much
+};
+
+struct EscortActionParams {
+  EscortParams selector;
+  std::string profile = "escorting";
+  double timeout_s = 300.0;
+  double reselect_period_s = 0.2;      ///< re-evaluated as the person walks (reference 0.5 Hz)
+  navigation::GoalTolerance tolerance{0.10, 0.5, false};
+  /// Without a destination (reference domain): done when the person has stood still this long
+  /// after walking (or finished a route).
+  double stop_time_s = 2.0;
+  double still_speed_mps = 0.05;
+};
+
+struct FollowActionParams {
+  FollowParams selector;
+  std::string profile = "following";
+  double timeout_s = 300.0;
+  double reselect_period_s = 0.2;
+  navigation::GoalTolerance tolerance{0.10, 0.5, false};
+  double stop_time_s = 3.0;            ///< done when the person stood still this long after walking
+  double still_speed_mps = 0.05;
+  double max_duration_s = 0.0;         ///< > 0: done after this long regardless
+};
+
+struct MoveActionParams {
+  double timeout_s = 300.0;
+  navigation::GoalTolerance tolerance{0.15, 0.4, false};
+  std::string home_waypoint = "home";  ///< return_home without a waypoint argument goes here
+};
+
+struct SocialActionParams {
+  ApproachActionParams approach;
+  EscortActionParams escort;
+  FollowActionParams follow;
+  MoveActionParams move;
+};
+
+std::unique_ptr<execution::ActionExecutor> make_approach(ActionContext& ctx,
+                                                         const ApproachActionParams& p);
+std::unique_ptr<execution::ActionExecutor> make_escort(ActionContext& ctx,
+                                                       const EscortActionParams& p);
+std::unique_ptr<execution::ActionExecutor> make_follow(ActionContext& ctx,
+                                                       const FollowActionParams& p);
+/// Navigates to the last argument bound to a waypoint (move ?r ?from ?to, return_home ?r [?wp]).
+std::unique_ptr<execution::ActionExecutor> make_move(ActionContext& ctx, const MoveActionParams& p);
+
+/// Registers approach, escort, follow, move and return_home for arities 1..4 (the executors find
+/// their arguments by what the mission binds them to, so the reference domain's
+/// `(approach ?r ?id)` and proxnav's own domain both work).
+void register_social_actions(execution::ExecutorRegistry& registry, ActionContext& ctx,
+                             const SocialActionParams& params);
+
+}  // namespace proxnav::actions

@@ -1,0 +1,373 @@
+#include "proxnav/actions/social_actions.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace proxnav::actions {
+
+using execution::ActionFeedback;
+using execution::PlanStep;
+using execution::StartResult;
+using geometry::Pose2D;
+using navigation::NavStatus;
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// The first argument bound to an entity of `kind` (last when `last`).
+std::optional<std::string> find_arg(const ActionContext& ctx, const PlanStep& step,
+                                    EntityKind kind, bool last = false) {
+  std::optional<std::string> found;
+  for (const auto& a : step.args) {
+    if (auto e = ctx.bound(a, kind)) {
+      found = e;
+      if (!last) break;
+    }
+  }
+  return found;
+}
+
+/// "navigation failed: no_path (start blocked)" from the navigator's last command.
+std::string nav_failure(const ActionContext& ctx, const std::string& what) {
+  const auto& last = ctx.last_nav_command();
+  std::string s = what + ": " + std::string(navigation::to_string(last.reason));
+  if (!last.text.empty()) s += " (" + last.text + ")";
+  return s;
+}
+
+/// Shared parts of the person-centred actions: binding, profile override, timeout, navigation.
+class PersonAction : public execution::ActionExecutor {
+ public:
+  PersonAction(ActionContext& ctx, std::string profile, double timeout_s)
+      : ctx_(ctx), profile_(std::move(profile)), timeout_s_(timeout_s) {}
+  ~PersonAction() override { release(); }
+
+  StartResult start(const PlanStep& step, double now_s) override {
+    const auto person = find_arg(ctx_, step, EntityKind::kPerson);
+    if (!person) {
+      return StartResult::failure("cannot bind any argument of (" + step.label() +
+                                  ") to a person");
+    }
+    person_ = *person;
+    if (!ctx_.person(person_)) return StartResult::failure("person lost: " + person_);
+    start_s_ = now_s;
+    token_ = ctx_.push_profile(person_, profile_);
+    costmap_version_at_start_ = ctx_.costmap_version();
+    return on_start(step, now_s);
+  }
+
+  ActionFeedback tick(double now_s) override {
+    const auto p = ctx_.person(person_);
+    if (!p) return end(ActionFeedback::failed("person lost: " + person_));
+    if (timeout_s_ > 0 && now_s - start_s_ > timeout_s_) {
+      return end(ActionFeedback::failed("timeout after " + fmt("%.1f s", now_s - start_s_)));
+    }
+    // The social layer must have drawn the new profile before goals are chosen on it.
+    if (ctx_.costmap_version() <= costmap_version_at_start_) {
+      return ActionFeedback::running(0.0, "waiting for the social layer (" + profile_ + ")");
+    }
+    return end(on_tick(*p, now_s));
+  }
+
+  void cancel(double /*now_s*/) override {
+    ctx_.navigator().cancel();
+    release();
+  }
+
+ protected:
+  virtual StartResult on_start(const PlanStep&, double) { return StartResult::success(); }
+  virtual ActionFeedback on_tick(const PersonView& p, double now_s) = 0;
+
+  ActionFeedback end(ActionFeedback fb) {
+    if (fb.status != execution::ActionStatus::Running) {
+      ctx_.navigator().cancel();
+      release();
+    }
+    return fb;
+  }
+  void release() {
+    if (token_ >= 0) ctx_.pop_profile(person_, token_);
+    token_ = -1;
+  }
+
+  ActionContext& ctx_;
+  std::string profile_;
+  double timeout_s_;
+  std::string person_;
+  double start_s_ = 0.0;
+  int token_ = -1;
+  std::uint64_t costmap_version_at_start_ = 0;
+};
+
+class ApproachAction final : public PersonAction {
+ public:
+  ApproachAction(ActionContext& ctx, const ApproachActionParams& p)
+      : PersonAction(ctx, p.profile, p.timeout_s), p_(p) {}
+
+ private:
+  ActionFeedback on_tick(const PersonView& person, double /*now_s*/) override {
+    const bool moved = !have_goal_ || geometry::distance(person.pose, selected_for_) >
+                                          p_.reselect_distance_m ||
+                       std::abs(geometry::angle_diff(person.pose.yaw, selected_for_.yaw)) >
+                           p_.reselect_turn_rad;
+    if (moved) {
+      const Selection s = select_approach_goal(ctx_.costmap(), person.pose, p_.selector,
+                                               [this](const Pose2D& g) { return ctx_.reachable(g); });
+      if (!s.ok()) return ActionFeedback::failed(s.explain());
+      goal_ = s.best();
+      selected_for_ = person.pose;
+      if (!have_goal_) start_distance_ = geometry::distance(ctx_.robot_pose(), goal_.pose);
+      ctx_.navigator().set_goal(goal_.pose, p_.tolerance);
+      have_goal_ = true;
+      return ActionFeedback::running(0.0, "goal " + goal_.label);
+    }
+    const NavStatus st = ctx_.navigator().status();
+    if (st == NavStatus::kSucceeded) {
+      const double d = geometry::distance(ctx_.robot_pose(), person.pose);
+      return ActionFeedback::succeeded("reached " + goal_.label + ", " + fmt("%.2f m", d) +
+                                       " from " + person_);
+    }
+    if (st == NavStatus::kFailed || st == NavStatus::kCanceled) {
+      return ActionFeedback::failed(nav_failure(ctx_, "navigation failed"));
+    }
+    const double left = geometry::distance(ctx_.robot_pose(), goal_.pose);
+    const double progress = start_distance_ > 1e-6 ? 1.0 - left / start_distance_ : 0.0;
+    return ActionFeedback::running(std::clamp(progress, 0.0, 0.99),
+                                   "approaching " + person_ + " (" + fmt("%.2f m left)", left));
+  }
+  ApproachActionParams p_;
+  Candidate goal_;
+  Pose2D selected_for_;
+  bool have_goal_ = false;
+  double start_distance_ = 0.0;
+};
+
+/// Escort and follow: keep a moving goal relative to the walking person.
+class AccompanyAction : public PersonAction {
+ public:
+  AccompanyAction(ActionContext& ctx, std::string profile, double timeout_s, double period_s,
+                  navigation::GoalTolerance tol, double stop_time_s, double still_speed)
+      : PersonAction(ctx, std::move(profile), timeout_s),
+        period_s_(period_s), tol_(tol), stop_time_s_(stop_time_s), still_speed_(still_speed) {}
+
+ protected:
+  virtual Selection select(const PersonView& p) = 0;
+  /// Done for an action-specific reason (destination reached, duration), or nullopt.
+  virtual std::optional<std::string> done(const PersonView& p, double now_s) = 0;
+
+  ActionFeedback on_tick(const PersonView& p, double now_s) override {
+    const double speed = p.velocity.norm();
+    if (speed > still_speed_) {
+      walked_ = true;
+      still_since_ = now_s;
+    }
+    if (auto why = done(p, now_s)) return ActionFeedback::succeeded(*why);
+    if (!have_goal_ || now_s - last_select_s_ >= period_s_ - 1e-9) {
+      last_select_s_ = now_s;
+      const Selection s = select(p);
+      if (s.ok()) {
+        goal_ = s.best();
+        have_goal_ = true;
+        last_ok_s_ = now_s;
+        auto& nav = ctx_.navigator();
+        if (nav.status() == NavStatus::kRunning) {
+          nav.update_goal(goal_.pose);
+        } else {
+          nav.set_goal(goal_.pose, tol_);
+        }
+      } else if (!have_goal_ || now_s - last_ok_s_ > kNoCandidateGrace) {
+        return ActionFeedback::failed(s.explain());
+      }
+    }
+    if (ctx_.navigator().status() == NavStatus::kFailed && have_goal_) {
+      // Goals move with the person: one failed goal is retried at the next selection; only a
+      // failure that persists for the grace period ends the action.
+      if (nav_failed_since_ < 0) nav_failed_since_ = now_s;
+      if (now_s - nav_failed_since_ > kNoCandidateGrace) {
+        return ActionFeedback::failed(
+            nav_failure(ctx_, "navigation failed while keeping up with " + person_));
+      }
+    } else {
+      nav_failed_since_ = -1;
+    }
+    const double d = geometry::distance(ctx_.robot_pose(), p.pose);
+    return ActionFeedback::running(progress(p, now_s), goal_.label + ", " + fmt("%.2f m", d) +
+                                                           " from " + person_);
+  }
+
+  virtual double progress(const PersonView&, double) const { return 0.0; }
+  bool stood_still(double now_s) const {
+    return walked_ && now_s - still_since_ >= stop_time_s_;
+  }
+
+  static constexpr double kNoCandidateGrace = 5.0;  ///< [s]
+  double period_s_;
+  navigation::GoalTolerance tol_;
+  double stop_time_s_;
+  double still_speed_;
+  Candidate goal_;
+  bool have_goal_ = false;
+  double last_select_s_ = -1e9;
+  double last_ok_s_ = 0.0;
+  double nav_failed_since_ = -1.0;
+  bool walked_ = false;
+  double still_since_ = 0.0;
+};
+
+class EscortAction final : public AccompanyAction {
+ public:
+  EscortAction(ActionContext& ctx, const EscortActionParams& p)
+      : AccompanyAction(ctx, p.profile, p.timeout_s, p.reselect_period_s, p.tolerance,
+                        p.stop_time_s, p.still_speed_mps),
+        p_(p) {}
+
+ private:
+  StartResult on_start(const PlanStep& step, double) override {
+    destination_ = find_arg(ctx_, step, EntityKind::kWaypoint, /*last=*/true);
+    if (destination_ && !ctx_.waypoint(*destination_)) {
+      return StartResult::failure("unknown waypoint '" + *destination_ + "'");
+    }
+    return StartResult::success();
+  }
+  Selection select(const PersonView& p) override {
+    return select_escort_goal(ctx_.costmap(), p.pose, p_.selector,
+                              [this](const Pose2D& g) { return ctx_.reachable(g); });
+  }
+  std::optional<std::string> done(const PersonView& p, double now_s) override {
+    if (destination_) {
+      const auto wp = ctx_.waypoint(*destination_);
+      const double d = std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
+      if (d <= ctx_.waypoint_radius(*destination_)) {
+        return person_ + " reached " + *destination_;
+      }
+      if (start_distance_ < 0) start_distance_ = d;
+      return std::nullopt;
+    }
+    if (p.route_finished || stood_still(now_s)) return person_ + " stopped";
+    return std::nullopt;
+  }
+  double progress(const PersonView& p, double) const override {
+    if (!destination_ || start_distance_ <= 0) return 0.0;
+    const auto wp = ctx_.waypoint(*destination_);
+    const double d = std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
+    return std::clamp(1.0 - d / start_distance_, 0.0, 0.99);
+  }
+
+  EscortActionParams p_;
+  std::optional<std::string> destination_;
+  double start_distance_ = -1.0;
+};
+
+class FollowAction final : public AccompanyAction {
+ public:
+  FollowAction(ActionContext& ctx, const FollowActionParams& p)
+      : AccompanyAction(ctx, p.profile, p.timeout_s, p.reselect_period_s, p.tolerance,
+                        p.stop_time_s, p.still_speed_mps),
+        p_(p) {}
+
+ private:
+  Selection select(const PersonView& p) override {
+    return select_follow_goal(ctx_.costmap(), p.pose, p_.selector,
+                              [this](const Pose2D& g) { return ctx_.reachable(g); });
+  }
+  std::optional<std::string> done(const PersonView& p, double now_s) override {
+    if (p_.max_duration_s > 0 && now_s - start_s_ >= p_.max_duration_s) {
+      return "followed " + person_ + " for " + fmt("%.1f s", now_s - start_s_);
+    }
+    if (p.route_finished || stood_still(now_s)) return person_ + " stopped";
+    return std::nullopt;
+  }
+  double progress(const PersonView&, double now_s) const override {
+    return p_.max_duration_s > 0 ? std::clamp((now_s - start_s_) / p_.max_duration_s, 0.0, 0.99)
+                                 : 0.0;
+  }
+  FollowActionParams p_;
+};
+
+class MoveAction final : public execution::ActionExecutor {
+ public:
+  MoveAction(ActionContext& ctx, const MoveActionParams& p) : ctx_(ctx), p_(p) {}
+
+  StartResult start(const PlanStep& step, double now_s) override {
+    auto wp = find_arg(ctx_, step, EntityKind::kWaypoint, /*last=*/true);
+    if (!wp && (step.action == "return_home" || step.action == "return-home")) {
+      wp = p_.home_waypoint;
+    }
+    if (!wp) {
+      return StartResult::failure("cannot bind any argument of (" + step.label() +
+                                  ") to a waypoint");
+    }
+    const auto pose = ctx_.waypoint(*wp);
+    if (!pose) return StartResult::failure("unknown waypoint '" + *wp + "'");
+    target_ = *wp;
+    goal_ = *pose;
+    start_s_ = now_s;
+    start_distance_ = geometry::distance(ctx_.robot_pose(), goal_);
+    ctx_.navigator().set_goal(goal_, p_.tolerance);
+    return StartResult::success();
+  }
+
+  ActionFeedback tick(double now_s) override {
+    auto& nav = ctx_.navigator();
+    if (p_.timeout_s > 0 && now_s - start_s_ > p_.timeout_s) {
+      nav.cancel();
+      return ActionFeedback::failed("timeout after " + fmt("%.1f s", now_s - start_s_));
+    }
+    const NavStatus st = nav.status();
+    if (st == NavStatus::kSucceeded) return ActionFeedback::succeeded("at " + target_);
+    if (st == NavStatus::kFailed || st == NavStatus::kCanceled) {
+      return ActionFeedback::failed(nav_failure(ctx_, "navigation to " + target_ + " failed"));
+    }
+    const double left = geometry::distance(ctx_.robot_pose(), goal_);
+    const double progress = start_distance_ > 1e-6 ? 1.0 - left / start_distance_ : 0.0;
+    return ActionFeedback::running(std::clamp(progress, 0.0, 0.99),
+                                   "to " + target_ + " (" + fmt("%.2f m left)", left));
+  }
+
+  void cancel(double) override { ctx_.navigator().cancel(); }
+
+ private:
+  ActionContext& ctx_;
+  MoveActionParams p_;
+  std::string target_;
+  Pose2D goal_;
+  double start_s_ = 0.0;
+  double start_distance_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<execution::ActionExecutor> make_approach(ActionContext& ctx,
+                                                         const ApproachActionParams& p) {
+  return std::make_unique<ApproachAction>(ctx, p);
+}
+std::unique_ptr<execution::ActionExecutor> make_escort(ActionContext& ctx,
+                                                       const EscortActionParams& p) {
+  return std::make_unique<EscortAction>(ctx, p);
+}
+std::unique_ptr<execution::ActionExecutor> make_follow(ActionContext& ctx,
+                                                       const FollowActionParams& p) {
+  return std::make_unique<FollowAction>(ctx, p);
+}
+std::unique_ptr<execution::ActionExecutor> make_move(ActionContext& ctx, const MoveActionParams& p) {
+  return std::make_unique<MoveAction>(ctx, p);
+}
+
+void register_social_actions(execution::ExecutorRegistry& registry, ActionContext& ctx,
+                             const SocialActionParams& params) {
+  for (std::size_t arity = 1; arity <= 4; ++arity) {
+    registry.add("approach", arity, [&ctx, p = params.approach] { return make_approach(ctx, p); });
+    registry.add("escort", arity, [&ctx, p = params.escort] { return make_escort(ctx, p); });
+    registry.add("follow", arity, [&ctx, p = params.follow] { return make_follow(ctx, p); });
+    registry.add("move", arity, [&ctx, p = params.move] { return make_move(ctx, p); });
+    registry.add("return_home", arity, [&ctx, p = params.move] { return make_move(ctx, p); });
+    registry.add("return-home", arity, [&ctx, p = params.move] { return make_move(ctx, p); });
+  }
+}
+
+}  // namespace proxnav::actions
