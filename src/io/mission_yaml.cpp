@@ -1,0 +1,710 @@
+// Mission YAML loader (format in mission_yaml.hpp and the README).
+#include "proxnav/io/mission_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/costmap/cost_values.hpp"
+#include "proxnav/geometry/angles.hpp"
+#include "proxnav/geometry/raster.hpp"
+#include "proxnav/io/map_server.hpp"
+#include "proxnav/io/navigation_yaml.hpp"
+#include "proxnav/io/profile_yaml.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
+#include "proxnav/pddl/reader.hpp"
+
+namespace proxnav::io {
+
+namespace fs = std::filesystem;
+namespace mi = proxnav::mission;
+namespace sim = proxnav::simulation;
+
+namespace {
+
+constexpr std::size_t kMaxMissionListItems = 100000;
+constexpr std::size_t kMaxMissionBytes = 16u << 20;
+
+struct Reader {
+  std::string file;
+  fs::path base;
+
+  static std::pair<int, int> where(const YAML::Node& n) {
+    int line = 0, col = 0;
+    if (n.IsDefined()) {
+      const YAML::Mark m = n.Mark();
+      if (m.line >= 0) line = m.line + 1;
+      if (m.column >= 0) col = m.column + 1;
+    }
+    return {line, col};
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& msg) const {
+    const auto [line, col] = where(n);
+    throw LoadError(file, line, col, (path.empty() ? std::string() : path + ": ") + msg);
+  }
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+  void only_keys(const YAML::Node& n, const std::string& path,
+                 std::initializer_list<std::string_view> allowed) const {
+    if (!n.IsMap()) fail(n, path, "expected a mapping");
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, join(path, key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+  void sequence(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence()) fail(n, path, "expected a list");
+    if (n.size() > kMaxMissionListItems) fail(n, path, "too many items");
+  }
+  double number(const YAML::Node& n, const std::string& path) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
+      fail(n, path, "expected a number" + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
+    if (!std::isfinite(v)) fail(n, path, "expected a finite number");
+    return v;
+  }
+  double positive(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (v <= 0.0) fail(n, path, "expected a number > 0");
+    return v;
+  }
+  double non_negative(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (v < 0.0) fail(n, path, "expected a number >= 0");
+    return v;
+  }
+  long integer(const YAML::Node& n, const std::string& path, long lo, long hi) const {
+    const double v = number(n, path);
+    if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+      fail(n, path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<long>(v);
+  }
+  bool boolean(const YAML::Node& n, const std::string& path) const {
+    bool b = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, path, "expected true or false");
+    return b;
+  }
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, path, "expected a non-empty string");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,
+                              std::size_t hi) const {
+    if (!n.IsSequence() || n.size() < lo || n.size() > hi) {
+      fail(n, path, lo == hi ? "expected a list of " + std::to_string(lo) + " numbers"
+                             : "expected a list of " + std::to_string(lo) + " to " +
+                                   std::to_string(hi) + " numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], index(path, i)));
+    return out;
+  }
+  fs::path existing_file(const YAML::Node& n, const std::string& path) const {
+    const fs::path p(text(n, path));
+    const fs::path full = p.is_absolute() ? p : base / p;
+    std::error_code ec;
+    if (!fs::is_regular_file(full, ec)) fail(n, path, "file not found: " + full.string());
+    return full;
+  }
+  /// Re-throws a LoadError raised about text that came from node `n` at n's position.
+  [[noreturn]] void relocate(const YAML::Node& n, const std::string& path, const LoadError& e) const {
+    fail(n, path, e.message());
+  }
+};
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string read_file_text(const fs::path& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw LoadError(path.string(), 0, 0, "cannot open file");
+  if (size > kMaxMissionBytes) throw LoadError(path.string(), 0, 0, "file too large");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path.string(), 0, 0, "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The text of an inline scenario block with every other character of the mission blanked, so
+/// the scenario loader's line:column messages point into the mission file.
+std::string isolate_block(const std::string& text, const YAML::Node& root, const YAML::Node& value) {
+  const YAML::Mark start = value.Mark();
+  int end_line = std::numeric_limits<int>::max();  // 0-based line of the next top-level key
+  for (const auto& kv : root) {
+    const int l = kv.first.Mark().line;
+    if (l > start.line && l < end_line) end_line = l;
+  }
+  std::string out;
+  out.reserve(text.size());
+  int line = 0;
+  std::size_t col = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      out.push_back('\n');
+      ++line;
+      col = 0;
+      continue;
+    }
+    const bool keep = line >= start.line && line < end_line &&
+                      (line > start.line || static_cast<int>(col) >= start.column);
+    out.push_back(keep ? c : (c == '\t' ? '\t' : ' '));
+    ++col;
+  }
+  return out;
+}
+
+// ---- sections ----
+
+mi::Condition read_condition(const Reader& r, const YAML::Node& n) {
+  const std::string c = r.text(n, "condition");
+  if (auto v = mi::condition_from_string(c)) return *v;
+  r.fail(n, "condition", "expected proposed, default or concentric, got '" + c + "'");
+}
+
+void read_tolerance(const Reader& r, const YAML::Node& n, const std::string& path,
+                    navigation::GoalTolerance& t) {
+  if (n["xy_tolerance"]) t.xy_m = r.positive(n["xy_tolerance"], path + ".xy_tolerance");
+  if (n["yaw_tolerance"]) t.yaw_rad = r.positive(n["yaw_tolerance"], path + ".yaw_tolerance");
+  if (n["check_yaw"]) t.check_yaw = r.boolean(n["check_yaw"], path + ".check_yaw");
+}
+
+void read_selector(const Reader& r, const YAML::Node& n, const std::string& path,
+                   actions::SelectorParams& s) {
+  if (n["cost_threshold"])
+    s.cost_threshold = static_cast<std::uint8_t>(r.integer(n["cost_threshold"], path + ".cost_threshold", 1, 255));
+  if (n["intimate_radius"]) s.intimate_radius = r.positive(n["intimate_radius"], path + ".intimate_radius");
+  if (n["max_nudge"]) s.max_nudge_m = r.number(n["max_nudge"], path + ".max_nudge");
+}
+
+std::vector<geometry::Vec2> read_points(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.sequence(n, path);
+  if (n.size() == 0) r.fail(n, path, "expected at least one [x, y] point");
+  std::vector<geometry::Vec2> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const auto v = r.numbers(n[i], Reader::index(path, i), 2, 2);
+    out.emplace_back(v[0], v[1]);
+  }
+  return out;
+}
+
+#define PROXNAV_SELECTOR_KEYS "cost_threshold", "intimate_radius", "max_nudge", "profile", "timeout_s", \
+    "xy_tolerance", "yaw_tolerance", "check_yaw"
+
+void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionParams& a) {
+  r.only_keys(n, "actions", {"approach", "escort", "follow", "move"});
+  if (const YAML::Node q = n["approach"]) {
+    const std::string p = "actions.approach";
+    r.only_keys(q, p, {PROXNAV_SELECTOR_KEYS, "reselect_distance", "reselect_turn"});
+    read_selector(r, q, p, a.approach.selector);
+    if (q["profile"]) a.approach.profile = r.text(q["profile"], p + ".profile");
+    if (q["timeout_s"]) a.approach.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
+    read_tolerance(r, q, p, a.approach.tolerance);
+    if (q["reselect_distance"]) a.approach.reselect_distance_m = r.positive(q["reselect_distance"], p + ".reselect_distance");
+    if (q["reselect_turn"]) a.approach.reselect_turn_rad = r.positive(q["reselect_turn"], p + ".reselect_turn");
+  }
+  if (const YAML::Node q = n["escort"]) {
+    const std::string p = "actions.escort";
+    r.only_keys(q, p, {PROXNAV_SELECTOR_KEYS, "side_points", "fallback_points", "fallback_cost_threshold",
+                       "reselect_period_s", "stop_time_s", "still_speed"});
+    read_selector(r, q, p, a.escort.selector);
+    if (q["profile"]) a.escort.profile = r.text(q["profile"], p + ".profile");
+    if (q["timeout_s"]) a.escort.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
+    read_tolerance(r, q, p, a.escort.tolerance);
+    if (q["side_points"]) a.escort.selector.side_points = read_points(r, q["side_points"], p + ".side_points");
+    if (q["fallback_points"]) {
+      r.sequence(q["fallback_points"], p + ".fallback_points");
+      a.escort.selector.fallback_points.clear();
+      if (q["fallback_points"].size() > 0)
+        a.escort.selector.fallback_points = read_points(r, q["fallback_points"], p + ".fallback_points");
+    }
+    if (q["fallback_cost_threshold"])
+      a.escort.selector.fallback_cost_threshold = static_cast<std::uint8_t>(
+          r.integer(q["fallback_cost_threshold"], p + ".fallback_cost_threshold", 1, 255));
+    if (q["reselect_period_s"]) a.escort.reselect_period_s = r.positive(q["reselect_period_s"], p + ".reselect_period_s");
+    if (q["stop_time_s"]) a.escort.stop_time_s = r.non_negative(q["stop_time_s"], p + ".stop_time_s");
+    if (q["still_speed"]) a.escort.still_speed_mps = r.positive(q["still_speed"], p + ".still_speed");
+  }
+  if (const YAML::Node q = n["follow"]) {
+    const std::string p = "actions.follow";
+    r.only_keys(q, p, {PROXNAV_SELECTOR_KEYS, "behind_distances", "reselect_period_s", "stop_time_s",
+                       "still_speed", "max_duration_s"});
+    read_selector(r, q, p, a.follow.selector);
+    if (q["profile"]) a.follow.profile = r.text(q["profile"], p + ".profile");
+    if (q["timeout_s"]) a.follow.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
+    read_tolerance(r, q, p, a.follow.tolerance);
+    if (const YAML::Node b = q["behind_distances"]) {
+      r.sequence(b, p + ".behind_distances");
+      if (b.size() == 0) r.fail(b, p + ".behind_distances", "expected at least one distance [m]");
+      a.follow.selector.behind_distances.clear();
+      for (std::size_t i = 0; i < b.size(); ++i)
+        a.follow.selector.behind_distances.push_back(r.positive(b[i], Reader::index(p + ".behind_distances", i)));
+    }
+    if (q["reselect_period_s"]) a.follow.reselect_period_s = r.positive(q["reselect_period_s"], p + ".reselect_period_s");
+    if (q["stop_time_s"]) a.follow.stop_time_s = r.non_negative(q["stop_time_s"], p + ".stop_time_s");
+    if (q["still_speed"]) a.follow.still_speed_mps = r.positive(q["still_speed"], p + ".still_speed");
+    if (q["max_duration_s"]) a.follow.max_duration_s = r.non_negative(q["max_duration_s"], p + ".max_duration_s");
+  }
+  if (const YAML::Node q = n["move"]) {
+    const std::string p = "actions.move";
+    r.only_keys(q, p, {"timeout_s", "xy_tolerance", "yaw_tolerance", "check_yaw", "home_waypoint"});
+    if (q["timeout_s"]) a.move.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
+    read_tolerance(r, q, p, a.move.tolerance);
+    if (q["home_waypoint"]) a.move.home_waypoint = r.text(q["home_waypoint"], p + ".home_waypoint");
+  }
+}
+#undef PROXNAV_SELECTOR_KEYS
+
+void read_metrics(const Reader& r, const YAML::Node& n, metrics::RecorderParams& m) {
+  r.only_keys(n, "metrics", {"intimate_radius", "personal_radius", "sample_rate_hz"});
+  if (n["intimate_radius"]) m.intimate_radius = r.positive(n["intimate_radius"], "metrics.intimate_radius");
+  if (n["personal_radius"]) m.personal_radius = r.positive(n["personal_radius"], "metrics.personal_radius");
+  if (n["sample_rate_hz"]) m.sample_rate_hz = r.non_negative(n["sample_rate_hz"], "metrics.sample_rate_hz");
+  if (m.personal_radius <= m.intimate_radius)
+    r.fail(n, "metrics", "personal_radius must be larger than intimate_radius");
+}
+
+void read_limits(const Reader& r, const YAML::Node& n, mi::MissionLimits& l) {
+  r.only_keys(n, "limits", {"max_time_s", "max_replans", "at_start_timeout_s", "planner_timeout_s"});
+  if (n["max_time_s"]) l.max_time_s = r.positive(n["max_time_s"], "limits.max_time_s");
+  if (n["max_replans"]) l.max_replans = static_cast<int>(r.integer(n["max_replans"], "limits.max_replans", 0, 1000));
+  if (n["at_start_timeout_s"]) l.at_start_timeout_s = r.non_negative(n["at_start_timeout_s"], "limits.at_start_timeout_s");
+  if (n["planner_timeout_s"]) l.planner_timeout_s = r.positive(n["planner_timeout_s"], "limits.planner_timeout_s");
+}
+
+proxemics::ProfileCatalog read_profiles(const Reader& r, const YAML::Node& n) {
+  if (n.IsScalar()) return load_profiles(r.existing_file(n, "profiles"));
+  if (!n.IsMap()) r.fail(n, "profiles", "expected a profile file or a mapping of profiles");
+  proxemics::ProfileCatalog base = proxemics::ProfileCatalog::builtin();
+  YAML::Node rest(YAML::NodeType::Map);
+  for (const auto& kv : n) {
+    if (kv.first.Scalar() == "file") {
+      base = load_profiles(r.existing_file(kv.second, "profiles.file"));
+    } else {
+      rest[kv.first] = kv.second;
+    }
+  }
+  if (rest.size() == 0) return base;
+  YAML::Node wrapped(YAML::NodeType::Map);
+  wrapped["profiles"] = rest;
+  return parse_profiles(wrapped, r.file, std::move(base));
+}
+
+// ---- the PDDL task and bindings ----
+
+struct World {
+  const sim::WorldSpec& w;
+  bool has_person(const std::string& id) const {
+    return std::any_of(w.people.begin(), w.people.end(), [&](const auto& p) { return p.id == id; });
+  }
+  bool has_waypoint(const std::string& id) const {
+    return std::any_of(w.waypoints.begin(), w.waypoints.end(), [&](const auto& p) { return p.id == id; });
+  }
+  std::string people_list() const {
+    std::string s;
+    for (const auto& p : w.people) s += (s.empty() ? "" : ", ") + p.id;
+    return s.empty() ? "none" : s;
+  }
+  std::string waypoint_list() const {
+    std::string s;
+    for (const auto& p : w.waypoints) s += (s.empty() ? "" : ", ") + p.id;
+    return s.empty() ? "none" : s;
+  }
+};
+
+void require_person(const Reader& r, const World& world, const YAML::Node& n, const std::string& path,
+                    const std::string& id) {
+  if (!world.has_person(id))
+    r.fail(n, path, "unknown person '" + id + "' (the scenario has: " + world.people_list() + ")");
+}
+
+void require_waypoint(const Reader& r, const World& world, const YAML::Node& n, const std::string& path,
+                      const std::string& id) {
+  if (!world.has_waypoint(id))
+    r.fail(n, path, "unknown waypoint '" + id + "' (the scenario has: " + world.waypoint_list() + ")");
+}
+
+void read_bindings(const Reader& r, const YAML::Node& n, const World& world, const pddl::Domain* domain,
+                   const pddl::Problem* problem, std::map<std::string, mi::Binding>& out) {
+  if (n) {
+    if (!n.IsMap()) r.fail(n, "bindings", "expected a mapping PDDL object -> robot | {person: ID} | {waypoint: ID}");
+    for (const auto& kv : n) {
+      const std::string obj = lower(kv.first.Scalar());
+      const std::string path = "bindings." + kv.first.Scalar();
+      if (problem && !problem->object_index.count(obj))
+        r.fail(kv.first, path, "no object '" + obj + "' in the PDDL problem");
+      mi::Binding b;
+      const YAML::Node v = kv.second;
+      if (v.IsScalar() && v.Scalar() == "robot") {
+        b.kind = actions::EntityKind::kRobot;
+        b.entity = "robot";
+      } else if (v.IsMap() && v.size() == 1 && (v["person"] || v["waypoint"])) {
+        if (v["person"]) {
+          b.kind = actions::EntityKind::kPerson;
+          b.entity = r.text(v["person"], path + ".person");
+          require_person(r, world, v["person"], path + ".person", b.entity);
+        } else {
+          b.kind = actions::EntityKind::kWaypoint;
+          b.entity = r.text(v["waypoint"], path + ".waypoint");
+          require_waypoint(r, world, v["waypoint"], path + ".waypoint", b.entity);
+        }
+      } else {
+        r.fail(v, path, "expected robot, {person: ID} or {waypoint: ID}");
+      }
+      out[obj] = b;
+    }
+  }
+  if (!problem || !domain) return;
+  // Objects not bound explicitly: by type (robot) or by matching id (person, waypoint).
+  const auto robot_type = domain->type_index.find("robot");
+  for (const auto& o : problem->objects) {
+    if (out.count(o.name)) continue;
+    if (robot_type != domain->type_index.end() && domain->has_type(o.types, {robot_type->second})) {
+      out[o.name] = {actions::EntityKind::kRobot, "robot"};
+    } else if (world.has_person(o.name)) {
+      out[o.name] = {actions::EntityKind::kPerson, o.name};
+    } else if (world.has_waypoint(o.name)) {
+      out[o.name] = {actions::EntityKind::kWaypoint, o.name};
+    }
+  }
+}
+
+std::shared_ptr<const pddl::Problem> replace_goal(const Reader& r, const YAML::Node& n,
+                                                  const pddl::Domain& domain, const pddl::Problem& problem) {
+  std::string text;
+  if (n.IsScalar()) {
+    text = r.text(n, "goals");
+  } else {
+    r.sequence(n, "goals");
+    if (n.size() == 0) r.fail(n, "goals", "expected at least one goal literal");
+    text = "(and";
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string g = r.text(n[i], Reader::index("goals", i));
+      // Each literal alone first, so an error points at its own list item.
+      std::vector<pddl::TypedVar> vars;
+      try {
+        (void)pddl::parse_goal(domain, problem, g, vars, r.file);
+      } catch (const LoadError& e) {
+        r.relocate(n[i], Reader::index("goals", i), e);
+      }
+      text += " " + g;
+    }
+    text += ")";
+  }
+  auto p = std::make_shared<pddl::Problem>(problem);
+  try {
+    p->goal_variables.clear();
+    p->goal = pddl::parse_goal(domain, problem, text, p->goal_variables, r.file);
+  } catch (const LoadError& e) {
+    r.relocate(n, "goals", e);
+  }
+  return p;
+}
+
+// ---- events ----
+
+void read_trigger(const Reader& r, const YAML::Node& e, const std::string& path,
+                  const pddl::Domain* domain, mi::Trigger& t) {
+  if (e["at"].IsDefined() == e["on"].IsDefined())
+    r.fail(e, path, "give exactly one trigger: 'at: SECONDS' or 'on: {start|end: ACTION, delay: S}'");
+  if (e["at"]) {
+    t.kind = mi::Trigger::Kind::kTime;
+    t.time_s = r.non_negative(e["at"], path + ".at");
+    return;
+  }
+  const YAML::Node on = e["on"];
+  r.only_keys(on, path + ".on", {"start", "end", "delay"});
+  if (on["start"].IsDefined() == on["end"].IsDefined())
+    r.fail(on, path + ".on", "give exactly one of 'start: ACTION' or 'end: ACTION'");
+  const bool start = on["start"].IsDefined();
+  const YAML::Node a = start ? on["start"] : on["end"];
+  const std::string apath = path + (start ? ".on.start" : ".on.end");
+  t.kind = start ? mi::Trigger::Kind::kActionStart : mi::Trigger::Kind::kActionEnd;
+  t.action = lower(r.text(a, apath));
+  if (domain && !domain->action_index.count(t.action)) {
+    std::string names;
+    for (const auto& act : domain->actions) names += (names.empty() ? "" : ", ") + act.name;
+    r.fail(a, apath, "no action '" + t.action + "' in the domain (it has: " + names + ")");
+  }
+  if (on["delay"]) t.delay_s = r.non_negative(on["delay"], path + ".on.delay");
+}
+
+void read_event(const Reader& r, const YAML::Node& e, const std::string& path, const World& world,
+                const proxemics::ProfileCatalog& profiles, const pddl::Domain* domain,
+                const pddl::Problem* problem, mi::MissionEvent& ev) {
+  static constexpr std::string_view kChanges[] = {"set_activity", "start_route", "set_behaviour",
+                                                  "set_pose", "set_active", "set_profile_param",
+                                                  "new_goal", "add_wall"};
+  r.only_keys(e, path, {"at", "on", "set_activity", "start_route", "set_behaviour", "set_pose",
+                        "set_active", "set_profile_param", "new_goal", "add_wall"});
+  read_trigger(r, e, path, domain, ev.trigger);
+  std::string change;
+  for (auto c : kChanges) {
+    if (!e[std::string(c)]) continue;
+    if (!change.empty())
+      r.fail(e[std::string(c)], path + "." + std::string(c), "one change per event ('" + change + "' given already)");
+    change = c;
+  }
+  if (change.empty())
+    r.fail(e, path, "expected one change: set_activity, start_route, set_behaviour, set_pose, "
+                    "set_active, set_profile_param, new_goal or add_wall");
+  const YAML::Node c = e[change];
+  const std::string cp = path + "." + change;
+  auto person = [&](const YAML::Node& m) {
+    if (!m["person"]) r.fail(m, cp, "missing key 'person'");
+    const std::string id = r.text(m["person"], cp + ".person");
+    require_person(r, world, m["person"], cp + ".person", id);
+    return id;
+  };
+  using K = mi::MissionEvent::Kind;
+  if (change == "set_activity") {
+    ev.kind = K::kSetActivity;
+    r.only_keys(c, cp, {"person", "activity"});
+    ev.person = person(c);
+    if (!c["activity"]) r.fail(c, cp, "missing key 'activity'");
+    ev.activity = r.text(c["activity"], cp + ".activity");
+  } else if (change == "start_route") {
+    ev.kind = K::kStartRoute;
+    r.only_keys(c, cp, {"person", "waypoints", "cycle", "speed"});
+    ev.person = person(c);
+    if (!c["waypoints"]) r.fail(c, cp, "missing key 'waypoints'");
+    const YAML::Node w = c["waypoints"];
+    r.sequence(w, cp + ".waypoints");
+    if (w.size() == 0) r.fail(w, cp + ".waypoints", "expected at least one waypoint id");
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const std::string id = r.text(w[i], Reader::index(cp + ".waypoints", i));
+      require_waypoint(r, world, w[i], Reader::index(cp + ".waypoints", i), id);
+      ev.route.waypoints.push_back(id);
+    }
+    ev.route.cycle = false;
+    if (c["cycle"]) ev.route.cycle = r.boolean(c["cycle"], cp + ".cycle");
+    if (c["speed"]) ev.speed_mps = r.positive(c["speed"], cp + ".speed");
+  } else if (change == "set_behaviour") {
+    ev.kind = K::kSetBehaviour;
+    r.only_keys(c, cp, {"person", "behaviour", "heading", "rate"});
+    ev.person = person(c);
+    if (!c["behaviour"]) r.fail(c, cp, "missing key 'behaviour'");
+    const std::string b = r.text(c["behaviour"], cp + ".behaviour");
+    if (b == "standing") {
+      ev.behaviour.kind = sim::BehaviourKind::kStanding;
+      if (c["heading"] || c["rate"]) r.fail(c, cp, "'heading' and 'rate' are for behaviour 'rotating'");
+    } else if (b == "rotating") {
+      ev.behaviour.kind = sim::BehaviourKind::kRotating;
+      if (!c["heading"]) r.fail(c, cp, "a rotating person needs 'heading' [rad]");
+      ev.behaviour.target_yaw = geometry::normalize_angle(r.number(c["heading"], cp + ".heading"));
+      if (c["rate"]) ev.behaviour.rate_radps = r.positive(c["rate"], cp + ".rate");
+    } else {
+      r.fail(c["behaviour"], cp + ".behaviour",
+             "expected standing or rotating (use start_route for walking), got '" + b + "'");
+    }
+  } else if (change == "set_pose") {
+    ev.kind = K::kSetPose;
+    r.only_keys(c, cp, {"person", "pose"});
+    ev.person = person(c);
+    if (!c["pose"]) r.fail(c, cp, "missing key 'pose'");
+    const auto v = r.numbers(c["pose"], cp + ".pose", 2, 3);
+    ev.pose = {v[0], v[1], v.size() > 2 ? geometry::normalize_angle(v[2]) : 0.0};
+  } else if (change == "set_active") {
+    ev.kind = K::kSetActive;
+    r.only_keys(c, cp, {"person", "active"});
+    ev.person = person(c);
+    if (!c["active"]) r.fail(c, cp, "missing key 'active'");
+    ev.active = r.boolean(c["active"], cp + ".active");
+  } else if (change == "set_profile_param") {
+    ev.kind = K::kSetProfileParam;
+    r.only_keys(c, cp, {"profile", "param", "value"});
+    for (const char* k : {"profile", "param", "value"})
+      if (!c[k]) r.fail(c, cp, std::string("missing key '") + k + "'");
+    ev.profile = r.text(c["profile"], cp + ".profile");
+    if (!profiles.contains(ev.profile)) {
+      std::string names;
+      for (const auto& s : profiles.names()) names += (names.empty() ? "" : ", ") + s;
+      r.fail(c["profile"], cp + ".profile", "unknown profile '" + ev.profile + "' (known: " + names + ")");
+    }
+    ev.param = r.text(c["param"], cp + ".param");
+    ev.value = r.number(c["value"], cp + ".value");
+    proxemics::ProfileCatalog trial = profiles;  // the catalog says whether the change is valid
+    if (auto res = trial.set_parameter(ev.profile, ev.param, ev.value); !res)
+      r.fail(c, cp, "cannot set " + ev.profile + "." + ev.param + ": " + res.reason);
+  } else if (change == "new_goal") {
+    ev.kind = K::kNewGoal;
+    ev.goal = r.text(c, cp);
+    if (!domain || !problem) r.fail(c, cp, "a new goal needs a PDDL domain and problem");
+    std::vector<pddl::TypedVar> vars;
+    try {
+      (void)pddl::parse_goal(*domain, *problem, ev.goal, vars, r.file);
+    } catch (const LoadError& err) {
+      r.relocate(c, cp, err);
+    }
+  } else if (change == "add_wall") {
+    ev.kind = K::kAddWall;
+    const auto v = r.numbers(c, cp, 4, 4);
+    ev.wall = {{v[0], v[1]}, {v[2], v[3]}};
+  }
+}
+
+}  // namespace
+
+costmap::Costmap2D rasterise_walls(const sim::WorldSpec& world, double resolution_m, double margin_m) {
+  if (!(resolution_m > 0.0)) throw std::invalid_argument("rasterise_walls: resolution must be > 0");
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+  double x1 = -x0, y1 = -x0;
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  };
+  for (const auto& s : world.walls) {
+    grow(s.a.x(), s.a.y());
+    grow(s.b.x(), s.b.y());
+  }
+  grow(world.robot.start.x, world.robot.start.y);
+  for (const auto& p : world.people) grow(p.pose.x, p.pose.y);
+  for (const auto& w : world.waypoints) grow(w.x, w.y);
+  x0 -= margin_m;
+  y0 -= margin_m;
+  x1 += margin_m;
+  y1 += margin_m;
+  const double nx = std::ceil((x1 - x0) / resolution_m), ny = std::ceil((y1 - y0) / resolution_m);
+  if (nx > kMaxMapSide || ny > kMaxMapSide || nx * ny > static_cast<double>(kMaxMapCells))
+    throw std::invalid_argument("rasterise_walls: the walls span more than the map size limit");
+  // Snap the origin to the resolution so maps of the same walls line up cell for cell.
+  const double ox = std::floor(x0 / resolution_m) * resolution_m;
+  const double oy = std::floor(y0 / resolution_m) * resolution_m;
+  costmap::Costmap2D map(static_cast<int>(nx) + 1, static_cast<int>(ny) + 1, resolution_m, ox, oy,
+                         costmap::kFreeSpace);
+  const geometry::GridGeometry g{map.size_x(), map.size_y(), resolution_m, ox, oy};
+  for (const auto& s : world.walls) {
+    geometry::rasterise_segment(g, s, resolution_m, [&](int x, int y) {
+      map.set_cost(x, y, costmap::kLethalObstacle);
+    });
+  }
+  return map;
+}
+
+mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
+                                   const fs::path& base_dir) {
+  Reader r{file, base_dir};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                    e.mark.column >= 0 ? e.mark.column + 1 : 0, e.msg);
+  }
+  if (!root.IsMap()) r.fail(root, "", "a mission is a mapping (name, scenario, domain, problem, ...)");
+  r.only_keys(root, "", {"name", "description", "scenario", "domain", "problem", "goals", "bindings",
+                         "condition", "profiles", "navigation", "actions", "metrics", "events", "limits"});
+  mi::MissionSpec spec;
+  spec.name = root["name"] ? r.text(root["name"], "name") : fs::path(file).stem().string();
+  if (root["description"] && !root["description"].IsScalar())
+    r.fail(root["description"], "description", "expected a string");
+
+  // Scenario: world, static map, costmap configuration.
+  if (!root["scenario"]) r.fail(root, "", "missing key 'scenario' (a scenario file or an inline scenario)");
+  Scenario scenario;
+  const YAML::Node sc = root["scenario"];
+  if (sc.IsScalar()) {
+    scenario = load_scenario(r.existing_file(sc, "scenario"));
+  } else if (sc.IsMap()) {
+    scenario = parse_scenario_yaml(isolate_block(text, root, sc), file, base_dir);
+    if (scenario.map_yaml && scenario.world.walls.empty())
+      scenario.world.walls = segments_from_occupied_cells(load_map_server(*scenario.map_yaml));
+  } else {
+    r.fail(sc, "scenario", "expected a scenario file name or an inline scenario mapping");
+  }
+  spec.world = scenario.world;
+  if (!spec.world.robot.start_given) r.fail(sc, "scenario", "the scenario gives no robot start pose");
+  if (scenario.map_yaml) {
+    spec.static_map = load_map_server(*scenario.map_yaml);
+  } else {
+    if (spec.world.walls.empty()) r.fail(sc, "scenario", "the scenario has neither a map nor walls");
+    try {
+      spec.static_map = rasterise_walls(spec.world);
+    } catch (const std::invalid_argument& e) {
+      r.fail(sc, "scenario", e.what());
+    }
+  }
+  if (scenario.costmap) spec.costmap = *scenario.costmap;
+  const World world{spec.world};
+
+  if (root["condition"]) spec.condition = read_condition(r, root["condition"]);
+  if (root["profiles"]) spec.profiles = read_profiles(r, root["profiles"]);
+  if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation");
+
+  // Defaults tied to the world: selector radii from the robot, r_i from the social layer.
+  double social_ri = spec.metrics.intimate_radius;
+  for (const auto& layer : spec.costmap.layers) {
+    if (const auto* sp = std::get_if<proxemics::SocialLayer::Params>(&layer.params)) {
+      social_ri = sp->intimate_radius;
+      break;
+    }
+  }
+  for (actions::SelectorParams* s : {static_cast<actions::SelectorParams*>(&spec.actions.approach.selector),
+                                     static_cast<actions::SelectorParams*>(&spec.actions.escort.selector),
+                                     static_cast<actions::SelectorParams*>(&spec.actions.follow.selector)}) {
+    s->robot_radius = spec.world.robot.radius_m;
+    s->intimate_radius = social_ri;
+  }
+  spec.metrics.intimate_radius = social_ri;
+  if (root["actions"]) read_actions(r, root["actions"], spec.actions);
+  if (root["metrics"]) read_metrics(r, root["metrics"], spec.metrics);
+
+  // PDDL task.
+  if (root["domain"].IsDefined() != root["problem"].IsDefined())
+    r.fail(root["domain"] ? root["domain"] : root["problem"], root["domain"] ? "domain" : "problem",
+           "give both 'domain' and 'problem'");
+  if (root["goals"] && !root["domain"]) r.fail(root["goals"], "goals", "goals need a PDDL domain and problem");
+  if (root["domain"]) {
+    auto d = std::make_shared<pddl::Domain>(pddl::read_domain_file(r.existing_file(root["domain"], "domain").string()));
+    auto p = std::make_shared<pddl::Problem>(
+        pddl::read_problem_file(*d, r.existing_file(root["problem"], "problem").string()));
+    spec.domain = d;
+    spec.problem = p;
+    if (root["goals"]) spec.problem = replace_goal(r, root["goals"], *d, *p);
+  }
+  read_bindings(r, root["bindings"], world, spec.domain.get(), spec.problem.get(), spec.bindings);
+  if (!spec.domain && root["bindings"]) r.fail(root["bindings"], "bindings", "bindings need a PDDL domain and problem");
+  if (!spec.domain) r.fail(root, "", "missing keys 'domain' and 'problem' (the PDDL task of the mission)");
+
+  if (const YAML::Node ev = root["events"]) {
+    r.sequence(ev, "events");
+    for (std::size_t i = 0; i < ev.size(); ++i) {
+      mi::MissionEvent e;
+      read_event(r, ev[i], Reader::index("events", i), world, spec.profiles, spec.domain.get(),
+                 spec.problem.get(), e);
+      spec.events.push_back(std::move(e));
+    }
+  }
+  if (root["limits"]) read_limits(r, root["limits"], spec.limits);
+  return spec;
+}
+
+mi::MissionSpec load_mission(const fs::path& path) {
+  const std::string text = read_file_text(path);
+  return parse_mission_yaml(text, path.string(), path.parent_path());
+}
+
+}  // namespace proxnav::io
