@@ -1,0 +1,56 @@
+// A scheduled plan (start times and durations per step), its popf/classical text forms, and the
+// plan-file reader used by `proxnav validate`.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "proxnav/pddl/task.hpp"
+
+namespace proxnav::pddl {
+
+/// Gap between the end of one action and the start of the next [s] (popf's epsilon).
+inline constexpr double kPlanEpsilon = 0.001;
+
+/// One scheduled step. `op` indexes Task::actions(); its GroundAction holds the at-start /
+/// over-all / at-end conditions and at-start / at-end effects as ground facts.
+struct PlanStep {
+  int op = -1;
+  std::string action;              ///< action name
+  std::vector<std::string> args;   ///< argument object names
+  double start_s = 0.0;            ///< [s]
+  double duration_s = 0.0;         ///< [s] (0 for plain actions)
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+  double cost = 0.0;        ///< sum of action costs (number of actions without :action-costs)
+  double makespan_s = 0.0;  ///< [s] end of the last step
+};
+
+/// Schedules `ops` sequentially: the first step starts at 0, each next one at the previous
+/// step's end + epsilon (one robot does one thing at a time, as PlanSys2 executes it).
+Plan schedule(const Task& task, const std::vector<int>& ops, double epsilon_s = kPlanEpsilon);
+
+/// ";;;; Solution Found" then "0.000: (approach r1 p1)  [5.000]" lines.
+std::string format_popf(const Plan& plan);
+/// "(approach r1 p1)" lines.
+std::string format_classical(const Plan& plan);
+
+/// One line of a plan file, in popf ("T: (a x y) [D]") or classical ("(a x y)") form.
+struct PlanLine {
+  std::string action;
+  std::vector<std::string> args;
+  std::optional<double> start_s;
+  std::optional<double> duration_s;
+  int line = 0;    ///< 1-based line in the file
+  int column = 0;  ///< 1-based column of '('
+};
+
+/// Reads plan text (';' comments and blank lines ignored; names lower-cased). Throws LoadError
+/// with file:line:col on a malformed line.
+std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& file = "<plan>");
+
+}  // namespace proxnav::pddl

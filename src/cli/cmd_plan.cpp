@@ -1,0 +1,138 @@
+// `proxnav plan DOMAIN PROBLEM` and `proxnav validate DOMAIN PROBLEM PLAN`: the built-in PDDL
+// planner and plan validator. Exit codes: 0 ok, 1 unsolvable/invalid, 2 parse or usage error,
+// 3 unsupported PDDL feature, 4 timeout or search limit.
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <memory>
+
+#include "command_registry.hpp"
+#include "proxnav/pddl/reader.hpp"
+#include "proxnav/pddl/solve.hpp"
+#include "proxnav/pddl/validator.hpp"
+
+namespace proxnav::cli {
+namespace {
+
+constexpr int kExitUnsupported = 3;
+constexpr int kExitTimeout = 4;
+
+struct PlanArgs {
+  std::string domain, problem, plan_file, format = "popf";
+  double timeout_s = 0.0;
+  bool optimal = false, json = false;
+};
+
+/// Loads domain and problem; on failure prints the error and returns the exit code.
+int load(const PlanArgs& a, std::shared_ptr<pddl::Domain>& d, std::shared_ptr<pddl::Problem>& p) {
+  try {
+    d = std::make_shared<pddl::Domain>(pddl::read_domain_file(a.domain));
+    p = std::make_shared<pddl::Problem>(pddl::read_problem_file(*d, a.problem));
+  } catch (const pddl::UnsupportedFeature& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitUnsupported;
+  } catch (const LoadError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInputError;
+  }
+  return kExitOk;
+}
+
+int run_plan(const PlanArgs& a) {
+  std::shared_ptr<pddl::Domain> d;
+  std::shared_ptr<pddl::Problem> p;
+  if (int rc = load(a, d, p)) return rc;
+  pddl::SearchOptions so;
+  so.mode = a.optimal ? pddl::SearchMode::Optimal : pddl::SearchMode::Greedy;
+  so.timeout_s = a.timeout_s;
+  const pddl::SolveResult r = pddl::solve(d, p, so);
+  const bool solved = r.status == pddl::SearchStatus::Solved;
+  if (a.json) {
+    nlohmann::json j;
+    j["status"] = pddl::to_string(r.status);
+    if (!solved) j["reason"] = r.reason;
+    j["expanded"] = r.expanded;
+    j["generated"] = r.generated;
+    j["time_s"] = r.time_s;
+    if (solved) {
+      j["cost"] = r.plan.cost;
+      j["makespan_s"] = r.plan.makespan_s;
+      j["steps"] = nlohmann::json::array();
+      for (const auto& s : r.plan.steps)
+        j["steps"].push_back({{"start_s", s.start_s}, {"action", s.action}, {"args", s.args}, {"duration_s", s.duration_s}});
+    }
+    std::cout << j.dump(2) << "\n";
+  } else if (solved) {
+    std::cout << (a.format == "classical" ? pddl::format_classical(r.plan) : pddl::format_popf(r.plan));
+  }
+  switch (r.status) {
+    case pddl::SearchStatus::Solved: return kExitOk;
+    case pddl::SearchStatus::Unsolvable:
+      std::cerr << "error: " << a.problem << ": unsolvable: " << r.reason << "\n";
+      return kExitFailure;
+    case pddl::SearchStatus::Timeout:
+      std::cerr << "error: " << a.problem << ": timeout: no plan within " << a.timeout_s << " s\n";
+      return kExitTimeout;
+    case pddl::SearchStatus::LimitReached:
+      std::cerr << "error: " << a.problem << ": " << r.reason << "\n";
+      return kExitTimeout;
+  }
+  return kExitFailure;
+}
+
+int run_validate(const PlanArgs& a) {
+  std::shared_ptr<pddl::Domain> d;
+  std::shared_ptr<pddl::Problem> p;
+  if (int rc = load(a, d, p)) return rc;
+  std::vector<pddl::PlanLine> lines;
+  try {
+    lines = pddl::parse_plan_text(pddl::read_text_file(a.plan_file, 16u << 20), a.plan_file);
+  } catch (const LoadError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInputError;
+  }
+  const std::size_t n = lines.size();
+  const pddl::ValidationResult v = pddl::validate_plan(*d, *p, std::move(lines));
+  if (a.json) {
+    nlohmann::json j{{"valid", v.valid}, {"steps", n}, {"cost", v.cost}};
+    if (!v.valid) j["reason"] = v.reason, j["line"] = v.line;
+    std::cout << j.dump(2) << "\n";
+  }
+  if (!v.valid) {
+    std::cerr << "error: " << a.plan_file;
+    if (v.line > 0) std::cerr << ":" << v.line;
+    std::cerr << ": invalid plan: " << v.reason << "\n";
+    return kExitFailure;
+  }
+  if (!a.json) std::cout << "valid: " << n << " steps, cost " << v.cost << "\n";
+  return kExitOk;
+}
+
+void register_plan(CLI::App& app, Context& ctx) {
+  auto args = std::make_shared<PlanArgs>();
+  auto* plan = app.add_subcommand("plan", "Plan a PDDL problem (exit 0 solved, 1 unsolvable, 2 parse error, "
+                                          "3 unsupported feature, 4 timeout)");
+  plan->add_option("domain", args->domain, "PDDL domain file")->required();
+  plan->add_option("problem", args->problem, "PDDL problem file")->required();
+  plan->add_option("--timeout", args->timeout_s, "Time limit for grounding + search [s] (0 = none)")
+      ->check(CLI::NonNegativeNumber);
+  plan->add_flag("--optimal", args->optimal, "A* with h_max: fewest actions (or least total-cost)");
+  plan->add_option("--format", args->format, "popf (timed, default) or classical")
+      ->check(CLI::IsMember({"popf", "classical"}));
+  plan->add_flag("--json", args->json, "Print the result as JSON");
+  plan->callback([args, &ctx] { ctx.exit_code = run_plan(*args); });
+
+  auto vargs = std::make_shared<PlanArgs>();
+  auto* val = app.add_subcommand("validate", "Check a plan (popf or classical lines) against a PDDL problem "
+                                             "(exit 0 valid, 1 invalid, 2 parse error)");
+  val->add_option("domain", vargs->domain, "PDDL domain file")->required();
+  val->add_option("problem", vargs->problem, "PDDL problem file")->required();
+  val->add_option("plan", vargs->plan_file, "Plan file")->required();
+  val->add_flag("--json", vargs->json, "Print the result as JSON");
+  val->callback([vargs, &ctx] { ctx.exit_code = run_validate(*vargs); });
+}
+
+const RegisterCommand kReg(&register_plan);
+
+}  // namespace
+}  // namespace proxnav::cli

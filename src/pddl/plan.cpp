@@ -1,0 +1,136 @@
+// Plan scheduling, text output in popf/classical form, and the plan-file reader.
+// GCC 12 reports a false -Wrestrict inside std::string concatenation inlined from LoadError::format
+// (GCC bug 105329); the code is correct.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+#include "proxnav/pddl/plan.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+
+#include "proxnav/common/load_error.hpp"
+
+namespace proxnav::pddl {
+
+Plan schedule(const Task& task, const std::vector<int>& ops, double epsilon_s) {
+  Plan p;
+  double t = 0.0;
+  for (std::size_t k = 0; k < ops.size(); ++k) {
+    const GroundAction& a = task.actions()[ops[k]];
+    PlanStep s;
+    s.op = ops[k];
+    s.action = task.domain().actions[a.action].name;
+    for (int o : a.args) s.args.push_back(task.problem().objects[o].name);
+    s.start_s = k == 0 ? 0.0 : t + epsilon_s;
+    s.duration_s = a.duration_s;
+    t = s.start_s + s.duration_s;
+    p.cost += a.cost;
+    p.steps.push_back(std::move(s));
+  }
+  p.makespan_s = t;
+  return p;
+}
+
+namespace {
+std::string call(const PlanStep& s) {
+  std::string out = "(" + s.action;
+  for (const auto& a : s.args) out += " " + a;
+  return out + ")";
+}
+}  // namespace
+
+std::string format_popf(const Plan& plan) {
+  std::string out = ";;;; Solution Found\n";
+  char buf[64];
+  for (const auto& s : plan.steps) {
+    std::snprintf(buf, sizeof buf, "%.3f: ", s.start_s);
+    out += buf + call(s);
+    std::snprintf(buf, sizeof buf, "  [%.3f]\n", s.duration_s);
+    out += buf;
+  }
+  return out;
+}
+
+std::string format_classical(const Plan& plan) {
+  std::string out;
+  for (const auto& s : plan.steps) out += call(s) + "\n";
+  return out;
+}
+
+std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& file) {
+  std::vector<PlanLine> out;
+  if (text.size() > (16u << 20)) throw LoadError(file, 0, 0, "plan file too large");
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    std::string_view line = text.substr(pos, nl == std::string_view::npos ? text.size() - pos : nl - pos);
+    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
+    ++line_no;
+    if (const auto c = line.find(';'); c != std::string_view::npos) line = line.substr(0, c);
+    std::size_t i = 0;
+    auto skip_ws = [&] {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    };
+    auto fail = [&](const std::string& msg) { throw LoadError(file, line_no, static_cast<int>(i + 1), msg); };
+    skip_ws();
+    if (i == line.size()) continue;
+    PlanLine pl;
+    pl.line = line_no;
+    if (line[i] != '(') {
+      // "T:" prefix.
+      const std::string rest(line.substr(i));
+      char* end = nullptr;
+      const double t = std::strtod(rest.c_str(), &end);
+      if (end == rest.c_str()) fail("expected '(' or a start time such as '0.000:'");
+      i += static_cast<std::size_t>(end - rest.c_str());
+      skip_ws();
+      if (i >= line.size() || line[i] != ':') fail("expected ':' after the start time");
+      ++i;
+      skip_ws();
+      if (t < 0) fail("expected a non-negative start time");
+      pl.start_s = t;
+    }
+    if (i >= line.size() || line[i] != '(') fail("expected '(' to start an action such as (move r1 a b)");
+    pl.column = static_cast<int>(i + 1);
+    ++i;
+    std::vector<std::string> words;
+    for (;;) {
+      skip_ws();
+      if (i >= line.size()) fail("expected ')' to close the action");
+      if (line[i] == ')') {
+        ++i;
+        break;
+      }
+      if (line[i] == '(') fail("expected an object name, found '('");
+      std::string w;
+      while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i])) && line[i] != ')' && line[i] != '(')
+        w.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(line[i++]))));
+      words.push_back(std::move(w));
+    }
+    if (words.empty()) fail("expected an action name after '('");
+    pl.action = words[0];
+    pl.args.assign(words.begin() + 1, words.end());
+    skip_ws();
+    if (i < line.size()) {
+      if (line[i] != '[') fail("expected '[DURATION]' or end of line");
+      ++i;
+      const std::string rest(line.substr(i));
+      char* end = nullptr;
+      const double d = std::strtod(rest.c_str(), &end);
+      if (end == rest.c_str()) fail("expected a duration number");
+      i += static_cast<std::size_t>(end - rest.c_str());
+      if (i >= line.size() || line[i] != ']') fail("expected ']' after the duration");
+      ++i;
+      skip_ws();
+      if (i < line.size()) fail("expected end of line");
+      pl.duration_s = d;
+    }
+    out.push_back(std::move(pl));
+  }
+  return out;
+}
+
+}  // namespace proxnav::pddl

@@ -1,0 +1,184 @@
+// Lifted plan validation: a set of ground atoms as the state, formulas evaluated directly.
+#include "proxnav/pddl/validator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace proxnav::pddl {
+namespace {
+
+using Atom = std::vector<int>;  // {predicate, args...}
+
+class Checker {
+ public:
+  Checker(const Domain& d, const Problem& p) : d_(d), p_(p) {
+    for (const auto& a : p.init) {
+      Atom k{a.predicate};
+      k.insert(k.end(), a.args.begin(), a.args.end());
+      state_.insert(std::move(k));
+    }
+  }
+
+  std::string atom_name(const Atom& a) const {
+    std::string s = "(" + d_.predicates[a[0]].name;
+    for (std::size_t k = 1; k < a.size(); ++k) s += " " + p_.objects[a[k]].name;
+    return s + ")";
+  }
+
+  Atom atom(int pred, const std::vector<Term>& terms, const std::vector<int>& b) const {
+    Atom a{pred};
+    for (const Term& t : terms) a.push_back(t.is_variable ? b[t.index] : t.index);
+    return a;
+  }
+
+  template <class F>
+  bool all_bindings(const std::vector<int>& slots, std::size_t k, std::vector<int>& b,
+                    const std::vector<TypedVar>& vars, bool want, F&& f) const {
+    // Returns `want` if f returns `want` for some binding, else !want.
+    if (k == slots.size()) return f() == want ? want : !want;
+    for (std::size_t o = 0; o < p_.objects.size(); ++o) {
+      if (!d_.has_type(p_.objects[o].types, vars[slots[k]].types)) continue;
+      b[slots[k]] = static_cast<int>(o);
+      if (all_bindings(slots, k + 1, b, vars, want, f) == want) return want;
+    }
+    return !want;
+  }
+
+  bool eval(const Formula& f, std::vector<int>& b, const std::vector<TypedVar>& vars) const {
+    switch (f.kind) {
+      case FormulaKind::True: return true;
+      case FormulaKind::Atom: return state_.count(atom(f.predicate, f.terms, b)) > 0;
+      case FormulaKind::Equal: {
+        const int x = f.terms[0].is_variable ? b[f.terms[0].index] : f.terms[0].index;
+        const int y = f.terms[1].is_variable ? b[f.terms[1].index] : f.terms[1].index;
+        return x == y;
+      }
+      case FormulaKind::Not: return !eval(f.children[0], b, vars);
+      case FormulaKind::And:
+        for (const auto& c : f.children)
+          if (!eval(c, b, vars)) return false;
+        return true;
+      case FormulaKind::Or:
+        for (const auto& c : f.children)
+          if (eval(c, b, vars)) return true;
+        return false;
+      case FormulaKind::Imply: return !eval(f.children[0], b, vars) || eval(f.children[1], b, vars);
+      case FormulaKind::Exists:
+        return all_bindings(f.bound, 0, b, vars, true, [&] { return eval(f.children[0], b, vars); });
+      case FormulaKind::Forall:
+        return !all_bindings(f.bound, 0, b, vars, true, [&] { return !eval(f.children[0], b, vars); });
+    }
+    return false;
+  }
+
+  /// Why `f` fails: the first false conjunct, as text.
+  std::string explain(const Formula& f, std::vector<int>& b, const std::vector<TypedVar>& vars) const {
+    if (f.kind == FormulaKind::And) {
+      for (const auto& c : f.children)
+        if (!eval(c, b, vars)) return explain(c, b, vars);
+    }
+    if (f.kind == FormulaKind::Atom) return atom_name(atom(f.predicate, f.terms, b)) + " is false";
+    if (f.kind == FormulaKind::Not && f.children[0].kind == FormulaKind::Atom)
+      return atom_name(atom(f.children[0].predicate, f.children[0].terms, b)) + " is true, must be false";
+    if (f.kind == FormulaKind::Equal || (f.kind == FormulaKind::Not && f.children[0].kind == FormulaKind::Equal))
+      return "equality condition at line " + std::to_string(f.loc.line) + ":" + std::to_string(f.loc.column) + " is false";
+    return "condition at line " + std::to_string(f.loc.line) + ":" + std::to_string(f.loc.column) + " is not satisfied";
+  }
+
+  void collect(const Effect& e, std::vector<int>& b, const std::vector<TypedVar>& vars,
+               std::vector<Atom>& add, std::vector<Atom>& del, double& cost) const {
+    switch (e.kind) {
+      case EffectKind::And:
+        for (const auto& c : e.children) collect(c, b, vars, add, del, cost);
+        return;
+      case EffectKind::Literal:
+        (e.positive ? add : del).push_back(atom(e.predicate, e.terms, b));
+        return;
+      case EffectKind::Forall:
+        all_bindings(e.bound, 0, b, vars, true, [&] {
+          collect(e.children[0], b, vars, add, del, cost);
+          return false;
+        });
+        return;
+      case EffectKind::IncreaseCost:
+        cost += e.amount;
+        return;
+    }
+  }
+
+  double apply(const Effect& e, std::vector<int>& b, const std::vector<TypedVar>& vars) {
+    std::vector<Atom> add, del;
+    double cost = 0.0;
+    collect(e, b, vars, add, del, cost);
+    for (const auto& a : del) state_.erase(a);
+    for (const auto& a : add) state_.insert(a);
+    return cost;
+  }
+
+  const Domain& d_;
+  const Problem& p_;
+  std::set<Atom> state_;
+};
+
+std::string call_text(const PlanLine& s) {
+  std::string out = "(" + s.action;
+  for (const auto& a : s.args) out += " " + a;
+  return out + ")";
+}
+
+}  // namespace
+
+ValidationResult validate_plan(const Domain& domain, const Problem& problem, std::vector<PlanLine> steps) {
+  ValidationResult r;
+  const bool timed = std::all_of(steps.begin(), steps.end(), [](const PlanLine& s) { return s.start_s.has_value(); });
+  if (timed) {
+    std::stable_sort(steps.begin(), steps.end(), [](const PlanLine& a, const PlanLine& b) { return *a.start_s < *b.start_s; });
+  }
+  Checker c(domain, problem);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PlanLine& s = steps[k];
+    auto failed = [&](const std::string& why) {
+      r.valid = false;
+      r.step = static_cast<int>(k);
+      r.line = s.line;
+      r.reason = "step " + std::to_string(k + 1) + " " + call_text(s) + ": " + why;
+      return r;
+    };
+    auto ait = domain.action_index.find(s.action);
+    if (ait == domain.action_index.end()) return failed("unknown action '" + s.action + "'");
+    const Action& a = domain.actions[ait->second];
+    if (s.args.size() != static_cast<std::size_t>(a.num_parameters))
+      return failed("action '" + a.name + "' takes " + std::to_string(a.num_parameters) + " arguments, got " +
+                    std::to_string(s.args.size()));
+    std::vector<int> b(a.variables.size(), -1);
+    for (int i = 0; i < a.num_parameters; ++i) {
+      auto oit = problem.object_index.find(s.args[i]);
+      if (oit == problem.object_index.end()) return failed("unknown object '" + s.args[i] + "'");
+      if (!domain.has_type(problem.objects[oit->second].types, a.variables[i].types))
+        return failed("object '" + s.args[i] + "' does not have the type of parameter " + a.variables[i].name);
+      b[i] = oit->second;
+    }
+    if (s.duration_s && std::fabs(*s.duration_s - a.duration_s) > 1e-6)
+      return failed("duration " + std::to_string(*s.duration_s) + " differs from the domain's " + std::to_string(a.duration_s));
+    const char* start = a.durative ? "at start: " : "precondition: ";
+    if (!c.eval(a.at_start, b, a.variables)) return failed(start + c.explain(a.at_start, b, a.variables));
+    if (!c.eval(a.over_all, b, a.variables)) return failed("over all: " + c.explain(a.over_all, b, a.variables));
+    double cost = c.apply(a.start_effect, b, a.variables);
+    if (!c.eval(a.over_all, b, a.variables)) return failed("over all: " + c.explain(a.over_all, b, a.variables));
+    if (!c.eval(a.at_end, b, a.variables)) return failed("at end: " + c.explain(a.at_end, b, a.variables));
+    cost += c.apply(a.end_effect, b, a.variables);
+    r.cost += domain.uses_action_costs ? cost : 1.0;
+  }
+  std::vector<int> gb(problem.goal_variables.size(), -1);
+  if (!c.eval(problem.goal, gb, problem.goal_variables)) {
+    r.valid = false;
+    r.step = -1;
+    r.reason = "goal not reached: " + c.explain(problem.goal, gb, problem.goal_variables);
+    return r;
+  }
+  r.valid = true;
+  return r;
+}
+
+}  // namespace proxnav::pddl
