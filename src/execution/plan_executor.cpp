@@ -299,6 +299,7 @@ void PlanExecutor::cancel(double now_s, const std::string& why) {
 }
 
 void PlanExecutor::replan(double now_s, const std::string& why) {
+  if (status_ == ExecutionStatus::Succeeded) status_ = ExecutionStatus::Running;  // a new goal
   if (status_ != ExecutionStatus::Running) return;
   cancel_active(now_s, "replanning: " + why);
   do_replan(now_s, why);

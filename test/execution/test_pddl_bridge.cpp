@@ -153,7 +153,7 @@ TEST(PddlBridge, ReplansFromTheCurrentKnowledgeAfterAFailure) {
     for (const auto& e : ex.events())
       if (e.kind == EventKind::PlanStarted && e.plan_index > 0) {
         std::string labels;
-        for (const auto& s : ex.steps()) labels += "(" + s.step.label() + ")";
+        for (const auto& s : ex.steps()) labels += s.step.to_string();
         replan_plans.push_back(labels);
       }
     ++k;

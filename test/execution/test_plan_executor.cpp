@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -564,6 +565,45 @@ TEST(PlanExecutor, RequestedReplanDoesNotCountAsAFailure) {
                 "0.200 action_succeeded #0 (follow r1 p2) 100%",
                 "0.200 plan_succeeded",
             }));
+}
+
+TEST(PlanExecutor, NewGoalAfterSuccessResumesExecution) {
+  Fixture fx;
+  fx.world.behaviours["follow r1 p2"] = {{Behaviour::SucceedAfter, 1}};
+  Replanner replanner = [](const KnowledgeBase&, std::string*) -> std::optional<TimedPlan> {
+    PlanStep f = step(0, "follow", {"r1", "p2"}, 0.0, 5.0);
+    f.end_effects.add = {F("followed", {"p2"})};
+    return TimedPlan{{f}};
+  };
+  PlanExecutor ex(fx.reg, fx.kb, replanner);
+  ex.start(TimedPlan{}, T(0));
+  EXPECT_EQ(ex.tick(T(0)), ExecutionStatus::Succeeded);
+  fx.kb.set_goal(C("followed", {"p2"}));
+  ex.replan(T(1), "new goal (followed p2)");
+  EXPECT_EQ(ex.status(), ExecutionStatus::Running);
+  fx.run(ex, 2, 100);
+  EXPECT_EQ(ex.status(), ExecutionStatus::Succeeded);
+  EXPECT_EQ(fx.described.back(), "0.150 plan_succeeded");
+  EXPECT_TRUE(fx.kb.contains(F("followed", {"p2"})));
+}
+
+class ThrowingExecutor : public ActionExecutor {
+ public:
+  StartResult start(const PlanStep&, double) override { return StartResult::success(); }
+  ActionFeedback tick(double) override { throw std::runtime_error("boom"); }
+  void cancel(double) override {}
+};
+
+TEST(PlanExecutor, ThrowingExecutorFailsItsStep) {
+  Fixture fx;
+  fx.reg.add("wave", 1, [] { return std::make_unique<ThrowingExecutor>(); });
+  ExecutorParams params;
+  params.max_replans = 0;
+  PlanExecutor ex(fx.reg, fx.kb, nullptr, params);
+  ex.start(TimedPlan{{step(0, "wave", {"r1"}, 0.0, 1.0)}}, T(0));
+  fx.run(ex, 0, 10);
+  EXPECT_EQ(ex.status(), ExecutionStatus::Failed);
+  EXPECT_EQ(ex.failure_reason(), "wave r1: exception: boom");
 }
 
 TEST(PlanExecutor, SameInputsGiveIdenticalEvents) {

@@ -80,7 +80,8 @@ class PlanExecutor {
   /// the status is Cancelled and a `cancelled` event is emitted. No effect unless Running.
   void cancel(double now_s, const std::string& why = "cancelled");
   /// Stops the current plan and replans from the current knowledge base without counting as a
-  /// failure (e.g. a new goal arrived). Running steps are cancelled. No effect unless Running.
+  /// failure (e.g. a new goal arrived). Running steps are cancelled. Also allowed after
+  /// Succeeded (execution resumes with the new plan); no effect when Idle, Failed or Cancelled.
   void replan(double now_s, const std::string& why);
 
   /// Returns and clears the events emitted since the last call, in order.
