@@ -58,10 +58,10 @@ struct StepState {
 /// (2) If a step failed: the other waiting/running steps are cancelled and the replanner is
 /// called (at most `max_replans` times); the new plan's steps start on the next tick.
 /// (3) Otherwise every pending step whose predecessors have all succeeded becomes ready (a
-/// predecessor is an earlier step scheduled to end at or before its start, within ε); a ready
-/// step whose at-start holds gets an executor from the registry, its at-start effects applied,
-/// and is started (a start failure reverts those effects); otherwise it waits, and fails after
-/// `at_start_timeout_s`. (4) When every step succeeded, the knowledge base's goal is checked;
+/// predecessor is an earlier step scheduled to end at or before its start, within ε) and gets
+/// an executor from the registry (no executor → the step fails at once). Once its at-start holds
+/// its at-start effects are applied and the executor is started (a start failure reverts those
+/// effects); until then it waits, and fails after `at_start_timeout_s`. (4) When every step succeeded, the knowledge base's goal is checked;
 /// if it does not hold, that is a failure like a step failure (replanning).
 class PlanExecutor {
  public:
