@@ -1,0 +1,5 @@
+(define (problem adl-1)
+  (:domain adl)
+  (:objects l1 l2 - light r1 r2 - room)
+  (:init (in l1 r1) (in l2 r2))
+  (:goal (and (forall (?r - room) (lit ?r)) (or (not (on l1)) (not (on l2))))))

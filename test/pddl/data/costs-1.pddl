@@ -1,0 +1,6 @@
+(define (problem costs-1)
+  (:domain roads)
+  (:objects s m g - place)
+  (:init (at s) (road s m) (road m g) (cost10 s g) (= (total-cost) 0))
+  (:goal (at g))
+  (:metric minimize (total-cost)))

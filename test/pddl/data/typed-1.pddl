@@ -1,0 +1,5 @@
+(define (problem typed-1)
+  (:domain typed)
+  (:objects fido - dog tom - cat wall-e - robot)
+  (:init (fed tom))
+  (:goal (and (fed rex) (fed wall-e) (likes rex fido) (likes tom rex))))

@@ -1,0 +1,222 @@
+// Planner tests: optimal plan lengths/costs on classical domains, greedy plans (validated inside
+// solve()), unsolvable problems, timeouts, the reference and social domains, and the executor API.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "pddl_test_util.hpp"
+#include "proxnav/pddl/validator.hpp"
+
+namespace proxnav::pddl {
+namespace {
+using testing::data;
+using testing::domains;
+using testing::load_files;
+using testing::load_text;
+using testing::plan;
+
+std::vector<std::string> names(const SolveResult& r) {
+  std::vector<std::string> out;
+  for (const auto& s : r.plan.steps) {
+    std::string n = s.action;
+    for (const auto& a : s.args) n += " " + a;
+    out.push_back(n);
+  }
+  return out;
+}
+
+TEST(PddlPlanner, GripperOptimalLengths) {
+  // Two grippers: 2n pick/drop plus 2*ceil(n/2)-1 moves = 3n-1 for even n, 3n for odd n.
+  const int expected[] = {0, 3, 5, 9, 11, 15, 17};
+  for (int n = 1; n <= 6; ++n) {
+    const auto l = load_text(data("gripper.pddl"), testing::gripper_problem(n));
+    const SolveResult r = plan(l, SearchMode::Optimal);
+    ASSERT_EQ(r.status, SearchStatus::Solved) << n;
+    EXPECT_EQ(r.plan.steps.size(), static_cast<std::size_t>(expected[n])) << "gripper-" << n;
+  }
+}
+
+TEST(PddlPlanner, GripperGreedyPlansAreValid) {
+  for (int n : {1, 2, 3, 5, 8, 12}) {
+    const auto l = load_text(data("gripper.pddl"), testing::gripper_problem(n));
+    const SolveResult r = plan(l);
+    ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+    EXPECT_GE(r.plan.steps.size(), static_cast<std::size_t>(3 * n - 1));
+    std::vector<PlanLine> lines;
+    for (const auto& s : r.plan.steps) lines.push_back({s.action, s.args, std::nullopt, std::nullopt, 0, 0});
+    EXPECT_TRUE(validate_plan(*l.domain, *l.problem, lines).valid);
+  }
+}
+
+TEST(PddlPlanner, GroundingSizes) {
+  const auto l = load_text(data("gripper.pddl"), testing::gripper_problem(2));
+  const GroundResult g = ground(l.domain, l.problem);
+  ASSERT_TRUE(g.task);
+  // facts: at-robby x2, at ball x room 4, free x2, carry 4 = 12; actions: move 4 (incl. a->a),
+  // pick 8, drop 8 = 20.
+  EXPECT_EQ(g.task->num_facts(), 12u);
+  EXPECT_EQ(g.task->actions().size(), 20u);
+}
+
+TEST(PddlPlanner, BlocksWorld) {
+  auto l = load_files(data("blocks.pddl"), data("sussman.pddl"));
+  SolveResult r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan.steps.size(), 6u);
+  l = load_text(data("blocks.pddl"), testing::blocks_problem(3));
+  r = plan(l, SearchMode::Optimal);
+  EXPECT_EQ(r.plan.steps.size(), 6u);  // reverse a 3-tower
+  l = load_text(data("blocks.pddl"), testing::blocks_problem(8));
+  r = plan(l);
+  EXPECT_EQ(r.status, SearchStatus::Solved);
+}
+
+TEST(PddlPlanner, LogisticsTypedHierarchy) {
+  const auto l = load_files(data("logistics.pddl"), data("logistics-1.pddl"));
+  const SolveResult r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan.steps.size(), 9u);
+  EXPECT_EQ(plan(l).status, SearchStatus::Solved);
+}
+
+TEST(PddlPlanner, EitherNegativePreconditionsEquality) {
+  const auto l = load_files(data("typed.pddl"), data("typed-1.pddl"));
+  const SolveResult r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  EXPECT_EQ(r.plan.steps.size(), 5u);
+  // tom is a cat: feed takes (either dog robot); rex is a puppy (a dog) and a domain constant.
+  EXPECT_TRUE(r.task->find_actions("feed", {"tom"}).empty());
+  EXPECT_EQ(r.task->find_actions("feed", {"rex"}).size(), 1u);
+  EXPECT_TRUE(r.task->find_actions("befriend", {"rex", "rex"}).empty());  // (not (= ?a ?b))
+}
+
+TEST(PddlPlanner, ActionCostsOptimal) {
+  const auto l = load_files(data("costs.pddl"), data("costs-1.pddl"));
+  const SolveResult r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_DOUBLE_EQ(r.plan.cost, 6.0);
+  EXPECT_EQ(names(r), (std::vector<std::string>{"drive s m", "drive m g"}));
+}
+
+TEST(PddlPlanner, QuantifiersDisjunctionImplication) {
+  const auto l = load_files(data("adl.pddl"), data("adl-1.pddl"));
+  const SolveResult r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  EXPECT_EQ(r.plan.steps.size(), 6u);
+  EXPECT_EQ(r.plan.steps.back().action, "all-off");
+  EXPECT_EQ(plan(l).status, SearchStatus::Solved);
+}
+
+TEST(PddlPlanner, UnsolvableAndTimeout) {
+  auto l = load_files(data("gripper.pddl"), data("unsolvable.pddl"));
+  SolveResult r = plan(l);
+  EXPECT_EQ(r.status, SearchStatus::Unsolvable);
+  EXPECT_EQ(r.reason, "reachable state space exhausted without reaching the goal");
+  EXPECT_EQ(plan(l, SearchMode::Optimal).status, SearchStatus::Unsolvable);
+
+  // Goal fact that no action can add: pruned by relaxed reachability.
+  l = load_text(domains("reference/social_navigation.pddl"),
+                "(define (problem p) (:domain social_navigation) (:objects r - robot a b - waypoint)"
+                " (:init (robot_at r a)) (:goal (robot_at r b)))");
+  r = plan(l);
+  EXPECT_EQ(r.status, SearchStatus::Unsolvable);
+  EXPECT_EQ(r.expanded, 0u);
+
+  l = load_files(data("counter.pddl"), data("counter-30.pddl"));
+  r = plan(l, SearchMode::Greedy, 0.05);
+  EXPECT_EQ(r.status, SearchStatus::Timeout);
+  l = load_text(data("gripper.pddl"), testing::gripper_problem(40));
+  EXPECT_EQ(plan(l, SearchMode::Optimal, 0.05).status, SearchStatus::Timeout);
+}
+
+TEST(PddlPlanner, ReferenceDomainProblems) {
+  const std::string dom = domains("reference/social_navigation.pddl");
+  auto r = plan(load_files(dom, domains("reference/problems/approach.pddl")));
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(format_popf(r.plan), ";;;; Solution Found\n0.000: (approach r2d2 person1)  [5.000]\n");
+  r = plan(load_files(dom, domains("reference/problems/approach_escort_follow.pddl")), SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan.steps.size(), 5u);
+  EXPECT_NEAR(r.plan.makespan_s, 25.004, 1e-9);
+  r = plan(load_files(dom, domains("reference/problems/escort.pddl")));
+  EXPECT_EQ(format_classical(r.plan), "(escort r2d2 person1)\n");
+}
+
+TEST(PddlPlanner, SocialDomainProblems) {
+  const std::string dom = domains("social_nav.pddl");
+  auto r = plan(load_files(dom, domains("problems/approach_escort_return.pddl")));
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(names(r), (std::vector<std::string>{"move r1 home hall", "move r1 hall living_room",
+                                                "approach r1 p1 living_room", "escort r1 p1 living_room kitchen",
+                                                "return_home r1 kitchen home"}));
+  EXPECT_EQ(format_popf(r.plan),
+            ";;;; Solution Found\n"
+            "0.000: (move r1 home hall)  [10.000]\n"
+            "10.001: (move r1 hall living_room)  [10.000]\n"
+            "20.002: (approach r1 p1 living_room)  [5.000]\n"
+            "25.003: (escort r1 p1 living_room kitchen)  [20.000]\n"
+            "45.004: (return_home r1 kitchen home)  [15.000]\n");
+  for (const char* p : {"approach_return_home", "escort_kitchen", "follow"}) {
+    r = plan(load_files(dom, domains(std::string("problems/") + p + ".pddl")), SearchMode::Optimal);
+    EXPECT_EQ(r.status, SearchStatus::Solved) << p;
+  }
+  EXPECT_EQ(r.plan.steps.back().action, "follow");
+  EXPECT_EQ(r.plan.steps.size(), 4u);
+}
+
+TEST(PddlPlanner, DeterministicPlans) {
+  const auto l = load_text(data("gripper.pddl"), testing::gripper_problem(7));
+  EXPECT_EQ(names(plan(l)), names(plan(l)));
+}
+
+TEST(PddlExecutorApi, PhasesStatesAndReplanning) {
+  const auto l = load_files(domains("social_nav.pddl"), domains("problems/approach_escort_return.pddl"));
+  const GroundResult g = ground(l.domain, l.problem);
+  ASSERT_TRUE(g.task);
+  const Task& t = *g.task;
+  const auto esc = t.find_actions("escort", {"r1", "p1", "living_room", "kitchen"});
+  ASSERT_EQ(esc.size(), 1u);
+  const GroundAction& a = t.actions()[esc[0]];
+  EXPECT_DOUBLE_EQ(a.duration_s, 20.0);
+  std::vector<std::string> start_pos, end_add, start_del;
+  for (FactId f : a.at_start.pos) start_pos.push_back(t.fact_name(f));
+  for (FactId f : a.end_effect.add) end_add.push_back(t.fact_name(f));
+  for (FactId f : a.start_effect.del) start_del.push_back(t.fact_name(f));
+  std::sort(start_pos.begin(), start_pos.end());
+  // (destination kitchen) is static and folded away.
+  EXPECT_EQ(start_pos, (std::vector<std::string>{"(approached p1)", "(person_at p1 living_room)", "(robot_at r1 living_room)"}));
+  EXPECT_NE(std::find(end_add.begin(), end_add.end(), "(accompanied p1)"), end_add.end());
+  EXPECT_NE(std::find(start_del.begin(), start_del.end(), "(robot_at r1 living_room)"), start_del.end());
+
+  // The executor edits a state: the robot got to the hall on its own.
+  State s = t.initial_state();
+  EXPECT_TRUE(t.set_fact(s, "robot_at", {"r1", "home"}, false));
+  EXPECT_TRUE(t.set_fact(s, "robot_at", {"r1", "hall"}, true));
+  EXPECT_FALSE(t.set_fact(s, "robot_at", {"r1", "garage"}, true));
+  EXPECT_FALSE(holds(a.at_start, s));
+  SearchResult r = search(t, s, t.goal());
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(t.action_name(r.plan[0]), "(move r1 hall living_room)");
+  EXPECT_EQ(r.plan.size(), 4u);
+  // Apply the first step by phases.
+  const GroundAction& m = t.actions()[r.plan[0]];
+  EXPECT_TRUE(holds(m.at_start, s));
+  apply(m.start_effect, s);
+  EXPECT_TRUE(holds(m.at_end, s));
+  apply(m.end_effect, s);
+  EXPECT_TRUE(s.holds(*t.find_fact("robot_at", {"r1", "living_room"})));
+
+  // New goal.
+  std::vector<TypedVar> vars;
+  const Formula f = parse_goal(*l.domain, *l.problem, "(and (followed p1) (robot_at r1 home))", vars);
+  const Goal goal = t.ground_goal(f, vars);
+  r = search(t, s, goal, {SearchMode::Optimal, 0.0, 1000000});
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  const Plan p = schedule(t, r.plan);
+  EXPECT_EQ(format_classical(p), "(approach r1 p1 living_room)\n(follow r1 p1 living_room)\n(return_home r1 living_room home)\n");
+  EXPECT_EQ(simulate(t, s, goal, r.plan), "");
+  EXPECT_NE(simulate(t, t.initial_state(), goal, r.plan), "");
+}
+
+}  // namespace
+}  // namespace proxnav::pddl

@@ -1,0 +1,237 @@
+// Reader tests: the reference domain, case and comments, and every error class with its location.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pddl_test_util.hpp"
+
+namespace proxnav::pddl {
+namespace {
+using testing::data;
+using testing::domains;
+
+struct Caught {
+  bool thrown = false;
+  bool unsupported = false;
+  int line = 0, column = 0;
+  std::string message, what, feature;
+};
+
+Caught domain_error(const std::string& text) {
+  Caught c;
+  try {
+    parse_domain(text, "d.pddl");
+  } catch (const UnsupportedFeature& e) {
+    c = {true, true, e.line(), e.column(), e.message(), e.what(), e.feature()};
+  } catch (const LoadError& e) {
+    c = {true, false, e.line(), e.column(), e.message(), e.what(), {}};
+  }
+  return c;
+}
+
+Caught problem_error(const Domain& d, const std::string& text) {
+  Caught c;
+  try {
+    parse_problem(d, text, "p.pddl");
+  } catch (const UnsupportedFeature& e) {
+    c = {true, true, e.line(), e.column(), e.message(), e.what(), e.feature()};
+  } catch (const LoadError& e) {
+    c = {true, false, e.line(), e.column(), e.message(), e.what(), {}};
+  }
+  return c;
+}
+
+TEST(PddlSexpr, PositionsCaseAndComments) {
+  const auto v = parse_sexprs("; header\n(Define (DOMAIN x) ; tail\n  (:Types A))", "f");
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].line, 2);
+  EXPECT_EQ(v[0].column, 1);
+  EXPECT_EQ(v[0].items[0].atom, "define");
+  EXPECT_EQ(v[0].items[2].items[1].atom, "a");
+  EXPECT_EQ(v[0].items[2].items[1].line, 3);
+  EXPECT_EQ(v[0].items[2].items[1].column, 11);
+}
+
+TEST(PddlSexpr, UnbalancedAndDeepInput) {
+  try {
+    parse_sexprs("(define (domain d)\n  (:predicates (p))", "t.pddl");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.column(), 20);
+    EXPECT_NE(e.message().find("expected ')' to close the '(' opened at line 1, column 1"), std::string::npos);
+  }
+  try {
+    parse_sexprs("(define (domain d)))", "t.pddl");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.pddl:1:20: unexpected ')' (no list is open)");
+  }
+  try {
+    parse_sexprs(std::string(100000, '('), "t.pddl");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.pddl:1:201: nesting deeper than 200 levels");
+  }
+  ParseLimits small;
+  small.max_bytes = 10;
+  EXPECT_THROW(parse_sexprs("(define (domain d))", "t", small), LoadError);
+}
+
+TEST(PddlReader, ReferenceDomainLoads) {
+  const Domain d = read_domain_file(domains("reference/social_navigation.pddl"));
+  EXPECT_EQ(d.name, "social_navigation");
+  EXPECT_EQ(d.requirements.size(), 5u);
+  EXPECT_EQ(d.type_names.size(), 4u);  // object robot waypoint agent_id
+  EXPECT_EQ(d.predicates.size(), 5u);
+  ASSERT_EQ(d.actions.size(), 4u);
+  const Action& escort = d.actions[d.action_index.at("escort")];
+  EXPECT_TRUE(escort.durative);
+  EXPECT_DOUBLE_EQ(escort.duration_s, 5.0);
+  EXPECT_EQ(escort.at_start.kind, FormulaKind::True);
+  ASSERT_EQ(escort.end_effect.children.size(), 1u);
+  const Action& move = d.actions[d.action_index.at("move")];
+  EXPECT_EQ(move.num_parameters, 3);
+  EXPECT_EQ(move.at_start.children.size(), 2u);
+  EXPECT_EQ(move.start_effect.children.size(), 1u);
+  EXPECT_FALSE(move.start_effect.children[0].positive);
+}
+
+TEST(PddlReader, TypeHierarchyAndEither) {
+  const Domain d = read_domain_file(data("typed.pddl"));
+  const int puppy = d.type_index.at("puppy"), dog = d.type_index.at("dog"), animal = d.type_index.at("animal");
+  EXPECT_TRUE(d.is_subtype(puppy, animal));
+  EXPECT_TRUE(d.is_subtype(puppy, 0));
+  EXPECT_FALSE(d.is_subtype(animal, dog));
+  const Action& feed = d.actions[d.action_index.at("feed")];
+  EXPECT_EQ(feed.variables[0].types.size(), 2u);  // (either dog robot)
+  EXPECT_TRUE(d.functions.empty());
+}
+
+TEST(PddlReader, ErrorsCarryLocations) {
+  Caught c = domain_error("(define (domain d)\n(:types a)\n(:predicates (p ?x - b)))");
+  EXPECT_EQ(c.line, 3);
+  EXPECT_EQ(c.column, 22);
+  EXPECT_EQ(c.message, "unknown type 'b'");
+
+  c = domain_error("(define (domain d)\n(:predicates (p))\n(:action a :parameters () :precondition (q) :effect (p)))");
+  EXPECT_EQ(c.what, "d.pddl:3:41: unknown predicate 'q'");
+
+  c = domain_error("(define (domain d)\n(:predicates (p ?x))\n(:action a :parameters (?y) :precondition (p ?y ?y) :effect (p ?y)))");
+  EXPECT_EQ(c.line, 3);
+  EXPECT_EQ(c.column, 43);
+  EXPECT_EQ(c.message, "predicate 'p' takes 1 argument, got 2");
+
+  c = domain_error("(define (domain d)\n(:predicates (p ?x))\n(:action a :parameters (?y) :precondition (p ?z) :effect (p ?y)))");
+  EXPECT_EQ(c.what, "d.pddl:3:46: unknown variable '?z'");
+
+  c = domain_error("(define (domain d)\n(:predicates (p))\n(:action a :parameters () :effect (p))\n(:action a :parameters () :effect (p)))");
+  EXPECT_EQ(c.line, 4);
+  EXPECT_EQ(c.message, "action 'a' declared twice");
+
+  c = domain_error("(define (problem d))");
+  EXPECT_EQ(c.what, "d.pddl:1:9: expected a domain file, found (problem ...)");
+
+  c = domain_error("");
+  EXPECT_EQ(c.what, "d.pddl:1:1: expected (define (domain NAME) ...), found end of file");
+
+  c = domain_error("(define (domain d) (:requirements :strips :teleport))");
+  EXPECT_EQ(c.what, "d.pddl:1:43: unknown requirement ':teleport'");
+
+  c = domain_error("(define (domain d) (:predicates (p)) (:action a :parameters () :effect (p) :cost 3))");
+  EXPECT_EQ(c.line, 1);
+  EXPECT_EQ(c.column, 76);
+  EXPECT_EQ(c.message, "expected :parameters, :precondition or :effect, found ':cost'");
+}
+
+TEST(PddlReader, UnsupportedFeaturesAreNamed) {
+  Caught c = domain_error("(define (domain d) (:requirements :adl)\n (:predicates (p) (q))\n"
+                          " (:action a :parameters () :effect (when (p) (q))))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.feature, "conditional effect 'when'");
+  EXPECT_EQ(c.what, "d.pddl:3:36: unsupported feature: conditional effect 'when'");
+
+  c = domain_error("(define (domain d) (:predicates (p)) (:functions (fuel))\n"
+                   "(:action a :parameters () :precondition (> (fuel) 1) :effect (p)))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.line, 2);
+  EXPECT_EQ(c.column, 41);
+  EXPECT_EQ(c.feature, "numeric comparison '>'");
+
+  c = domain_error("(define (domain d) (:predicates (p)) (:functions (fuel))\n"
+                   "(:action a :parameters () :effect (and (p) (increase (fuel) 1))))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.feature, "numeric effect 'increase'");
+  EXPECT_EQ(c.column, 44);
+
+  c = domain_error("(define (domain d) (:predicates (p))\n(:derived (p) (p)))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:2:1: unsupported feature: derived predicates");
+
+  c = domain_error("(define (domain d) (:requirements :durative-actions) (:predicates (p))\n"
+                   "(:durative-action a :parameters () :duration (<= ?duration 4) :condition () :effect ()))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.feature, "duration inequalities");
+}
+
+TEST(PddlReader, ProblemErrors) {
+  const Domain d = read_domain_file(domains("reference/social_navigation.pddl"));
+  Caught c = problem_error(d, "(define (problem p) (:domain social_navigation)\n(:objects r - robot)\n(:init (robot_at r kitchen))\n(:goal (and)))");
+  EXPECT_EQ(c.what, "p.pddl:3:20: unknown object 'kitchen'");
+
+  c = problem_error(d, "(define (problem p) (:domain social_navigation)\n(:objects r - robot w - waypoint)\n(:init (robot_at w r))\n(:goal (and)))");
+  EXPECT_EQ(c.line, 3);
+  EXPECT_EQ(c.column, 18);
+  EXPECT_EQ(c.message, "object 'w' of type waypoint does not fit argument 1 of 'robot_at' (type robot)");
+
+  c = problem_error(d, "(define (problem p) (:domain other) (:goal (and)))");
+  EXPECT_EQ(c.column, 30);
+  EXPECT_EQ(c.message, "problem is for domain 'other' but the domain file defines 'social_navigation'");
+
+  c = problem_error(d, "(define (problem p) (:domain social_navigation)\n(:objects r - robott) (:goal (and)))");
+  EXPECT_EQ(c.what, "p.pddl:2:15: unknown type 'robott'");
+
+  c = problem_error(d, "(define (problem p) (:domain social_navigation) (:objects i - agent_id)\n(:goal (approached i i)))");
+  EXPECT_EQ(c.what, "p.pddl:2:8: predicate 'approached' takes 1 argument, got 2");
+
+  c = problem_error(d, "(define (problem p) (:domain social_navigation) (:init (at 3 (approached x))) (:goal (and)))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.feature, "timed initial literals");
+
+  c = problem_error(d, "(define (problem p) (:domain social_navigation) (:goal (and)) (:metric maximize (total-cost)))");
+  EXPECT_TRUE(c.unsupported);
+
+  c = problem_error(d, "(define (problem p) (:domain social_navigation) (:objects i - agent_id)");
+  EXPECT_TRUE(c.thrown);
+  EXPECT_EQ(c.line, 1);
+  EXPECT_NE(c.message.find("unexpected end of file"), std::string::npos);
+}
+
+TEST(PddlReader, TruncatedAndMutatedFilesNeverCrash) {
+  const std::string text = read_text_file(domains("reference/social_navigation.pddl"), 1 << 20);
+  std::mt19937_64 rng(42);
+  int errors = 0, ok = 0;
+  for (std::size_t cut = 0; cut <= text.rfind(')'); cut += 7) {
+    try {
+      parse_domain(text.substr(0, cut), "cut.pddl");
+      ++ok;
+    } catch (const LoadError&) {
+      ++errors;
+    }
+  }
+  EXPECT_EQ(ok, 0);  // every strict prefix is incomplete
+  const std::string chars = "()?-: ;abz\n\t=0";
+  for (int k = 0; k < 400; ++k) {
+    std::string m = text;
+    for (int j = 0; j < 3; ++j) m[rng() % m.size()] = chars[rng() % chars.size()];
+    try {
+      const Domain d = parse_domain(m, "m.pddl");
+      (void)d;
+    } catch (const LoadError&) {
+    }
+  }
+  EXPECT_GT(errors, 0);
+}
+
+}  // namespace
+}  // namespace proxnav::pddl
