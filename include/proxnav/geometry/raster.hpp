@@ -66,9 +66,11 @@ bool for_each_cell_on_line(const CellT& a, const CellT& b, Visitor&& visit) {
   return for_each_cell_on_line(a.x, a.y, b.x, b.y, std::forward<Visitor>(visit));
 }
 
-/// Visits (once each) the grid cells of a wall segment of full width `thickness_m`: every cell whose
-/// centre lies within thickness/2 of the segment, plus the Bresenham cells from end to end so a
-/// wall thinner than a cell is never broken. Only cells on the grid are visited.
+/// Visits (once each) the grid cells of a wall segment of full width `thickness_m` with flat ends
+/// (a rectangle): every cell whose centre lies within thickness/2 of the segment's line and
+/// projects onto the segment. A wall thinner than a cell also gets its Bresenham cells from end to
+/// end, so it is never broken. Only cells on the grid are visited. Wall corners: extend one wall
+/// by thickness/2 past the corner.
 /// `visit(int x, int y)` returns void.
 template <class Visitor>
 void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness_m, Visitor&& visit);
@@ -110,17 +112,25 @@ void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness
                                       g.origin_x, g.resolution, g.size_x);
   const CellRange ry = cells_spanning(std::min(s.a.y(), s.b.y()) - h, std::max(s.a.y(), s.b.y()) + h,
                                       g.origin_y, g.resolution, g.size_y);
-  const double h2 = h * h + 1e-12;
-  // Cells already visited by the capsule test, so the Bresenham pass visits each cell once.
-  auto in_capsule = [&](int x, int y) { return segment_distance_sq(g.centre(x, y), s) <= h2; };
+  const Vec2 d = s.b - s.a;
+  const double len = d.norm();
+  const Vec2 u = len > 0.0 ? Vec2(d / len) : Vec2(1.0, 0.0);
+  constexpr double kEps = 1e-9;
+  auto in_rect = [&](int x, int y) {
+    const Vec2 p = g.centre(x, y) - s.a;
+    const double along = p.dot(u);
+    const double across = std::abs(u.x() * p.y() - u.y() * p.x());
+    return along >= -kEps && along <= len + kEps && across <= h + kEps;
+  };
   for (int y = ry.lo; y <= ry.hi; ++y) {
     for (int x = rx.lo; x <= rx.hi; ++x) {
-      if (in_capsule(x, y)) visit(x, y);
+      if (in_rect(x, y)) visit(x, y);
     }
   }
+  if (thickness_m >= g.resolution) return;
   const CellIndex a = cell_of(g, s.a), b = cell_of(g, s.b);
   for_each_cell_on_line(a.x, a.y, b.x, b.y, [&](int x, int y) {
-    if (g.contains(x, y) && !in_capsule(x, y)) visit(x, y);
+    if (g.contains(x, y) && !in_rect(x, y)) visit(x, y);
   });
 }
 

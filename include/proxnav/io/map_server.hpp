@@ -1,0 +1,71 @@
+// Nav2 map_server maps: YAML metadata + PGM/PNG image, loaded into and saved from a Costmap2D.
+// Used by the static layer (scenario maps), `proxnav map-info` and `proxnav map-from-walls`.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "proxnav/costmap/costmap_2d.hpp"
+
+namespace proxnav::io {
+
+/// How image pixels become costs (Nav2 `mode`).
+enum class MapMode { kTrinary, kScale, kRaw };
+
+std::string to_string(MapMode m);
+
+/// The YAML's content (Nav2 keys). The image path is resolved against the YAML's directory.
+struct MapMetadata {
+  std::filesystem::path image;    ///< resolved path of the PGM/PNG
+  double resolution = 0.05;       ///< [m/cell]
+  double origin_x = 0.0;          ///< [m] world position of the lower-left corner
+  double origin_y = 0.0;          ///< [m]
+  double origin_yaw = 0.0;        ///< [rad] kept for completeness; like Nav2, not applied
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  MapMode mode = MapMode::kTrinary;
+};
+
+struct LoadedMap {
+  costmap::Costmap2D map;
+  MapMetadata meta;
+};
+
+/// Size limits checked before any allocation.
+inline constexpr int kMaxMapSide = 20000;             ///< [cells]
+inline constexpr long long kMaxMapCells = 100000000;  ///< [cells]
+
+/// Loads a map_server YAML and its image. First image row = top of the map.
+///   p = (255 - v) / 255 (p = v / 255 if negate); alpha < 255 in scale mode -> 255 (unknown)
+///   trinary: p > occupied_thresh -> 254, p < free_thresh -> 0, else 255
+///   scale:   as trinary at both ends, else q = rint(100 (p - free) / (occ - free)) and
+///            cost = (uint8)(254 q / 100) (q = 100 -> 254), the Nav2 map_io + StaticLayer chain
+///   raw:     cost = v (negate ignored, as Nav2)
+/// Throws LoadError (file:line:col of the YAML node, or the image and the header position).
+LoadedMap load_map_server_file(const std::filesystem::path& yaml);
+/// Same, only the grid.
+costmap::Costmap2D load_map_server(const std::filesystem::path& yaml);
+
+/// Cost of one pixel value `v` (0..255, `alpha` 0..255) under a mode and thresholds.
+std::uint8_t pixel_to_cost(std::uint8_t v, std::uint8_t alpha, const MapMetadata& meta);
+
+struct SaveOptions {
+  MapMode mode = MapMode::kTrinary;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  double origin_yaw = 0.0;  ///< [rad] written into the YAML
+};
+
+/// Writes `<yaml>` and its image beside it (same stem; .pgm P5 for trinary and raw, .png grey +
+/// alpha for scale, since PGM cannot hold unknown cells), both atomically.
+/// Pixels are chosen so that loading the result gives back the same grid wherever the mode can
+/// express the cost: trinary writes 254 -> 0 (black), 0 -> 254 (white), 255 -> 205 (grey), and
+/// 253 -> black, 1..252 -> white; scale writes the pixel that loads back to the nearest cost; raw
+/// writes the cost as the pixel. Throws std::runtime_error on I/O failure, std::invalid_argument
+/// on bad thresholds.
+void save_map_server(const costmap::Costmap2D& map, const std::filesystem::path& yaml,
+                     const SaveOptions& options = {});
+
+}  // namespace proxnav::io

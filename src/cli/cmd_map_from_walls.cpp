@@ -1,0 +1,37 @@
+// `proxnav map-from-walls WALLS.yaml --out MAP.yaml [--mode trinary|scale|raw]`: rasterises a
+// wall-segment file and saves it in Nav2 map_server format.
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "proxnav/io/map_server.hpp"
+#include "proxnav/io/walls_yaml.hpp"
+
+namespace proxnav::cli {
+namespace {
+struct MapFromWallsOptions {
+  std::string walls;
+  std::string out;
+  std::string mode = "trinary";
+};
+
+void register_map_from_walls(CLI::App& app, Context& ctx) {
+  auto* sub = app.add_subcommand("map-from-walls", "Rasterise a walls file into a map_server YAML + image");
+  auto o = std::make_shared<MapFromWallsOptions>();
+  sub->add_option("walls", o->walls, "walls YAML file")->required();
+  sub->add_option("--out", o->out, "output map YAML (the image is written beside it)")->required();
+  sub->add_option("--mode", o->mode, "trinary|scale|raw")
+      ->check(CLI::IsMember({"trinary", "scale", "raw"}))
+      ->capture_default_str();
+  sub->callback([&ctx, o] {
+    const io::WallsFile w = io::load_walls(o->walls);
+    const costmap::Costmap2D map = io::rasterise_walls(w);
+    io::SaveOptions so;
+    so.mode = o->mode == "scale" ? io::MapMode::kScale : o->mode == "raw" ? io::MapMode::kRaw : io::MapMode::kTrinary;
+    io::save_map_server(map, o->out, so);
+    std::cout << "wrote " << o->out << " (" << map.size_x() << "x" << map.size_y() << " cells)\n";
+    ctx.exit_code = kExitOk;
+  });
+}
+const RegisterCommand kReg(&register_map_from_walls);
+}  // namespace
+}  // namespace proxnav::cli

@@ -1,0 +1,505 @@
+#include "proxnav/io/map_server.hpp"
+
+#include <png.h>
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "proxnav/common/atomic_file.hpp"
+#include "proxnav/common/load_error.hpp"
+
+namespace proxnav::io {
+
+namespace fs = std::filesystem;
+
+std::string to_string(MapMode m) {
+  switch (m) {
+    case MapMode::kTrinary: return "trinary";
+    case MapMode::kScale: return "scale";
+    case MapMode::kRaw: return "raw";
+  }
+  return "trinary";
+}
+
+namespace {
+
+/// 8-bit grey image, row 0 = top. alpha empty when the image has none.
+struct GreyImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> value;
+  std::vector<std::uint8_t> alpha;
+};
+
+constexpr std::uintmax_t kMaxImageFileBytes = 1ull << 30;
+
+std::string read_file_bytes(const fs::path& p, const std::string& shown) {
+  std::error_code ec;
+  const auto size = fs::file_size(p, ec);
+  if (ec) throw LoadError(shown, 0, 0, "cannot read image file");
+  if (size > kMaxImageFileBytes) throw LoadError(shown, 0, 0, "image file larger than 1 GiB");
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw LoadError(shown, 0, 0, "cannot open image file");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) throw LoadError(shown, 0, 0, "cannot read image file");
+  return bytes;
+}
+
+void check_size(const std::string& shown, long long w, long long h, int line = 0, int col = 0) {
+  if (w < 1 || h < 1) throw LoadError(shown, line, col, "image has no pixels (width and height must be >= 1)");
+  if (w > kMaxMapSide || h > kMaxMapSide || w * h > kMaxMapCells) {
+    throw LoadError(shown, line, col,
+                    "image " + std::to_string(w) + "x" + std::to_string(h) +
+                        " exceeds the size limit (" + std::to_string(kMaxMapSide) + " per side, " +
+                        std::to_string(kMaxMapCells) + " cells)");
+  }
+}
+
+/// Tokenizer over a PGM header or P2 body, tracking line:column (1-based) and byte offset.
+class PgmReader {
+ public:
+  PgmReader(const std::string& bytes, std::string shown) : b_(bytes), shown_(std::move(shown)) {}
+
+  /// Skips whitespace and comments; returns false at end of file.
+  bool skip_space() {
+    while (pos_ < b_.size()) {
+      const char c = b_[pos_];
+      if (c == '#') {
+        while (pos_ < b_.size() && b_[pos_] != '\n') advance();
+      } else if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f') {
+        advance();
+      } else {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Reads a decimal integer in [lo, hi]; `what` names it in errors.
+  long long integer(const char* what, long long lo, long long hi) {
+    if (!skip_space()) {
+      throw LoadError(shown_, line_, col_,
+                      std::string("unexpected end of file at byte ") + std::to_string(pos_) +
+                          ": expected " + what);
+    }
+    const int l = line_, c = col_;
+    const std::size_t start = pos_;
+    long long v = 0;
+    bool overflow = false;
+    while (pos_ < b_.size() && b_[pos_] >= '0' && b_[pos_] <= '9') {
+      v = v * 10 + (b_[pos_] - '0');
+      if (v > 1000000000000LL) overflow = true, v = 1000000000000LL;
+      advance();
+    }
+    if (pos_ == start) {
+      throw LoadError(shown_, l, c,
+                      std::string("expected ") + what + " (a non-negative integer) at byte " +
+                          std::to_string(start) + ", found '" + printable(b_[start]) + "'");
+    }
+    if (overflow || v < lo || v > hi) {
+      throw LoadError(shown_, l, c,
+                      std::string(what) + " out of range: expected " + std::to_string(lo) + ".." +
+                          std::to_string(hi) + ", found " + b_.substr(start, std::min<std::size_t>(pos_ - start, 20)));
+    }
+    return v;
+  }
+
+  void advance() {
+    if (b_[pos_] == '\n') {
+      ++line_;
+      col_ = 1;
+    } else {
+      ++col_;
+    }
+    ++pos_;
+  }
+  std::size_t pos() const { return pos_; }
+  int line() const { return line_; }
+  int col() const { return col_; }
+
+  static std::string printable(char c) {
+    if (c >= 32 && c < 127) return std::string(1, c);
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));
+    return buf;
+  }
+
+ private:
+  const std::string& b_;
+  std::string shown_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+  int col_ = 1;
+};
+
+GreyImage read_pgm(const std::string& b, const std::string& shown) {
+  PgmReader r(b, shown);
+  const bool binary = b[1] == '5';
+  r.advance();
+  r.advance();
+  if (r.pos() < b.size() && !std::isspace(static_cast<unsigned char>(b[r.pos()])) && b[r.pos()] != '#') {
+    throw LoadError(shown, 1, 3, "expected whitespace after the PGM magic number");
+  }
+  const int wl = 0;
+  (void)wl;
+  const long long w = r.integer("image width", 1, kMaxMapSide);
+  const int hl = r.line(), hc = r.col();
+  const long long h = r.integer("image height", 1, kMaxMapSide);
+  check_size(shown, w, h, hl, hc);
+  const long long maxval = r.integer("maximum grey value", 1, 65535);
+  GreyImage img;
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  const std::size_t n = static_cast<std::size_t>(w * h);
+  auto to8 = [maxval](long long v) -> std::uint8_t {
+    if (maxval == 255) return static_cast<std::uint8_t>(v);
+    return static_cast<std::uint8_t>(std::lround(static_cast<double>(v) * 255.0 / static_cast<double>(maxval)));
+  };
+  if (binary) {
+    // Exactly one whitespace byte separates maxval from the pixel data.
+    if (r.pos() >= b.size() || !std::isspace(static_cast<unsigned char>(b[r.pos()]))) {
+      throw LoadError(shown, r.line(), r.col(),
+                      "expected one whitespace byte after the maximum grey value at byte " +
+                          std::to_string(r.pos()));
+    }
+    const std::size_t data = r.pos() + 1;
+    const std::size_t bpp = maxval < 256 ? 1 : 2;
+    const std::size_t need = n * bpp;
+    const std::size_t have = b.size() - std::min(b.size(), data);
+    if (have < need) {
+      throw LoadError(shown, 0, 0,
+                      "truncated PGM pixel data: expected " + std::to_string(need) +
+                          " bytes from byte offset " + std::to_string(data) + ", found " +
+                          std::to_string(have));
+    }
+    img.value.resize(n);
+    const auto* p = reinterpret_cast<const unsigned char*>(b.data() + data);
+    for (std::size_t i = 0; i < n; ++i) {
+      const long long v = bpp == 1 ? p[i] : (p[2 * i] << 8) | p[2 * i + 1];
+      if (v > maxval) {
+        throw LoadError(shown, 0, 0,
+                        "pixel value " + std::to_string(v) + " above the maximum " +
+                            std::to_string(maxval) + " at byte offset " + std::to_string(data + i * bpp));
+      }
+      img.value[i] = to8(v);
+    }
+  } else {
+    img.value.resize(n);
+    for (std::size_t i = 0; i < n; ++i) img.value[i] = to8(r.integer("pixel value", 0, maxval));
+  }
+  return img;
+}
+
+GreyImage read_png(const fs::path& path, const std::string& shown) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+    throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + image.message);
+  }
+  const long long w = image.width, h = image.height;
+  try {
+    check_size(shown, w, h);
+  } catch (...) {
+    png_image_free(&image);
+    throw;
+  }
+  const bool has_alpha = (image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  image.format = PNG_FORMAT_RGBA;
+  std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {
+    const std::string msg = image.message;
+    png_image_free(&image);
+    throw LoadError(shown, 0, 0, "invalid PNG: " + msg);
+  }
+  GreyImage img;
+  img.width = static_cast<int>(w);
+  img.height = static_cast<int>(h);
+  const std::size_t n = static_cast<std::size_t>(w * h);
+  img.value.resize(n);
+  if (has_alpha) img.alpha.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* px = &rgba[4 * i];
+    // Mean of the colour channels, as Nav2's map_io does for colour images.
+    img.value[i] = static_cast<std::uint8_t>((px[0] + px[1] + px[2] + 1) / 3);
+    if (has_alpha) img.alpha[i] = px[3];
+  }
+  return img;
+}
+
+GreyImage read_image(const fs::path& path, const std::string& shown) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw LoadError(shown, 0, 0, "image file not found");
+  std::array<char, 8> head{};
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw LoadError(shown, 0, 0, "cannot open image file");
+    in.read(head.data(), head.size());
+  }
+  static const unsigned char kPngSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (std::memcmp(head.data(), kPngSig, 8) == 0) return read_png(path, shown);
+  if (head[0] == 'P' && (head[1] == '5' || head[1] == '2')) return read_pgm(read_file_bytes(path, shown), shown);
+  throw LoadError(shown, 1, 1, "unsupported image format: expected a PGM (P5 or P2) or PNG file");
+}
+
+// ---- YAML helpers ----
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+int col_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().column + 1 : 0; }
+
+LoadError error_at(const std::string& file, const YAML::Node& n, const std::string& msg) {
+  return LoadError(file, line_of(n), col_of(n), msg);
+}
+
+double as_number(const std::string& file, const YAML::Node& n, const std::string& key) {
+  if (!n.IsScalar()) throw error_at(file, n, "'" + key + "': expected a number");
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw error_at(file, n, "'" + key + "': expected a number, found '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) throw error_at(file, n, "'" + key + "': expected a finite number");
+  return v;
+}
+
+bool as_flag(const std::string& file, const YAML::Node& n, const std::string& key) {
+  if (n.IsScalar()) {
+    const std::string s = n.Scalar();
+    if (s == "0") return false;
+    if (s == "1") return true;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  throw error_at(file, n, "'" + key + "': expected 0, 1, true or false");
+}
+
+// Shortest decimal text that reads back to the same double.
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::uint8_t pixel_to_cost(std::uint8_t v, std::uint8_t alpha, const MapMetadata& meta) {
+  if (meta.mode == MapMode::kRaw) return v;
+  const double p = meta.negate ? v / 255.0 : (255.0 - v) / 255.0;
+  if (meta.mode == MapMode::kScale && alpha != 255) return costmap::kNoInformation;
+  if (p > meta.occupied_thresh) return costmap::kLethalObstacle;
+  if (p < meta.free_thresh) return costmap::kFreeSpace;
+  if (meta.mode == MapMode::kTrinary) return costmap::kNoInformation;
+  // Nav2 map_io (scale): occupancy in 0..100; Nav2 StaticLayer::interpretValue (lethal threshold
+  // 100, trinary_costmap false): value / 100 * 254, truncated.
+  const double q = std::rint((p - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh) * 100.0);
+  if (q >= 100.0) return costmap::kLethalObstacle;
+  return static_cast<std::uint8_t>(q / 100.0 * costmap::kLethalObstacle);
+}
+
+LoadedMap load_map_server_file(const fs::path& yaml_path) {
+  const std::string file = yaml_path.string();
+  YAML::Node root;
+  try {
+    std::ifstream in(yaml_path, std::ios::binary);
+    if (!in) throw LoadError(file, 0, 0, "cannot open map YAML file");
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw LoadError(file, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw LoadError(file, 0, 0, std::string("invalid YAML: ") + e.what());
+  }
+  if (!root.IsMap()) throw error_at(file, root, "expected a mapping with keys image, resolution, origin, ...");
+
+  MapMetadata meta;
+  YAML::Node image_node;
+  bool have_res = false, have_origin = false;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+    const YAML::Node& v = kv.second;
+    if (key == "image") {
+      if (!v.IsScalar() || v.Scalar().empty()) throw error_at(file, v, "'image': expected a file name");
+      image_node = v;
+    } else if (key == "resolution") {
+      meta.resolution = as_number(file, v, key);
+      if (meta.resolution <= 0.0) throw error_at(file, v, "'resolution': expected a number > 0 [m/cell]");
+      have_res = true;
+    } else if (key == "origin") {
+      if (!v.IsSequence() || v.size() != 3) {
+        throw error_at(file, v, "'origin': expected a list of 3 numbers [x, y, yaw]");
+      }
+      meta.origin_x = as_number(file, v[0], "origin[0]");
+      meta.origin_y = as_number(file, v[1], "origin[1]");
+      meta.origin_yaw = as_number(file, v[2], "origin[2]");
+      have_origin = true;
+    } else if (key == "negate") {
+      meta.negate = as_flag(file, v, key);
+    } else if (key == "occupied_thresh" || key == "free_thresh") {
+      const double t = as_number(file, v, key);
+      if (t < 0.0 || t > 1.0) throw error_at(file, v, "'" + key + "': expected a number in [0, 1]");
+      (key == "occupied_thresh" ? meta.occupied_thresh : meta.free_thresh) = t;
+    } else if (key == "mode") {
+      const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+      if (s == "trinary") meta.mode = MapMode::kTrinary;
+      else if (s == "scale") meta.mode = MapMode::kScale;
+      else if (s == "raw") meta.mode = MapMode::kRaw;
+      else throw error_at(file, v, "'mode': expected trinary, scale or raw, found '" + s + "'");
+    } else {
+      throw error_at(file, kv.first,
+                     "unknown key '" + key +
+                         "' (expected image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
+    }
+  }
+  if (!image_node) throw LoadError::at_key(file, "image", "missing required key (the PGM/PNG file name)");
+  if (!have_res) throw LoadError::at_key(file, "resolution", "missing required key [m/cell]");
+  if (!have_origin) throw LoadError::at_key(file, "origin", "missing required key [x, y, yaw]");
+  if (meta.free_thresh > meta.occupied_thresh ||
+      (meta.mode == MapMode::kScale && meta.free_thresh == meta.occupied_thresh)) {
+    throw LoadError::at_key(file, "free_thresh", "expected free_thresh < occupied_thresh");
+  }
+
+  fs::path image = image_node.Scalar();
+  if (image.is_relative()) image = yaml_path.parent_path() / image;
+  meta.image = image;
+  std::error_code ec;
+  if (!fs::is_regular_file(image, ec)) {
+    throw error_at(file, image_node, "'image': file '" + image.string() + "' not found");
+  }
+  const GreyImage img = read_image(image, image.string());
+
+  LoadedMap out;
+  out.meta = meta;
+  out.map = costmap::Costmap2D(img.width, img.height, meta.resolution, meta.origin_x, meta.origin_y,
+                               costmap::kFreeSpace);
+  std::array<std::uint8_t, 256 * 2> lut{};  // [alpha opaque?][value]
+  for (int v = 0; v < 256; ++v) {
+    lut[v] = pixel_to_cost(static_cast<std::uint8_t>(v), 0, meta);
+    lut[256 + v] = pixel_to_cost(static_cast<std::uint8_t>(v), 255, meta);
+  }
+  auto& data = out.map.data();
+  for (int row = 0; row < img.height; ++row) {
+    const int my = img.height - 1 - row;  // first image row = top of the map
+    for (int x = 0; x < img.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(row) * img.width + x;
+      const bool opaque = img.alpha.empty() || img.alpha[i] == 255;
+      data[out.map.index(x, my)] = lut[(opaque ? 256 : 0) + img.value[i]];
+    }
+  }
+  return out;
+}
+
+costmap::Costmap2D load_map_server(const fs::path& yaml) { return load_map_server_file(yaml).map; }
+
+void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const SaveOptions& o) {
+  if (!(o.free_thresh >= 0.0 && o.occupied_thresh <= 1.0 && o.free_thresh < o.occupied_thresh)) {
+    throw std::invalid_argument("save_map_server: expected 0 <= free_thresh < occupied_thresh <= 1");
+  }
+  MapMetadata meta;
+  meta.mode = o.mode;
+  meta.occupied_thresh = o.occupied_thresh;
+  meta.free_thresh = o.free_thresh;
+
+  // Pixel for each cost: one that loads back to the same cost when the mode can express it.
+  std::array<std::uint8_t, 256> pixel{};
+  std::array<std::uint8_t, 256> alpha{};
+  alpha.fill(255);
+  std::array<std::uint8_t, 256> loads{};
+  for (int v = 0; v < 256; ++v) loads[v] = pixel_to_cost(static_cast<std::uint8_t>(v), 255, meta);
+  auto search = [&](int c) {
+    int best = 0, best_err = 1 << 30;
+    for (int v = 0; v < 256; ++v) {
+      const int err = std::abs(static_cast<int>(loads[v]) - c);
+      if (err < best_err) best = v, best_err = err;
+    }
+    return static_cast<std::uint8_t>(best);
+  };
+  for (int c = 0; c < 256; ++c) {
+    switch (o.mode) {
+      case MapMode::kRaw:
+        pixel[c] = static_cast<std::uint8_t>(c);
+        break;
+      case MapMode::kTrinary: {
+        // Nav2 map_saver's values: black occupied, white (254) free, grey 205 unknown.
+        const int target = c == costmap::kNoInformation ? costmap::kNoInformation
+                           : c >= costmap::kInscribedInflatedObstacle ? costmap::kLethalObstacle
+                                                                      : costmap::kFreeSpace;
+        const std::uint8_t canonical = target == costmap::kLethalObstacle ? 0 : target == costmap::kFreeSpace ? 254 : 205;
+        pixel[c] = loads[canonical] == target ? canonical : search(target);
+        break;
+      }
+      case MapMode::kScale:
+        if (c == costmap::kNoInformation) {
+          pixel[c] = 205;
+          alpha[c] = 0;
+        } else {
+          pixel[c] = c == costmap::kLethalObstacle ? 0 : c == costmap::kFreeSpace ? 254 : search(c);
+          if (loads[pixel[c]] != c) pixel[c] = search(c);
+        }
+        break;
+    }
+  }
+
+  const int w = map.size_x(), h = map.size_y();
+  std::vector<std::uint8_t> grey(static_cast<std::size_t>(w) * h), alph(grey.size());
+  for (int row = 0; row < h; ++row) {
+    const int my = h - 1 - row;
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t c = map.cost(x, my);
+      grey[static_cast<std::size_t>(row) * w + x] = pixel[c];
+      alph[static_cast<std::size_t>(row) * w + x] = alpha[c];
+    }
+  }
+
+  fs::path image = yaml;
+  image.replace_extension(o.mode == MapMode::kScale ? ".png" : ".pgm");
+  std::string bytes;
+  if (o.mode == MapMode::kScale) {
+    std::vector<std::uint8_t> ga(grey.size() * 2);
+    for (std::size_t i = 0; i < grey.size(); ++i) {
+      ga[2 * i] = grey[i];
+      ga[2 * i + 1] = alph[i];
+    }
+    png_image img;
+    std::memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    img.width = static_cast<png_uint_32>(w);
+    img.height = static_cast<png_uint_32>(h);
+    img.format = PNG_FORMAT_GA;
+    png_alloc_size_t size = 0;
+    if (!png_image_write_to_memory(&img, nullptr, &size, 0, ga.data(), 0, nullptr)) {
+      throw std::runtime_error(std::string("PNG encoding failed: ") + img.message);
+    }
+    bytes.resize(size);
+    if (!png_image_write_to_memory(&img, bytes.data(), &size, 0, ga.data(), 0, nullptr)) {
+      throw std::runtime_error(std::string("PNG encoding failed: ") + img.message);
+    }
+    bytes.resize(size);
+  } else {
+    bytes = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+    bytes.append(reinterpret_cast<const char*>(grey.data()), grey.size());
+  }
+  write_file_atomic(image, bytes);
+
+  std::ostringstream y;
+  y << "image: " << image.filename().string() << "\n"
+    << "mode: " << to_string(o.mode) << "\n"
+    << "resolution: " << num(map.resolution()) << "\n"
+    << "origin: [" << num(map.origin_x()) << ", " << num(map.origin_y()) << ", " << num(o.origin_yaw) << "]\n"
+    << "negate: 0\n"
+    << "occupied_thresh: " << num(o.occupied_thresh) << "\n"
+    << "free_thresh: " << num(o.free_thresh) << "\n";
+  write_file_atomic(yaml, y.str());
+}
+
+}  // namespace proxnav::io

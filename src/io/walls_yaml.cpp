@@ -1,0 +1,136 @@
+#include "proxnav/io/walls_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/geometry/raster.hpp"
+#include "proxnav/io/map_server.hpp"
+
+namespace proxnav::io {
+
+namespace {
+
+LoadError error_at(const std::string& file, const YAML::Node& n, const std::string& msg) {
+  return LoadError(file, n.Mark().line + 1, n.Mark().column + 1, msg);
+}
+
+double number(const std::string& file, const YAML::Node& n, const std::string& what) {
+  if (!n.IsScalar()) throw error_at(file, n, what + ": expected a number");
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw error_at(file, n, what + ": expected a number, found '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) throw error_at(file, n, what + ": expected a finite number");
+  return v;
+}
+
+std::vector<double> numbers(const std::string& file, const YAML::Node& n, std::size_t count,
+                            const std::string& what, const std::string& shape) {
+  if (!n.IsSequence() || n.size() != count) throw error_at(file, n, what + ": expected " + shape);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(number(file, n[i], what));
+  return out;
+}
+
+}  // namespace
+
+WallsFile parse_walls(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw LoadError(file, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw error_at(file, root, "expected a mapping with resolution, origin, size, walls");
+  WallsFile w;
+  bool have_res = false, have_origin = false, have_size = false;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+    const YAML::Node& v = kv.second;
+    if (key == "resolution") {
+      w.resolution = number(file, v, "'resolution'");
+      if (w.resolution <= 0.0) throw error_at(file, v, "'resolution': expected a number > 0 [m/cell]");
+      have_res = true;
+    } else if (key == "origin") {
+      const auto o = numbers(file, v, 2, "'origin'", "[x, y] in metres");
+      w.origin = {o[0], o[1]};
+      have_origin = true;
+    } else if (key == "size") {
+      const auto s = numbers(file, v, 2, "'size'", "[width, height] in metres");
+      if (s[0] <= 0.0 || s[1] <= 0.0) throw error_at(file, v, "'size': expected positive [width, height]");
+      w.size = {s[0], s[1]};
+      have_size = true;
+    } else if (key == "wall_thickness") {
+      w.wall_thickness = number(file, v, "'wall_thickness'");
+      if (w.wall_thickness < 0.0) throw error_at(file, v, "'wall_thickness': expected a number >= 0 [m]");
+    } else if (key == "walls" || key == "boxes") {
+      if (v.IsNull()) continue;
+      if (!v.IsSequence()) throw error_at(file, v, "'" + key + "': expected a list");
+      if (v.size() > kMaxWallElements) throw error_at(file, v, "'" + key + "': more than 100000 entries");
+      for (const auto& e : v) {
+        if (key == "walls") {
+          const auto s = numbers(file, e, 4, "wall", "[x1, y1, x2, y2] in metres");
+          w.walls.push_back({{s[0], s[1]}, {s[2], s[3]}});
+        } else {
+          const auto b = numbers(file, e, 4, "box", "[xmin, ymin, xmax, ymax] in metres");
+          if (b[2] < b[0] || b[3] < b[1]) throw error_at(file, e, "box: expected xmin <= xmax and ymin <= ymax");
+          w.boxes.push_back({{b[0], b[1]}, {b[2], b[3]}});
+        }
+      }
+    } else {
+      throw error_at(file, kv.first,
+                     "unknown key '" + key + "' (expected resolution, origin, size, wall_thickness, walls, boxes)");
+    }
+  }
+  if (!have_res) throw LoadError::at_key(file, "resolution", "missing required key [m/cell]");
+  if (!have_origin) throw LoadError::at_key(file, "origin", "missing required key [x, y]");
+  if (!have_size) throw LoadError::at_key(file, "size", "missing required key [width, height]");
+  const double cx = std::round(w.size.x() / w.resolution), cy = std::round(w.size.y() / w.resolution);
+  if (cx < 1 || cy < 1 || cx > kMaxMapSide || cy > kMaxMapSide || cx * cy > static_cast<double>(kMaxMapCells)) {
+    throw LoadError::at_key(file, "size", "map of " + std::to_string(static_cast<long long>(cx)) + "x" +
+                                              std::to_string(static_cast<long long>(cy)) +
+                                              " cells is outside the limits (1.." + std::to_string(kMaxMapSide) +
+                                              " per side, " + std::to_string(kMaxMapCells) + " cells)");
+  }
+  return w;
+}
+
+WallsFile load_walls(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path.string(), 0, 0, "cannot open walls file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_walls(ss.str(), path.string());
+}
+
+std::vector<geometry::Segment> box_edges(const Box& b) {
+  const geometry::Vec2 p0 = b.min, p1(b.max.x(), b.min.y()), p2 = b.max, p3(b.min.x(), b.max.y());
+  return {{p0, p1}, {p1, p2}, {p2, p3}, {p3, p0}};
+}
+
+std::vector<geometry::Segment> all_segments(const WallsFile& w) {
+  std::vector<geometry::Segment> out = w.walls;
+  for (const Box& b : w.boxes) {
+    for (const auto& e : box_edges(b)) out.push_back(e);
+  }
+  return out;
+}
+
+costmap::Costmap2D rasterise_walls(const WallsFile& w) {
+  const int nx = static_cast<int>(std::lround(w.size.x() / w.resolution));
+  const int ny = static_cast<int>(std::lround(w.size.y() / w.resolution));
+  costmap::Costmap2D map(nx, ny, w.resolution, w.origin.x(), w.origin.y(), costmap::kFreeSpace);
+  const geometry::GridGeometry g{nx, ny, w.resolution, w.origin.x(), w.origin.y()};
+  auto mark = [&](int x, int y) { map.set_cost(x, y, costmap::kLethalObstacle); };
+  for (const auto& s : w.walls) geometry::rasterise_segment(g, s, w.wall_thickness, mark);
+  for (const auto& b : w.boxes) geometry::rasterise_box(g, b.min, b.max, mark);
+  return map;
+}
+
+}  // namespace proxnav::io
