@@ -1,0 +1,94 @@
+// Validator tests: plan-file reader errors, and wrong plans rejected with the failing step and cause.
+#include <gtest/gtest.h>
+
+#include "pddl_test_util.hpp"
+#include "proxnav/pddl/validator.hpp"
+
+namespace proxnav::pddl {
+namespace {
+using testing::domains;
+using testing::load_files;
+
+ValidationResult check(const std::string& plan_text) {
+  const auto l = load_files(domains("social_nav.pddl"), domains("problems/approach_return_home.pddl"));
+  return validate_plan(*l.domain, *l.problem, parse_plan_text(plan_text, "plan.txt"));
+}
+
+TEST(PddlPlanText, ReadsBothFormats) {
+  const auto lines = parse_plan_text(";;;; Solution Found\n\n0.000: (Move r1 home hall)  [10.000]\n(approach r1 p1 hall) ; note\n");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].action, "move");
+  EXPECT_EQ(lines[0].args, (std::vector<std::string>{"r1", "home", "hall"}));
+  EXPECT_DOUBLE_EQ(*lines[0].start_s, 0.0);
+  EXPECT_DOUBLE_EQ(*lines[0].duration_s, 10.0);
+  EXPECT_EQ(lines[0].line, 3);
+  EXPECT_FALSE(lines[1].start_s.has_value());
+  EXPECT_EQ(lines[1].line, 4);
+}
+
+TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
+  auto what = [](const std::string& t) {
+    try {
+      parse_plan_text(t, "plan.txt");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what("(a b)\nmove r1 a b\n"), "plan.txt:2:1: expected '(' or a start time such as '0.000:'");
+  EXPECT_EQ(what("0.0 (a b)"), "plan.txt:1:5: expected ':' after the start time");
+  EXPECT_EQ(what("0.0: (a b"), "plan.txt:1:10: expected ')' to close the action");
+  EXPECT_EQ(what("0.0: (a b) [5"), "plan.txt:1:14: expected ']' after the duration");
+  EXPECT_EQ(what("()"), "plan.txt:1:3: expected an action name after '('");
+}
+
+TEST(PddlValidator, AcceptsCorrectPlans) {
+  const auto r = check(
+      "0.000: (move r1 home hall)  [10.000]\n10.001: (move r1 hall living_room)  [10.000]\n"
+      "20.002: (approach r1 p1 living_room)  [5.000]\n25.003: (return_home r1 living_room home)  [15.000]\n");
+  EXPECT_TRUE(r.valid) << r.reason;
+  EXPECT_DOUBLE_EQ(r.cost, 4.0);
+  // Classical form, same plan.
+  EXPECT_TRUE(check("(move r1 home hall)\n(move r1 hall living_room)\n(approach r1 p1 living_room)\n"
+                    "(return_home r1 living_room home)\n").valid);
+}
+
+TEST(PddlValidator, RejectsWrongPlans) {
+  auto r = check("(move r1 home hall)\n(approach r1 p1 hall)\n");
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.step, 1);
+  EXPECT_EQ(r.line, 2);
+  EXPECT_EQ(r.reason, "step 2 (approach r1 p1 hall): at start: (person_at p1 hall) is false");
+
+  r = check("(move r1 home living_room)\n");
+  EXPECT_EQ(r.reason, "step 1 (move r1 home living_room): at start: (connected home living_room) is false");
+
+  r = check("(move r1 home hall)\n(move r1 hall living_room)\n(approach r1 p1 living_room)\n");
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.step, -1);
+  EXPECT_EQ(r.reason, "goal not reached: (robot_at r1 home) is false");
+
+  r = check("(move r1 home)\n");
+  EXPECT_EQ(r.reason, "step 1 (move r1 home): action 'move' takes 3 arguments, got 2");
+  r = check("(teleport r1 home)\n");
+  EXPECT_EQ(r.reason, "step 1 (teleport r1 home): unknown action 'teleport'");
+  r = check("(move r1 home attic)\n");
+  EXPECT_EQ(r.reason, "step 1 (move r1 home attic): unknown object 'attic'");
+  r = check("(move p1 home hall)\n");
+  EXPECT_EQ(r.reason, "step 1 (move p1 home hall): object 'p1' does not have the type of parameter ?r");
+  r = check("0.000: (move r1 home hall)  [3.000]\n");
+  EXPECT_NE(r.reason.find("duration 3.000000 differs from the domain's 10.000000"), std::string::npos);
+  // Negative at-start condition: return_home while already home.
+  r = check("(return_home r1 home home)\n");
+  EXPECT_EQ(r.reason, "step 1 (return_home r1 home home): at start: (robot_at r1 home) is true, must be false");
+}
+
+TEST(PddlValidator, TimedLinesAreOrderedByStart) {
+  const auto r = check(
+      "10.001: (move r1 hall living_room)  [10.000]\n0.000: (move r1 home hall)  [10.000]\n"
+      "25.003: (return_home r1 living_room home)  [15.000]\n20.002: (approach r1 p1 living_room)  [5.000]\n");
+  EXPECT_TRUE(r.valid) << r.reason;
+}
+
+}  // namespace
+}  // namespace proxnav::pddl
