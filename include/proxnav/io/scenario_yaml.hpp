@@ -1,0 +1,51 @@
+// Scenario loading: a proxnav scenario YAML or a PedSim scenario XML into a WorldSpec plus the
+// map, walls file and costmap configuration it names. The format is documented in the README.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "proxnav/costmap/costmap_2d.hpp"
+#include "proxnav/proxemics/costmap_config.hpp"
+#include "proxnav/simulation/world_spec.hpp"
+
+namespace proxnav::io {
+
+struct Scenario {
+  std::string name;                                  ///< `name:` or the file's stem
+  std::filesystem::path source;                      ///< the file it came from
+  simulation::WorldSpec world;
+  std::optional<std::filesystem::path> map_yaml;     ///< map_server YAML for the static layer
+  std::optional<std::filesystem::path> walls_file;   ///< walls file the segments came from
+  std::optional<proxemics::CostmapConfig> costmap;   ///< `costmap:` section (absent: defaults)
+  /// Things the file asked for that proxnav does not simulate, e.g. "queue info_desk".
+  std::vector<std::string> unsupported;
+};
+
+/// Loads a scenario by extension: ".xml" is PedSim XML (agents spread with `seed`), anything
+/// else scenario YAML. Throws LoadError (file:line:col, key path) on any problem. When the
+/// scenario names a map but no walls, the walls are derived from the map's occupied cells.
+Scenario load_scenario(const std::filesystem::path& path, std::uint64_t seed = 0);
+
+/// Parses scenario YAML text; `file` labels errors, relative paths resolve against base_dir.
+/// map: and walls: files are checked to exist, and a walls file is read; the map itself is read
+/// only by load_scenario (to derive walls when none are given).
+Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
+                             const std::filesystem::path& base_dir);
+
+/// Wall segments from a grid's cells with cost >= threshold: horizontal runs of such cells are
+/// merged, runs with the same columns in consecutive rows merged into boxes, 4 edges per box
+/// (io::box_edges order).
+std::vector<geometry::Segment> segments_from_occupied_cells(const costmap::Costmap2D& map,
+                                                            std::uint8_t threshold = 254);
+
+/// Limits checked before anything is allocated.
+inline constexpr std::size_t kMaxScenarioPeople = 10000;
+inline constexpr std::size_t kMaxScenarioWaypoints = 100000;
+inline constexpr std::size_t kMaxScenarioWalls = 1000000;
+inline constexpr std::size_t kMaxScenarioListItems = 100000;  ///< route, script, polygon lengths
+
+}  // namespace proxnav::io

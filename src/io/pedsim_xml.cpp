@@ -1,0 +1,218 @@
+// PedSim scenario XML import (see pedsim_xml.hpp).
+#include "proxnav/io/pedsim_xml.hpp"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+#include "proxnav/common/load_error.hpp"
+
+namespace proxnav::io {
+
+namespace sim = proxnav::simulation;
+
+namespace {
+
+class XmlReader {
+ public:
+  XmlReader(const std::string& text, std::string file) : text_(text), file_(std::move(file)) {
+    line_starts_.push_back(0);
+    for (std::size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  }
+
+  /// 1-based line and column of a byte offset.
+  std::pair<int, int> locate(std::ptrdiff_t offset) const {
+    if (offset < 0) return {0, 0};
+    const auto off = static_cast<std::size_t>(offset);
+    auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), off);
+    const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());
+    return {static_cast<int>(line), static_cast<int>(off - line_starts_[line - 1] + 1)};
+  }
+  [[noreturn]] void fail_at(std::ptrdiff_t offset, const std::string& msg) const {
+    const auto [l, c] = locate(offset);
+    throw LoadError(file_, l, c, msg);
+  }
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& msg) const {
+    // offset_debug() points at the element's name; report the '<' before it.
+    const std::ptrdiff_t off = n.offset_debug();
+    fail_at(n.type() == pugi::node_element && off > 0 ? off - 1 : off,
+            "<" + std::string(n.name()) + ">: " + msg);
+  }
+  std::string where(const pugi::xml_node& n) const {
+    return "line " + std::to_string(locate(n.offset_debug()).first);
+  }
+
+  double number(const pugi::xml_node& n, const char* attr, std::optional<double> def = {}) const {
+    const pugi::xml_attribute a = n.attribute(attr);
+    if (!a) {
+      if (def) return *def;
+      fail(n, std::string("missing attribute '") + attr + "'");
+    }
+    const std::string s = a.value();
+    double v = 0.0;
+    const char* begin = s.data();
+    const char* end = s.data() + s.size();
+    while (begin < end && std::isspace(static_cast<unsigned char>(*begin))) ++begin;
+    while (end > begin && std::isspace(static_cast<unsigned char>(end[-1]))) --end;
+    if (begin < end && *begin == '+') ++begin;
+    const auto r = std::from_chars(begin, end, v);
+    if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
+      fail(n, std::string("attribute '") + attr + "': expected a finite number, got '" + s + "'");
+    return v;
+  }
+  std::string text(const pugi::xml_node& n, const char* attr) const {
+    const pugi::xml_attribute a = n.attribute(attr);
+    if (!a || std::string(a.value()).empty()) fail(n, std::string("missing attribute '") + attr + "'");
+    return a.value();
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  const std::string& text_;
+  std::string file_;
+  std::vector<std::size_t> line_starts_;
+};
+
+/// Reports attributes other than `known` (they would change the scenario if PedSim used them).
+void report_unknown_attributes(const XmlReader& r, const pugi::xml_node& n,
+                               std::initializer_list<std::string_view> known,
+                               std::vector<std::string>& unsupported) {
+  for (const auto& a : n.attributes()) {
+    if (std::find(known.begin(), known.end(), std::string_view(a.name())) == known.end())
+      unsupported.push_back(std::string(n.name()) + " attribute " + a.name() + " (" + r.where(n) + ")");
+  }
+}
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+}  // namespace
+
+Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std::uint64_t seed) {
+  XmlReader r(text, file);
+  pugi::xml_document doc;
+  const pugi::xml_parse_result res =
+      doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!res) r.fail_at(res.offset, std::string("malformed XML: ") + res.description());
+  const pugi::xml_node root = doc.document_element();
+  if (std::string(root.name()) != "scenario")
+    r.fail(root, "expected the root element <scenario>");
+
+  Scenario s;
+  s.source = file;
+  s.name = std::filesystem::path(file).stem().string();
+  std::map<std::string, sim::Waypoint> waypoints;  // defined so far
+  std::mt19937_64 rng(seed);
+  long total_agents = 0;
+  int person_no = 0;
+  bool robot_seen = false;
+
+  for (const pugi::xml_node& n : root.children()) {
+    if (n.type() != pugi::node_element) continue;
+    const std::string tag = n.name();
+    if (tag == "obstacle") {
+      report_unknown_attributes(r, n, {"x1", "y1", "x2", "y2"}, s.unsupported);
+      if (s.world.walls.size() >= kMaxScenarioWalls) r.fail(n, "too many obstacles");
+      s.world.walls.push_back({{r.number(n, "x1"), r.number(n, "y1")},
+                               {r.number(n, "x2"), r.number(n, "y2")}});
+    } else if (tag == "waypoint") {
+      report_unknown_attributes(r, n, {"id", "x", "y", "r", "b"}, s.unsupported);
+      sim::Waypoint w;
+      w.id = r.text(n, "id");
+      if (waypoints.count(w.id)) r.fail(n, "duplicate waypoint id '" + w.id + "'");
+      if (waypoints.size() >= kMaxScenarioWaypoints) r.fail(n, "too many waypoints");
+      w.x = r.number(n, "x");
+      w.y = r.number(n, "y");
+      w.radius_m = r.number(n, "r", 0.5);
+      if (w.radius_m <= 0.0) r.fail(n, "attribute 'r': expected a number > 0");
+      const double b = r.number(n, "b", 0.0);
+      if (b != 0.0)
+        s.unsupported.push_back("waypoint " + w.id + " behaviour b=" + n.attribute("b").value());
+      waypoints.emplace(w.id, w);
+      s.world.waypoints.push_back(w);
+    } else if (tag == "agent") {
+      report_unknown_attributes(r, n, {"x", "y", "n", "dx", "dy", "type"}, s.unsupported);
+      const double x = r.number(n, "x"), y = r.number(n, "y");
+      const double count = r.number(n, "n", 1.0);
+      if (count < 0.0 || count != std::floor(count)) r.fail(n, "attribute 'n': expected an integer >= 0");
+      const double dx = r.number(n, "dx", 0.0), dy = r.number(n, "dy", 0.0);
+      if (dx < 0.0 || dy < 0.0) r.fail(n, "attributes 'dx', 'dy': expected numbers >= 0");
+      const double type = r.number(n, "type", 0.0);
+      if (type != 0.0 && type != 1.0 && type != 2.0 && type != 3.0)
+        r.fail(n, "attribute 'type': expected 0 (adult), 1 (child), 2 (robot) or 3 (elder)");
+      if (total_agents + static_cast<long>(std::min(count, 1e9)) > kMaxPedsimAgents)
+        r.fail(n, "too many agents (at most " + std::to_string(kMaxPedsimAgents) + ")");
+      total_agents += static_cast<long>(count);
+
+      sim::Route route;
+      route.cycle = true;
+      for (const pugi::xml_node& c : n.children()) {
+        if (c.type() != pugi::node_element) continue;
+        const std::string ctag = c.name();
+        if (ctag == "addwaypoint") {
+          report_unknown_attributes(r, c, {"id"}, s.unsupported);
+          const std::string id = r.text(c, "id");
+          if (!waypoints.count(id))
+            r.fail(c, "waypoint '" + id + "' is not defined before this agent");
+          if (route.waypoints.size() >= kMaxScenarioListItems) r.fail(c, "route too long");
+          route.waypoints.push_back(id);
+        } else {
+          std::string what = ctag;
+          if (c.attribute("id")) what += std::string(" ") + c.attribute("id").value();
+          s.unsupported.push_back("agent " + what + " (" + r.where(c) + ")");
+        }
+      }
+
+      if (type == 2.0) {
+        if (robot_seen || count != 1.0) {
+          s.unsupported.push_back("extra robot agent (" + r.where(n) + "): only the first robot start is used");
+        }
+        if (!robot_seen && count >= 1.0) {
+          s.world.robot.start = {x, y, 0.0};
+          if (!route.waypoints.empty()) {
+            const auto& w = waypoints.at(route.waypoints.front());
+            s.world.robot.start.yaw = std::atan2(w.y - y, w.x - x);
+            s.unsupported.push_back("robot route (" + r.where(n) + "): the robot is driven by the navigator");
+          }
+          s.world.robot.start_given = true;
+          robot_seen = true;
+        }
+        continue;
+      }
+      const sim::PersonType ptype = type == 1.0 ? sim::PersonType::kChild
+                                    : type == 3.0 ? sim::PersonType::kElder
+                                                  : sim::PersonType::kAdult;
+      for (long k = 0; k < static_cast<long>(count); ++k) {
+        sim::PersonSpec p;
+        p.id = "p" + std::to_string(++person_no);
+        p.type = ptype;
+        p.pose.x = x + (uniform01(rng) - 0.5) * dx;
+        p.pose.y = y + (uniform01(rng) - 0.5) * dy;
+        if (!route.waypoints.empty()) {
+          const auto& w = waypoints.at(route.waypoints.front());
+          p.pose.yaw = std::atan2(w.y - p.pose.y, w.x - p.pose.x);
+          p.behaviour.kind = sim::BehaviourKind::kWalking;
+          p.behaviour.route = route;
+        }
+        s.world.people.push_back(std::move(p));
+      }
+    } else {
+      std::string what = tag;
+      if (n.attribute("id")) what += std::string(" ") + n.attribute("id").value();
+      else if (n.attribute("name")) what += std::string(" ") + n.attribute("name").value();
+      else what += " (" + r.where(n) + ")";
+      s.unsupported.push_back(what);
+    }
+  }
+  if (const std::string err = simulation::validate(s.world); !err.empty())
+    throw LoadError(file, 0, 0, "invalid scenario: " + err);
+  return s;
+}
+
+}  // namespace proxnav::io

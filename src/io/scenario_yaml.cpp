@@ -1,0 +1,473 @@
+// Scenario YAML loader (see scenario_yaml.hpp; format in the README).
+#include "proxnav/io/scenario_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/io/costmap_config_yaml.hpp"
+#include "proxnav/io/map_server.hpp"
+#include "proxnav/io/pedsim_xml.hpp"
+#include "proxnav/io/walls_yaml.hpp"
+
+namespace proxnav::io {
+
+namespace fs = std::filesystem;
+using geometry::Segment;
+using geometry::Vec2;
+namespace sim = proxnav::simulation;
+
+std::vector<Segment> segments_from_occupied_cells(const costmap::Costmap2D& map,
+                                                  std::uint8_t threshold) {
+  struct CellBox {
+    int x0, x1, y0, y1;  // cells [x0, x1) x [y0, y1)
+  };
+  std::vector<CellBox> done, open;  // open: boxes ending at the previous row
+  for (int y = 0; y <= map.size_y(); ++y) {
+    std::vector<CellBox> row;
+    if (y < map.size_y()) {
+      for (int x = 0; x < map.size_x();) {
+        if (map.cost(x, y) < threshold) {
+          ++x;
+          continue;
+        }
+        const int x0 = x;
+        while (x < map.size_x() && map.cost(x, y) >= threshold) ++x;
+        row.push_back({x0, x, y, y + 1});
+      }
+    }
+    std::vector<CellBox> next;
+    std::size_t j = 0;  // both lists are sorted by x0
+    for (CellBox& r : row) {
+      while (j < open.size() && open[j].x0 < r.x0) done.push_back(open[j++]);
+      if (j < open.size() && open[j].x0 == r.x0 && open[j].x1 == r.x1) {
+        CellBox b = open[j++];
+        b.y1 = y + 1;
+        next.push_back(b);
+      } else {
+        next.push_back(r);
+      }
+    }
+    while (j < open.size()) done.push_back(open[j++]);
+    open = std::move(next);
+  }
+  std::vector<Segment> out;
+  out.reserve(done.size() * 4);
+  const double res = map.resolution();
+  for (const CellBox& b : done) {
+    const auto e = box_edges(Box{{map.origin_x() + b.x0 * res, map.origin_y() + b.y0 * res},
+                                 {map.origin_x() + b.x1 * res, map.origin_y() + b.y1 * res}});
+    out.insert(out.end(), e.begin(), e.end());
+  }
+  return out;
+}
+
+namespace {
+
+struct Reader {
+  std::string file;
+  fs::path base;
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& msg) const {
+    int line = 0, col = 0;
+    if (n.IsDefined()) {
+      const YAML::Mark m = n.Mark();
+      if (m.line >= 0) line = m.line + 1;
+      if (m.column >= 0) col = m.column + 1;
+    }
+    throw LoadError(file, line, col, (path.empty() ? std::string() : path + ": ") + msg);
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+
+  void map(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsMap()) fail(n, path, "expected a mapping");
+  }
+  /// Every key must be one of `allowed` (typos are errors, never ignored).
+  void only_keys(const YAML::Node& n, const std::string& path,
+                 std::initializer_list<std::string_view> allowed) const {
+    map(n, path);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, join(path, key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+  void sequence(const YAML::Node& n, const std::string& path, std::size_t max_items) const {
+    if (!n.IsSequence()) fail(n, path, "expected a list");
+    if (n.size() > max_items)
+      fail(n, path, "too many items (" + std::to_string(n.size()) + ", at most " +
+                        std::to_string(max_items) + ")");
+  }
+  double number(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, path, "expected a number");
+    double v = 0.0;
+    if (!YAML::convert<double>::decode(n, v)) fail(n, path, "expected a number, got '" + n.Scalar() + "'");
+    if (!std::isfinite(v)) fail(n, path, "expected a finite number");
+    return v;
+  }
+  double positive(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (v <= 0.0) fail(n, path, "expected a number > 0");
+    return v;
+  }
+  double non_negative(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (v < 0.0) fail(n, path, "expected a number >= 0");
+    return v;
+  }
+  long integer(const YAML::Node& n, const std::string& path, long lo, long hi) const {
+    const double v = number(n, path);
+    if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+      fail(n, path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<long>(v);
+  }
+  bool boolean(const YAML::Node& n, const std::string& path) const {
+    bool b = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, path, "expected true or false");
+    return b;
+  }
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, path, "expected a non-empty string");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,
+                              std::size_t hi) const {
+    if (!n.IsSequence() || n.size() < lo || n.size() > hi) {
+      fail(n, path, lo == hi ? "expected a list of " + std::to_string(lo) + " numbers"
+                             : "expected a list of " + std::to_string(lo) + " to " +
+                                   std::to_string(hi) + " numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], index(path, i)));
+    return out;
+  }
+  geometry::Pose2D pose(const YAML::Node& n, const std::string& path) const {
+    const auto v = numbers(n, path, 2, 3);
+    return {v[0], v[1], v.size() > 2 ? geometry::normalize_angle(v[2]) : 0.0};
+  }
+  fs::path existing_file(const YAML::Node& n, const std::string& path) const {
+    const fs::path p = fs::path(text(n, path));
+    const fs::path full = p.is_absolute() ? p : base / p;
+    std::error_code ec;
+    if (!fs::is_regular_file(full, ec)) fail(n, path, "file not found: " + full.string());
+    return full;
+  }
+};
+
+void read_box(const Reader& r, const YAML::Node& n, const std::string& path,
+              std::vector<Segment>& walls) {
+  const auto v = r.numbers(n, path, 4, 4);
+  if (v[2] <= v[0] || v[3] <= v[1]) r.fail(n, path, "expected [xmin, ymin, xmax, ymax] with min < max");
+  const auto e = box_edges(Box{{v[0], v[1]}, {v[2], v[3]}});
+  walls.insert(walls.end(), e.begin(), e.end());
+}
+
+void read_segments(const Reader& r, const YAML::Node& n, const std::string& path,
+                   std::vector<Segment>& walls) {
+  r.sequence(n, path, kMaxScenarioWalls);
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const auto v = r.numbers(n[i], Reader::index(path, i), 4, 4);
+    walls.push_back({{v[0], v[1]}, {v[2], v[3]}});
+  }
+}
+
+void read_boxes(const Reader& r, const YAML::Node& n, const std::string& path,
+                std::vector<Segment>& walls) {
+  r.sequence(n, path, kMaxScenarioWalls / 4);
+  for (std::size_t i = 0; i < n.size(); ++i) read_box(r, n[i], Reader::index(path, i), walls);
+}
+
+void read_walls_file(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  const fs::path p = r.existing_file(n, path);
+  const auto segments = all_segments(load_walls(p));
+  s.world.walls.insert(s.world.walls.end(), segments.begin(), segments.end());
+  s.walls_file = p;
+}
+
+void read_walls(const Reader& r, const YAML::Node& n, Scenario& s) {
+  if (n.IsScalar()) return read_walls_file(r, n, "walls", s);
+  if (n.IsSequence()) return read_segments(r, n, "walls", s.world.walls);
+  r.only_keys(n, "walls", {"file", "segments", "boxes"});
+  if (n["file"]) read_walls_file(r, n["file"], "walls.file", s);
+  if (n["segments"]) read_segments(r, n["segments"], "walls.segments", s.world.walls);
+  if (n["boxes"]) read_boxes(r, n["boxes"], "walls.boxes", s.world.walls);
+}
+
+void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot) {
+  r.only_keys(n, "robot", {"start", "radius", "max_v", "max_reverse", "max_w", "acc_v", "acc_w"});
+  if (n["start"]) {
+    robot.start = r.pose(n["start"], "robot.start");
+    robot.start_given = true;
+  }
+  if (n["radius"]) robot.radius_m = r.positive(n["radius"], "robot.radius");
+  if (n["max_v"]) robot.max_v_mps = r.non_negative(n["max_v"], "robot.max_v");
+  if (n["max_reverse"]) robot.max_reverse_mps = r.non_negative(n["max_reverse"], "robot.max_reverse");
+  if (n["max_w"]) robot.max_w_radps = r.non_negative(n["max_w"], "robot.max_w");
+  if (n["acc_v"]) robot.max_acc_v_mps2 = r.positive(n["acc_v"], "robot.acc_v");
+  if (n["acc_w"]) robot.max_acc_w_radps2 = r.positive(n["acc_w"], "robot.acc_w");
+}
+
+void read_laser(const Reader& r, const YAML::Node& n, sim::LaserSpec& l) {
+  r.only_keys(n, "laser", {"beams", "range_min", "range_max", "angle_min", "fov"});
+  if (n["beams"]) l.beams = static_cast<int>(r.integer(n["beams"], "laser.beams", 1, 100000));
+  if (n["range_min"]) l.range_min_m = r.non_negative(n["range_min"], "laser.range_min");
+  if (n["range_max"]) l.range_max_m = r.positive(n["range_max"], "laser.range_max");
+  if (n["angle_min"]) l.angle_min_rad = r.number(n["angle_min"], "laser.angle_min");
+  if (n["fov"]) l.fov_rad = r.positive(n["fov"], "laser.fov");
+  if (l.range_min_m >= l.range_max_m) r.fail(n, "laser", "range_min must be below range_max");
+  if (l.fov_rad > 2.0 * geometry::kPi + 1e-9) r.fail(n["fov"], "laser.fov", "at most 2 pi");
+}
+
+void read_rates(const Reader& r, const YAML::Node& n, sim::Rates& q) {
+  r.only_keys(n, "rates", {"sim", "costmap", "planner", "controller"});
+  auto rate = [&](const char* key, double& out) {
+    if (!n[key]) return;
+    out = r.positive(n[key], std::string("rates.") + key);
+    if (out > 10000.0) r.fail(n[key], std::string("rates.") + key, "at most 10000 Hz");
+  };
+  rate("sim", q.sim_hz);
+  rate("costmap", q.costmap_hz);
+  rate("planner", q.planner_hz);
+  rate("controller", q.controller_hz);
+}
+
+void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForceParams& p) {
+  r.only_keys(n, "social_force",
+              {"relaxation_time", "speed_mean", "speed_std", "speed_min", "speed_max", "lambda",
+               "gamma", "n", "n_prime", "social_factor", "obstacle_factor", "obstacle_sigma",
+               "desired_factor", "interaction_range", "step"});
+  auto pos = [&](const char* key, double& out) {
+    if (n[key]) out = r.positive(n[key], std::string("social_force.") + key);
+  };
+  auto nonneg = [&](const char* key, double& out) {
+    if (n[key]) out = r.non_negative(n[key], std::string("social_force.") + key);
+  };
+  pos("relaxation_time", p.relaxation_time_s);
+  pos("speed_mean", p.speed_mean_mps);
+  nonneg("speed_std", p.speed_std_mps);
+  pos("speed_min", p.speed_min_mps);
+  pos("speed_max", p.speed_max_mps);
+  nonneg("lambda", p.lambda);
+  pos("gamma", p.gamma);
+  nonneg("n", p.n);
+  nonneg("n_prime", p.n_prime);
+  nonneg("social_factor", p.social_factor);
+  nonneg("obstacle_factor", p.obstacle_factor);
+  pos("obstacle_sigma", p.obstacle_sigma_m);
+  nonneg("desired_factor", p.desired_factor);
+  nonneg("interaction_range", p.interaction_range_m);
+  pos("step", p.step_s);
+  if (p.speed_max_mps < p.speed_min_mps) r.fail(n, "social_force", "speed_max must be >= speed_min");
+}
+
+void read_waypoints(const Reader& r, const YAML::Node& n, std::vector<sim::Waypoint>& out) {
+  r.sequence(n, "waypoints", kMaxScenarioWaypoints);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string path = Reader::index("waypoints", i);
+    const YAML::Node w = n[i];
+    r.only_keys(w, path, {"id", "x", "y", "r"});
+    for (const char* k : {"id", "x", "y"})
+      if (!w[k]) r.fail(w, path, std::string("missing key '") + k + "'");
+    sim::Waypoint wp;
+    wp.id = r.text(w["id"], path + ".id");
+    if (!ids.insert(wp.id).second) r.fail(w["id"], path + ".id", "duplicate waypoint id '" + wp.id + "'");
+    wp.x = r.number(w["x"], path + ".x");
+    wp.y = r.number(w["y"], path + ".y");
+    if (w["r"]) wp.radius_m = r.positive(w["r"], path + ".r");
+    out.push_back(wp);
+  }
+}
+
+void read_regions(const Reader& r, const YAML::Node& n, std::vector<sim::Region>& out) {
+  r.sequence(n, "regions", kMaxScenarioWaypoints);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string path = Reader::index("regions", i);
+    const YAML::Node g = n[i];
+    r.only_keys(g, path, {"id", "box", "polygon", "activity", "heading_known"});
+    if (!g["id"]) r.fail(g, path, "missing key 'id'");
+    sim::Region reg;
+    reg.id = r.text(g["id"], path + ".id");
+    if (!ids.insert(reg.id).second) r.fail(g["id"], path + ".id", "duplicate region id '" + reg.id + "'");
+    if (g["box"].IsDefined() == g["polygon"].IsDefined())
+      r.fail(g, path, "give exactly one of 'box' or 'polygon'");
+    if (g["box"]) {
+      const auto v = r.numbers(g["box"], path + ".box", 4, 4);
+      if (v[2] <= v[0] || v[3] <= v[1])
+        r.fail(g["box"], path + ".box", "expected [xmin, ymin, xmax, ymax] with min < max");
+      reg.polygon = sim::box_polygon(v[0], v[1], v[2], v[3]);
+    } else {
+      const YAML::Node p = g["polygon"];
+      r.sequence(p, path + ".polygon", kMaxScenarioListItems);
+      if (p.size() < 3) r.fail(p, path + ".polygon", "expected at least 3 corners");
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const auto v = r.numbers(p[k], Reader::index(path + ".polygon", k), 2, 2);
+        reg.polygon.emplace_back(v[0], v[1]);
+      }
+    }
+    if (g["activity"]) reg.activity = r.text(g["activity"], path + ".activity");
+    if (g["heading_known"]) reg.heading_known = r.boolean(g["heading_known"], path + ".heading_known");
+    out.push_back(std::move(reg));
+  }
+}
+
+sim::PersonType person_type(const Reader& r, const YAML::Node& n, const std::string& path) {
+  const std::string t = r.text(n, path);
+  if (t == "adult") return sim::PersonType::kAdult;
+  if (t == "child") return sim::PersonType::kChild;
+  if (t == "elder") return sim::PersonType::kElder;
+  r.fail(n, path, "expected adult, child or elder, got '" + t + "'");
+}
+
+void read_people(const Reader& r, const YAML::Node& n, const std::set<std::string>& waypoint_ids,
+                 std::vector<sim::PersonSpec>& out) {
+  r.sequence(n, "people", kMaxScenarioPeople);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string path = Reader::index("people", i);
+    const YAML::Node p = n[i];
+    r.only_keys(p, path, {"id", "pose", "radius", "type", "activity", "heading_known", "active",
+                          "behaviour", "heading", "rate", "route", "cycle", "speed", "script"});
+    for (const char* k : {"id", "pose"})
+      if (!p[k]) r.fail(p, path, std::string("missing key '") + k + "'");
+    sim::PersonSpec s;
+    s.id = r.text(p["id"], path + ".id");
+    if (!ids.insert(s.id).second) r.fail(p["id"], path + ".id", "duplicate person id '" + s.id + "'");
+    s.pose = r.pose(p["pose"], path + ".pose");
+    if (p["radius"]) s.radius_m = r.positive(p["radius"], path + ".radius");
+    if (p["type"]) s.type = person_type(r, p["type"], path + ".type");
+    if (p["activity"]) s.activity = r.text(p["activity"], path + ".activity");
+    if (p["heading_known"]) s.heading_known = r.boolean(p["heading_known"], path + ".heading_known");
+    if (p["active"]) s.active = r.boolean(p["active"], path + ".active");
+
+    std::string kind = "standing";
+    if (p["behaviour"]) kind = r.text(p["behaviour"], path + ".behaviour");
+    // Keys that belong to one behaviour only; anything else given is a mistake worth reporting.
+    std::vector<std::string_view> own;
+    sim::Behaviour& b = s.behaviour;
+    if (kind == "standing") {
+      b.kind = sim::BehaviourKind::kStanding;
+    } else if (kind == "rotating") {
+      b.kind = sim::BehaviourKind::kRotating;
+      own = {"heading", "rate"};
+      if (!p["heading"]) r.fail(p, path, "a rotating person needs 'heading' [rad]");
+      b.target_yaw = geometry::normalize_angle(r.number(p["heading"], path + ".heading"));
+      if (p["rate"]) b.rate_radps = r.positive(p["rate"], path + ".rate");
+    } else if (kind == "walking") {
+      b.kind = sim::BehaviourKind::kWalking;
+      own = {"route", "cycle", "speed"};
+      if (!p["route"]) r.fail(p, path, "a walking person needs 'route' (waypoint ids)");
+      const YAML::Node route = p["route"];
+      r.sequence(route, path + ".route", kMaxScenarioListItems);
+      if (route.size() == 0) r.fail(route, path + ".route", "expected at least one waypoint id");
+      for (std::size_t k = 0; k < route.size(); ++k) {
+        const std::string rp = Reader::index(path + ".route", k);
+        const std::string id = r.text(route[k], rp);
+        if (!waypoint_ids.count(id)) r.fail(route[k], rp, "unknown waypoint '" + id + "'");
+        b.route.waypoints.push_back(id);
+      }
+      if (p["cycle"]) b.route.cycle = r.boolean(p["cycle"], path + ".cycle");
+      if (p["speed"]) b.speed_mps = r.positive(p["speed"], path + ".speed");
+    } else if (kind == "scripted") {
+      b.kind = sim::BehaviourKind::kScripted;
+      own = {"script"};
+      if (!p["script"]) r.fail(p, path, "a scripted person needs 'script' ([t, x, y, yaw] rows)");
+      const YAML::Node sc = p["script"];
+      r.sequence(sc, path + ".script", kMaxScenarioListItems);
+      if (sc.size() == 0) r.fail(sc, path + ".script", "expected at least one [t, x, y, yaw] row");
+      for (std::size_t k = 0; k < sc.size(); ++k) {
+        const std::string sp = Reader::index(path + ".script", k);
+        const auto v = r.numbers(sc[k], sp, 3, 4);
+        if (k > 0 && v[0] < b.script.back().t_s) r.fail(sc[k], sp, "times must not decrease");
+        b.script.push_back({v[0], {v[1], v[2], v.size() > 3 ? geometry::normalize_angle(v[3]) : 0.0}});
+      }
+    } else {
+      r.fail(p["behaviour"], path + ".behaviour",
+             "expected standing, rotating, walking or scripted, got '" + kind + "'");
+    }
+    for (const char* k : {"heading", "rate", "route", "cycle", "speed", "script"}) {
+      if (p[k] && std::find(own.begin(), own.end(), std::string_view(k)) == own.end())
+        r.fail(p[k], path + "." + k, "not used by behaviour '" + kind + "'");
+    }
+    out.push_back(std::move(s));
+  }
+}
+
+std::string read_text_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path.string(), 0, 0, "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
+                             const fs::path& base_dir) {
+  Reader r{file, base_dir};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                    e.mark.column >= 0 ? e.mark.column + 1 : 0, e.msg);
+  }
+  if (!root.IsMap()) r.fail(root, "", "a scenario is a mapping (name, map, walls, robot, people, ...)");
+  r.only_keys(root, "", {"name", "description", "map", "walls", "boxes", "robot", "laser", "rates",
+                         "social_force", "waypoints", "regions", "people", "costmap"});
+  Scenario s;
+  s.source = file;
+  s.name = root["name"] ? r.text(root["name"], "name") : fs::path(file).stem().string();
+  if (root["description"] && !root["description"].IsScalar())
+    r.fail(root["description"], "description", "expected a string");
+  if (root["map"]) s.map_yaml = r.existing_file(root["map"], "map");
+  if (root["walls"]) read_walls(r, root["walls"], s);
+  if (root["boxes"]) read_boxes(r, root["boxes"], "boxes", s.world.walls);
+  if (s.world.walls.size() > kMaxScenarioWalls) r.fail(root, "walls", "too many wall segments");
+  if (root["robot"]) read_robot(r, root["robot"], s.world.robot);
+  if (root["laser"]) read_laser(r, root["laser"], s.world.laser);
+  if (root["rates"]) read_rates(r, root["rates"], s.world.rates);
+  if (root["social_force"]) read_social_force(r, root["social_force"], s.world.social_force);
+  if (root["waypoints"]) read_waypoints(r, root["waypoints"], s.world.waypoints);
+  if (root["regions"]) read_regions(r, root["regions"], s.world.regions);
+  std::set<std::string> waypoint_ids;
+  for (const auto& w : s.world.waypoints) waypoint_ids.insert(w.id);
+  if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people);
+  if (root["costmap"]) s.costmap = parse_costmap_config(root["costmap"], file, "costmap");
+  if (const std::string err = simulation::validate(s.world); !err.empty())
+    throw LoadError(file, 0, 0, "invalid scenario: " + err);
+  return s;
+}
+
+Scenario load_scenario(const fs::path& path, std::uint64_t seed) {
+  const std::string text = read_text_file(path);
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".xml") return parse_pedsim_xml(text, path.string(), seed);
+  Scenario s = parse_scenario_yaml(text, path.string(), path.parent_path());
+  s.source = path;
+  if (s.map_yaml && s.world.walls.empty()) {
+    const costmap::Costmap2D grid = load_map_server(*s.map_yaml);
+    s.world.walls = segments_from_occupied_cells(grid);
+  }
+  return s;
+}
+
+}  // namespace proxnav::io

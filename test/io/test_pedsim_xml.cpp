@@ -1,0 +1,94 @@
+#include <gtest/gtest.h>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/io/pedsim_xml.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using namespace proxnav::io;
+namespace sim = proxnav::simulation;
+
+namespace {
+std::string error_of(const std::string& xml) {
+  try {
+    parse_pedsim_xml(xml, "t.xml", 1);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(PedsimXml, SmallFileCountsPositionsRoutesUnsupported) {
+  const auto path = proxnav::testing::source_dir() / "test/data/scenarios/small.xml";
+  const Scenario s = load_scenario(path, 7);
+  EXPECT_EQ(s.world.walls.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.world.walls[1].a.x(), 5.0);
+  EXPECT_DOUBLE_EQ(s.world.walls[1].b.y(), 5.0);
+  ASSERT_EQ(s.world.waypoints.size(), 2u);
+  EXPECT_EQ(s.world.waypoints[1].id, "east");
+  EXPECT_DOUBLE_EQ(s.world.waypoints[1].x, 3.0);
+  EXPECT_DOUBLE_EQ(s.world.waypoints[1].radius_m, 0.5);
+  ASSERT_EQ(s.world.people.size(), 7u);  // 4 adults + 2 children + 1 elder; the robot is not a person
+  for (int i = 0; i < 4; ++i) {
+    const auto& p = s.world.people[i];
+    EXPECT_EQ(p.id, "p" + std::to_string(i + 1));
+    EXPECT_EQ(p.type, sim::PersonType::kAdult);
+    EXPECT_GE(p.pose.x, -4.0);
+    EXPECT_LE(p.pose.x, -2.0);
+    EXPECT_GE(p.pose.y, 1.5);
+    EXPECT_LE(p.pose.y, 2.5);
+    EXPECT_EQ(p.behaviour.kind, sim::BehaviourKind::kWalking);
+    EXPECT_EQ(p.behaviour.route.waypoints, (std::vector<std::string>{"east", "west"}));
+    EXPECT_TRUE(p.behaviour.route.cycle);
+  }
+  EXPECT_NE(s.world.people[0].pose.x, s.world.people[1].pose.x);  // spread, not stacked
+  EXPECT_EQ(s.world.people[4].type, sim::PersonType::kChild);
+  EXPECT_DOUBLE_EQ(s.world.people[4].pose.x, 1.0);  // dx = dy = 0: exactly at (x, y)
+  EXPECT_DOUBLE_EQ(s.world.people[4].pose.y, -2.0);
+  EXPECT_EQ(s.world.people[4].behaviour.kind, sim::BehaviourKind::kStanding);
+  EXPECT_EQ(s.world.people[6].type, sim::PersonType::kElder);
+  EXPECT_TRUE(s.world.robot.start_given);
+  EXPECT_DOUBLE_EQ(s.world.robot.start.x, 0.0);
+  EXPECT_DOUBLE_EQ(s.world.robot.start.y, -4.0);
+  EXPECT_EQ(s.unsupported, (std::vector<std::string>{"queue info_desk", "attraction shop"}));
+
+  // Same seed, same spread; another seed, another spread.
+  const Scenario again = load_scenario(path, 7);
+  const Scenario other = load_scenario(path, 8);
+  EXPECT_EQ(again.world.people[2].pose, s.world.people[2].pose);
+  EXPECT_NE(other.world.people[2].pose, s.world.people[2].pose);
+}
+
+TEST(PedsimXml, WaypointMustComeBeforeTheAgent) {
+  const std::string xml =
+      "<scenario>\n"
+      "  <agent x=\"0\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"0\">\n"
+      "    <addwaypoint id=\"w\"/>\n"
+      "  </agent>\n"
+      "  <waypoint id=\"w\" x=\"1\" y=\"1\" r=\"1\"/>\n"
+      "</scenario>\n";
+  EXPECT_EQ(error_of(xml), "t.xml:3:5: <addwaypoint>: waypoint 'w' is not defined before this agent");
+}
+
+TEST(PedsimXml, MalformedXmlIsLocated) {
+  EXPECT_EQ(error_of("<scenario>\n  <obstacle x1=\"0\" y1=\"0\" x2=\"1\" y2=\"1\">\n</scenario>\n"),
+            "t.xml:3:3: malformed XML: Start-end tags mismatch");
+  EXPECT_EQ(error_of("<scenario>\n  <obstacle x1=\"zero\" y1=\"0\" x2=\"1\" y2=\"1\"/>\n</scenario>"),
+            "t.xml:2:3: <obstacle>: attribute 'x1': expected a finite number, got 'zero'");
+  EXPECT_EQ(error_of("<scenario>\n<agent x=\"0\" y=\"0\" n=\"2.5\"/></scenario>"),
+            "t.xml:2:1: <agent>: attribute 'n': expected an integer >= 0");
+  EXPECT_EQ(error_of("<scenario><agent x=\"0\" y=\"0\" n=\"20000\"/></scenario>"),
+            "t.xml:1:11: <agent>: too many agents (at most 10000)");
+  EXPECT_EQ(error_of("<world/>"), "t.xml:1:1: <world>: expected the root element <scenario>");
+}
+
+TEST(PedsimXml, SourcesAndUnknownAttributesAreReported) {
+  const Scenario s = parse_pedsim_xml(
+      "<scenario>\n<source x=\"0\" y=\"0\"/>\n<obstacle x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\" z=\"3\"/>\n"
+      "</scenario>",
+      "t.xml", 1);
+  EXPECT_EQ(s.unsupported,
+            (std::vector<std::string>{"source (line 2)", "obstacle attribute z (line 3)"}));
+  EXPECT_FALSE(s.world.robot.start_given);
+}

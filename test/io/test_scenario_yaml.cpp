@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
+#include "proxnav/simulation/world.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using namespace proxnav::io;
+namespace sim = proxnav::simulation;
+
+namespace {
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario_yaml(yaml, "s.yaml", proxnav::testing::source_dir());
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(ScenarioYaml, SmallFileLoadsEverything) {
+  const Scenario s = load_scenario(proxnav::testing::source_dir() / "test/data/scenarios/small.yaml");
+  EXPECT_EQ(s.name, "small");
+  EXPECT_FALSE(s.map_yaml);
+  EXPECT_FALSE(s.costmap);
+  ASSERT_EQ(s.world.walls.size(), 6u);  // 2 segments + 4 box edges
+  EXPECT_DOUBLE_EQ(s.world.walls[2].a.x(), 4.0);
+  EXPECT_DOUBLE_EQ(s.world.walls[2].b.x(), 5.0);
+  EXPECT_TRUE(s.world.robot.start_given);
+  EXPECT_DOUBLE_EQ(s.world.robot.start.yaw, 0.5);
+  EXPECT_DOUBLE_EQ(s.world.robot.max_v_mps, 0.4);
+  EXPECT_DOUBLE_EQ(s.world.robot.radius_m, 0.22);
+  EXPECT_EQ(s.world.laser.beams, 180);
+  EXPECT_DOUBLE_EQ(s.world.laser.range_max_m, 5.0);
+  EXPECT_DOUBLE_EQ(s.world.rates.costmap_hz, 10.0);
+  EXPECT_DOUBLE_EQ(s.world.rates.sim_hz, 20.0);
+  ASSERT_EQ(s.world.waypoints.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.world.waypoints[0].radius_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.world.waypoints[1].radius_m, 0.5);
+  ASSERT_EQ(s.world.regions.size(), 2u);
+  EXPECT_FALSE(s.world.regions[0].heading_known);
+  EXPECT_EQ(s.world.regions[1].polygon.size(), 3u);
+  ASSERT_EQ(s.world.people.size(), 4u);
+  const auto& w1 = s.world.people[1];
+  EXPECT_EQ(w1.type, sim::PersonType::kChild);
+  EXPECT_EQ(w1.behaviour.kind, sim::BehaviourKind::kWalking);
+  EXPECT_EQ(w1.behaviour.route.waypoints, (std::vector<std::string>{"b", "a"}));
+  EXPECT_FALSE(w1.behaviour.route.cycle);
+  EXPECT_DOUBLE_EQ(*w1.behaviour.speed_mps, 0.8);
+  EXPECT_EQ(s.world.people[2].behaviour.kind, sim::BehaviourKind::kRotating);
+  EXPECT_DOUBLE_EQ(s.world.people[2].behaviour.rate_radps, 0.3);
+  EXPECT_EQ(s.world.people[3].behaviour.script.size(), 2u);
+  // It runs.
+  sim::World w(s.world, 3);
+  for (int i = 0; i < 20; ++i) w.step(0.05, {0.1, 0.0});
+  EXPECT_NEAR(w.person("s1")->pose.y, 1.2, 1e-9);
+}
+
+TEST(ScenarioYaml, ErrorsAreLocated) {
+  EXPECT_EQ(error_of("name: x\nrobot:\n  radius: 0.2\n  max_vel: 1\n"),
+            "s.yaml:4:3: robot.max_vel: unknown key (expected one of: start, radius, max_v, "
+            "max_reverse, max_w, acc_v, acc_w)");
+  EXPECT_EQ(error_of("peple: []\n"),
+            "s.yaml:1:1: peple: unknown key (expected one of: name, description, map, walls, boxes, "
+            "robot, laser, rates, social_force, waypoints, regions, people, costmap)");
+  EXPECT_EQ(error_of("robot:\n  radius: -1\n"), "s.yaml:2:11: robot.radius: expected a number > 0");
+  EXPECT_EQ(error_of("robot:\n  radius: .nan\n"), "s.yaml:2:11: robot.radius: expected a finite number");
+  EXPECT_EQ(error_of("robot: {start: [1]}\n"),
+            "s.yaml:1:16: robot.start: expected a list of 2 to 3 numbers");
+  EXPECT_EQ(error_of("people:\n  - {id: a, pose: [0, 0], behaviour: walking, route: [nowhere]}\n"),
+            "s.yaml:2:55: people[0].route[0]: unknown waypoint 'nowhere'");
+  EXPECT_EQ(error_of("people:\n  - {id: a, pose: [0, 0], heading: 1}\n"),
+            "s.yaml:2:36: people[0].heading: not used by behaviour 'standing'");
+  EXPECT_EQ(error_of("people:\n  - {id: a, pose: [0, 0]}\n  - {id: a, pose: [1, 0]}\n"),
+            "s.yaml:3:10: people[1].id: duplicate person id 'a'");
+  EXPECT_EQ(error_of("people:\n  - {id: a, pose: [0, 0], behaviour: dancing}\n"),
+            "s.yaml:2:38: people[0].behaviour: expected standing, rotating, walking or scripted, got 'dancing'");
+  EXPECT_EQ(error_of("laser: {beams: 1e9}\n"),
+            "s.yaml:1:16: laser.beams: expected an integer in 1..100000");
+  EXPECT_EQ(error_of("map: nowhere/map.yaml\n"),
+            "s.yaml:1:6: map: file not found: " + (proxnav::testing::source_dir() / "nowhere/map.yaml").string());
+  EXPECT_EQ(error_of("robot: [1, 2\n").substr(0, 9), "s.yaml:2:");  // YAML syntax error, located
+  EXPECT_EQ(error_of("regions:\n  - {id: r, activity: bathroom}\n"),
+            "s.yaml:2:5: regions[0]: give exactly one of 'box' or 'polygon'");
+}
+
+TEST(ScenarioYaml, OccupiedCellsBecomeBoxes) {
+  costmap::Costmap2D m(6, 4, 1.0, -1.0, -2.0);
+  // Two rows of the same run (one box 2x2) and one separate cell.
+  m.set_cost(1, 0, 254);
+  m.set_cost(2, 0, 254);
+  m.set_cost(1, 1, 254);
+  m.set_cost(2, 1, 254);
+  m.set_cost(5, 3, 254);
+  const auto segs = segments_from_occupied_cells(m);
+  ASSERT_EQ(segs.size(), 8u);
+  EXPECT_DOUBLE_EQ(segs[0].a.x(), 0.0);  // box x in [0, 2], y in [-2, 0]
+  EXPECT_DOUBLE_EQ(segs[0].a.y(), -2.0);
+  EXPECT_DOUBLE_EQ(segs[1].b.x(), 2.0);
+  EXPECT_DOUBLE_EQ(segs[1].b.y(), 0.0);
+  EXPECT_DOUBLE_EQ(segs[4].a.x(), 4.0);  // cell (5, 3): x in [4, 5], y in [1, 2]
+  EXPECT_DOUBLE_EQ(segs[4].a.y(), 1.0);
+}
