@@ -93,6 +93,9 @@ class World {
   /// Teleports a person (velocity zero); behaviour unchanged.
   bool set_person_pose(const std::string& id, const geometry::Pose2D& pose);
   bool set_person_active(const std::string& id, bool active);
+  /// Adds a wall segment (e.g. a door closes); the laser and collisions see it from now on.
+  /// False for a degenerate or non-finite segment.
+  bool add_wall(const geometry::Segment& wall);
   /// Teleports the robot (velocity zero, contacts cleared); used between mission iterations.
   void reset_robot(const geometry::Pose2D& pose);
 

@@ -1,0 +1,645 @@
+#include "proxnav/mission/mission_runner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+#include "proxnav/execution/pddl_bridge.hpp"
+#include "proxnav/execution/plan_executor.hpp"
+#include "proxnav/navigation/planner_factory.hpp"
+#include "proxnav/proxemics/social_layer.hpp"
+#include "proxnav/simulation/clock.hpp"
+
+namespace proxnav::mission {
+
+using actions::EntityKind;
+using execution::EventKind;
+using execution::ExecutionStatus;
+using geometry::Pose2D;
+
+namespace {
+
+constexpr const char* kGotoWaypoint = "__goal";
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// The social layer parameters of the first social layer in the config (defaults if none).
+proxemics::SocialLayer::Params social_params(const proxemics::CostmapConfig& cfg) {
+  for (const auto& l : cfg.layers) {
+    if (const auto* p = std::get_if<proxemics::SocialLayer::Params>(&l.params)) return *p;
+  }
+  return {};
+}
+
+std::string step_label_of(const execution::ExecutorEvent& e) {
+  std::string s = e.action;
+  for (const auto& a : e.args) s += " " + a;
+  return s;
+}
+
+}  // namespace
+
+class MissionRunner::Impl final : public actions::ActionContext {
+ public:
+  Impl(MissionSpec spec, std::uint64_t seed)
+      : spec_(prepare(std::move(spec))),
+        world_(spec_.world, seed),
+        clock_(spec_.world.rates.sim_hz),
+        navigator_(spec_.navigation),
+        reach_planner_(navigation::make_planner(spec_.navigation.planner)),
+        recorder_(spec_.metrics),
+        seed_(seed) {
+    if (!reach_planner_) {
+      throw std::invalid_argument("unknown planner '" + spec_.navigation.planner.plugin + "'");
+    }
+    build_costmaps();
+    for (const auto& [object, b] : spec_.bindings) check_binding(object, b);
+    actions::register_social_actions(registry_, *this, spec_.actions);
+
+    execution::Replanner replanner;
+    if (spec_.domain && spec_.problem) {
+      kb_ = execution::knowledge_from_problem(*spec_.domain, *spec_.problem);
+      pddl::SearchOptions options;
+      options.timeout_s = spec_.limits.planner_timeout_s;
+      replanner = execution::make_pddl_replanner(spec_.domain, spec_.problem, options);
+    } else if (spec_.goto_goal) {
+      replanner = [](const execution::KnowledgeBase&, std::string* why) {
+        if (why) *why = "a goal pose has no plan to repair";
+        return std::optional<execution::TimedPlan>{};
+      };
+    } else {
+      throw std::invalid_argument("a mission needs a PDDL domain and problem, or a goal pose");
+    }
+    replanner_ = replanner;
+    execution::ExecutorParams ep;
+    ep.at_start_timeout_s = spec_.limits.at_start_timeout_s;
+    ep.max_replans = spec_.limits.max_replans;
+    executor_ = std::make_unique<execution::PlanExecutor>(registry_, kb_, replanner, ep);
+    fired_.assign(spec_.events.size(), false);
+    due_at_.assign(spec_.events.size(), -1.0);
+    for (std::size_t i = 0; i < spec_.events.size(); ++i) {
+      if (spec_.events[i].trigger.kind == Trigger::Kind::kTime) {
+        due_at_[i] = spec_.events[i].trigger.time_s;
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------- run control
+  bool start() {
+    if (started_) return !finished_;
+    started_ = true;
+    update_costmap(0.0);
+    update_ruler();
+    std::optional<execution::TimedPlan> plan;
+    if (spec_.goto_goal) {
+      execution::TimedPlan p;
+      execution::PlanStep s;
+      s.id = 0;
+      s.action = "move";
+      s.args = {"robot", kGotoWaypoint};
+      s.duration_s = 1.0;
+      p.steps.push_back(std::move(s));
+      plan = std::move(p);
+    } else {
+      std::string why;
+      plan = replanner_(kb_, &why);
+      if (!plan) {
+        finish(false, "no plan: " + why);
+        log(0.0, "mission", "mission_failed", "", 0.0, reason_);
+        return false;
+      }
+    }
+    plans_.push_back(";;;; Solution Found\n" + plan->to_string());
+    executor_->start(std::move(*plan), 0.0);
+    drain_executor_events();
+    return true;
+  }
+
+  bool step() {
+    if (!started_ && !start()) return false;
+    if (finished_) return false;
+    const double now = clock_.time_s();
+
+    fire_events(now);
+    if (clock_.due(spec_.world.rates.costmap_hz) && clock_.ticks() > 0) update_costmap(now);
+    update_ruler();
+
+    if (cancel_requested_) {
+      executor_->cancel(now, cancel_reason_);
+    } else if (now > spec_.limits.max_time_s) {
+      timed_out_ = true;
+      executor_->cancel(now, "time limit of " + fmt("%.0f s", spec_.limits.max_time_s) +
+                                 " reached");
+    } else {
+      executor_->tick(now);
+    }
+    drain_executor_events();
+
+    last_nav_ = navigator_.tick(now, world_.robot().pose, world_.robot().velocity,
+                                costmap_->master());
+    geometry::Twist2D cmd = last_nav_.twist;
+    if (navigator_.status() != navigation::NavStatus::kRunning) cmd = {};
+
+    record_sample(now);
+
+    const ExecutionStatus st = executor_->status();
+    if (st == ExecutionStatus::Succeeded) {
+      finish(true, "");
+    } else if (st == ExecutionStatus::Failed) {
+      finish(false, executor_->failure_reason());
+    } else if (st == ExecutionStatus::Cancelled) {
+      if (timed_out_) {
+        finish(false, "time limit of " + fmt("%.0f s", spec_.limits.max_time_s) + " reached");
+      } else {
+        cancelled_ = true;
+        finish(false, cancel_reason_.empty() ? "cancelled" : cancel_reason_);
+      }
+    }
+    if (finished_) {
+      log(now, "mission", success_ ? "mission_succeeded" : (cancelled_ ? "mission_cancelled"
+                                                                        : "mission_failed"),
+          "", success_ ? 1.0 : 0.0, reason_);
+      brake();
+      return false;
+    }
+
+    const std::size_t before = world_.collisions().size();
+    world_.step(clock_.dt_s(), cmd);
+    for (std::size_t i = before; i < world_.collisions().size(); ++i) {
+      const auto& c = world_.collisions()[i];
+      navigator_.report_collision();
+      log(c.time_s, "world", "collision", "", 0.0,
+          std::string(simulation::to_string(c.kind)) + " " + c.what);
+    }
+    clock_.tick();
+    return true;
+  }
+
+  void cancel(const std::string& why) {
+    if (finished_) return;
+    cancel_requested_ = true;
+    cancel_reason_ = why;
+    navigator_.cancel();
+    if (!started_) {
+      cancelled_ = true;
+      finish(false, why);
+    }
+  }
+
+  MissionResult result() const {
+    MissionResult r;
+    r.success = success_;
+    r.cancelled = cancelled_;
+    r.reason = reason_;
+    r.plans = plans_;
+    r.metrics = metrics::compute_run_metrics(recorder_.samples(), recorder_.marks(),
+                                             recorder_.params(), success_, reason_);
+    r.actions = actions_;
+    r.events = events_;
+    r.samples = recorder_.samples();
+    r.collisions = world_.collisions();
+    r.sim_time_s = clock_.time_s();
+    r.ticks = clock_.ticks();
+    return r;
+  }
+
+  std::string status_line() const {
+    std::string s = "t=" + fmt("%.1fs", clock_.time_s());
+    bool any = false;
+    for (const auto& st : executor_->steps()) {
+      if (st.phase != execution::StepPhase::Running && st.phase != execution::StepPhase::Waiting) {
+        continue;
+      }
+      any = true;
+      s += "  " + st.step.label() + "  " + execution::to_string(st.phase) + " " +
+           fmt("%.0f%%", 100.0 * st.progress);
+      if (!st.text.empty()) s += "  " + st.text;
+    }
+    if (!any) s += finished_ ? (success_ ? "  done" : "  ended: " + reason_) : "  idle";
+    return s;
+  }
+
+  // ---------------------------------------------------------------- ActionContext
+  std::optional<std::string> bound(const std::string& object, EntityKind kind) const override {
+    const auto it = spec_.bindings.find(object);
+    if (it != spec_.bindings.end()) {
+      if (it->second.kind != kind) return std::nullopt;
+      return it->second.entity;
+    }
+    // Unbound names that match an entity of the wanted kind bind to it (a problem whose object
+    // names equal the scenario's ids needs no bindings section).
+    switch (kind) {
+      case EntityKind::kPerson:
+        if (world_.person(object)) return object;
+        break;
+      case EntityKind::kWaypoint:
+        if (object == kGotoWaypoint && spec_.goto_goal) return object;
+        if (world_.waypoint(object)) return object;
+        break;
+      case EntityKind::kRobot:
+        break;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<actions::PersonView> person(const std::string& id) const override {
+    const auto* p = world_.person(id);
+    if (!p || !p->active) return std::nullopt;
+    actions::PersonView v;
+    v.id = p->id;
+    v.pose = p->pose;
+    v.velocity = p->velocity;
+    v.heading_known = p->heading_known;
+    v.route_finished = p->route_finished;
+    v.activity = p->activity;
+    return v;
+  }
+
+  std::optional<Pose2D> waypoint(const std::string& id) const override {
+    if (id == kGotoWaypoint && spec_.goto_goal) return *spec_.goto_goal;
+    const auto w = world_.waypoint(id);
+    if (!w) return std::nullopt;
+    return Pose2D{w->x, w->y, 0.0};
+  }
+
+  double waypoint_radius(const std::string& id) const override {
+    const auto w = world_.waypoint(id);
+    return w ? w->radius_m : 0.5;
+  }
+
+  Pose2D robot_pose() const override { return world_.robot().pose; }
+  double robot_radius() const override { return world_.robot().radius_m; }
+  const costmap::Costmap2D& costmap() const override { return costmap_->master(); }
+  std::uint64_t costmap_version() const override { return costmap_version_; }
+  navigation::Navigator& navigator() override { return navigator_; }
+  const navigation::NavCommand& last_nav_command() const override { return last_nav_; }
+
+  bool reachable(const Pose2D& goal) override {
+    return reach_planner_->plan(costmap_->master(), world_.robot().pose, goal).ok;
+  }
+
+  int push_profile(const std::string& person, const std::string& profile) override {
+    const int token = next_token_++;
+    overrides_[person].push_back({token, profile});
+    return token;
+  }
+  void pop_profile(const std::string& person, int token) override {
+    auto it = overrides_.find(person);
+    if (it == overrides_.end()) return;
+    auto& stack = it->second;
+    for (auto s = stack.begin(); s != stack.end(); ++s) {
+      if (s->first == token) {
+        stack.erase(s);
+        break;
+      }
+    }
+    if (stack.empty()) overrides_.erase(it);
+  }
+  std::string effective_profile(const std::string& person) const override {
+    const auto it = overrides_.find(person);
+    if (it != overrides_.end() && !it->second.empty()) return it->second.back().second;
+    const auto* p = world_.person(person);
+    return p ? p->activity : std::string();
+  }
+
+  // ---------------------------------------------------------------- accessors
+  const MissionSpec& spec() const { return spec_; }
+  const simulation::World& world() const { return world_; }
+  const costmap::LayeredCostmap& layered() const { return *costmap_; }
+  const costmap::LayeredCostmap& ruler() const { return *ruler_; }
+  const navigation::Path& path() const { return navigator_.path(); }
+  bool finished() const { return finished_; }
+
+ private:
+  static MissionSpec prepare(MissionSpec spec) {
+    if (spec.goto_goal) {
+      // The goal pose is reached through the same move action as a named waypoint.
+      spec.bindings[kGotoWaypoint] = Binding{EntityKind::kWaypoint, kGotoWaypoint};
+    }
+    if (spec.condition == Condition::kDefault) {
+      // "ROS2 Navigation": people are plain obstacles (no filter, no social layer).
+      for (auto& l : spec.costmap.layers) {
+        const std::string t = l.type();
+        if (t == "people_filter" || t == "social") l.enabled = false;
+      }
+    }
+    return spec;
+  }
+
+  void check_binding(const std::string& object, const Binding& b) const {
+    switch (b.kind) {
+      case EntityKind::kPerson:
+        if (!world_.person(b.entity)) {
+          throw std::invalid_argument("binding '" + object + "': no person '" + b.entity + "'");
+        }
+        break;
+      case EntityKind::kWaypoint:
+        if (b.entity != kGotoWaypoint && !world_.waypoint(b.entity)) {
+          throw std::invalid_argument("binding '" + object + "': no waypoint '" + b.entity + "'");
+        }
+        break;
+      case EntityKind::kRobot:
+        break;
+    }
+  }
+
+  void build_costmaps() {
+    costmap_ = proxemics::build_costmap(spec_.costmap, spec_.static_map, spec_.profiles);
+    nav_social_ = costmap_->find_as<proxemics::SocialLayer>();
+    const auto& m = spec_.static_map;
+    ruler_ = std::make_unique<costmap::LayeredCostmap>(
+        costmap::Costmap2D(m.size_x(), m.size_y(), m.resolution(), m.origin_x(), m.origin_y()));
+    ruler_social_ = static_cast<proxemics::SocialLayer*>(&ruler_->add_layer(
+        std::make_unique<proxemics::SocialLayer>("ruler", social_params(spec_.costmap),
+                                                 spec_.profiles)));
+  }
+
+  /// People as the navigation costmap sees them under the mission's condition.
+  std::vector<costmap::TrackedPerson> tracked_people(bool for_ruler) const {
+    std::vector<costmap::TrackedPerson> out;
+    for (const auto& p : world_.people()) {
+      if (!p.active) continue;
+      costmap::TrackedPerson t;
+      t.id = p.id;
+      t.pose = p.pose;
+      t.heading_known = p.heading_known;
+      t.velocity = p.velocity;
+      t.radius = p.radius_m;
+      t.activity = (!for_ruler && spec_.condition == Condition::kConcentric)
+                       ? std::string("concentric")
+                       : effective_profile(p.id);
+      out.push_back(std::move(t));
+    }
+    return out;
+  }
+
+  void update_costmap(double now) {
+    input_.time_s = now;
+    input_.robot = world_.robot().pose;
+    input_.scans.clear();
+    input_.scans.push_back(world_.scan());
+    input_.people = tracked_people(false);
+    costmap_->update(input_);
+    ++costmap_version_;
+  }
+
+  void update_ruler() {
+    ruler_input_.time_s = clock_.time_s();
+    ruler_input_.robot = world_.robot().pose;
+    ruler_input_.people = tracked_people(true);
+    ruler_->update(ruler_input_);
+  }
+
+  void record_sample(double now) {
+    metrics::Sample s;
+    s.time_s = now;
+    s.robot = world_.robot().pose;
+    s.robot_radius = world_.robot().radius_m;
+    s.velocity = world_.robot().velocity;
+    for (const auto& p : world_.people()) {
+      if (p.active) s.people.push_back({p.id, p.pose, p.radius_m});
+    }
+    s.ruler_cost = ruler_->master().cost_at(s.robot.x, s.robot.y).value_or(0);
+    s.master_cost = costmap_->master().cost_at(s.robot.x, s.robot.y).value_or(0);
+    s.collision = world_.robot().in_contact;
+    if (s.collision && !world_.collisions().empty()) {
+      const auto& c = world_.collisions().back();
+      s.collision_with = c.kind == simulation::CollisionKind::kPerson ? c.what : "wall";
+    }
+    recorder_.add(std::move(s));
+  }
+
+  // ---------------------------------------------------------------- events
+  void fire_events(double now) {
+    for (std::size_t i = 0; i < spec_.events.size(); ++i) {
+      if (fired_[i] || due_at_[i] < 0 || due_at_[i] > now + 1e-9) continue;
+      fired_[i] = true;
+      apply_event(spec_.events[i], now);
+    }
+  }
+
+  void arm_action_triggers(const std::string& action, bool is_start, double now) {
+    for (std::size_t i = 0; i < spec_.events.size(); ++i) {
+      const Trigger& t = spec_.events[i].trigger;
+      if (fired_[i] || due_at_[i] >= 0) continue;
+      const bool match = (is_start && t.kind == Trigger::Kind::kActionStart) ||
+                         (!is_start && t.kind == Trigger::Kind::kActionEnd);
+      if (match && t.action == action) due_at_[i] = now + t.delay_s;
+    }
+  }
+
+  void apply_event(const MissionEvent& e, double now) {
+    bool ok = true;
+    std::string detail;
+    switch (e.kind) {
+      case MissionEvent::Kind::kSetActivity: ok = world_.set_activity(e.person, e.activity); break;
+      case MissionEvent::Kind::kStartRoute: ok = world_.start_route(e.person, e.route, e.speed_mps);
+        break;
+      case MissionEvent::Kind::kSetBehaviour: ok = world_.set_behaviour(e.person, e.behaviour);
+        break;
+      case MissionEvent::Kind::kSetPose: ok = world_.set_person_pose(e.person, e.pose); break;
+      case MissionEvent::Kind::kSetActive: ok = world_.set_person_active(e.person, e.active); break;
+      case MissionEvent::Kind::kSetProfileParam: {
+        for (auto* layer : {nav_social_, ruler_social_}) {
+          if (!layer) continue;
+          const auto r = layer->catalog().set_parameter(e.profile, e.param, e.value);
+          if (!r.ok) {
+            ok = false;
+            detail = r.reason;
+          }
+        }
+        break;
+      }
+      case MissionEvent::Kind::kNewGoal: {
+        std::string err;
+        const bool negated = e.goal.rfind("(not ", 0) == 0;
+        std::string text = e.goal;
+        if (negated) text = text.substr(5, text.size() - 6);
+        const auto fact = execution::Fact::parse(text, &err);
+        if (!fact) {
+          ok = false;
+          detail = err;
+          break;
+        }
+        auto literal = execution::Condition::fact(*fact);
+        if (negated) literal = execution::Condition::negation(std::move(literal));
+        kb_.set_goal(execution::Condition::all({kb_.goal(), std::move(literal)}));
+        executor_->replan(now, "new goal " + e.goal);
+        break;
+      }
+      case MissionEvent::Kind::kAddWall: ok = world_.add_wall(e.wall); break;
+    }
+    log(now, "mission", ok ? "event" : "event_failed", "", 0.0,
+        e.description() + (detail.empty() ? "" : ": " + detail));
+  }
+
+  void drain_executor_events() {
+    for (auto& e : executor_->events()) {
+      const std::string label = step_label_of(e);
+      const std::string action = e.has_step() ? "(" + label + ")" : "";
+      log(e.time_s, "executor", execution::to_string(e.kind), action, e.progress, e.text);
+      switch (e.kind) {
+        case EventKind::ActionStarted: {
+          ActionRecord r;
+          r.label = label;
+          r.plan_index = e.plan_index;
+          r.start_s = e.time_s;
+          r.end_s = e.time_s;
+          r.outcome = "running";
+          r.robot_start = r.robot_end = world_.robot().pose;
+          for (const auto& a : e.args) {
+            if (auto p = bound(a, EntityKind::kPerson)) {
+              r.person = *p;
+              r.profile = effective_profile(*p);
+              break;
+            }
+          }
+          running_[e.step_id + 1000003u * static_cast<std::size_t>(e.plan_index)] =
+              actions_.size();
+          actions_.push_back(std::move(r));
+          recorder_.mark(label);
+          arm_action_triggers(e.action, true, e.time_s);
+          break;
+        }
+        case EventKind::ActionSucceeded:
+        case EventKind::ActionFailed:
+        case EventKind::ActionCancelled: {
+          const auto key = e.step_id + 1000003u * static_cast<std::size_t>(e.plan_index);
+          const auto it = running_.find(key);
+          if (it != running_.end()) {
+            ActionRecord& r = actions_[it->second];
+            r.end_s = e.time_s;
+            r.robot_end = world_.robot().pose;
+            r.outcome = e.kind == EventKind::ActionSucceeded ? "succeeded"
+                        : e.kind == EventKind::ActionFailed  ? "failed"
+                                                             : "cancelled";
+            r.reason = e.text;
+            running_.erase(it);
+            recorder_.end_segment();
+          }
+          if (e.kind == EventKind::ActionSucceeded) arm_action_triggers(e.action, false, e.time_s);
+          break;
+        }
+        case EventKind::PlanStarted:
+          if (e.plan_index > 0) {
+            std::string text = ";;;; Solution Found\n";
+            for (const auto& st : executor_->steps()) {
+              char buf[32];
+              std::snprintf(buf, sizeof buf, "%.3f: ", st.step.start_s);
+              text += buf + st.step.to_string() + "  [" + fmt("%.3f", st.step.duration_s) + "]\n";
+            }
+            plans_.push_back(std::move(text));
+          }
+          break;
+        default:
+          break;
+      }
+    }
+  }
+
+  /// Zero commands until the robot stands still (acceleration-limited; at most 1 s, recorded).
+  void brake() {
+    for (int i = 0; i < static_cast<int>(clock_.rate_hz()); ++i) {
+      const auto& v = world_.robot().velocity;
+      if (v.v == 0.0 && v.w == 0.0) break;
+      world_.step(clock_.dt_s(), {});
+      clock_.tick();
+      record_sample(clock_.time_s());
+    }
+  }
+
+  void log(double t, std::string source, std::string kind, std::string action, double progress,
+           std::string text) {
+    events_.push_back({t, std::move(source), std::move(kind), std::move(action), progress,
+                       std::move(text)});
+  }
+
+  void finish(bool success, std::string reason) {
+    finished_ = true;
+    success_ = success;
+    reason_ = std::move(reason);
+    navigator_.cancel();
+    for (auto& [key, idx] : running_) {
+      actions_[idx].outcome = "cancelled";
+      actions_[idx].end_s = clock_.time_s();
+    }
+    running_.clear();
+  }
+
+  MissionSpec spec_;
+  simulation::World world_;
+  simulation::Clock clock_;
+  std::unique_ptr<costmap::LayeredCostmap> costmap_;
+  std::unique_ptr<costmap::LayeredCostmap> ruler_;
+  proxemics::SocialLayer* nav_social_ = nullptr;
+  proxemics::SocialLayer* ruler_social_ = nullptr;
+  costmap::UpdateInput input_, ruler_input_;
+  std::uint64_t costmap_version_ = 0;
+  navigation::Navigator navigator_;
+  navigation::NavCommand last_nav_;
+  std::unique_ptr<navigation::GlobalPlanner> reach_planner_;
+  execution::ExecutorRegistry registry_;
+  execution::KnowledgeBase kb_;
+  execution::Replanner replanner_;
+  std::unique_ptr<execution::PlanExecutor> executor_;
+  metrics::Recorder recorder_;
+  std::uint64_t seed_;
+
+  std::map<std::string, std::vector<std::pair<int, std::string>>> overrides_;
+  int next_token_ = 0;
+  std::vector<bool> fired_;
+  std::vector<double> due_at_;  ///< [s] when an event fires; < 0 while its trigger is unarmed
+  std::map<std::size_t, std::size_t> running_;  ///< executor step key -> index in actions_
+
+  std::vector<std::string> plans_;
+  std::vector<ActionRecord> actions_;
+  std::vector<LogEvent> events_;
+  bool started_ = false;
+  bool finished_ = false;
+  bool success_ = false;
+  bool cancelled_ = false;
+  bool timed_out_ = false;
+  bool cancel_requested_ = false;
+  std::string cancel_reason_;
+  std::string reason_;
+};
+
+MissionRunner::MissionRunner(MissionSpec spec, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(std::move(spec), seed)) {}
+MissionRunner::~MissionRunner() = default;
+
+bool MissionRunner::start() { return impl_->start(); }
+bool MissionRunner::step() { return impl_->step(); }
+void MissionRunner::cancel(const std::string& why) { impl_->cancel(why); }
+bool MissionRunner::finished() const { return impl_->finished(); }
+
+MissionResult MissionRunner::run(const std::atomic<bool>* stop,
+                                 const std::function<void(const MissionRunner&)>& on_tick) {
+  if (start()) {
+    while (true) {
+      if (stop && stop->load()) cancel("cancelled by the user (SIGINT)");
+      if (!step()) break;
+      if (on_tick) on_tick(*this);
+    }
+  }
+  if (on_tick) on_tick(*this);
+  return result();
+}
+
+MissionResult MissionRunner::result() const { return impl_->result(); }
+std::string MissionRunner::status_line() const { return impl_->status_line(); }
+const MissionSpec& MissionRunner::spec() const { return impl_->spec(); }
+const simulation::World& MissionRunner::world() const { return impl_->world(); }
+const costmap::LayeredCostmap& MissionRunner::costmap() const { return impl_->layered(); }
+const costmap::LayeredCostmap& MissionRunner::ruler() const { return impl_->ruler(); }
+std::string MissionRunner::effective_profile(const std::string& person) const {
+  return impl_->effective_profile(person);
+}
+const navigation::Path& MissionRunner::current_path() const { return impl_->path(); }
+
+}  // namespace proxnav::mission

@@ -1,0 +1,167 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "proxnav/mission/mission_runner.hpp"
+#include "proxnav/pddl/reader.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using namespace proxnav::mission;
+using geometry::kPi;
+using geometry::Pose2D;
+using geometry::Segment;
+using geometry::Vec2;
+
+namespace {
+
+// An 8 m x 4 m room: x in [-3, 5], y in [-5, -1]. Robot home (-1, -3); p1 stands at (2.5, -3).
+MissionSpec room_mission(double person_yaw, const std::string& goal = "(and (approached p1) (robot_at r1 home))") {
+  MissionSpec m;
+  m.name = "room";
+  auto& w = m.world;
+  const std::vector<Vec2> c{{-3, -5}, {5, -5}, {5, -1}, {-3, -1}};
+  for (int i = 0; i < 4; ++i) w.walls.push_back(Segment{c[i], c[(i + 1) % 4]});
+  w.robot.start = {-1, -3, 0};
+  w.robot.start_given = true;
+  simulation::PersonSpec p;
+  p.id = "p1";
+  p.pose = {2.5, -3, person_yaw};
+  p.activity = "standing";
+  w.people.push_back(p);
+  w.waypoints.push_back({"home", -1, -3, 0.3});
+  w.waypoints.push_back({"living", -1, -3, 0.3});
+
+  // Static map: 10 m x 6 m at 0.05 m, walls 0.1 m thick.
+  m.static_map = costmap::Costmap2D(200, 120, 0.05, -4.0, -6.0);
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const Vec2 q = m.static_map.map_to_world(x, y);
+      for (const auto& s : w.walls) {
+        const Vec2 d = s.b - s.a;
+        const double t = std::clamp((q - s.a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((s.a + t * d - q).norm() <= 0.05) m.static_map.set_cost(x, y, 254);
+      }
+      if (q.x() < -3 || q.x() > 5 || q.y() < -5 || q.y() > -1) m.static_map.set_cost(x, y, 254);
+    }
+  for (auto& l : m.costmap.layers) {
+    if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->intimate_radius = 0.4;
+  }
+  m.actions.approach.selector.intimate_radius = 0.4;
+
+  auto domain = std::make_shared<pddl::Domain>(
+      pddl::read_domain_file((proxnav::testing::source_dir() / "domains/social_nav.pddl").string()));
+  const std::string problem_text =
+      "(define (problem room) (:domain social_nav)"
+      " (:objects r1 - robot p1 - person home living - waypoint)"
+      " (:init (robot_at r1 living) (home r1 home) (person_at p1 living))"
+      " (:goal " + goal + "))";
+  m.problem = std::make_shared<pddl::Problem>(pddl::parse_problem(*domain, problem_text));
+  m.domain = domain;
+  m.bindings["r1"] = {actions::EntityKind::kRobot, "robot"};
+  m.limits.max_time_s = 200;
+  return m;
+}
+
+double min_distance(const MissionResult& r) {
+  double d = 1e9;
+  for (const auto& s : r.samples)
+    for (const auto& p : s.people) d = std::min(d, std::hypot(s.robot.x - p.pose.x, s.robot.y - p.pose.y));
+  return d;
+}
+
+}  // namespace
+
+TEST(MissionRunner, ApproachThenReturnHomeUnderProposed) {
+  MissionRunner runner(room_mission(kPi), 7);
+  const MissionResult r = runner.run();
+  ASSERT_TRUE(r.success) << r.reason;
+  ASSERT_EQ(r.actions.size(), 2u);
+  EXPECT_EQ(r.actions[0].label, "approach r1 p1 living");
+  EXPECT_EQ(r.actions[0].outcome, "succeeded");
+  EXPECT_EQ(r.actions[0].person, "p1");
+  EXPECT_EQ(r.actions[0].profile, "approaching");
+  EXPECT_EQ(r.actions[1].label, "return_home r1 living home");
+  // The profile is restored after the approach.
+  EXPECT_EQ(runner.effective_profile("p1"), "standing");
+  // The person faces the robot: it stops at r_i + r_robot (0.62 m), never inside.
+  const double d = min_distance(r);
+  EXPECT_GE(d, 0.62 - 0.03);
+  EXPECT_LE(d, 0.67);
+  EXPECT_NEAR(r.actions[0].robot_end.yaw, 0.0, 0.2);  // facing the person (who faces -x)
+  EXPECT_DOUBLE_EQ(r.metrics.psi_intimate_percent, 0.0);
+  EXPECT_EQ(r.metrics.collisions(), 0);
+  EXPECT_LT(std::hypot(r.actions[1].robot_end.x + 1, r.actions[1].robot_end.y + 3), 0.16);
+  ASSERT_EQ(r.metrics.segments.size(), 2u);
+  EXPECT_EQ(r.metrics.segments[0].label, "approach r1 p1 living");
+  ASSERT_EQ(r.plans.size(), 1u);
+  EXPECT_EQ(r.plans[0].rfind(";;;; Solution Found\n0.000: (approach r1 p1 living)", 0), 0u);
+}
+
+TEST(MissionRunner, PersonFacingAwayIsApproachedFromTheFront) {
+  MissionRunner runner(room_mission(0.0), 7);  // p1 faces +x: the robot must walk around
+  const MissionResult r = runner.run();
+  ASSERT_TRUE(r.success) << r.reason;
+  EXPECT_GT(r.actions[0].robot_end.x, 2.5 + 0.5);
+  EXPECT_NEAR(std::abs(r.actions[0].robot_end.yaw), kPi, 0.2);
+  EXPECT_DOUBLE_EQ(r.metrics.psi_intimate_percent, 0.0);
+  EXPECT_EQ(r.metrics.collisions(), 0);
+}
+
+TEST(MissionRunner, DefaultConditionTreatsThePersonAsAnObstacle) {
+  auto spec = room_mission(kPi);
+  spec.condition = Condition::kDefault;
+  MissionRunner runner(std::move(spec), 7);
+  const MissionResult r = runner.run();
+  ASSERT_TRUE(r.success) << r.reason;
+  // The inflated laser marks push the first cheap candidate out to r_i + 2 r_robot = 0.84 m.
+  EXPECT_GT(min_distance(r), 0.80);
+}
+
+TEST(MissionRunner, SameSeedSameTrajectory) {
+  const auto a = MissionRunner(room_mission(1.0), 3).run();
+  const auto b = MissionRunner(room_mission(1.0), 3).run();
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    EXPECT_EQ(a.samples[i].robot.x, b.samples[i].robot.x);
+    EXPECT_EQ(a.samples[i].robot.y, b.samples[i].robot.y);
+    EXPECT_EQ(a.samples[i].robot.yaw, b.samples[i].robot.yaw);
+  }
+}
+
+TEST(MissionRunner, BlockedApproachFailsWithReasonAfterBoundedReplans) {
+  auto spec = room_mission(0.0);
+  // A wall right in front of p1: every frontal candidate is occupied.
+  spec.world.walls.push_back(Segment{{2.9, -4.0}, {2.9, -2.0}});
+  for (int y = 0; y < spec.static_map.size_y(); ++y)
+    for (int x = 0; x < spec.static_map.size_x(); ++x) {
+      const Vec2 q = spec.static_map.map_to_world(x, y);
+      if (std::abs(q.x() - 2.9) <= 0.05 && q.y() >= -4.0 && q.y() <= -2.0)
+        spec.static_map.set_cost(x, y, 254);
+    }
+  spec.limits.max_replans = 2;
+  MissionRunner runner(std::move(spec), 1);
+  const MissionResult r = runner.run();
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.reason.find("no free candidate"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("replan 2"), std::string::npos) << r.reason;
+  EXPECT_EQ(runner.effective_profile("p1"), "standing");  // restored after each failure
+  EXPECT_EQ(r.plans.size(), 3u);
+}
+
+TEST(MissionRunner, CancelEndsRunningActionsAndKeepsResults) {
+  MissionRunner runner(room_mission(kPi), 1);
+  ASSERT_TRUE(runner.start());
+  for (int i = 0; i < 60; ++i) ASSERT_TRUE(runner.step());
+  runner.cancel("test cancel");
+  while (runner.step()) {
+  }
+  const auto r = runner.result();
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, "test cancel");
+  ASSERT_FALSE(r.actions.empty());
+  EXPECT_EQ(r.actions[0].outcome, "cancelled");
+  EXPECT_EQ(runner.effective_profile("p1"), "standing");
+  EXPECT_EQ(runner.world().robot().velocity.v, 0.0);
+}
