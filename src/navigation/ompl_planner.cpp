@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace proxnav::navigation {
 
@@ -199,13 +200,22 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& map, const geometry::Pose
     og::PathSimplifier simplifier(si, pdef->getGoal(), objective);
     simplifier.shortcutPath(path);
   }
+  // Vertices (exact start and goal at the ends), resampled at about one cell for the follower.
+  std::vector<geometry::Vec2> pts;
+  pts.push_back(start.position());
+  for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) pts.push_back(xy(path.getState(i)));
+  pts.push_back(goal.position());
   PlanResult r;
   r.path.poses.push_back(start);
-  for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) {
-    const auto p = xy(path.getState(i));
-    r.path.poses.push_back({p.x(), p.y(), 0.0});
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const geometry::Vec2 d = pts[i] - pts[i - 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / map.resolution() - 1e-9)));
+    for (int k = 1; k <= n; ++k) {
+      const geometry::Vec2 q = pts[i - 1] + d * (static_cast<double>(k) / n);
+      r.path.poses.push_back({q.x(), q.y(), 0.0});
+    }
   }
-  r.path.poses.push_back(goal);
+  r.path.poses.back() = goal;
   for (std::size_t i = 0; i + 1 < r.path.poses.size(); ++i)
     r.path.poses[i].yaw = std::atan2(r.path.poses[i + 1].y - r.path.poses[i].y,
                                      r.path.poses[i + 1].x - r.path.poses[i].x);

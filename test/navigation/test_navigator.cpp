@@ -105,6 +105,23 @@ TEST(Navigator, DrivesAroundACorner) {
   EXPECT_LE(std::abs(geometry::angle_diff(pose.yaw, -geometry::kPi / 2)), 0.2);
 }
 
+TEST(Navigator, DrivesWithTheOmplPlanner) {
+  Costmap2D m(100, 60, 0.05, 0.0, 0.0);
+  test::wall(m, 49, 0, 51, 39);
+  test::inflate(m);
+  NavigatorParams p;
+  p.planner.plugin = "ompl_informed_rrtstar";
+  p.planner.ompl.max_iterations = 800;
+  p.planner.ompl.time_limit_s = 5.0;
+  p.replan_period_s = 5.0;
+  Navigator nav(p);
+  EXPECT_EQ(nav.planner().name(), "ompl_informed_rrtstar");
+  nav.set_goal({4.0, 0.5, 0.0});
+  const auto r = drive(nav, m, {1.0, 0.5, 0.0});
+  EXPECT_EQ(r.last.status, NavStatus::kSucceeded) << r.last.text;
+  EXPECT_LE(geometry::distance(r.pose, nav.goal()), 0.1);
+}
+
 TEST(Navigator, FailsWithNoPath) {
   auto m = open_room();
   test::wall(m, 60, 0, 60, 59);  // splits the room

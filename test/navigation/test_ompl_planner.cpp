@@ -81,3 +81,25 @@ TEST(OmplPlanner, FailureReasons) {
 
 }  // namespace
 }  // namespace proxnav::navigation
+
+namespace proxnav::navigation {
+namespace {
+
+TEST(OmplPlanner, SameSeedAndIterationBudgetRepeats) {
+  const auto m = wall_with_gap();
+  OmplParams p;
+  p.time_limit_s = 30.0;  // never reached: the iteration budget ends the search
+  p.max_iterations = 1500;
+  p.seed = 5;
+  OmplPlanner a(p), b(p);
+  const auto ra = a.plan(m, {0.5, 0.5, 0.0}, {2.5, 0.5, 0.0});
+  const auto rb = b.plan(m, {0.5, 0.5, 0.0}, {2.5, 0.5, 0.0});
+  ASSERT_TRUE(ra.ok);
+  ASSERT_TRUE(rb.ok);
+  ASSERT_EQ(ra.path.size(), rb.path.size());
+  for (std::size_t i = 0; i < ra.path.size(); ++i) EXPECT_EQ(ra.path.poses[i], rb.path.poses[i]);
+  EXPECT_EQ(ra.cost, rb.cost);
+}
+
+}  // namespace
+}  // namespace proxnav::navigation

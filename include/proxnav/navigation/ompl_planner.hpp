@@ -28,7 +28,8 @@ struct OmplParams {
 /// the line integral of CostModel::per_metre (length + cost integral), motion heuristic
 /// neutral_cost * distance (admissible), same cost-to-go heuristic; informed samplers use the
 /// path-length ellipse (valid because cost >= neutral_cost * length for neutral_cost >= 1).
-/// The result is re-checked on the grid and its cost evaluated with path_cost.
+/// The result (resampled at the map resolution) is re-checked on the grid and its cost evaluated
+/// with path_cost.
 ///
 /// Determinism caveat: OMPL's seed is process-global (ompl::RNG::setSeed seeds the generator of
 /// seeds for every RNG created afterwards, in every thread). Each plan() re-seeds it and builds a
