@@ -1,0 +1,95 @@
+// Experiments: many mission runs over conditions x iterations, in parallel, bit-identical for any
+// number of threads; the paper's protocols (approach with random headings, escort, follow).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "proxnav/mission/mission_runner.hpp"
+
+namespace proxnav::mission {
+
+/// Changes the base spec for one iteration (e.g. sets the person's heading).
+using SpecModifier = std::function<void(MissionSpec& spec, int iteration)>;
+
+struct ExperimentPlan {
+  std::string name = "experiment";
+  MissionSpec base;
+  std::vector<Condition> conditions{Condition::kDefault, Condition::kConcentric,
+                                    Condition::kProposed};
+  int iterations = 100;
+  std::uint64_t seed = 1;
+  int jobs = 1;                      ///< worker threads; results do not depend on it
+  SpecModifier modify;               ///< may be empty
+  std::vector<double> parameters;    ///< per iteration (e.g. heading [rad]), reported in CSV
+  std::string parameter_name = "";   ///< e.g. "heading_rad"
+  bool keep_samples = false;         ///< keep every tick's sample (series plots); else paths only
+  int path_stride = 5;               ///< keep every n-th robot pose for path overlays
+};
+
+struct RunRecord {
+  Condition condition = Condition::kProposed;
+  int iteration = 0;
+  double parameter = 0.0;
+  std::uint64_t seed = 0;            ///< the world's seed for this run
+  MissionResult result;              ///< samples stripped unless keep_samples
+  std::vector<geometry::Pose2D> robot_path;  ///< every path_stride-th robot pose
+};
+
+struct ExperimentResult {
+  std::vector<RunRecord> runs;       ///< condition-major: all iterations of conditions[0], ...
+  double wall_seconds = 0.0;
+  double sim_seconds = 0.0;          ///< simulated time summed over runs
+  bool complete = true;              ///< false when stopped early (runs holds the finished ones)
+  std::size_t planned_runs = 0;
+};
+
+/// Runs every (condition, iteration); `progress(done, total)` is called from worker threads
+/// (serialised). `stop` cancels: running missions are cancelled, unstarted ones skipped.
+ExperimentResult run_experiment(const ExperimentPlan& plan,
+                                const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                const std::atomic<bool>* stop = nullptr);
+
+/// The seed of iteration i's world (independent of the condition, so every condition sees the
+/// same world randomness).
+std::uint64_t iteration_seed(std::uint64_t seed, int iteration);
+
+/// n headings uniform in (-pi, pi], drawn from `seed` (SPEC §8: a random heading per iteration).
+std::vector<double> draw_headings(std::uint64_t seed, int n);
+
+/// The approach protocol (SPEC §8): every iteration turns `person` to the next drawn heading.
+ExperimentPlan approach_protocol(MissionSpec base, const std::string& person, int iterations,
+                                 std::uint64_t seed);
+
+/// Where the robot is relative to a person at one sample.
+struct RelativeSample {
+  double time_s = 0.0;
+  double distance_m = 0.0;           ///< centre to centre
+  double bearing_rad = 0.0;          ///< robot direction in the person's frame (0 = ahead)
+  enum class Zone { kFront, kBeside, kBehind } zone = Zone::kBehind;
+  bool in_region = false;            ///< the person is inside the named region (e.g. doorway)
+};
+const char* to_string(RelativeSample::Zone z);
+
+/// Zone by bearing: |b| < 45° front, 45..135° beside, > 135° behind.
+RelativeSample::Zone zone_of(double bearing_rad);
+
+/// The robot-person series of one run (samples between `from_s` and `to_s`), with `region`
+/// (a polygon; empty = none) marking the samples where the person is inside it.
+std::vector<RelativeSample> relative_series(const MissionResult& r, const std::string& person,
+                                            const std::vector<geometry::Vec2>& region,
+                                            double from_s = 0.0, double to_s = 1e300);
+
+struct RelativeSummary {
+  double beside_s = 0.0, behind_s = 0.0, front_s = 0.0;            ///< outside the region
+  double region_beside_s = 0.0, region_behind_s = 0.0, region_front_s = 0.0;
+  double mean_distance_m = 0.0;
+  double beside_share_open = 0.0;    ///< beside_s / (time outside the region)
+  double behind_share_region = 0.0;  ///< region_behind_s / (time inside the region)
+};
+RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, double dt_s);
+
+}  // namespace proxnav::mission

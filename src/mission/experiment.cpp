@@ -1,0 +1,180 @@
+#include "proxnav/mission/experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <random>
+#include <thread>
+
+namespace proxnav::mission {
+
+std::uint64_t iteration_seed(std::uint64_t seed, int iteration) {
+  // SplitMix64 of (seed, iteration): well-spread, stable across platforms.
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(iteration + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::vector<double> draw_headings(std::uint64_t seed, int n) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(std::max(0, n)));
+  for (int i = 0; i < n; ++i) {
+    // 53 random bits -> [0, 1), mapped to (-pi, pi]; no std::uniform_real_distribution, whose
+    // algorithm is implementation-defined.
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    out.push_back(geometry::normalize_angle(geometry::kPi - 2.0 * geometry::kPi * u));
+  }
+  return out;
+}
+
+ExperimentPlan approach_protocol(MissionSpec base, const std::string& person, int iterations,
+                                 std::uint64_t seed) {
+  ExperimentPlan plan;
+  plan.name = "approach";
+  plan.base = std::move(base);
+  plan.iterations = iterations;
+  plan.seed = seed;
+  plan.parameters = draw_headings(seed, iterations);
+  plan.parameter_name = "heading_rad";
+  const auto headings = plan.parameters;
+  plan.modify = [headings, person](MissionSpec& spec, int i) {
+    for (auto& p : spec.world.people) {
+      if (p.id == person) p.pose.yaw = headings.at(static_cast<std::size_t>(i));
+    }
+  };
+  return plan;
+}
+
+ExperimentResult run_experiment(const ExperimentPlan& plan,
+                                const std::function<void(std::size_t, std::size_t)>& progress,
+                                const std::atomic<bool>* stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n_iter = static_cast<std::size_t>(std::max(0, plan.iterations));
+  const std::size_t total = plan.conditions.size() * n_iter;
+  std::vector<RunRecord> slots(total);
+  std::vector<char> done(total, 0);
+  std::atomic<std::size_t> next{0};
+  std::size_t finished = 0;
+  std::mutex mu;
+
+  auto worker = [&] {
+    while (true) {
+      if (stop && stop->load()) return;
+      const std::size_t k = next.fetch_add(1);
+      if (k >= total) return;
+      const std::size_t ci = k / n_iter;
+      const int it = static_cast<int>(k % n_iter);
+      MissionSpec spec = plan.base;
+      spec.condition = plan.conditions[ci];
+      if (plan.modify) plan.modify(spec, it);
+      RunRecord rec;
+      rec.condition = plan.conditions[ci];
+      rec.iteration = it;
+      rec.parameter = static_cast<std::size_t>(it) < plan.parameters.size()
+                          ? plan.parameters[static_cast<std::size_t>(it)]
+                          : 0.0;
+      rec.seed = iteration_seed(plan.seed, it);
+      MissionRunner runner(std::move(spec), rec.seed);
+      rec.result = runner.run(stop);
+      const int stride = std::max(1, plan.path_stride);
+      for (std::size_t s = 0; s < rec.result.samples.size(); s += static_cast<std::size_t>(stride)) {
+        rec.robot_path.push_back(rec.result.samples[s].robot);
+      }
+      if (!rec.result.samples.empty()) rec.robot_path.push_back(rec.result.samples.back().robot);
+      if (!plan.keep_samples) {
+        rec.result.samples.clear();
+        rec.result.samples.shrink_to_fit();
+      }
+      const bool stopped = rec.result.cancelled;
+      std::lock_guard<std::mutex> lock(mu);
+      slots[k] = std::move(rec);
+      done[k] = stopped ? 0 : 1;
+      ++finished;
+      if (progress) progress(finished, total);
+    }
+  };
+
+  const int jobs = std::max(1, plan.jobs);
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+
+  ExperimentResult r;
+  r.planned_runs = total;
+  for (std::size_t k = 0; k < total; ++k) {
+    if (!done[k]) {
+      r.complete = false;
+      continue;
+    }
+    r.sim_seconds += slots[k].result.sim_time_s;
+    r.runs.push_back(std::move(slots[k]));
+  }
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+const char* to_string(RelativeSample::Zone z) {
+  switch (z) {
+    case RelativeSample::Zone::kFront: return "front";
+    case RelativeSample::Zone::kBeside: return "beside";
+    case RelativeSample::Zone::kBehind: return "behind";
+  }
+  return "behind";
+}
+
+RelativeSample::Zone zone_of(double bearing_rad) {
+  const double b = std::abs(geometry::normalize_angle(bearing_rad));
+  if (b < geometry::kPi / 4) return RelativeSample::Zone::kFront;
+  if (b <= 3 * geometry::kPi / 4) return RelativeSample::Zone::kBeside;
+  return RelativeSample::Zone::kBehind;
+}
+
+std::vector<RelativeSample> relative_series(const MissionResult& r, const std::string& person,
+                                            const std::vector<geometry::Vec2>& region,
+                                            double from_s, double to_s) {
+  std::vector<RelativeSample> out;
+  for (const auto& s : r.samples) {
+    if (s.time_s < from_s - 1e-9 || s.time_s > to_s + 1e-9) continue;
+    for (const auto& p : s.people) {
+      if (p.id != person) continue;
+      RelativeSample q;
+      q.time_s = s.time_s;
+      q.distance_m = std::hypot(s.robot.x - p.pose.x, s.robot.y - p.pose.y);
+      const geometry::Vec2 local = p.pose.to_local(s.robot.position());
+      q.bearing_rad = std::atan2(local.y(), local.x());
+      q.zone = zone_of(q.bearing_rad);
+      q.in_region = !region.empty() && simulation::polygon_contains(region, p.pose.position());
+      out.push_back(q);
+    }
+  }
+  return out;
+}
+
+RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, double dt_s) {
+  RelativeSummary s;
+  double open = 0.0, inside = 0.0, dist = 0.0;
+  for (const auto& q : series) {
+    dist += q.distance_m;
+    double* slot = nullptr;
+    switch (q.zone) {
+      case RelativeSample::Zone::kFront: slot = q.in_region ? &s.region_front_s : &s.front_s; break;
+      case RelativeSample::Zone::kBeside: slot = q.in_region ? &s.region_beside_s : &s.beside_s; break;
+      case RelativeSample::Zone::kBehind: slot = q.in_region ? &s.region_behind_s : &s.behind_s; break;
+    }
+    *slot += dt_s;
+    (q.in_region ? inside : open) += dt_s;
+  }
+  if (!series.empty()) s.mean_distance_m = dist / static_cast<double>(series.size());
+  if (open > 0) s.beside_share_open = s.beside_s / open;
+  if (inside > 0) s.behind_share_region = s.region_behind_s / inside;
+  return s;
+}
+
+}  // namespace proxnav::mission

@@ -1,0 +1,113 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "proxnav/mission/experiment.hpp"
+#include "room_fixture.hpp"
+
+using namespace proxnav;
+using namespace proxnav::mission;
+using geometry::kPi;
+
+TEST(Experiment, HeadingsAreSeededUniformAndInRange) {
+  const auto a = draw_headings(42, 1000);
+  const auto b = draw_headings(42, 1000);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, draw_headings(43, 1000));
+  double mean = 0.0;
+  for (double h : a) {
+    EXPECT_GT(h, -kPi);
+    EXPECT_LE(h, kPi);
+    mean += h / 1000.0;
+  }
+  EXPECT_NEAR(mean, 0.0, 0.2);  // uniform on (-pi, pi]: std of the mean ~0.057
+  // The first heading for seed 42 is fixed by the algorithm (53-bit mt19937_64 draw).
+  std::mt19937_64 rng(42);
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  EXPECT_DOUBLE_EQ(a[0], geometry::normalize_angle(kPi - 2 * kPi * u));
+}
+
+TEST(Experiment, IterationSeedsDifferAndAreStable) {
+  EXPECT_EQ(iteration_seed(1, 0), iteration_seed(1, 0));
+  EXPECT_NE(iteration_seed(1, 0), iteration_seed(1, 1));
+  EXPECT_NE(iteration_seed(1, 0), iteration_seed(2, 0));
+}
+
+TEST(Experiment, ZonesByBearing) {
+  EXPECT_EQ(zone_of(0.0), RelativeSample::Zone::kFront);
+  EXPECT_EQ(zone_of(0.7), RelativeSample::Zone::kFront);
+  EXPECT_EQ(zone_of(-kPi / 2), RelativeSample::Zone::kBeside);
+  EXPECT_EQ(zone_of(3 * kPi / 4), RelativeSample::Zone::kBeside);
+  EXPECT_EQ(zone_of(2.5), RelativeSample::Zone::kBehind);
+  EXPECT_EQ(zone_of(kPi), RelativeSample::Zone::kBehind);
+}
+
+TEST(Experiment, RelativeSeriesAndSummaryOnAHandMadeRun) {
+  MissionResult r;
+  // Person at the origin heading +x; robot: right side (2 samples), behind (1, in the region),
+  // front (1).
+  const std::vector<geometry::Pose2D> robot{{0.2, -0.6, 0}, {0.0, -0.7, 0}, {-0.8, 0, 0}, {0.9, 0, 0}};
+  for (std::size_t i = 0; i < robot.size(); ++i) {
+    metrics::Sample s;
+    s.time_s = 0.05 * static_cast<double>(i);
+    s.robot = robot[i];
+    s.people.push_back({"p1", {i == 2 ? 5.0 : 0.0, 0.0, 0.0}, 0.25});
+    if (i == 2) s.robot.x += 5.0;
+    r.samples.push_back(s);
+  }
+  const std::vector<geometry::Vec2> door{{4, -1}, {6, -1}, {6, 1}, {4, 1}};
+  const auto series = relative_series(r, "p1", door);
+  ASSERT_EQ(series.size(), 4u);
+  EXPECT_EQ(series[0].zone, RelativeSample::Zone::kBeside);
+  EXPECT_NEAR(series[0].distance_m, std::hypot(0.2, 0.6), 1e-12);
+  EXPECT_NEAR(series[1].bearing_rad, -kPi / 2, 1e-12);
+  EXPECT_TRUE(series[2].in_region);
+  EXPECT_EQ(series[2].zone, RelativeSample::Zone::kBehind);
+  EXPECT_EQ(series[3].zone, RelativeSample::Zone::kFront);
+  const auto sum = summarise_relative(series, 0.05);
+  EXPECT_DOUBLE_EQ(sum.beside_s, 0.10);
+  EXPECT_DOUBLE_EQ(sum.front_s, 0.05);
+  EXPECT_DOUBLE_EQ(sum.region_behind_s, 0.05);
+  EXPECT_NEAR(sum.beside_share_open, 2.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(sum.behind_share_region, 1.0);
+  EXPECT_NEAR(sum.mean_distance_m, (std::hypot(0.2, 0.6) + 0.7 + 0.8 + 0.9) / 4.0, 1e-12);
+}
+
+TEST(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {
+  auto plan = approach_protocol(proxnav::testing::room_mission(0.0), "p1", 3, 5);
+  plan.conditions = {Condition::kDefault, Condition::kProposed};
+  plan.jobs = 1;
+  const auto one = run_experiment(plan);
+  plan.jobs = 2;
+  std::size_t calls = 0;
+  const auto two = run_experiment(plan, [&](std::size_t done, std::size_t total) {
+    ++calls;
+    EXPECT_EQ(total, 6u);
+    EXPECT_LE(done, total);
+  });
+  EXPECT_EQ(calls, 6u);
+  ASSERT_EQ(one.runs.size(), 6u);
+  ASSERT_EQ(two.runs.size(), 6u);
+  EXPECT_TRUE(one.complete);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(one.runs[k].condition, two.runs[k].condition);
+    EXPECT_EQ(one.runs[k].iteration, two.runs[k].iteration);
+    EXPECT_EQ(one.runs[k].parameter, plan.parameters[k % 3]);
+    EXPECT_EQ(one.runs[k].result.metrics.tau_s, two.runs[k].result.metrics.tau_s);
+    EXPECT_EQ(one.runs[k].result.metrics.path_length_m, two.runs[k].result.metrics.path_length_m);
+    EXPECT_EQ(one.runs[k].result.metrics.d_min_m, two.runs[k].result.metrics.d_min_m);
+    EXPECT_EQ(one.runs[k].robot_path.size(), two.runs[k].robot_path.size());
+    EXPECT_TRUE(one.runs[k].result.samples.empty());  // stripped (keep_samples false)
+  }
+  EXPECT_EQ(one.runs[0].condition, Condition::kDefault);
+  EXPECT_EQ(one.runs[3].condition, Condition::kProposed);
+}
+
+TEST(Experiment, StopFlagEndsEarlyAndMarksIncomplete) {
+  auto plan = approach_protocol(proxnav::testing::room_mission(0.0), "p1", 4, 5);
+  std::atomic<bool> stop{true};
+  const auto r = run_experiment(plan, {}, &stop);
+  EXPECT_FALSE(r.complete);
+  EXPECT_TRUE(r.runs.empty());
+  EXPECT_EQ(r.planned_runs, 12u);
+}
