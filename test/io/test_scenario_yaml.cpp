@@ -103,3 +103,42 @@ TEST(ScenarioYaml, OccupiedCellsBecomeBoxes) {
   EXPECT_DOUBLE_EQ(segs[4].a.x(), 4.0);  // cell (5, 3): x in [4, 5], y in [1, 2]
   EXPECT_DOUBLE_EQ(segs[4].a.y(), 1.0);
 }
+
+TEST(ScenarioYaml, BundledHouseLoadsAndRuns) {
+  const Scenario s = load_scenario(proxnav::testing::source_dir() / "scenarios/house.yaml");
+  EXPECT_EQ(s.name, "house");
+  ASSERT_TRUE(s.map_yaml);
+  EXPECT_EQ(s.map_yaml->filename(), "house.yaml");
+  ASSERT_TRUE(s.walls_file);
+  EXPECT_EQ(s.world.walls.size(), 12u + 4u * 4u);  // walls + furniture box edges
+  EXPECT_EQ(s.world.waypoints.size(), 14u);
+  ASSERT_EQ(s.world.people.size(), 1u);
+  EXPECT_EQ(s.world.people[0].id, "p1");
+  sim::World w(s.world, 1);
+  EXPECT_DOUBLE_EQ(w.robot().pose.x, -1.0);
+  const auto scan = w.scan();
+  EXPECT_NEAR(scan.ranges[180], 3.25, 1e-9);  // p1's disc, 3.5 m ahead minus 0.25
+  EXPECT_NEAR(scan.ranges[90], 4.0, 1e-9);    // the y = -7 wall's centre line, straight down
+  EXPECT_NEAR(scan.ranges[270], 3.0, 1e-9);   // the y = 0 wall
+}
+
+TEST(ScenarioYaml, MapOnlyScenarioDerivesWallsFromTheMap) {
+  proxnav::testing::TempDir tmp;
+  proxnav::testing::write_text(tmp / "s.yaml",
+                               "map: " + (proxnav::testing::source_dir() / "scenarios/maps/house.yaml").string() +
+                                   "\nrobot: {start: [-1, -3, 0]}\n");
+  const Scenario s = load_scenario(tmp / "s.yaml");
+  EXPECT_FALSE(s.walls_file);
+  ASSERT_GT(s.world.walls.size(), 40u);
+  EXPECT_EQ(s.world.walls.size() % 4, 0u);
+  sim::World w(s.world, 1);
+  const auto scan = w.scan();
+  EXPECT_NEAR(scan.ranges[90], 3.95, 0.051);   // the 0.10 m thick y = -7 wall's inner face
+  EXPECT_NEAR(scan.ranges[270], 2.95, 0.051);  // the y = 0 wall's lower face
+}
+
+TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {
+  const Scenario s = parse_scenario_yaml("costmap: {}\n", "s.yaml", proxnav::testing::source_dir());
+  ASSERT_TRUE(s.costmap);
+  EXPECT_FALSE(s.costmap->layers.empty());
+}

@@ -1,0 +1,41 @@
+// `proxnav scenario-info FILE`: loads a scenario (YAML or PedSim XML) and prints what was loaded
+// as JSON: wall, waypoint and people counts, people by type, the robot's start, unsupported items.
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "command_registry.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
+
+namespace proxnav::cli {
+namespace {
+
+void register_scenario_info(CLI::App& app, Context& ctx) {
+  auto* sub = app.add_subcommand("scenario-info",
+                                 "Print what a scenario file (YAML or PedSim .xml) contains, as JSON");
+  auto file = std::make_shared<std::string>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  sub->add_option("FILE", *file, "scenario YAML or PedSim XML")->required();
+  sub->add_option("--seed", *seed, "seed for spreading PedSim agents over dx/dy")->capture_default_str();
+  sub->callback([&ctx, file, seed] {
+    const io::Scenario s = io::load_scenario(*file, *seed);
+    nlohmann::ordered_json by_type = {{"adult", 0}, {"child", 0}, {"elder", 0}};
+    for (const auto& p : s.world.people) by_type[simulation::to_string(p.type)] = by_type[simulation::to_string(p.type)].get<int>() + 1;
+    nlohmann::ordered_json out;
+    out["walls"] = s.world.walls.size();
+    out["waypoints"] = s.world.waypoints.size();
+    out["people"] = s.world.people.size();
+    out["people_by_type"] = by_type;
+    if (s.world.robot.start_given)
+      out["robot_start"] = {s.world.robot.start.x, s.world.robot.start.y};
+    else
+      out["robot_start"] = nullptr;
+    out["unsupported"] = s.unsupported;
+    std::cout << out.dump(2) << "\n";
+    ctx.exit_code = kExitOk;
+  });
+}
+const RegisterCommand kReg(&register_scenario_info);
+
+}  // namespace
+}  // namespace proxnav::cli
