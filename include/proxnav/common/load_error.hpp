@@ -36,13 +36,14 @@ class LoadError : public std::runtime_error {
 
   static std::string format(const std::string& file, int line, int column,
                             const std::string& key_path, const std::string& message) {
+    // append() rather than operator+: GCC 12 reports a false -Wrestrict for the latter.
     std::string out = file.empty() ? std::string("<input>") : file;
     if (line > 0) {
-      out += ":" + std::to_string(line);
-      if (column > 0) out += ":" + std::to_string(column);
+      out.append(":").append(std::to_string(line));
+      if (column > 0) out.append(":").append(std::to_string(column));
     }
-    if (!key_path.empty()) out += ": " + key_path;
-    out += ": " + message;
+    if (!key_path.empty()) out.append(": ").append(key_path);
+    out.append(": ").append(message);
     return out;
   }
 
