@@ -1,0 +1,43 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "proxnav/common/atomic_file.hpp"
+#include "proxnav/common/load_error.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+
+TEST(LoadError, FormatsFileLineColumnAndKeyPath) {
+  const LoadError e("maps/house.yaml", 3, 14, "expected a number");
+  EXPECT_STREQ(e.what(), "maps/house.yaml:3:14: expected a number");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 14);
+  EXPECT_EQ(e.message(), "expected a number");
+  EXPECT_STREQ(LoadError("a.pgm", 2, 0, "bad header").what(), "a.pgm:2: bad header");
+  EXPECT_STREQ(LoadError("", 0, 0, "empty").what(), "<input>: empty");
+  const LoadError k = LoadError::at_key("m.yaml", "robot.radius", "must be > 0");
+  EXPECT_STREQ(k.what(), "m.yaml: robot.radius: must be > 0");
+  EXPECT_EQ(k.key_path(), "robot.radius");
+}
+
+TEST(AtomicFile, WritesThroughATempFileAndReplaces) {
+  testing::TempDir dir;
+  const auto target = dir / "out.txt";
+  write_file_atomic(target, "first");
+  EXPECT_EQ(testing::read_text(target), "first");
+  write_file_atomic(target, "second");
+  EXPECT_EQ(testing::read_text(target), "second");
+  EXPECT_FALSE(std::filesystem::exists(temp_path_for(target)));
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 1);
+}
+
+TEST(AtomicFile, FailureLeavesTheOldFileIntact) {
+  testing::TempDir dir;
+  const auto target = dir / "keep.txt";
+  write_file_atomic(target, "old");
+  EXPECT_THROW(write_file_atomic(dir / "missing_dir" / "x.txt", "new"), std::runtime_error);
+  EXPECT_EQ(testing::read_text(target), "old");
+}
