@@ -84,6 +84,7 @@ if(PROXNAV_BUILD_TESTS)
   # Shared test helpers (tiny grids, ASCII printer, temp dirs), header-only.
   add_library(proxnav_testing INTERFACE)
   target_include_directories(proxnav_testing INTERFACE ${PROJECT_SOURCE_DIR}/test)
+  target_link_libraries(proxnav_testing INTERFACE Eigen3::Eigen)
   target_compile_definitions(proxnav_testing INTERFACE
                              PROXNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
