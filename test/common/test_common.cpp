@@ -22,12 +22,12 @@ TEST(LoadError, FormatsFileLineColumnAndKeyPath) {
 }
 
 TEST(AtomicFile, WritesThroughATempFileAndReplaces) {
-  testing::TempDir dir;
+  proxnav::testing::TempDir dir;
   const auto target = dir / "out.txt";
   write_file_atomic(target, "first");
-  EXPECT_EQ(testing::read_text(target), "first");
+  EXPECT_EQ(proxnav::testing::read_text(target), "first");
   write_file_atomic(target, "second");
-  EXPECT_EQ(testing::read_text(target), "second");
+  EXPECT_EQ(proxnav::testing::read_text(target), "second");
   EXPECT_FALSE(std::filesystem::exists(temp_path_for(target)));
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
@@ -35,9 +35,9 @@ TEST(AtomicFile, WritesThroughATempFileAndReplaces) {
 }
 
 TEST(AtomicFile, FailureLeavesTheOldFileIntact) {
-  testing::TempDir dir;
+  proxnav::testing::TempDir dir;
   const auto target = dir / "keep.txt";
   write_file_atomic(target, "old");
   EXPECT_THROW(write_file_atomic(dir / "missing_dir" / "x.txt", "new"), std::runtime_error);
-  EXPECT_EQ(testing::read_text(target), "old");
+  EXPECT_EQ(proxnav::testing::read_text(target), "old");
 }
