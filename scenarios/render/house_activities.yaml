@@ -1,0 +1,19 @@
+# The bundled house with people in several activities (README picture, docs/img/house_activities.png):
+#   proxnav render scenarios/render/house_activities.yaml --out docs/img/house_activities.png
+title: "House: cooking, running, standing, bathroom (heading unknown), approaching"
+map: ../maps/house.yaml
+robot: {x: -1.0, y: -3.0, yaw: 0.0}
+people:
+  - {id: cook, x: 11.8, y: -4.0, yaw: 0.0, activity: cooking}        # facing the counter at x 12.3
+  - {id: jogger, x: -3.0, y: -5.6, yaw: 0.0, activity: running, speed: 1.5}
+  - {id: guest, x: 2.5, y: -3.0, yaw: 3.14159, activity: standing}   # the experiments' person
+  - {id: bather, x: 6.0, y: 3.0, activity: bathroom, heading_known: false}
+  - {id: visitor, x: 10.5, y: 3.0, yaw: -1.5708, activity: approaching}
+costmap:
+  plugins: [static_layer, obstacle_layer, people_filter, inflation_layer, social_layer]
+  static_layer: {plugin: static}
+  obstacle_layer: {plugin: obstacle}
+  people_filter: {plugin: people_filter, filter_radius: 0.45}
+  inflation_layer: {plugin: inflation, inflation_radius: 0.55, cost_scaling_factor: 3.0}
+  social_layer: {plugin: social, intimate_radius: 0.45, robot_radius: 0.22}
+render: {scale: 2, layer: master, labels: true, legend: true}

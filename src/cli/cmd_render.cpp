@@ -1,0 +1,44 @@
+// `proxnav render CONFIG.yaml --out FILE.png [--layer NAME|master] [--scale N]`: renders the
+// costmap a render config describes (map or empty area, people, costmap layers, profiles).
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "proxnav/io/costmap_render.hpp"
+
+namespace proxnav::cli {
+namespace {
+
+struct RenderOptionsCli {
+  std::string config;
+  std::string out;
+  std::string layer;
+  int scale = 0;
+  bool no_legend = false;
+};
+
+void register_render(CLI::App& app, Context& ctx) {
+  auto o = std::make_shared<RenderOptionsCli>();
+  auto* sub = app.add_subcommand("render", "Render a costmap with people and their zones to PNG");
+  sub->add_option("config", o->config, "render config YAML")->required();
+  sub->add_option("--out", o->out, "PNG file to write")->required();
+  sub->add_option("--layer", o->layer, "master (default) or a layer name, e.g. social_layer");
+  sub->add_option("--scale", o->scale, "pixels per cell (overrides the config)")->check(CLI::Range(1, 16));
+  sub->add_flag("--no-legend", o->no_legend, "omit the legend strip");
+  sub->callback([o, &ctx] {
+    io::RenderJob job = io::load_render_config(o->config);
+    if (o->scale > 0) job.options.scale = o->scale;
+    if (o->no_legend) job.options.legend = false;
+    const auto r = io::render_job(job, o->layer);
+    if (!r.ok) {
+      std::cerr << "error: " << r.reason << "\n";
+      ctx.exit_code = kExitInputError;
+      return;
+    }
+    io::write_png(r.image, o->out);
+    std::cout << "wrote " << o->out << " (" << r.image.width << " x " << r.image.height << " px, layer "
+              << (o->layer.empty() ? job.layer : o->layer) << ", " << job.people.size() << " people)\n";
+  });
+}
+const RegisterCommand kReg(&register_render);
+}  // namespace
+}  // namespace proxnav::cli

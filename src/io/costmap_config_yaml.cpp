@@ -1,0 +1,228 @@
+#include "proxnav/io/costmap_config_yaml.hpp"
+
+#include <set>
+
+#include "proxnav/common/load_error.hpp"
+#include "social_yaml_util.hpp"
+
+namespace proxnav::io {
+
+using namespace social_yaml;
+using proxemics::CostmapConfig;
+using proxemics::LayerConfig;
+
+namespace {
+
+std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+
+costmap::CombineMode to_combine(const YAML::Node& n, const std::string& file, const std::string& key) {
+  const auto s = to_string(n, file, key);
+  if (auto m = costmap::combine_mode_from_string(s)) return *m;
+  // Nav2 also writes combination_method as an integer: 0 overwrite, 1 max, 2 max without unknown.
+  if (s == "0") return costmap::CombineMode::kOverwrite;
+  if (s == "1") return costmap::CombineMode::kMax;
+  if (s == "2") return costmap::CombineMode::kMaxWithoutUnknownOverwrite;
+  fail(n, file, key + ": expected overwrite|true_overwrite|max|max_without_unknown_overwrite|addition");
+}
+
+/// Calls `f(key, value)` for each key except plugin/enabled; unknown keys are rejected by f.
+template <class F>
+void each_param(const YAML::Node& block, F&& f) {
+  if (!block || block.IsNull()) return;
+  for (const auto& kv : block) {
+    const std::string k = kv.first.Scalar();
+    if (k == "plugin" || k == "enabled") continue;
+    f(kv.first, k, kv.second);
+  }
+}
+
+[[noreturn]] void unknown(const YAML::Node& key_node, const std::string& file, const std::string& layer,
+                          const std::string& key, const char* allowed) {
+  fail(key_node, file, layer + ": unknown key '" + key + "' (" + allowed + ")");
+}
+
+void parse_static(const YAML::Node& b, const std::string& file, const std::string& name,
+                  proxemics::StaticLayerConfig& p) {
+  each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
+    if (k == "use_maximum") p.params.use_maximum = to_bool(v, file, name + "." + k);
+    else if (k == "map_subscribe_transient_local" || k == "map_topic") {}  // Nav2 keys, meaningless here
+    else unknown(kn, file, name, k, "use_maximum");
+  });
+}
+
+void parse_obstacle(const YAML::Node& b, const std::string& file, const std::string& name,
+                    costmap::ObstacleLayer::Params& p) {
+  each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
+    const std::string key = name + "." + k;
+    auto dist = [&](double& out) {
+      out = to_double(v, file, key);
+      if (out < 0.0) fail(v, file, key + ": must be >= 0 m");
+    };
+    if (k == "obstacle_max_range") dist(p.obstacle_max_range);
+    else if (k == "obstacle_min_range") dist(p.obstacle_min_range);
+    else if (k == "raytrace_max_range") dist(p.raytrace_max_range);
+    else if (k == "raytrace_min_range") dist(p.raytrace_min_range);
+    else if (k == "robot_radius") dist(p.robot_radius);
+    else if (k == "combination_method") p.combination_method = to_combine(v, file, key);
+    else if (k == "footprint_clearing_enabled") p.footprint_clearing_enabled = to_bool(v, file, key);
+    else if (k == "track_unknown_space") p.track_unknown_space = to_bool(v, file, key);
+    else if (k == "observation_sources" || k == "scan" || k == "max_obstacle_height") {}  // Nav2 wiring
+    else unknown(kn, file, name, k,
+                 "obstacle_max_range|obstacle_min_range|raytrace_max_range|raytrace_min_range|"
+                 "combination_method|footprint_clearing_enabled|robot_radius|track_unknown_space");
+  });
+}
+
+void parse_inflation(const YAML::Node& b, const std::string& file, const std::string& name,
+                     costmap::InflationLayer::Params& p) {
+  each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
+    const std::string key = name + "." + k;
+    if (k == "inflation_radius") p.inflation_radius = to_double(v, file, key);
+    else if (k == "cost_scaling_factor") p.cost_scaling_factor = to_double(v, file, key);
+    else if (k == "inscribed_radius") p.inscribed_radius = to_double(v, file, key);
+    else if (k == "inflate_unknown") p.inflate_unknown = to_bool(v, file, key);
+    else if (k == "inflate_around_unknown") p.inflate_around_unknown = to_bool(v, file, key);
+    else unknown(kn, file, name, k,
+                 "inflation_radius|cost_scaling_factor|inscribed_radius|inflate_unknown|inflate_around_unknown");
+    if ((k == "inflation_radius" || k == "inscribed_radius") && p.inflation_radius < 0.0) {
+      fail(v, file, key + ": must be >= 0 m");
+    }
+    if (k == "inscribed_radius" && p.inscribed_radius < 0.0) fail(v, file, key + ": must be >= 0 m");
+    if (k == "cost_scaling_factor" && p.cost_scaling_factor < 0.0) fail(v, file, key + ": must be >= 0");
+  });
+  if (p.inflation_radius > 100.0) fail(b, file, name + ".inflation_radius: at most 100 m");
+}
+
+/// Fills `cfg.params` from a block; the block's `plugin` (if any) must match the variant's type.
+void apply_block(LayerConfig& cfg, const YAML::Node& b, const std::string& file) {
+  if (b && !b.IsNull() && !b.IsMap()) fail(b, file, cfg.name + ": expected a mapping of parameters");
+  if (b && b.IsMap() && b["enabled"]) cfg.enabled = to_bool(b["enabled"], file, cfg.name + ".enabled");
+  if (auto* s = std::get_if<proxemics::StaticLayerConfig>(&cfg.params)) parse_static(b, file, cfg.name, *s);
+  else if (auto* o = std::get_if<costmap::ObstacleLayer::Params>(&cfg.params)) parse_obstacle(b, file, cfg.name, *o);
+  else if (auto* f = std::get_if<proxemics::PeopleFilterLayer::Params>(&cfg.params)) *f = parse_people_filter_params(b, file);
+  else if (auto* i = std::get_if<costmap::InflationLayer::Params>(&cfg.params)) parse_inflation(b, file, cfg.name, *i);
+  else if (auto* p = std::get_if<proxemics::SocialLayer::Params>(&cfg.params)) *p = parse_social_params(b, file, *p);
+}
+
+/// Maps a `plugin:` value (ours, or a Nav2 class name) to a layer type.
+std::string plugin_type(const std::string& plugin) {
+  const auto pos = plugin.rfind("::");
+  const std::string base = pos == std::string::npos ? plugin : plugin.substr(pos + 2);
+  if (base == "static" || base == "StaticLayer") return "static";
+  if (base == "obstacle" || base == "ObstacleLayer") return "obstacle";
+  if (base == "people_filter" || base == "PeopleFilterLayer") return "people_filter";
+  if (base == "inflation" || base == "InflationLayer") return "inflation";
+  if (base == "social" || base == "SocialLayer") return "social";
+  return {};
+}
+
+LayerConfig make_layer(const std::string& name, const std::string& type) {
+  if (type == "static") return {name, true, proxemics::StaticLayerConfig{}};
+  if (type == "obstacle") return {name, true, costmap::ObstacleLayer::Params{}};
+  if (type == "people_filter") return {name, true, proxemics::PeopleFilterLayer::Params{}};
+  if (type == "inflation") return {name, true, costmap::InflationLayer::Params{}};
+  return {name, true, proxemics::SocialLayer::Params{}};
+}
+
+}  // namespace
+
+proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const std::string& file,
+                                                   proxemics::SocialLayer::Params p) {
+  each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
+    const std::string key = "social." + k;
+    auto nonneg = [&](double& out) {
+      out = to_double(v, file, key);
+      if (out < 0.0) fail(v, file, key + ": must be >= 0");
+    };
+    if (k == "intimate_radius" || k == "intimate_z_radius") nonneg(p.intimate_radius);
+    else if (k == "personal_radius" || k == "personal_z_radius") nonneg(p.personal_radius);
+    else if (k == "robot_radius") nonneg(p.robot_radius);
+    else if (k == "amplitude") nonneg(p.amplitude);
+    else if (k == "cutoff") nonneg(p.cutoff);
+    else if (k == "speed_gain_s") nonneg(p.speed_gain_s);
+    else if (k == "speed_adaptive") p.speed_adaptive = to_bool(v, file, key);
+    else if (k == "combine" || k == "combination_method") p.combine = to_combine(v, file, key);
+    else if (k == "intimate_cost") {
+      p.intimate_cost = to_int(v, file, key);
+      if (p.intimate_cost < 1 || p.intimate_cost > 254) fail(v, file, key + ": expected 1..254 (252 = reference)");
+    } else {
+      unknown(kn, file, "social", k,
+              "intimate_radius|personal_radius|robot_radius|intimate_cost|amplitude|cutoff|"
+              "speed_adaptive|speed_gain_s|combine");
+    }
+  });
+  if (p.amplitude > 254.0) fail(b, file, "social.amplitude: at most 254");
+  if (p.intimate_radius > 50.0 || p.personal_radius > 50.0) fail(b, file, "social: radii at most 50 m");
+  return p;
+}
+
+proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node& b, const std::string& file) {
+  proxemics::PeopleFilterLayer::Params p;
+  each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
+    if (k == "filter_radius") {
+      p.filter_radius = to_double(v, file, "people_filter.filter_radius");
+      if (p.filter_radius < 0.0 || p.filter_radius > 50.0) fail(v, file, "people_filter.filter_radius: expected 0..50 m");
+    } else {
+      unknown(kn, file, "people_filter", k, "filter_radius");
+    }
+  });
+  return p;
+}
+
+CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& file,
+                                   const std::string& key_path) {
+  CostmapConfig cfg = CostmapConfig::defaults();
+  if (!node || node.IsNull()) return cfg;
+  if (!node.IsMap()) fail(node, file, join(key_path, "") + (key_path.empty() ? "" : ": ") + "expected a mapping");
+  const YAML::Node plugins = node["plugins"];
+  if (!plugins) {
+    // Defaults, with blocks named like the default layers applied on top.
+    for (const auto& kv : node) {
+      const std::string k = kv.first.Scalar();
+      LayerConfig* l = cfg.find(k);
+      if (!l) {
+        fail(kv.first, file, "unknown key '" + k + "' (plugins|static_layer|obstacle_layer|people_filter|"
+                             "inflation_layer|social_layer)");
+      }
+      if (kv.second.IsMap() && kv.second["plugin"]) {
+        const auto t = plugin_type(to_string(kv.second["plugin"], file, k + ".plugin"));
+        if (t != l->type()) fail(kv.second["plugin"], file, k + ".plugin: this default layer is of type " + l->type());
+      }
+      apply_block(*l, kv.second, file);
+    }
+    return cfg;
+  }
+  if (!plugins.IsSequence()) fail(plugins, file, "plugins: expected a list of layer names");
+  if (plugins.size() > 64) fail(plugins, file, "plugins: at most 64 layers");
+  cfg.layers.clear();
+  std::set<std::string> seen;
+  for (const auto& pn : plugins) {
+    const std::string name = to_string(pn, file, "plugins[]");
+    if (name.empty()) fail(pn, file, "plugins: empty layer name");
+    if (!seen.insert(name).second) fail(pn, file, "plugins: layer '" + name + "' listed twice");
+    const YAML::Node block = node[name];
+    std::string type;
+    if (block && block.IsMap() && block["plugin"]) {
+      const std::string plugin = to_string(block["plugin"], file, name + ".plugin");
+      type = plugin_type(plugin);
+      if (type.empty()) {
+        fail(block["plugin"], file, name + ".plugin: unknown plugin '" + plugin +
+                                        "' (static|obstacle|people_filter|inflation|social)");
+      }
+    } else {
+      // No block or no plugin key: the default layer of that name.
+      if (const LayerConfig* d = CostmapConfig::defaults().find(name)) type = d->type();
+      else fail(block ? block : pn, file, name + ": missing 'plugin' (static|obstacle|people_filter|inflation|social)");
+    }
+    LayerConfig l = make_layer(name, type);
+    apply_block(l, block, file);
+    cfg.layers.push_back(std::move(l));
+  }
+  for (const auto& kv : node) {
+    const std::string k = kv.first.Scalar();
+    if (k != "plugins" && !seen.count(k)) fail(kv.first, file, "'" + k + "' is not listed in plugins");
+  }
+  return cfg;
+}
+
+}  // namespace proxnav::io

@@ -1,0 +1,360 @@
+#include "proxnav/io/costmap_render.hpp"
+
+#include <cairo.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/io/costmap_config_yaml.hpp"
+#include "proxnav/io/map_server.hpp"
+#include "proxnav/io/nav2_params.hpp"
+#include "proxnav/io/profile_yaml.hpp"
+#include "social_yaml_util.hpp"
+
+namespace proxnav::io {
+
+using namespace social_yaml;
+
+Rgb cost_colour(std::uint8_t c) {
+  if (c == 0) return {255, 255, 255};
+  if (c == costmap::kNoInformation) return {150, 150, 150};
+  if (c == costmap::kLethalObstacle) return {0, 0, 0};
+  if (c == costmap::kInscribedInflatedObstacle) return {40, 110, 220};
+  // Ramp over 1..252 through three stops.
+  struct Stop { double t; double r, g, b; };
+  static constexpr Stop kStops[] = {{0.0, 255, 246, 200}, {0.5, 247, 142, 40}, {1.0, 160, 0, 60}};
+  const double t = (c - 1) / 251.0;
+  const Stop& a = t <= 0.5 ? kStops[0] : kStops[1];
+  const Stop& b = t <= 0.5 ? kStops[1] : kStops[2];
+  const double u = (t - a.t) / (b.t - a.t);
+  auto mix = [&](double x, double y) { return static_cast<std::uint8_t>(std::lround(x + (y - x) * u)); };
+  return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b)};
+}
+
+namespace {
+
+void set_rgb(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0); }
+
+void text_with_halo(cairo_t* cr, double x, double y, const std::string& s, double size) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, s.c_str(), &ext);
+  const double tx = x - ext.width / 2 - ext.x_bearing;
+  cairo_move_to(cr, tx, y);
+  cairo_text_path(cr, s.c_str());
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, 3.0);
+  cairo_stroke(cr);
+  cairo_move_to(cr, tx, y);
+  cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+  cairo_show_text(cr, s.c_str());
+}
+
+}  // namespace
+
+RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costmap::TrackedPerson>& people,
+                        const RenderOptions& opt) {
+  const int s = std::clamp(opt.scale, 1, 16);
+  const int mw = grid.size_x() * s, mh = grid.size_y() * s;
+  const int legend_h = opt.legend ? 46 : 0;
+  const int w = std::max(mw, opt.legend ? 520 : 1), h = mh + legend_h;
+  if (w > kMaxImageSide || h > kMaxImageSide || mw <= 0 || mh <= 0) {
+    throw std::invalid_argument("image would be " + std::to_string(w) + " x " + std::to_string(h) +
+                                " pixels (limit " + std::to_string(kMaxImageSide) + "); lower the scale");
+  }
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  cairo_t* cr = cairo_create(surf);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  // Cells: write pixels directly (exact colours, no antialiasing).
+  cairo_surface_flush(surf);
+  unsigned char* data = cairo_image_surface_get_data(surf);
+  const int stride = cairo_image_surface_get_stride(surf);
+  for (int my = 0; my < grid.size_y(); ++my) {
+    const int py0 = (grid.size_y() - 1 - my) * s;
+    for (int mx = 0; mx < grid.size_x(); ++mx) {
+      const Rgb c = cost_colour(grid.cost(mx, my));
+      const std::uint32_t v = 0xFF000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+      for (int dy = 0; dy < s; ++dy) {
+        auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(py0 + dy) * stride);
+        std::fill(row + mx * s, row + mx * s + s, v);
+      }
+    }
+  }
+  cairo_surface_mark_dirty(surf);
+  const double ppm = s / grid.resolution();  // pixels per metre
+  auto to_px = [&](double x, double y) {
+    return std::pair<double, double>((x - grid.origin_x()) * ppm, mh - (y - grid.origin_y()) * ppm);
+  };
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  const double font = std::clamp(0.32 * ppm, 10.0, 18.0);
+  for (const auto& p : people) {
+    const auto [cx, cy] = to_px(p.pose.x, p.pose.y);
+    const double r = std::max(3.0, p.radius * ppm);
+    cairo_arc(cr, cx, cy, r, 0, 2 * geometry::kPi);
+    cairo_set_source_rgb(cr, 0.10, 0.55, 0.25);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_set_line_width(cr, std::max(1.0, 0.04 * ppm));
+    cairo_stroke(cr);
+    if (p.heading_known) {
+      const double L = r + 0.35 * ppm, c = std::cos(p.pose.yaw), sn = -std::sin(p.pose.yaw);
+      const double ex = cx + L * c, ey = cy + L * sn;
+      cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+      cairo_set_line_width(cr, std::max(1.5, 0.05 * ppm));
+      cairo_move_to(cr, cx, cy);
+      cairo_line_to(cr, ex, ey);
+      cairo_stroke(cr);
+      const double hl = std::max(4.0, 0.15 * ppm), ang = 0.45;
+      const double bx = -c, by = -sn;  // back along the arrow
+      cairo_move_to(cr, ex, ey);
+      cairo_line_to(cr, ex + hl * (bx * std::cos(ang) - by * std::sin(ang)),
+                    ey + hl * (bx * std::sin(ang) + by * std::cos(ang)));
+      cairo_line_to(cr, ex + hl * (bx * std::cos(-ang) - by * std::sin(-ang)),
+                    ey + hl * (bx * std::sin(-ang) + by * std::cos(-ang)));
+      cairo_close_path(cr);
+      cairo_fill(cr);
+    } else {
+      text_with_halo(cr, cx, cy + font * 0.35, "?", font);
+    }
+    if (opt.labels) {
+      const std::string label = p.activity.empty() ? p.id : p.activity;
+      text_with_halo(cr, cx, cy - r - 0.45 * ppm, label, font);
+    }
+  }
+  if (opt.robot) {
+    const auto [cx, cy] = to_px(opt.robot->x, opt.robot->y);
+    const double r = std::max(3.0, opt.robot_radius * ppm);
+    cairo_set_source_rgb(cr, 0.1, 0.2, 0.8);
+    cairo_set_line_width(cr, std::max(1.5, 0.05 * ppm));
+    cairo_arc(cr, cx, cy, r, 0, 2 * geometry::kPi);
+    cairo_stroke(cr);
+    cairo_move_to(cr, cx, cy);
+    cairo_line_to(cr, cx + r * std::cos(opt.robot->yaw), cy - r * std::sin(opt.robot->yaw));
+    cairo_stroke(cr);
+    if (opt.labels) text_with_halo(cr, cx, cy + r + font, "robot", font);
+  }
+  if (opt.legend) {
+    const double y0 = mh;
+    cairo_set_source_rgb(cr, 0.96, 0.96, 0.96);
+    cairo_rectangle(cr, 0, y0, w, legend_h);
+    cairo_fill(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 11);
+    double x = 8;
+    auto swatch = [&](Rgb c, const std::string& label) {
+      set_rgb(cr, c);
+      cairo_rectangle(cr, x, y0 + 24, 14, 14);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+      cairo_set_line_width(cr, 1);
+      cairo_stroke(cr);
+      cairo_move_to(cr, x + 18, y0 + 35);
+      cairo_show_text(cr, label.c_str());
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, label.c_str(), &e);
+      x += 18 + e.x_advance + 12;
+    };
+    swatch(cost_colour(0), "free 0");
+    // Ramp 1..252.
+    for (int i = 0; i < 120; ++i) {
+      set_rgb(cr, cost_colour(static_cast<std::uint8_t>(1 + i * 251 / 119)));
+      cairo_rectangle(cr, x + i, y0 + 24, 1, 14);
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_move_to(cr, x, y0 + 20);
+    cairo_show_text(cr, "1");
+    cairo_move_to(cr, x + 104, y0 + 20);
+    cairo_show_text(cr, "252");
+    x += 128;
+    swatch(cost_colour(253), "inscribed 253");
+    swatch(cost_colour(254), "lethal 254");
+    swatch(cost_colour(255), "unknown 255");
+    if (!opt.title.empty()) {
+      cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+      cairo_set_font_size(cr, 12);
+      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+      cairo_move_to(cr, 8, y0 + 15);
+      cairo_show_text(cr, opt.title.c_str());
+    }
+  }
+  cairo_destroy(cr);
+  cairo_surface_flush(surf);
+  RgbImage img(w, h);
+  for (int y = 0; y < h; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t v = row[x];
+      img.set(x, y, {static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 8),
+                     static_cast<std::uint8_t>(v)});
+    }
+  }
+  cairo_surface_destroy(surf);
+  return img;
+}
+
+namespace {
+
+std::filesystem::path resolve(const std::filesystem::path& base, const std::string& p) {
+  std::filesystem::path q(p);
+  return q.is_absolute() ? q : base / q;
+}
+
+double req_double(const YAML::Node& m, const char* key, const std::string& file, const std::string& ctx) {
+  if (!m[key]) fail(m, file, ctx + ": missing '" + key + "'");
+  return to_double(m[key], file, ctx + "." + key);
+}
+
+}  // namespace
+
+RenderJob load_render_config(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(file, 0, 0, "cannot open render config");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const YAML::Node root = parse_text(ss.str(), file);
+  if (!root.IsMap()) fail(root, file, "expected a mapping (map or area, people, costmap, render)");
+  const auto base = path.parent_path();
+  RenderJob job;
+  job.file = file;
+  job.catalog = proxemics::ProfileCatalog::builtin();
+  std::optional<proxemics::SocialLayer::Params> nav2_social;
+  static const char* kKeys[] = {"title", "map", "area", "robot", "people", "profiles", "profiles_file",
+                                "nav2_params", "nav2_key", "costmap", "render"};
+  for (const auto& kv : root) {
+    const std::string k = kv.first.Scalar();
+    if (std::find(std::begin(kKeys), std::end(kKeys), k) == std::end(kKeys)) {
+      fail(kv.first, file, "unknown key '" + k +
+                               "' (title|map|area|robot|people|profiles|profiles_file|nav2_params|nav2_key|costmap|render)");
+    }
+  }
+  if (root["title"]) job.title = to_string(root["title"], file, "title");
+  if (root["map"] && root["area"]) fail(root["area"], file, "give either 'map' or 'area', not both");
+  if (root["map"]) {
+    job.map = load_map_server(resolve(base, to_string(root["map"], file, "map")));
+  } else if (const auto a = root["area"]) {
+    if (!a.IsMap()) fail(a, file, "area: expected {size: [w, h], origin: [x, y], resolution}");
+    double res = 0.05, ox = 0, oy = 0, sw = 0, sh = 0;
+    if (a["resolution"]) res = to_double(a["resolution"], file, "area.resolution");
+    const auto sz = a["size"];
+    if (!sz || !sz.IsSequence() || sz.size() != 2) fail(sz ? sz : a, file, "area.size: expected [width, height] [m]");
+    sw = to_double(sz[0], file, "area.size[0]");
+    sh = to_double(sz[1], file, "area.size[1]");
+    if (const auto o = a["origin"]) {
+      if (!o.IsSequence() || o.size() < 2) fail(o, file, "area.origin: expected [x, y] [m]");
+      ox = to_double(o[0], file, "area.origin[0]");
+      oy = to_double(o[1], file, "area.origin[1]");
+    }
+    if (res <= 0.0 || sw <= 0.0 || sh <= 0.0) fail(a, file, "area: size and resolution must be > 0");
+    const double nx = std::ceil(sw / res - 1e-9), ny = std::ceil(sh / res - 1e-9);
+    if (nx > 8000 || ny > 8000) fail(a, file, "area: at most 8000 x 8000 cells");
+    job.map = costmap::Costmap2D(static_cast<int>(nx), static_cast<int>(ny), res, ox, oy);
+  } else {
+    fail(root, file, "missing 'map' (map_server YAML) or 'area' (empty free space)");
+  }
+  if (const auto r = root["robot"]) {
+    job.options.robot = geometry::Pose2D{req_double(r, "x", file, "robot"), req_double(r, "y", file, "robot"),
+                                         r["yaw"] ? to_double(r["yaw"], file, "robot.yaw") : 0.0};
+  }
+  if (root["nav2_params"]) {
+    const std::string key = root["nav2_key"] ? to_string(root["nav2_key"], file, "nav2_key") : "";
+    const auto n2 = load_nav2_social(resolve(base, to_string(root["nav2_params"], file, "nav2_params")), key);
+    job.catalog = n2.catalog;
+    nav2_social = apply_to(n2);
+  }
+  if (root["profiles_file"]) {
+    job.catalog = load_profiles(resolve(base, to_string(root["profiles_file"], file, "profiles_file")), job.catalog);
+  }
+  if (root["profiles"]) job.catalog = parse_profiles(root["profiles"], file, job.catalog);
+  job.costmap = parse_costmap_config(root["costmap"], file, "costmap");
+  if (nav2_social) {
+    for (auto& l : job.costmap.layers) {
+      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) {
+        sp->intimate_radius = nav2_social->intimate_radius;
+        sp->personal_radius = nav2_social->personal_radius;
+      }
+    }
+  }
+  if (const auto ps = root["people"]) {
+    if (!ps.IsSequence()) fail(ps, file, "people: expected a list");
+    if (ps.size() > 10000) fail(ps, file, "people: at most 10000");
+    int i = 0;
+    for (const auto& pn : ps) {
+      const std::string ctx = "people[" + std::to_string(i++) + "]";
+      if (!pn.IsMap()) fail(pn, file, ctx + ": expected {id, x, y, yaw, activity}");
+      costmap::TrackedPerson p;
+      for (const auto& kv : pn) {
+        const std::string k = kv.first.Scalar();
+        if (k != "id" && k != "x" && k != "y" && k != "yaw" && k != "activity" && k != "heading_known" &&
+            k != "speed" && k != "radius") {
+          fail(kv.first, file, ctx + ": unknown key '" + k + "' (id|x|y|yaw|activity|heading_known|speed|radius)");
+        }
+      }
+      p.id = pn["id"] ? to_string(pn["id"], file, ctx + ".id") : "p" + std::to_string(i);
+      p.pose.x = req_double(pn, "x", file, ctx);
+      p.pose.y = req_double(pn, "y", file, ctx);
+      if (pn["yaw"]) p.pose.yaw = geometry::normalize_angle(to_double(pn["yaw"], file, ctx + ".yaw"));
+      p.activity = pn["activity"] ? to_string(pn["activity"], file, ctx + ".activity") : "default";
+      if (pn["heading_known"]) p.heading_known = to_bool(pn["heading_known"], file, ctx + ".heading_known");
+      if (pn["radius"]) p.radius = to_double(pn["radius"], file, ctx + ".radius");
+      if (pn["speed"]) {
+        const double v = to_double(pn["speed"], file, ctx + ".speed");
+        p.velocity = {v * std::cos(p.pose.yaw), v * std::sin(p.pose.yaw)};
+      }
+      job.people.push_back(p);
+    }
+  }
+  if (const auto r = root["render"]) {
+    if (!r.IsMap()) fail(r, file, "render: expected {scale, layer, labels, legend}");
+    for (const auto& kv : r) {
+      const std::string k = kv.first.Scalar();
+      if (k == "scale") {
+        job.options.scale = to_int(kv.second, file, "render.scale");
+        if (job.options.scale < 1 || job.options.scale > 16) fail(kv.second, file, "render.scale: expected 1..16");
+      } else if (k == "layer") job.layer = to_string(kv.second, file, "render.layer");
+      else if (k == "labels") job.options.labels = to_bool(kv.second, file, "render.labels");
+      else if (k == "legend") job.options.legend = to_bool(kv.second, file, "render.legend");
+      else fail(kv.first, file, "render: unknown key '" + k + "' (scale|layer|labels|legend)");
+    }
+  }
+  job.options.title = job.title;
+  return job;
+}
+
+RenderResult render_job(const RenderJob& job, const std::string& layer_in) {
+  RenderResult res;
+  const std::string layer = layer_in.empty() ? job.layer : layer_in;
+  auto lc = proxemics::build_costmap(job.costmap, job.map, job.catalog);
+  costmap::UpdateInput in;
+  in.people = job.people;
+  if (job.options.robot) in.robot = *job.options.robot;
+  lc->update(in);
+  const costmap::Costmap2D* grid = &lc->master();
+  if (layer != "master") {
+    const costmap::Layer* l = lc->find(layer);
+    if (!l) {
+      std::string names;
+      for (const auto& x : lc->layers()) names += (names.empty() ? "" : "|") + x->name();
+      res.reason = "no layer named '" + layer + "' (master|" + names + ")";
+      return res;
+    }
+    if (!l->own_grid()) {
+      res.reason = "layer '" + layer + "' keeps no grid of its own (it edits the master in place)";
+      return res;
+    }
+    grid = l->own_grid();
+  }
+  RenderOptions opt = job.options;
+  if (layer != "master") opt.title = (opt.title.empty() ? "" : opt.title + " - ") + "layer " + layer;
+  res.image = render_costmap(*grid, job.people, opt);
+  res.ok = true;
+  return res;
+}
+
+}  // namespace proxnav::io

@@ -1,0 +1,152 @@
+#include "proxnav/io/nav2_params.hpp"
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/geometry/angles.hpp"
+#include "social_yaml_util.hpp"
+
+namespace proxnav::io {
+
+using namespace social_yaml;
+using geometry::kPi;
+
+namespace {
+
+/// Depth-first search for a mapping with `action_names`; fills `path`.
+bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int depth) {
+  if (depth > 64 || !n.IsMap()) return false;
+  if (n["action_names"]) {
+    out = n;
+    return true;
+  }
+  for (const auto& kv : n) {
+    if (!kv.second.IsMap()) continue;
+    const std::string saved = path;
+    path += (path.empty() ? "" : ".") + kv.first.Scalar();
+    if (find_block(kv.second, path, out, depth + 1)) return true;
+    path = saved;
+  }
+  return false;
+}
+
+}  // namespace
+
+Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& file,
+                                   const std::string& key_path) {
+  Nav2SocialParams out;
+  YAML::Node block;
+  if (!key_path.empty()) {
+    YAML::Node cur = root;
+    std::string walked;
+    std::stringstream ss(key_path);
+    std::string part;
+    while (std::getline(ss, part, '.')) {
+      walked += (walked.empty() ? "" : ".") + part;
+      if (!cur.IsMap() || !cur[part]) throw LoadError::at_key(file, walked, "key not found");
+      cur = cur[part];
+    }
+    if (!cur.IsMap()) fail(cur, file, key_path + ": expected a mapping (the social layer block)");
+    block = cur;
+    out.key_path = key_path;
+  } else {
+    std::string path;
+    if (!find_block(root, path, block, 0)) {
+      throw LoadError(file, 0, 0, "no social layer block found (no mapping has 'action_names')");
+    }
+    out.key_path = path;
+  }
+
+  if (auto n = block["intimate_z_radius"]) out.intimate_radius = to_double(n, file, "intimate_z_radius");
+  if (auto n = block["personal_z_radius"]) out.personal_radius = to_double(n, file, "personal_z_radius");
+  if (auto n = block["orientation_info"]) out.orientation_info = to_bool(n, file, "orientation_info");
+  if (out.intimate_radius < 0.0) fail(block["intimate_z_radius"], file, "intimate_z_radius must be >= 0");
+  if (out.personal_radius <= 0.0) fail(block["personal_z_radius"], file, "personal_z_radius must be > 0");
+
+  const YAML::Node names = block["action_names"];
+  if (!names.IsSequence()) fail(names, file, "action_names: expected a list of action names");
+  if (names.size() > 1000) fail(names, file, "action_names: more than 1000 actions");
+
+  const double def_h = out.orientation_info ? 0.9 : 1.2;
+  const double def_s = out.orientation_info ? 0.9 : 1.2;
+  const double def_r = 1.2;
+  auto make = [&](const std::string& name, const YAML::Node& b) {
+    double vh = def_h, vs = def_s, vr = def_r, alpha = 0.0, phi = 0.0;
+    int n_zones = 0;
+    bool have_alpha = false;
+    if (b && !b.IsNull()) {
+      if (!b.IsMap()) fail(b, file, name + ": expected a mapping of var_h, var_s, var_r, ...");
+      for (const auto& kv : b) {
+        const std::string k = kv.first.Scalar();
+        const std::string key = name + "." + k;
+        if (k == "var_h") vh = to_double(kv.second, file, key);
+        else if (k == "var_s") vs = to_double(kv.second, file, key);
+        else if (k == "var_r") vr = to_double(kv.second, file, key);
+        else if (k == "n_activity_zones") n_zones = to_int(kv.second, file, key);
+        else if (k == "activity_zone_alpha") { alpha = to_double(kv.second, file, key); have_alpha = alpha > 0.0; }
+        else if (k == "activity_zone_phi") phi = to_double(kv.second, file, key);
+        else fail(kv.first, file, key + ": unknown key (var_h|var_s|var_r|n_activity_zones|activity_zone_alpha|activity_zone_phi)");
+      }
+    }
+    for (double v : {vh, vs, vr}) {
+      if (v <= 0.0) fail(b, file, name + ": var_h, var_s and var_r must be > 0");
+    }
+    proxemics::ActivityProfile p;
+    p.name = name;
+    p.sigma_front = vh / 2.0;  // the reference's convention: sigma = var / 2
+    p.sigma_side = vs / 2.0;
+    p.sigma_rear = vr / 2.0;
+    p.max_radius = out.personal_radius;
+    p.heading_known = out.orientation_info;
+    if (n_zones < 0 || n_zones > 2) {
+      fail(b["n_activity_zones"], file, name + ".n_activity_zones: expected 0, 1 or 2");
+    }
+    if (n_zones == 1) {
+      if (!have_alpha) fail(b, file, name + ": n_activity_zones 1 needs activity_zone_alpha > 0");
+      p.cooperation_zones.push_back({geometry::normalize_angle(phi), alpha});
+    } else if (n_zones == 2) {
+      if (have_alpha) {
+        p.cooperation_zones.push_back({geometry::normalize_angle(phi), alpha});
+        p.cooperation_zones.push_back({geometry::normalize_angle(-phi), alpha});
+      } else {
+        const double gap = kPi - phi;
+        if (gap <= 0.0 || phi < 0.0) {
+          fail(b["activity_zone_phi"], file, name + ".activity_zone_phi: expected a lobe width in [0, pi)");
+        }
+        p.cooperation_zones.push_back({kPi / 2, gap});
+        p.cooperation_zones.push_back({-kPi / 2, gap});
+      }
+    }
+    if (auto r = out.catalog.set(p); !r) fail(b ? b : names, file, r.reason);
+  };
+  for (const auto& n : names) {
+    const std::string name = to_string(n, file, "action_names[]");
+    if (name.empty()) fail(n, file, "action_names: empty name");
+    make(name, block[name]);
+  }
+  if (!out.catalog.contains("default")) make("default", YAML::Node());
+  return out;
+}
+
+Nav2SocialParams parse_nav2_social_text(const std::string& text, const std::string& file,
+                                        const std::string& key_path) {
+  return parse_nav2_social(parse_text(text, file), file, key_path);
+}
+
+Nav2SocialParams load_nav2_social(const std::filesystem::path& path, const std::string& key_path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path.string(), 0, 0, "cannot open params file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_nav2_social_text(ss.str(), path.string(), key_path);
+}
+
+proxemics::SocialLayer::Params apply_to(const Nav2SocialParams& nav2, proxemics::SocialLayer::Params base) {
+  base.intimate_radius = nav2.intimate_radius;
+  base.personal_radius = nav2.personal_radius;
+  return base;
+}
+
+}  // namespace proxnav::io

@@ -1,0 +1,89 @@
+#include "proxnav/io/costmap_config_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include "proxnav/common/load_error.hpp"
+
+using namespace proxnav;
+using proxemics::CostmapConfig;
+
+namespace {
+CostmapConfig parse(const std::string& text) {
+  return io::parse_costmap_config(YAML::Load(text), "c.yaml", "costmap");
+}
+}  // namespace
+
+TEST(CostmapConfigYaml, NullGivesDefaultsInThePapersOrder) {
+  const auto c = io::parse_costmap_config(YAML::Node(), "c.yaml", "costmap");
+  ASSERT_EQ(c.layers.size(), 5u);
+  const std::vector<std::string> types = {"static", "obstacle", "people_filter", "inflation", "social"};
+  const std::vector<std::string> names = {"static_layer", "obstacle_layer", "people_filter",
+                                          "inflation_layer", "social_layer"};
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(c.layers[i].type(), types[i]);
+    EXPECT_EQ(c.layers[i].name, names[i]);
+  }
+}
+
+TEST(CostmapConfigYaml, PluginsListWithParams) {
+  const auto c = parse(R"(
+plugins: [static_layer, obstacle_layer, people_filter, inflation_layer, social]
+static_layer: {plugin: static}
+obstacle_layer: {plugin: "nav2_costmap_2d::ObstacleLayer", raytrace_max_range: 4.0}
+people_filter: {plugin: people_filter, filter_radius: 0.5}
+inflation_layer: {plugin: inflation, inflation_radius: 0.8, cost_scaling_factor: 2.5}
+social:
+  plugin: social
+  intimate_radius: 0.4
+  intimate_cost: 252
+  speed_adaptive: true
+  combine: max_without_unknown_overwrite
+  enabled: false
+)");
+  ASSERT_EQ(c.layers.size(), 5u);
+  EXPECT_DOUBLE_EQ(std::get<costmap::ObstacleLayer::Params>(c.layers[1].params).raytrace_max_range, 4.0);
+  EXPECT_DOUBLE_EQ(std::get<proxemics::PeopleFilterLayer::Params>(c.layers[2].params).filter_radius, 0.5);
+  const auto& inf = std::get<costmap::InflationLayer::Params>(c.layers[3].params);
+  EXPECT_DOUBLE_EQ(inf.inflation_radius, 0.8);
+  EXPECT_DOUBLE_EQ(inf.cost_scaling_factor, 2.5);
+  const auto& s = std::get<proxemics::SocialLayer::Params>(c.layers[4].params);
+  EXPECT_EQ(c.layers[4].name, "social");
+  EXPECT_FALSE(c.layers[4].enabled);
+  EXPECT_DOUBLE_EQ(s.intimate_radius, 0.4);
+  EXPECT_EQ(s.intimate_cost, 252);
+  EXPECT_TRUE(s.speed_adaptive);
+  EXPECT_EQ(s.combine, costmap::CombineMode::kMaxWithoutUnknownOverwrite);
+}
+
+TEST(CostmapConfigYaml, OrderFollowsPluginsAndDefaultsNeedNoBlock) {
+  const auto c = parse("plugins: [social_layer, static_layer]\n");
+  ASSERT_EQ(c.layers.size(), 2u);
+  EXPECT_EQ(c.layers[0].type(), "social");
+  EXPECT_EQ(c.layers[1].type(), "static");
+}
+
+TEST(CostmapConfigYaml, WithoutPluginsBlocksOverrideDefaults) {
+  const auto c = parse("social_layer: {cutoff: 30}\ninflation_layer: {enabled: false}\n");
+  ASSERT_EQ(c.layers.size(), 5u);
+  EXPECT_DOUBLE_EQ(std::get<proxemics::SocialLayer::Params>(c.find("social_layer")->params).cutoff, 30.0);
+  EXPECT_FALSE(c.find("inflation_layer")->enabled);
+}
+
+TEST(CostmapConfigYaml, ErrorsHaveLines) {
+  auto line_of = [](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const LoadError& e) {
+      return e.line();
+    }
+    return -1;
+  };
+  EXPECT_EQ(line_of("plugins: [a]\na: {plugin: teleporter}\n"), 2);
+  EXPECT_EQ(line_of("plugins: [a]\n"), 1);  // unknown name without plugin
+  EXPECT_EQ(line_of("plugins: [social_layer]\nsocial_layer:\n  plugin: social\n  cutof: 3\n"), 4);
+  EXPECT_EQ(line_of("plugins: [social_layer]\nsocial_layer:\n  intimate_radius: near\n"), 3);
+  EXPECT_EQ(line_of("plugins: [static_layer, static_layer]\n"), 1);
+  EXPECT_EQ(line_of("plugins: [static_layer]\nsocial_layer: {}\n"), 2);  // block not in plugins
+  EXPECT_EQ(line_of("socail_layer: {}\n"), 1);
+  EXPECT_EQ(line_of("plugins: [social_layer]\nsocial_layer: {intimate_cost: 300}\n"), 2);
+}

@@ -1,0 +1,89 @@
+#include "proxnav/io/nav2_params.hpp"
+
+#include <gtest/gtest.h>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/geometry/angles.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using proxnav::geometry::kPi;
+
+TEST(Nav2Params, ReferenceFileGivesReferenceSigmas) {
+  const auto p = io::load_nav2_social(proxnav::testing::source_dir() / "scenarios/params/nav2_social_params.yaml");
+  EXPECT_EQ(p.key_path, "global_costmap.global_costmap.ros__parameters.social_layer");
+  EXPECT_DOUBLE_EQ(p.intimate_radius, 0.45);
+  EXPECT_DOUBLE_EQ(p.personal_radius, 1.2);
+  EXPECT_TRUE(p.orientation_info);
+  EXPECT_EQ(p.catalog.names(), (std::vector<std::string>{"approaching", "following", "escorting", "default"}));
+  const auto& a = *p.catalog.find("approaching");
+  EXPECT_DOUBLE_EQ(a.sigma_front, 0.4);
+  EXPECT_DOUBLE_EQ(a.sigma_side, 0.5);
+  EXPECT_DOUBLE_EQ(a.sigma_rear, 0.5);
+  EXPECT_DOUBLE_EQ(*a.max_radius, 1.2);
+  ASSERT_EQ(a.cooperation_zones.size(), 1u);
+  EXPECT_DOUBLE_EQ(a.cooperation_zones[0].direction, 0.0);
+  EXPECT_DOUBLE_EQ(a.cooperation_zones[0].width, 0.7853);
+  const auto& f = *p.catalog.find("following");
+  EXPECT_DOUBLE_EQ(f.sigma_rear, 0.35);
+  EXPECT_NEAR(std::abs(f.cooperation_zones[0].direction), kPi, 1e-4);
+  const auto& e = *p.catalog.find("escorting");
+  EXPECT_DOUBLE_EQ(e.sigma_front, 0.5);
+  ASSERT_EQ(e.cooperation_zones.size(), 2u);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[0].direction, kPi / 2);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[1].direction, -kPi / 2);
+  EXPECT_NEAR(e.cooperation_zones[0].width, kPi - 1.5707, 1e-12);
+  const auto& d = *p.catalog.find("default");
+  EXPECT_DOUBLE_EQ(d.sigma_front, 0.45);
+  EXPECT_DOUBLE_EQ(d.sigma_rear, 0.6);
+  const auto lp = io::apply_to(p);
+  EXPECT_DOUBLE_EQ(lp.intimate_radius, 0.45);
+  EXPECT_DOUBLE_EQ(lp.personal_radius, 1.2);
+}
+
+TEST(Nav2Params, ExplicitKeyPathAndOrientationOff) {
+  const auto path = proxnav::testing::source_dir() / "test/data/params/nav2_explicit_key.yaml";
+  const auto p = io::load_nav2_social(path, "my_robot.costmap.social");
+  EXPECT_DOUBLE_EQ(p.intimate_radius, 0.4);
+  EXPECT_DOUBLE_EQ(p.personal_radius, 1.0);
+  const auto& t = *p.catalog.find("talking");
+  EXPECT_DOUBLE_EQ(t.sigma_front, 0.3);
+  EXPECT_DOUBLE_EQ(t.sigma_side, 0.4);
+  EXPECT_FALSE(t.heading_known);
+  // "default" listed without a block: the reference's orientation-off default, var 1.2 all.
+  EXPECT_DOUBLE_EQ(p.catalog.find("default")->sigma_front, 0.6);
+  EXPECT_DOUBLE_EQ(p.catalog.find("default")->sigma_side, 0.6);
+  // Searching finds the first block in document order.
+  EXPECT_EQ(io::load_nav2_social(path).key_path, "my_robot.costmap.social");
+  EXPECT_EQ(io::load_nav2_social(path, "other.social_layer").catalog.names(),
+            (std::vector<std::string>{"nope", "default"}));
+}
+
+TEST(Nav2Params, ErrorsCarryLineOrKey) {
+  try {
+    io::load_nav2_social(proxnav::testing::source_dir() / "test/data/params/nav2_bad_var.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.message(), "approaching.var_h: expected a number, got 'wide'");
+  }
+  try {
+    io::load_nav2_social(proxnav::testing::source_dir() / "test/data/params/nav2_explicit_key.yaml", "my_robot.nothing");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.key_path(), "my_robot.nothing");
+  }
+  EXPECT_THROW(io::parse_nav2_social_text("a: {b: 1}\n", "x.yaml"), LoadError);
+  try {
+    io::parse_nav2_social_text("s:\n  action_names: [a]\n  a:\n    n_activity_zones: 3\n", "x.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.line(), 4);
+  }
+  try {
+    io::parse_nav2_social_text("s:\n  action_names: [a\n", "x.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_GT(e.line(), 0);
+  }
+}
