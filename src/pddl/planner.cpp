@@ -81,8 +81,10 @@ class RelaxedHeuristic {
     return kInf;
   }
 
-  /// FF: size (or cost) of a relaxed plan extracted from h_add best supporters.
-  double ff(const State& s) {
+  /// FF: size (or cost) of a relaxed plan extracted from h_add best supporters. With `helpful`,
+  /// also collects the relaxed plan's actions applicable in `s` (FF's helpful actions).
+  double ff(const State& s, std::vector<int>* helpful = nullptr) {
+    if (helpful) helpful->clear();
     if (propagate(s, false) == kInf) return kInf;
     std::fill(marked_.begin(), marked_.end(), 0);
     double h = 0.0;
@@ -93,7 +95,10 @@ class RelaxedHeuristic {
       const int o = supporter_[f];
       if (o < 0 || marked_[o]) continue;
       marked_[o] = 1;
-      if (static_cast<std::size_t>(o) < num_real_) h += std::max(cost_[o], 1.0);
+      if (static_cast<std::size_t>(o) < num_real_) {
+        h += std::max(cost_[o], 1.0);
+        if (helpful && oval_[o] == 0.0) helpful->push_back(o);  // all preconditions hold in s
+      }
       for (int p : pre_[o]) stack_.push_back(p);
     }
     return h;
@@ -281,13 +286,36 @@ SearchResult search(const Task& task, const State& start, const Goal& goal, cons
   if (goal_holds(goal, pool.get(root))) return extract(root);
   const double h0 = evaluate(pool.get(root));
   if (h0 == kInf) return finish(SearchStatus::Unsolvable, "goal not reachable even when ignoring delete effects");
-  open.push({optimal ? h0 : h0, h0, seq++, root, 0.0});
+  open.push({h0, h0, seq++, root, 0.0});
+  // Greedy mode keeps a second open list with the states reached by helpful actions and prefers
+  // it for a while after every heuristic improvement (the "boosted dual queue" of Fast Downward).
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> pref_open;
+  std::vector<int> helpful;
+  std::vector<char> is_helpful(acts.size(), 0);
+  double best_h = h0;
+  int boost = 0;
+  bool take_pref = false;
 
-  while (!open.empty()) {
-    const OpenEntry e = open.top();
-    open.pop();
+  while (!open.empty() || !pref_open.empty()) {
+    bool from_pref = !optimal && !pref_open.empty() && (boost > 0 || take_pref || open.empty());
+    take_pref = !take_pref;
+    auto& q = from_pref ? pref_open : open;
+    if (q.empty()) continue;
+    if (from_pref && boost > 0) --boost;
+    const OpenEntry e = q.top();
+    q.pop();
     Node& n = nodes[e.id];
     if (n.closed || e.g > n.g) continue;
+    if (!optimal) {
+      for (int o : helpful) is_helpful[o] = 0;
+      std::copy(pool.get(e.id), pool.get(e.id) + words, tmp.words().begin());
+      heur.ff(tmp, &helpful);
+      for (int o : helpful) is_helpful[o] = 1;
+      if (e.h < best_h) {
+        best_h = e.h;
+        boost += 1000;
+      }
+    }
     if (optimal && goal_holds(goal, pool.get(e.id))) return extract(e.id);
     n.closed = true;
     ++r.expanded;
@@ -314,6 +342,7 @@ SearchResult search(const Task& task, const State& start, const Goal& goal, cons
           continue;
         }
         open.push({optimal ? ng + h : h, h, seq++, id, ng});
+        if (!optimal && is_helpful[o]) pref_open.push({h, h, seq++, id, ng});
       } else if (optimal && ng < nodes[id].g) {
         // Cheaper path to a known state (h_max is consistent, so closed states are never improved;
         // still handled for safety by reopening).

@@ -1,0 +1,115 @@
+// End-to-end tests of `proxnav plan` and `proxnav validate`: outputs and exit codes 0-4.
+#include <gtest/gtest.h>
+
+#include "proxnav_test/helpers.hpp"
+
+namespace {
+using proxnav::testing::run_command;
+using proxnav::testing::source_dir;
+using proxnav::testing::TempDir;
+using proxnav::testing::write_text;
+
+std::string exe() { return std::string(PROXNAV_EXE); }
+std::string dom(const std::string& p) { return (source_dir() / "domains" / p).string(); }
+std::string dat(const std::string& p) { return (source_dir() / "test/pddl/data" / p).string(); }
+
+TEST(CliPlan, SolvesSocialDomainInPopfFormat) {
+  const auto r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + dom("problems/approach_return_home.pddl"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            ";;;; Solution Found\n"
+            "0.000: (move r1 home hall)  [10.000]\n"
+            "10.001: (move r1 hall living_room)  [10.000]\n"
+            "20.002: (approach r1 p1 living_room)  [5.000]\n"
+            "25.003: (return_home r1 living_room home)  [15.000]\n");
+}
+
+TEST(CliPlan, ReferenceDomainClassicalAndJson) {
+  auto r = run_command(exe() + " plan " + dom("reference/social_navigation.pddl") + " " +
+                       dom("reference/problems/escort.pddl") + " --format classical");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "(escort r2d2 person1)\n");
+  r = run_command(exe() + " plan " + dom("reference/social_navigation.pddl") + " " +
+                  dom("reference/problems/approach.pddl") + " --json");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("\"status\": \"solved\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"action\": \"approach\""), std::string::npos);
+}
+
+TEST(CliPlan, PlanThenValidateRoundTrip) {
+  TempDir tmp;
+  for (const char* fmt : {"popf", "classical"}) {
+    const auto r = run_command(exe() + " plan " + dat("logistics.pddl") + " " + dat("logistics-1.pddl") + " --format " + fmt);
+    ASSERT_EQ(r.exit_code, 0);
+    write_text(tmp / "plan.txt", r.out);
+    const auto v = run_command(exe() + " validate " + dat("logistics.pddl") + " " + dat("logistics-1.pddl") + " " +
+                               (tmp / "plan.txt").string());
+    EXPECT_EQ(v.exit_code, 0) << v.err;
+    EXPECT_EQ(v.out.rfind("valid: ", 0), 0u);
+  }
+}
+
+TEST(CliPlan, OptimalMode) {
+  const auto r = run_command(exe() + " plan " + dat("costs.pddl") + " " + dat("costs-1.pddl") + " --optimal --format classical");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, "(drive s m)\n(drive m g)\n");
+}
+
+TEST(CliPlan, ExitCodes) {
+  // 1: unsolvable.
+  auto r = run_command(exe() + " plan " + dat("gripper.pddl") + " " + dat("unsolvable.pddl"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("unsolvable"), std::string::npos);
+  EXPECT_TRUE(r.out.empty());
+  // 4: timeout.
+  r = run_command(exe() + " plan " + dat("counter.pddl") + " " + dat("counter-30.pddl") + " --timeout 0.05");
+  EXPECT_EQ(r.exit_code, 4);
+  EXPECT_NE(r.err.find("timeout"), std::string::npos);
+  // 2: parse error with location; missing file; bad usage.
+  TempDir tmp;
+  write_text(tmp / "bad.pddl", "(define (problem p) (:domain social_nav)\n  (:objects r1 - robot)\n  (:init (robot_at r1 nowhere))\n  (:goal (and)))\n");
+  r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "bad.pddl").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "bad.pddl").string() + ":3:22: unknown object 'nowhere'\n");
+  write_text(tmp / "trunc.pddl", "(define (problem p) (:domain social_nav)\n  (:objects r1 - robot)\n  (:init (robot_at r1");
+  r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "trunc.pddl").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("trunc.pddl:3:20: unexpected end of file"), std::string::npos) << r.err;
+  r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "missing.pddl").string());
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_command(exe() + " plan " + dom("social_nav.pddl"));
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_command(exe() + " plan a b --format xml");
+  EXPECT_EQ(r.exit_code, 2);
+  // 3: unsupported feature.
+  write_text(tmp / "when.pddl", "(define (domain w) (:requirements :adl)\n (:predicates (p) (q))\n"
+                                " (:action a :parameters () :effect (when (p) (q))))\n");
+  write_text(tmp / "w1.pddl", "(define (problem w1) (:domain w) (:goal (q)))\n");
+  r = run_command(exe() + " plan " + (tmp / "when.pddl").string() + " " + (tmp / "w1.pddl").string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, "error: " + (tmp / "when.pddl").string() + ":3:36: unsupported feature: conditional effect 'when'\n");
+}
+
+TEST(CliValidate, RejectsWrongPlans) {
+  TempDir tmp;
+  const std::string base = exe() + " validate " + dom("social_nav.pddl") + " " + dom("problems/approach_return_home.pddl") + " ";
+  write_text(tmp / "p1.txt", "(move r1 home hall)\n(approach r1 p1 hall)\n");
+  auto r = run_command(base + (tmp / "p1.txt").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "error: " + (tmp / "p1.txt").string() +
+                       ":2: invalid plan: step 2 (approach r1 p1 hall): at start: (person_at p1 hall) is false\n");
+  write_text(tmp / "p2.txt", "(move r1 home hall)\n");
+  r = run_command(base + (tmp / "p2.txt").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("goal not reached: (approached p1) is false"), std::string::npos);
+  write_text(tmp / "p3.txt", "(move r1 home)\n");
+  r = run_command(base + (tmp / "p3.txt").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("takes 3 arguments, got 2"), std::string::npos);
+  write_text(tmp / "p4.txt", "(move r1 home hall)\n5.0 (approach r1 p1 hall)\n");
+  r = run_command(base + (tmp / "p4.txt").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "p4.txt").string() + ":2:5: expected ':' after the start time\n");
+}
+
+}  // namespace
