@@ -171,6 +171,8 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
       {"rotate_to_heading_angular_vel", num(c.rotate_to_heading_angular_vel, 0.0, true)},
       {"rotate_to_heading_min_angle", num(c.rotate_to_heading_min_angle, 0.0)},
       {"max_angular_accel", num(c.max_angular_accel, 0.0, true)},
+      {"use_collision_aware_lookahead", flag(c.use_collision_aware_lookahead)},
+      {"min_collision_lookahead_dist", num(c.min_collision_lookahead_dist, 0.0, true)},
       {"transform_tolerance", [&](const YAML::Node& n, const std::string& k) { (void)r.number(n, k, 0.0); }},
   };
   const std::map<std::string, Reader::Handler> goal_checker = {

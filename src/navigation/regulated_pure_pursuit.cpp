@@ -49,6 +49,33 @@ Vec2 RegulatedPurePursuit::carrot(const Path& path, const geometry::Pose2D& robo
   return path.poses.back().position();
 }
 
+bool RegulatedPurePursuit::arc_blocked(const geometry::Pose2D& robot, const Vec2& target,
+                                       const costmap::Costmap2D& costmap) {
+  const Vec2 local = robot.to_local(target);
+  const double d = local.norm();
+  if (d < 1e-9) return false;
+  // The arc is tangent to the heading and passes through the target: it turns by twice the
+  // angle between the heading and the chord.
+  const double theta = 2.0 * std::atan2(local.y(), local.x());
+  const double kappa = 2.0 * local.y() / (d * d);
+  const double length = std::abs(theta) < 1e-9 ? d : d * theta / (2.0 * std::sin(0.5 * theta));
+  const double step = 0.5 * costmap.resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(length) / step)));
+  for (int i = 1; i <= n; ++i) {
+    const double s = length * i / n;
+    Vec2 p;
+    if (std::abs(kappa) < 1e-9) {
+      p = {s, 0.0};
+    } else {
+      p = {std::sin(kappa * s) / kappa, (1.0 - std::cos(kappa * s)) / kappa};
+    }
+    const Vec2 w = robot.to_world(p);
+    const auto c = costmap.cost_at(w.x(), w.y());
+    if (c && *c >= costmap::kInscribedInflatedObstacle && *c != costmap::kNoInformation) return true;
+  }
+  return false;
+}
+
 Twist2D RegulatedPurePursuit::rotate(double angle_error, const Twist2D& current, double dt) const {
   const double sign = angle_error >= 0.0 ? 1.0 : -1.0;
   // Braking profile: the speed from which max_angular_accel stops exactly at the target.
@@ -68,8 +95,18 @@ Twist2D RegulatedPurePursuit::compute(const geometry::Pose2D& robot, const Twist
                                       double dt) const {
   if (path.poses.empty()) return {};
   const std::size_t near = closest_index(path, robot);
-  const double ld = lookahead(current.v);
-  const Vec2 target = carrot(path, robot, near + 1, ld);
+  double ld = lookahead(current.v);
+  Vec2 target = carrot(path, robot, near + 1, ld);
+  if (params_.use_collision_aware_lookahead && costmap != nullptr) {
+    const auto here = costmap->cost_at(robot.x, robot.y);
+    // Only while the robot stands on an accepted cell (an inscribed start must still escape).
+    if (here && *here < costmap::kInscribedInflatedObstacle) {
+      while (ld > params_.min_collision_lookahead_dist && arc_blocked(robot, target, *costmap)) {
+        ld = std::max(params_.min_collision_lookahead_dist, 0.5 * ld);
+        target = carrot(path, robot, near + 1, ld);
+      }
+    }
+  }
   const Vec2 local = robot.to_local(target);
   const double dist2 = local.squaredNorm();
 

@@ -34,6 +34,12 @@ struct RppParams {
   double rotate_to_heading_angular_vel = 1.8;  ///< [rad/s]
   double rotate_to_heading_min_angle = 0.785;  ///< [rad] rotate in place beyond this heading error
   double max_angular_accel = 3.2;           ///< [rad/s^2] used while rotating in place
+  /// proxnav extension: when the arc to the carrot crosses an inscribed or lethal cell (a corner
+  /// of a wall, a person's intimate ring), halve the lookahead until it does not, down to
+  /// min_collision_lookahead_dist. Pure pursuit cuts inside curves; this keeps the robot's
+  /// centre on cells the planner accepted.
+  bool use_collision_aware_lookahead = true;
+  double min_collision_lookahead_dist = 0.05;  ///< [m]
 };
 
 class RegulatedPurePursuit {
@@ -43,6 +49,11 @@ class RegulatedPurePursuit {
 
   /// Velocity command to follow path from robot. current = the robot's measured twist, dt [s] the
   /// control period (for the angular acceleration limit), costmap optional (cost regulation).
+  /// True when the pure-pursuit arc from `robot` to `target` (world) crosses a cell with cost
+  /// >= 253 (sampled every half cell; unknown cells do not count).
+  static bool arc_blocked(const geometry::Pose2D& robot, const geometry::Vec2& target,
+                          const costmap::Costmap2D& costmap);
+
   geometry::Twist2D compute(const geometry::Pose2D& robot, const geometry::Twist2D& current,
                             const Path& path, const costmap::Costmap2D* costmap, double dt) const;
 
