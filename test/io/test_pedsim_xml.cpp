@@ -2,6 +2,7 @@
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/io/pedsim_xml.hpp"
+#include "proxnav/simulation/world.hpp"
 #include "proxnav_test/helpers.hpp"
 
 using namespace proxnav;
@@ -32,7 +33,7 @@ TEST(PedsimXml, SmallFileCountsPositionsRoutesUnsupported) {
   ASSERT_EQ(s.world.people.size(), 7u);  // 4 adults + 2 children + 1 elder; the robot is not a person
   for (int i = 0; i < 4; ++i) {
     const auto& p = s.world.people[i];
-    EXPECT_EQ(p.id, "p" + std::to_string(i + 1));
+    EXPECT_EQ(p.id, std::string("p") + std::to_string(i + 1));
     EXPECT_EQ(p.type, sim::PersonType::kAdult);
     EXPECT_GE(p.pose.x, -4.0);
     EXPECT_LE(p.pose.x, -2.0);
@@ -91,4 +92,15 @@ TEST(PedsimXml, SourcesAndUnknownAttributesAreReported) {
   EXPECT_EQ(s.unsupported,
             (std::vector<std::string>{"source (line 2)", "obstacle attribute z (line 3)"}));
   EXPECT_FALSE(s.world.robot.start_given);
+}
+
+TEST(PedsimXml, BundledHouseRuns) {
+  const Scenario s = load_scenario(proxnav::testing::source_dir() / "scenarios/pedsim/house.xml", 1);
+  EXPECT_EQ(s.world.walls.size(), 12u);
+  EXPECT_EQ(s.world.people.size(), 4u);
+  EXPECT_EQ(s.unsupported, (std::vector<std::string>{"queue info_desk"}));
+  sim::World w(s.world, 1);
+  for (int i = 0; i < 200; ++i) w.step(0.05, {});
+  EXPECT_TRUE(w.collisions().empty());
+  EXPECT_GT(w.person("p1")->pose.x, 1.5);  // the adult is on its way to the kitchen
 }

@@ -219,3 +219,18 @@ TEST(World, InvalidSpecThrows) {
   EXPECT_EQ(validate(spec), "person 'a' route uses unknown waypoint 'missing'");
   EXPECT_THROW(World(spec, 1), std::invalid_argument);
 }
+
+TEST(SocialForce, WalkerAvoidsTheStandingRobot) {
+  WorldSpec spec = open_field();
+  spec.robot.start = {4.0, 0.0, 0.0};  // right on the walker's straight line
+  spec.people.push_back(walker("a", {0.0, 0.0, 0.0}, {"east"}, false, 1.0));
+  World w(spec, 1);
+  double closest = 1e9;
+  for (int i = 0; i < 300; ++i) {
+    w.step(0.05, {});
+    closest = std::min(closest, (w.people()[0].pose.position() - Vec2(4.0, 0.0)).norm());
+  }
+  EXPECT_GT(closest, 0.22 + 0.25);
+  EXPECT_TRUE(w.collisions().empty());
+  EXPECT_TRUE(w.people()[0].route_finished);
+}
