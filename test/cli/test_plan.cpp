@@ -70,11 +70,11 @@ TEST(CliPlan, ExitCodes) {
   write_text(tmp / "bad.pddl", "(define (problem p) (:domain social_nav)\n  (:objects r1 - robot)\n  (:init (robot_at r1 nowhere))\n  (:goal (and)))\n");
   r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "bad.pddl").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "error: " + (tmp / "bad.pddl").string() + ":3:22: unknown object 'nowhere'\n");
+  EXPECT_EQ(r.err, "error: " + (tmp / "bad.pddl").string() + ":3:23: unknown object 'nowhere'\n");
   write_text(tmp / "trunc.pddl", "(define (problem p) (:domain social_nav)\n  (:objects r1 - robot)\n  (:init (robot_at r1");
   r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "trunc.pddl").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("trunc.pddl:3:20: unexpected end of file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trunc.pddl:3:22: unexpected end of file"), std::string::npos) << r.err;
   r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "missing.pddl").string());
   EXPECT_EQ(r.exit_code, 2);
   r = run_command(exe() + " plan " + dom("social_nav.pddl"));
