@@ -604,6 +604,36 @@ costmap::Costmap2D rasterise_walls(const sim::WorldSpec& world, double resolutio
   return map;
 }
 
+mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
+  mi::MissionSpec spec;
+  spec.name = scenario.name;
+  spec.world = scenario.world;
+  if (!spec.world.robot.start_given) throw std::invalid_argument("the scenario gives no robot start pose");
+  if (scenario.map_yaml) {
+    spec.static_map = load_map_server(*scenario.map_yaml);
+  } else {
+    if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
+    spec.static_map = rasterise_walls(spec.world);
+  }
+  if (scenario.costmap) spec.costmap = *scenario.costmap;
+  // Defaults tied to the world: selector radii from the robot, r_i from the social layer.
+  double social_ri = spec.metrics.intimate_radius;
+  for (const auto& layer : spec.costmap.layers) {
+    if (const auto* sp = std::get_if<proxemics::SocialLayer::Params>(&layer.params)) {
+      social_ri = sp->intimate_radius;
+      break;
+    }
+  }
+  for (actions::SelectorParams* s : {static_cast<actions::SelectorParams*>(&spec.actions.approach.selector),
+                                     static_cast<actions::SelectorParams*>(&spec.actions.escort.selector),
+                                     static_cast<actions::SelectorParams*>(&spec.actions.follow.selector)}) {
+    s->robot_radius = spec.world.robot.radius_m;
+    s->intimate_radius = social_ri;
+  }
+  spec.metrics.intimate_radius = social_ri;
+  return spec;
+}
+
 mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
                                    const fs::path& base_dir) {
   Reader r{file, base_dir};
@@ -618,7 +648,6 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   r.only_keys(root, "", {"name", "description", "scenario", "domain", "problem", "goals", "bindings",
                          "condition", "profiles", "navigation", "actions", "metrics", "events", "limits"});
   mi::MissionSpec spec;
-  spec.name = root["name"] ? r.text(root["name"], "name") : fs::path(file).stem().string();
   if (root["description"] && !root["description"].IsScalar())
     r.fail(root["description"], "description", "expected a string");
 
@@ -635,40 +664,18 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   } else {
     r.fail(sc, "scenario", "expected a scenario file name or an inline scenario mapping");
   }
-  spec.world = scenario.world;
-  if (!spec.world.robot.start_given) r.fail(sc, "scenario", "the scenario gives no robot start pose");
-  if (scenario.map_yaml) {
-    spec.static_map = load_map_server(*scenario.map_yaml);
-  } else {
-    if (spec.world.walls.empty()) r.fail(sc, "scenario", "the scenario has neither a map nor walls");
-    try {
-      spec.static_map = rasterise_walls(spec.world);
-    } catch (const std::invalid_argument& e) {
-      r.fail(sc, "scenario", e.what());
-    }
+  try {
+    spec = mission_from_scenario(scenario);
+  } catch (const std::invalid_argument& e) {
+    r.fail(sc, "scenario", e.what());
   }
-  if (scenario.costmap) spec.costmap = *scenario.costmap;
+  spec.name = root["name"] ? r.text(root["name"], "name") : fs::path(file).stem().string();
   const World world{spec.world};
 
   if (root["condition"]) spec.condition = read_condition(r, root["condition"]);
   if (root["profiles"]) spec.profiles = read_profiles(r, root["profiles"]);
   if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation");
 
-  // Defaults tied to the world: selector radii from the robot, r_i from the social layer.
-  double social_ri = spec.metrics.intimate_radius;
-  for (const auto& layer : spec.costmap.layers) {
-    if (const auto* sp = std::get_if<proxemics::SocialLayer::Params>(&layer.params)) {
-      social_ri = sp->intimate_radius;
-      break;
-    }
-  }
-  for (actions::SelectorParams* s : {static_cast<actions::SelectorParams*>(&spec.actions.approach.selector),
-                                     static_cast<actions::SelectorParams*>(&spec.actions.escort.selector),
-                                     static_cast<actions::SelectorParams*>(&spec.actions.follow.selector)}) {
-    s->robot_radius = spec.world.robot.radius_m;
-    s->intimate_radius = social_ri;
-  }
-  spec.metrics.intimate_radius = social_ri;
   if (root["actions"]) read_actions(r, root["actions"], spec.actions);
   if (root["metrics"]) read_metrics(r, root["metrics"], spec.metrics);
 

@@ -8,6 +8,7 @@
 #include "proxnav/mission/mission_spec.hpp"
 #include "proxnav/simulation/world_spec.hpp"
 #include "proxnav/costmap/costmap_2d.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
 
 namespace proxnav::io {
 
@@ -50,6 +51,12 @@ mission::MissionSpec load_mission(const std::filesystem::path& path);
 /// Same from text: `file` labels errors, relative paths resolve against `base_dir`.
 mission::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
                                         const std::filesystem::path& base_dir);
+
+/// A mission spec with the scenario's world, static map (its map_server map, else its walls
+/// rasterised) and costmap configuration, and the defaults that follow from them (selector robot
+/// radius, r_i of the social layer for the selectors and the metrics); no task yet.
+/// Throws std::invalid_argument when the scenario has no robot start or neither map nor walls.
+mission::MissionSpec mission_from_scenario(const Scenario& scenario);
 
 /// The static map of a world given only as wall segments: a grid covering the walls, the robot
 /// start, the people and the waypoints plus `margin_m`, with every cell a wall touches lethal.

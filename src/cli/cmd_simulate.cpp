@@ -1,0 +1,94 @@
+// `proxnav simulate SCENARIO --goal X Y [YAW]`: drives the robot of a scenario to one pose with the
+// full navigation stack (no PDDL) and writes DIR/metrics.json, DIR/trajectory.csv, DIR/mission.png.
+// Exit codes: 0 goal reached, 1 not reached (the reason on stderr), 2 input error, 130 cancelled.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "mission_cli.hpp"
+#include "proxnav/geometry/angles.hpp"
+#include "proxnav/io/mission_output.hpp"
+#include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
+
+namespace proxnav::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::vector<double> goal;
+  std::string out;
+  std::uint64_t seed = 1;
+  std::string condition = "proposed";
+  double max_time_s = 600.0;
+  bool quiet = false;
+  bool json = false;
+};
+
+int simulate(const SimulateArgs& a) {
+  const io::Scenario scenario = io::load_scenario(a.scenario, a.seed);
+  mission::MissionSpec spec;
+  try {
+    spec = io::mission_from_scenario(scenario);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << a.scenario << ": " << e.what() << "\n";
+    return kExitInputError;
+  }
+  spec.name = "simulate_" + scenario.name;
+  spec.condition = *mission::condition_from_string(a.condition);
+  spec.limits.max_time_s = a.max_time_s;
+  spec.goto_goal = geometry::Pose2D{a.goal[0], a.goal[1], a.goal.size() > 2 ? geometry::normalize_angle(a.goal[2]) : 0.0};
+  // Without a yaw the goal is a position.
+  if (a.goal.size() < 3) spec.actions.move.tolerance.check_yaw = false;
+  const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(a.out);
+  std::unique_ptr<mission::MissionRunner> runner;
+  try {
+    runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << a.scenario << ": " << e.what() << "\n";
+    return kExitInputError;
+  }
+  const mission::MissionResult result = run_with_status(*runner, a.quiet);
+  io::MissionOutputOptions options;
+  options.seed = a.seed;
+  options.plan = false;
+  options.events = false;
+  io::write_mission_outputs(result, *runner, out, options);
+  if (a.json) {
+    std::cout << io::mission_metrics_json(result, runner->spec(), a.seed).dump(2) << "\n";
+  } else {
+    print_mission_summary(std::cout, result, runner->spec(), a.seed, out.string());
+  }
+  if (!result.success) {
+    std::cerr << "error: goal (" << a.goal[0] << ", " << a.goal[1] << ") not reached: " << result.reason << "\n";
+  }
+  return mission_exit_code(result);
+}
+
+void register_simulate(CLI::App& app, Context& ctx) {
+  auto args = std::make_shared<SimulateArgs>();
+  auto* s = app.add_subcommand("simulate", "Drive the scenario's robot to a goal pose and measure the run");
+  s->add_option("SCENARIO", args->scenario, "Scenario file (YAML or PedSim XML)")->required()->check(CLI::ExistingFile);
+  s->add_option("--goal", args->goal, "Goal X Y [YAW] [m, m, rad]")->required()->expected(2, 3);
+  s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
+  s->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  s->add_option("--condition", args->condition, "proposed|default|concentric")
+      ->check(CLI::IsMember({"proposed", "default", "concentric"}))
+      ->capture_default_str();
+  s->add_option("--max-time", args->max_time_s, "Simulated time limit [s]")->check(CLI::PositiveNumber)->capture_default_str();
+  s->add_flag("--quiet", args->quiet, "No live status on stderr");
+  s->add_flag("--json", args->json, "Print metrics.json on stdout instead of the summary");
+  s->footer("Writes DIR/metrics.json, DIR/trajectory.csv and DIR/mission.png.\n"
+            "Exit: 0 goal reached, 1 not reached (reason on stderr), 2 input error, 130 cancelled.");
+  s->callback([&ctx, args] { ctx.exit_code = simulate(*args); });
+}
+
+const RegisterCommand kReg(&register_simulate);
+
+}  // namespace
+}  // namespace proxnav::cli

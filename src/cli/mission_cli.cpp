@@ -1,0 +1,148 @@
+// Live status, Ctrl-C handling and the summary of a mission run (see mission_cli.hpp).
+#include "mission_cli.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <ostream>
+
+namespace proxnav::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+/// The part of a status line that identifies the action and its status: the time, percentages
+/// and other numbers (distances left) are dropped, so they alone never print a new line.
+std::string status_key(const std::string& line) {
+  std::string s = line;
+  if (s.rfind("t=", 0) == 0) {
+    const auto sp = s.find(' ');
+    s = sp == std::string::npos ? std::string() : s.substr(sp);
+  }
+  std::string key;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const bool in_number = std::isdigit(static_cast<unsigned char>(c)) ||
+                           ((c == '.' || c == '%') && i > 0 && std::isdigit(static_cast<unsigned char>(s[i - 1])));
+    // Digits glued to a name (r1, p1) are part of it; free-standing numbers are not.
+    const bool glued = std::isdigit(static_cast<unsigned char>(c)) && i > 0 &&
+                       (std::isalpha(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_');
+    if (!in_number || glued) key.push_back(c);
+  }
+  return key;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string pad(std::string s, std::size_t w) {
+  if (s.size() < w) s.append(w - s.size(), ' ');
+  return s;
+}
+
+}  // namespace
+
+mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet) {
+  g_stop.store(false);
+  auto* previous = std::signal(SIGINT, on_sigint);
+  const bool tty = !quiet && ::isatty(STDERR_FILENO);
+  std::string last_key;
+  std::size_t ticks = 0;
+  bool open_line = false;  // a CR-updated line is on screen
+  auto on_tick = [&](const mission::MissionRunner& r) {
+    if (quiet) return;
+    ++ticks;
+    const std::string line = r.status_line();
+    const std::string key = status_key(line);
+    if (key != last_key) {
+      if (open_line) std::cerr << "\r\033[K";
+      std::cerr << line << "\n";
+      open_line = false;
+      last_key = key;
+    } else if (tty && ticks % 10 == 0) {
+      std::cerr << "\r\033[K" << line << std::flush;
+      open_line = true;
+    }
+  };
+  mission::MissionResult result = runner.run(&g_stop, on_tick);
+  if (open_line) std::cerr << "\r\033[K" << std::flush;
+  std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
+  return result;
+}
+
+void print_mission_summary(std::ostream& out, const mission::MissionResult& result,
+                           const mission::MissionSpec& spec, std::uint64_t seed,
+                           const std::string& out_dir) {
+  const auto& m = result.metrics;
+  out << "mission " << spec.name << "  condition " << mission::to_string(spec.condition) << "  seed "
+      << seed << "\n";
+  out << "result: " << (result.success ? "SUCCESS" : result.cancelled ? "CANCELLED" : "FAILED");
+  if (!result.reason.empty()) out << " (" << result.reason << ")";
+  out << "\n";
+  out << "plans: " << result.plans.size() << " (" << (result.plans.empty() ? 0 : result.plans.size() - 1)
+      << " replans)  simulated " << fmt("%.2f", result.sim_time_s) << " s in " << result.ticks << " ticks\n";
+  out << "tau " << fmt("%.2f", m.tau_s) << " s   d_t " << fmt("%.2f", m.path_length_m) << " m   d_min "
+      << (std::isfinite(m.d_min_m) ? fmt("%.3f", m.d_min_m) + " m (centre-centre, " + m.closest_person_id +
+                                         " at " + fmt("%.1f", m.d_min_time_s) + " s), clearance " +
+                                         fmt("%.3f", m.clearance_min_m) + " m"
+                                   : std::string("n/a (no person seen)"))
+      << "\n";
+  const std::string rate = m.sample_rate_hz > 0 ? fmt("%.3g Hz", m.sample_rate_hz) : "every tick";
+  out << "Psi ruler (cost on the proposed social map; personal 1..252, intimate >=253; " << rate << ", "
+      << m.psi_samples << " samples): personal " << fmt("%.2f", m.psi_personal_percent) << " %  intimate "
+      << fmt("%.2f", m.psi_intimate_percent) << " %\n";
+  out << "Psi geometric (distance; intimate < " << fmt("%.2f", m.intimate_radius_m) << " m, personal "
+      << fmt("%.2f", m.intimate_radius_m) << ".." << fmt("%.2f", m.personal_radius_m) << " m; " << rate
+      << "): personal " << fmt("%.2f", m.psi_personal_geometric_percent) << " %  intimate "
+      << fmt("%.2f", m.psi_intimate_geometric_percent) << " %\n";
+  out << "collisions: " << m.collisions() << " (walls " << m.wall_collisions << ", people " << m.people_collisions
+      << ")\n";
+  if (!result.actions.empty()) {
+    out << "\n" << pad("#", 3) << pad("action", 34) << pad("outcome", 11) << pad("start_s", 9) << pad("tau_s", 8)
+        << pad("d_t_m", 7) << pad("d_min_m", 8) << pad("psi_p%", 7) << pad("psi_i%", 7) << "profile / reason\n";
+    for (std::size_t i = 0; i < result.actions.size(); ++i) {
+      const auto& a = result.actions[i];
+      const metrics::SegmentMetrics* seg = nullptr;
+      for (const auto& s : m.segments) {
+        if (s.label == a.label && std::abs(s.start_time_s - a.start_s) < 0.5) {
+          seg = &s;
+          break;
+        }
+      }
+      if (!seg) {
+        for (const auto& s : m.segments)
+          if (s.label == a.label) seg = &s;
+      }
+      out << pad(std::to_string(i + 1), 3) << pad(a.label, 34) << pad(a.outcome, 11)
+          << pad(fmt("%.1f", a.start_s), 9) << pad(fmt("%.1f", a.end_s - a.start_s), 8);
+      if (seg) {
+        out << pad(fmt("%.2f", seg->path_length_m), 7)
+            << pad(std::isfinite(seg->d_min_m) ? fmt("%.2f", seg->d_min_m) : "-", 8)
+            << pad(fmt("%.1f", seg->psi_personal_percent), 7) << pad(fmt("%.1f", seg->psi_intimate_percent), 7);
+      } else {
+        out << pad("-", 7) << pad("-", 8) << pad("-", 7) << pad("-", 7);
+      }
+      out << (a.profile.empty() ? "" : a.profile);
+      if (!a.reason.empty()) out << (a.profile.empty() ? "" : "; ") << a.reason;
+      out << "\n";
+    }
+  }
+  if (!out_dir.empty()) out << "\noutputs in " << out_dir << "\n";
+}
+
+int mission_exit_code(const mission::MissionResult& result) {
+  if (result.cancelled) return 130;
+  return result.success ? 0 : 1;
+}
+
+}  // namespace proxnav::cli

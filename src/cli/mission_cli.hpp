@@ -1,0 +1,27 @@
+// Shared by `proxnav run` and `proxnav simulate`: run a mission with a live status on stderr,
+// Ctrl-C cancellation, and the printed summary of its result.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "proxnav/mission/mission_runner.hpp"
+
+namespace proxnav::cli {
+
+/// Runs the mission to its end. Prints one status line on stderr each time the running action or
+/// its status changes (and, when stderr is a terminal, a carriage-return updated line between);
+/// `quiet` prints nothing. SIGINT cancels the mission (the result is then marked cancelled).
+mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet);
+
+/// The human summary: outcome, τ, d_t, d_min, Ψ (both definitions, radii, rate), collisions, and
+/// a table of the actions with their own metrics.
+void print_mission_summary(std::ostream& out, const mission::MissionResult& result,
+                           const mission::MissionSpec& spec, std::uint64_t seed,
+                           const std::string& out_dir);
+
+/// 130 when cancelled (SIGINT), 0 on success, 1 otherwise.
+int mission_exit_code(const mission::MissionResult& result);
+
+}  // namespace proxnav::cli

@@ -1,0 +1,133 @@
+// End-to-end tests of `proxnav run`: every bundled mission succeeds under `proposed` and writes
+// its five outputs; a bad mission file is an input error with file:line.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "proxnav_test/helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using proxnav_test::read_text;
+using proxnav_test::run_command;
+using proxnav_test::source_dir;
+using proxnav_test::TempDir;
+using proxnav_test::write_text;
+
+std::string exe() { return PROXNAV_EXE; }
+
+class BundledMission : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BundledMission, SucceedsAndWritesAllOutputs) {
+  TempDir dir;
+  const fs::path mission = source_dir() / "scenarios" / "missions" / (std::string(GetParam()) + ".yaml");
+  const auto r = run_command(exe() + " run " + mission.string() + " --condition proposed --quiet --out " +
+                             dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("result: SUCCESS"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Psi ruler"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Psi geometric"), std::string::npos) << r.out;
+  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+
+  EXPECT_EQ(read_text(dir / "plan.txt").rfind(";;;; Solution Found", 0), 0u);
+  std::istringstream events(read_text(dir / "events.jsonl"));
+  std::string line;
+  int n = 0;
+  while (std::getline(events, line)) {
+    const auto j = nlohmann::json::parse(line);  // throws on a malformed line
+    for (const char* k : {"time_s", "source", "kind", "action", "progress", "text"})
+      EXPECT_TRUE(j.contains(k)) << line;
+    ++n;
+  }
+  EXPECT_GT(n, 2);
+  const auto m = nlohmann::json::parse(read_text(dir / "metrics.json"));
+  EXPECT_EQ(m["success"], true);
+  EXPECT_EQ(m["cancelled"], false);
+  EXPECT_EQ(m["condition"], "proposed");
+  EXPECT_FALSE(m["actions"].empty());
+  EXPECT_FALSE(m["metrics"]["segments"].empty());
+  // The robot's body never entered anyone's intimate zone.
+  EXPECT_EQ(m["metrics"]["psi_intimate_percent"], 0.0);
+  EXPECT_EQ(m["metrics"]["collisions"]["total"], 0);
+  const std::string png = read_text(dir / "mission.png");
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(read_text(dir / "trajectory.csv").rfind("time_s,", 0), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Missions, BundledMission,
+                         ::testing::Values("approach_and_return", "escort_doorway", "follow_walker",
+                                           "combined", "replan_blocked", "reference_approach"));
+
+TEST(RunCommand, ReplanBlockedReplans) {
+  TempDir dir;
+  const auto r = run_command(exe() + " run " +
+                             (source_dir() / "scenarios/missions/replan_blocked.yaml").string() +
+                             " --quiet --out " + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::string plan = read_text(dir / "plan.txt");
+  EXPECT_NE(plan.find("; replan 1"), std::string::npos) << plan;
+  const auto m = nlohmann::json::parse(read_text(dir / "metrics.json"));
+  EXPECT_GE(m["plans"].get<int>(), 2);
+  const std::string events = read_text(dir / "events.jsonl");
+  EXPECT_NE(events.find("\"kind\":\"replanning\""), std::string::npos);
+  EXPECT_NE(events.find("person lost: p1"), std::string::npos);
+}
+
+TEST(RunCommand, BadMissionIsAnInputErrorWithItsLine) {
+  TempDir dir;
+  const fs::path bad = dir / "bad.yaml";
+  write_text(bad, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                      "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                      "\nproblem: " + (source_dir() / "domains/problems/mission_approach_and_return.pddl").string() +
+                      "\ncondition: polite\n");
+  const auto r = run_command(exe() + " run " + bad.string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ":4:12:"), std::string::npos) << r.err;
+}
+
+TEST(RunCommand, FailedMissionStillWritesOutputs) {
+  TempDir dir;
+  // p1 is bound, but the time limit is too short for the approach: the mission fails (exit 1).
+  const fs::path m = dir / "short.yaml";
+  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                    "\nproblem: " + (source_dir() / "domains/problems/mission_approach_and_return.pddl").string() +
+                    "\nbindings: {living_room: {waypoint: home}}\nlimits: {max_time_s: 2}\n");
+  const auto r = run_command(exe() + " run " + m.string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("result: FAILED"), std::string::npos) << r.out;
+  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / f)) << f;
+  const auto j = nlohmann::json::parse(read_text(dir / "out" / "metrics.json"));
+  EXPECT_EQ(j["success"], false);
+  EXPECT_NE(j["reason"].get<std::string>().find("time limit"), std::string::npos) << j["reason"];
+}
+
+TEST(RunCommand, JsonOutput) {
+  TempDir dir;
+  const auto r = run_command(exe() + " run " +
+                             (source_dir() / "scenarios/missions/reference_approach.yaml").string() +
+                             " --quiet --json --out " + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mission"], "reference_approach");
+  EXPECT_EQ(j["seed"], 1);
+}
+
+TEST(RunCommand, StatusLinesOnStderr) {
+  TempDir dir;
+  const auto r = run_command(exe() + " run " +
+                             (source_dir() / "scenarios/missions/reference_approach.yaml").string() +
+                             " --out " + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("approach r2d2 person1"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);  // not a terminal: plain lines only
+}
+
+}  // namespace

@@ -1,0 +1,63 @@
+// End-to-end tests of `proxnav simulate SCENARIO --goal X Y [YAW]`.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "proxnav_test/helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using proxnav_test::read_text;
+using proxnav_test::run_command;
+using proxnav_test::source_dir;
+using proxnav_test::TempDir;
+
+std::string simulate(const std::string& args) {
+  return std::string(PROXNAV_EXE) + " simulate " + (source_dir() / "scenarios/house.yaml").string() +
+         " --quiet " + args;
+}
+
+TEST(SimulateCommand, ReachesAGoal) {
+  TempDir dir;
+  // From home (-1, -3) to (-1, -5.5) in the living room, away from p1.
+  const auto r = run_command(simulate("--goal -1 -5.5 --out " + dir.path().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* f : {"metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "plan.txt"));
+  const auto j = nlohmann::json::parse(read_text(dir / "metrics.json"));
+  EXPECT_EQ(j["success"], true);
+  const double d_t = j["metrics"]["d_t_m"].get<double>();
+  EXPECT_GT(d_t, 2.2);  // at least the straight 2.5 m minus the goal tolerance
+  EXPECT_LT(d_t, 4.0);
+}
+
+TEST(SimulateCommand, UnreachableGoalFailsWithTheReason) {
+  TempDir dir;
+  // (20, 20) lies outside the house map.
+  const auto r = run_command(simulate("--goal 20 20 --max-time 60 --out " + dir.path().string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("not reached"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "metrics.json"));
+  const auto j = nlohmann::json::parse(read_text(dir / "metrics.json"));
+  EXPECT_EQ(j["success"], false);
+  EXPECT_FALSE(j["reason"].get<std::string>().empty());
+}
+
+TEST(SimulateCommand, GoalInsideAWallFails) {
+  TempDir dir;
+  // (5, -5) is on the wall between living room and kitchen.
+  const auto r = run_command(simulate("--goal 5 -5 0 --max-time 60 --out " + dir.path().string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("not reached"), std::string::npos) << r.err;
+}
+
+TEST(SimulateCommand, MissingGoalIsAUsageError) {
+  const auto r = run_command(simulate(""));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,214 @@
+// Mission YAML loader: the bundled missions load, bindings resolve, malformed files give lines.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/costmap/cost_values.hpp"
+#include "proxnav/io/mission_yaml.hpp"
+#include "proxnav_test/helpers.hpp"
+
+namespace proxnav::io {
+namespace {
+
+namespace fs = std::filesystem;
+using mission::Condition;
+using mission::MissionEvent;
+using mission::Trigger;
+
+fs::path missions_dir() { return proxnav_test::source_dir() / "scenarios" / "missions"; }
+
+/// A mission text in the bundled missions folder, so its relative paths resolve like theirs.
+mission::MissionSpec parse(const std::string& text) {
+  return parse_mission_yaml(text, "m.yaml", missions_dir());
+}
+
+/// The 1-based line of the LoadError `text` raises (-1 if none), and its message.
+std::pair<int, std::string> error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const LoadError& e) {
+    return {e.line(), e.what()};
+  }
+  return {-1, ""};
+}
+
+const char* kHeader =
+    "scenario: ../house.yaml\n"
+    "domain: ../../domains/social_nav.pddl\n"
+    "problem: ../../domains/problems/mission_approach_and_return.pddl\n";
+
+TEST(MissionYaml, EveryBundledMissionLoads) {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(missions_dir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const mission::MissionSpec spec = load_mission(entry.path());
+    EXPECT_EQ(spec.name, entry.path().stem().string());
+    EXPECT_TRUE(spec.domain && spec.problem);
+    EXPECT_GT(spec.static_map.size_x(), 0);
+    EXPECT_FALSE(spec.bindings.empty());
+    ++n;
+  }
+  EXPECT_GE(n, 6);
+}
+
+TEST(MissionYaml, ApproachAndReturnBindingsAndDefaults) {
+  const auto spec = load_mission(missions_dir() / "approach_and_return.yaml");
+  EXPECT_EQ(spec.condition, Condition::kProposed);
+  ASSERT_EQ(spec.bindings.count("r1"), 1u);
+  EXPECT_EQ(spec.bindings.at("r1").kind, actions::EntityKind::kRobot);
+  EXPECT_EQ(spec.bindings.at("p1").kind, actions::EntityKind::kPerson);
+  EXPECT_EQ(spec.bindings.at("p1").entity, "p1");
+  EXPECT_EQ(spec.bindings.at("living_room").kind, actions::EntityKind::kWaypoint);
+  EXPECT_EQ(spec.bindings.at("living_room").entity, "home");
+  // The house map: 400 x 300 cells at 0.05 m from (-6, -8).
+  EXPECT_EQ(spec.static_map.size_x(), 400);
+  EXPECT_EQ(spec.static_map.size_y(), 300);
+  EXPECT_DOUBLE_EQ(spec.world.robot.start.x, -1.0);
+  EXPECT_DOUBLE_EQ(spec.actions.approach.selector.intimate_radius, 0.45);
+  EXPECT_DOUBLE_EQ(spec.actions.approach.selector.robot_radius, 0.22);
+  EXPECT_DOUBLE_EQ(spec.metrics.intimate_radius, 0.45);
+  EXPECT_DOUBLE_EQ(spec.limits.max_time_s, 300.0);
+  EXPECT_EQ(spec.limits.max_replans, 2);
+}
+
+TEST(MissionYaml, EventsOfTheCombinedMission) {
+  const auto spec = load_mission(missions_dir() / "combined.yaml");
+  ASSERT_EQ(spec.events.size(), 2u);
+  EXPECT_EQ(spec.events[0].kind, MissionEvent::Kind::kStartRoute);
+  EXPECT_EQ(spec.events[0].trigger.kind, Trigger::Kind::kActionStart);
+  EXPECT_EQ(spec.events[0].trigger.action, "escort");
+  EXPECT_EQ(spec.events[0].route.waypoints.size(), 3u);
+  EXPECT_FALSE(spec.events[0].route.cycle);
+  EXPECT_DOUBLE_EQ(*spec.events[0].speed_mps, 0.25);
+  EXPECT_EQ(spec.events[1].kind, MissionEvent::Kind::kSetActivity);
+  EXPECT_EQ(spec.events[1].trigger.kind, Trigger::Kind::kActionEnd);
+  EXPECT_DOUBLE_EQ(spec.events[1].trigger.delay_s, 1.0);
+  EXPECT_EQ(spec.events[1].activity, "cooking");
+}
+
+TEST(MissionYaml, InlineScenarioErrorsPointIntoTheMissionFile) {
+  const std::string text =
+      "domain: ../../domains/social_nav.pddl\n"
+      "problem: ../../domains/problems/mission_approach_and_return.pddl\n"
+      "scenario:\n"
+      "  walls: [[0, 0, 4, 0]]\n"
+      "  robot: {start: [1, 1, 0], radius: -1}\n";
+  const auto [line, what] = error_of(text);
+  EXPECT_EQ(line, 5) << what;
+  EXPECT_NE(what.find("robot.radius"), std::string::npos) << what;
+}
+
+TEST(MissionYaml, WallsOnlyScenarioIsRasterised) {
+  const std::string text =
+      "domain: ../../domains/social_nav.pddl\n"
+      "problem: ../../domains/problems/mission_approach_and_return.pddl\n"
+      "bindings: {living_room: {waypoint: home}}\n"
+      "scenario:\n"
+      "  walls: [[0, 0, 4, 0]]\n"
+      "  robot: {start: [1, 1, 0]}\n"
+      "  waypoints: [{id: home, x: 1, y: 1}]\n"
+      "  people: [{id: p1, pose: [3, 1, 3.14]}]\n";
+  const auto spec = parse(text);
+  // Walls x 0..4 at y 0, robot and people up to y 1, margin 1 m: origin (-1, -1), 0.05 m cells.
+  EXPECT_DOUBLE_EQ(spec.static_map.origin_x(), -1.0);
+  EXPECT_DOUBLE_EQ(spec.static_map.origin_y(), -1.0);
+  EXPECT_EQ(spec.static_map.cost_at(2.0, 0.0).value(), costmap::kLethalObstacle);
+  EXPECT_EQ(spec.static_map.cost_at(2.0, 0.5).value(), costmap::kFreeSpace);
+  // p1 and home bound by their ids, r1 by its type.
+  EXPECT_EQ(spec.bindings.at("p1").entity, "p1");
+  EXPECT_EQ(spec.bindings.at("r1").kind, actions::EntityKind::kRobot);
+  EXPECT_EQ(spec.bindings.at("home").entity, "home");
+}
+
+TEST(MissionYaml, GoalsReplaceTheProblemGoal) {
+  const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
+                          "goals: [\"(approached p1)\"]\n");
+  ASSERT_TRUE(spec.problem);
+  EXPECT_EQ(spec.problem->goal.kind, pddl::FormulaKind::And);
+  EXPECT_EQ(spec.problem->goal.children.size(), 1u);
+}
+
+struct BadCase {
+  const char* name;
+  std::string tail;   // appended after kHeader (lines 1-3)
+  int line;           // expected 1-based line
+  const char* words;  // expected in the message
+};
+
+class MissionYamlErrors : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(MissionYamlErrors, LocatedError) {
+  const BadCase& c = GetParam();
+  const auto [line, what] = error_of(std::string(kHeader) + c.tail);
+  EXPECT_EQ(line, c.line) << what;
+  EXPECT_NE(what.find(c.words), std::string::npos) << what;
+  EXPECT_EQ(what.rfind("m.yaml:", 0), 0u) << what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, MissionYamlErrors,
+    ::testing::Values(
+        BadCase{"UnknownTopKey", "conditon: proposed\n", 4, "unknown key"},
+        BadCase{"BadCondition", "condition: polite\n", 4, "expected proposed, default or concentric"},
+        BadCase{"UnknownPerson", "bindings:\n  p1: {person: p9}\n", 5, "unknown person 'p9'"},
+        BadCase{"UnknownWaypoint", "bindings:\n  living_room: {waypoint: attic}\n", 5,
+                "unknown waypoint 'attic'"},
+        BadCase{"UnknownObject", "bindings:\n  r7: robot\n", 5, "no object 'r7'"},
+        BadCase{"BadBindingValue", "bindings:\n  p1: human\n", 5, "expected robot, {person: ID}"},
+        BadCase{"UnknownActionKey", "actions:\n  approach: {cost_treshold: 20}\n", 5, "unknown key"},
+        BadCase{"BadThreshold", "actions:\n  approach: {cost_threshold: 300}\n", 5, "integer in 1..255"},
+        BadCase{"NegativeTimeout", "actions:\n  move: {timeout_s: -1}\n", 5, "expected a number > 0"},
+        BadCase{"MetricsRadii", "metrics: {intimate_radius: 2.0}\n", 4, "personal_radius must be larger"},
+        BadCase{"LimitsType", "limits:\n  max_replans: many\n", 5, "expected a number"},
+        BadCase{"EventNoTrigger", "events:\n  - set_active: {person: p1, active: false}\n", 5,
+                "give exactly one trigger"},
+        BadCase{"EventUnknownAction", "events:\n  - on: {end: dance}\n    set_active: {person: p1, active: false}\n",
+                5, "no action 'dance'"},
+        BadCase{"EventUnknownPerson", "events:\n  - at: 1\n    set_activity: {person: nobody, activity: cooking}\n",
+                6, "unknown person 'nobody'"},
+        BadCase{"EventRouteWaypoint",
+                "events:\n  - at: 1\n    start_route:\n      person: p1\n      waypoints: [home, attic]\n", 8,
+                "unknown waypoint 'attic'"},
+        BadCase{"EventTwoChanges",
+                "events:\n  - at: 1\n    set_active: {person: p1, active: false}\n    new_goal: \"(approached p1)\"\n",
+                7, "one change per event"},
+        BadCase{"EventBadGoal", "events:\n  - at: 1\n    new_goal: \"(danced p1)\"\n", 6, "new_goal"},
+        BadCase{"EventBadProfileParam",
+                "events:\n  - at: 1\n    set_profile_param: {profile: cooking, param: colour, value: 1}\n", 6,
+                "cannot set cooking.colour"},
+        BadCase{"EventUnknownProfile",
+                "events:\n  - at: 1\n    set_profile_param: {profile: juggling, param: sigma_front, value: 1}\n",
+                6, "unknown profile 'juggling'"},
+        BadCase{"EventWall", "events:\n  - at: 1\n    add_wall: [1, 2, 3]\n", 6, "list of 4 numbers"},
+        BadCase{"BadGoalLiteral", "goals:\n  - \"(approached p1)\"\n  - \"(approached nobody)\"\n", 6, "goals[1]"},
+        BadCase{"NavigationKey", "navigation:\n  planner: {plugin: teleport}\n", 5, "teleport"}),
+    [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+TEST(MissionYaml, MissingFilesAndSections) {
+  auto [line, what] = error_of("scenario: nowhere.yaml\n");
+  EXPECT_EQ(line, 1) << what;
+  EXPECT_NE(what.find("file not found"), std::string::npos) << what;
+  std::tie(line, what) = error_of("domain: ../../domains/social_nav.pddl\n");
+  EXPECT_NE(what.find("missing key 'scenario'"), std::string::npos) << what;
+  std::tie(line, what) = error_of("scenario: ../house.yaml\ndomain: ../../domains/social_nav.pddl\n");
+  EXPECT_EQ(line, 2) << what;
+  EXPECT_NE(what.find("give both 'domain' and 'problem'"), std::string::npos) << what;
+  std::tie(line, what) = error_of("scenario: [1, 2]\n");
+  EXPECT_EQ(line, 1) << what;
+  std::tie(line, what) = error_of("scenario: ../house.yaml\nname: [\n");
+  EXPECT_GT(line, 0) << what;  // YAML syntax error with its position
+}
+
+TEST(MissionYaml, ProfilesInlineOverride) {
+  const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
+                          "profiles:\n  cooking: {sigma_side: 1.25}\n");
+  ASSERT_NE(spec.profiles.find("cooking"), nullptr);
+  EXPECT_DOUBLE_EQ(spec.profiles.get("cooking").sigma_side, 1.25);
+  EXPECT_NE(spec.profiles.find("approaching"), nullptr);  // built-ins kept
+}
+
+}  // namespace
+}  // namespace proxnav::io
