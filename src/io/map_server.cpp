@@ -149,9 +149,8 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
   if (r.pos() < b.size() && !std::isspace(static_cast<unsigned char>(b[r.pos()])) && b[r.pos()] != '#') {
     throw LoadError(shown, 1, 3, "expected whitespace after the PGM magic number");
   }
-  const int wl = 0;
-  (void)wl;
   const long long w = r.integer("image width", 1, kMaxMapSide);
+  r.skip_space();
   const int hl = r.line(), hc = r.col();
   const long long h = r.integer("image height", 1, kMaxMapSide);
   check_size(shown, w, h, hl, hc);
@@ -324,13 +323,14 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
 
   MapMetadata meta;
   YAML::Node image_node;
-  bool have_res = false, have_origin = false;
+  bool have_image = false, have_res = false, have_origin = false;
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
     const YAML::Node& v = kv.second;
     if (key == "image") {
       if (!v.IsScalar() || v.Scalar().empty()) throw error_at(file, v, "'image': expected a file name");
       image_node = v;
+      have_image = true;
     } else if (key == "resolution") {
       meta.resolution = as_number(file, v, key);
       if (meta.resolution <= 0.0) throw error_at(file, v, "'resolution': expected a number > 0 [m/cell]");
@@ -361,7 +361,7 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
                          "' (expected image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
     }
   }
-  if (!image_node) throw LoadError::at_key(file, "image", "missing required key (the PGM/PNG file name)");
+  if (!have_image) throw LoadError::at_key(file, "image", "missing required key (the PGM/PNG file name)");
   if (!have_res) throw LoadError::at_key(file, "resolution", "missing required key [m/cell]");
   if (!have_origin) throw LoadError::at_key(file, "origin", "missing required key [x, y, yaw]");
   if (meta.free_thresh > meta.occupied_thresh ||

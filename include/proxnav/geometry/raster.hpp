@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <type_traits>
 #include <utility>
@@ -80,8 +81,8 @@ void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness
 template <class Visitor>
 void rasterise_disc(const GridGeometry& g, const Vec2& centre, double radius_m, Visitor&& visit);
 
-/// Visits every grid cell whose centre lies in the closed box [lo, hi], plus the cells along its
-/// outline (so a box thinner than a cell still appears).
+/// Visits every grid cell whose centre lies in the closed box [lo, hi]; along an axis where the
+/// box is thinner than a cell (no centre inside), the cell containing the box's middle.
 template <class Visitor>
 void rasterise_box(const GridGeometry& g, const Vec2& lo, const Vec2& hi, Visitor&& visit);
 
@@ -156,18 +157,22 @@ template <class Visitor>
 void rasterise_box(const GridGeometry& g, const Vec2& lo_in, const Vec2& hi_in, Visitor&& visit) {
   const Vec2 lo(std::min(lo_in.x(), hi_in.x()), std::min(lo_in.y(), hi_in.y()));
   const Vec2 hi(std::max(lo_in.x(), hi_in.x()), std::max(lo_in.y(), hi_in.y()));
-  const CellIndex a = cell_of(g, lo), b = cell_of(g, hi);
-  // Every cell from the one containing lo to the one containing hi, tested by centre or outline.
-  const int x0 = std::max(0, a.x), x1 = std::min(g.size_x - 1, b.x);
-  const int y0 = std::max(0, a.y), y1 = std::min(g.size_y - 1, b.y);
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const Vec2 c = g.centre(x, y);
-      const bool inside = c.x() >= lo.x() - 1e-9 && c.x() <= hi.x() + 1e-9 &&
-                          c.y() >= lo.y() - 1e-9 && c.y() <= hi.y() + 1e-9;
-      const bool outline = x == a.x || x == b.x || y == a.y || y == b.y;
-      if (inside || outline) visit(x, y);
-    }
+  // Cells whose centres lie in [lo, hi] along one axis; a box thinner than a cell along that
+  // axis takes the cell containing its middle instead.
+  auto axis = [&](double a, double b, double origin, int n) {
+    const double res = g.resolution;
+    int i0 = static_cast<int>(std::ceil((a - origin) / res - 0.5 - 1e-9));
+    int i1 = static_cast<int>(std::floor((b - origin) / res - 0.5 + 1e-9));
+    if (i0 > i1) i0 = i1 = static_cast<int>(std::floor((0.5 * (a + b) - origin) / res));
+    return CellRange{std::max(0, i0), std::min(n - 1, i1)};
+  };
+  if (!std::isfinite(lo.x()) || !std::isfinite(lo.y()) || !std::isfinite(hi.x()) || !std::isfinite(hi.y())) return;
+  const CellRange rx = axis(std::max(lo.x(), g.origin_x - g.resolution),
+                            std::min(hi.x(), g.origin_x + (g.size_x + 1) * g.resolution), g.origin_x, g.size_x);
+  const CellRange ry = axis(std::max(lo.y(), g.origin_y - g.resolution),
+                            std::min(hi.y(), g.origin_y + (g.size_y + 1) * g.resolution), g.origin_y, g.size_y);
+  for (int y = ry.lo; y <= ry.hi; ++y) {
+    for (int x = rx.lo; x <= rx.hi; ++x) visit(x, y);
   }
 }
 

@@ -1,0 +1,208 @@
+// map_server maps: a hand-made PGM with known counts, thresholds, negate, origin, scale and raw
+// modes, PNG input, round trips, and malformed YAML/PGM with the expected location in the message.
+#include <gtest/gtest.h>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/io/map_server.hpp"
+#include "proxnav_test/helpers.hpp"
+
+namespace proxnav::io {
+namespace {
+
+using proxnav::testing::TempDir;
+using proxnav::testing::write_text;
+namespace fs = std::filesystem;
+
+fs::path data(const std::string& name) { return proxnav::testing::source_dir() / "test/data/maps" / name; }
+
+struct Counts {
+  int free = 0, occupied = 0, unknown = 0, other = 0;
+};
+Counts count(const costmap::Costmap2D& m) {
+  Counts c;
+  for (auto v : m.data()) {
+    if (v == 0) ++c.free;
+    else if (v == 254) ++c.occupied;
+    else if (v == 255) ++c.unknown;
+    else ++c.other;
+  }
+  return c;
+}
+
+std::string error_of(const fs::path& yaml) {
+  try {
+    load_map_server(yaml);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+/// Writes a map YAML + P2 image with one row of pixel values.
+fs::path write_map(const TempDir& d, const std::string& extra, const std::string& pixels, int w) {
+  write_text(d / "m.pgm", "P2\n" + std::to_string(w) + " 1\n255\n" + pixels + "\n");
+  write_text(d / "m.yaml", "image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n" + extra);
+  return d / "m.yaml";
+}
+
+TEST(MapServer, HandMadePgmCountsAndOrientation) {
+  for (const char* name : {"small.yaml", "small_p5.yaml"}) {
+    const LoadedMap m = load_map_server_file(data(name));
+    EXPECT_EQ(m.map.size_x(), 5);
+    EXPECT_EQ(m.map.size_y(), 4);
+    EXPECT_DOUBLE_EQ(m.map.resolution(), 0.1);
+    EXPECT_DOUBLE_EQ(m.map.origin_x(), 1.0);
+    EXPECT_DOUBLE_EQ(m.map.origin_y(), -2.0);
+    const Counts c = count(m.map);
+    EXPECT_EQ(c.free, 13);
+    EXPECT_EQ(c.occupied, 4);
+    EXPECT_EQ(c.unknown, 3);
+    // First image row is the top of the map (y = 3).
+    EXPECT_EQ(m.map.cost(4, 3), 254);
+    EXPECT_EQ(m.map.cost(0, 0), 254);
+    EXPECT_EQ(m.map.cost(1, 2), 255);
+    EXPECT_EQ(m.map.cost(3, 0), 255);
+    EXPECT_EQ(m.map.cost(0, 3), 0);
+    // Origin: the centre of cell (4, 3) is at (1.45, -1.65).
+    EXPECT_EQ(*m.map.cost_at(1.45, -1.65), 254);
+  }
+}
+
+TEST(MapServer, TrinaryThresholdsAndNegate) {
+  TempDir d;
+  // v = 128: p = 127/255 = 0.498
+  EXPECT_EQ(load_map_server(write_map(d, "", "0 128 205 254 255", 5)).data(),
+            (std::vector<std::uint8_t>{254, 255, 255, 0, 0}));
+  EXPECT_EQ(load_map_server(write_map(d, "occupied_thresh: 0.4\n", "128", 1)).cost(0, 0), 254);
+  EXPECT_EQ(load_map_server(write_map(d, "free_thresh: 0.5\n", "128", 1)).cost(0, 0), 0);
+  // Negate: p = v / 255, so black is free and white is occupied.
+  EXPECT_EQ(load_map_server(write_map(d, "negate: 1\n", "0 128 205 254", 4)).data(),
+            (std::vector<std::uint8_t>{0, 255, 254, 254}));
+}
+
+TEST(MapServer, ScaleAndRawModes) {
+  TempDir d;
+  // scale: q = rint(100 (p - 0.196) / 0.454); cost = (uint8)(254 q / 100)
+  // v=200: p=0.216, q=4 -> 10; v=180: q=22 -> 55; v=128: q=67 -> 170; v=100: q=91 -> 231.
+  EXPECT_EQ(load_map_server(write_map(d, "mode: scale\n", "0 100 128 180 200 254", 6)).data(),
+            (std::vector<std::uint8_t>{254, 231, 170, 55, 10, 0}));
+  EXPECT_EQ(load_map_server(write_map(d, "mode: raw\n", "0 7 128 253 255", 5)).data(),
+            (std::vector<std::uint8_t>{0, 7, 128, 253, 255}));
+}
+
+TEST(MapServer, RoundTripTrinaryScaleRaw) {
+  TempDir d;
+  const costmap::Costmap2D orig = load_map_server(data("small.yaml"));
+  save_map_server(orig, d / "out.yaml");
+  const LoadedMap back = load_map_server_file(d / "out.yaml");
+  EXPECT_EQ(back.map.data(), orig.data());
+  EXPECT_TRUE(back.map.same_geometry(orig));
+  EXPECT_EQ(back.meta.mode, MapMode::kTrinary);
+  // The image holds Nav2's values: black, white 254, grey 205.
+  const std::string pgm = proxnav::testing::read_text(d / "out.pgm");
+  EXPECT_EQ(pgm.substr(0, 11), "P5\n5 4\n255\n");
+  EXPECT_EQ(static_cast<unsigned char>(pgm[11]), 254);
+  EXPECT_EQ(static_cast<unsigned char>(pgm[15]), 0);
+  EXPECT_EQ(static_cast<unsigned char>(pgm[17]), 205);
+
+  // A graded grid with an odd origin and resolution, in scale (PNG) and raw (PGM) modes.
+  costmap::Costmap2D graded(7, 3, 0.037, -1.1, 0.3, 0);
+  const std::uint8_t vals[] = {0, 10, 55, 121, 170, 231, 254, 255};
+  for (int i = 0; i < 21; ++i) graded.data()[i] = vals[i % 8];
+  SaveOptions scale;
+  scale.mode = MapMode::kScale;
+  save_map_server(graded, d / "scale.yaml", scale);
+  EXPECT_TRUE(fs::exists(d / "scale.png"));
+  const LoadedMap s = load_map_server_file(d / "scale.yaml");
+  EXPECT_EQ(s.map.data(), graded.data());
+  EXPECT_TRUE(s.map.same_geometry(graded));
+  SaveOptions raw;
+  raw.mode = MapMode::kRaw;
+  for (int i = 0; i < 21; ++i) graded.data()[i] = static_cast<std::uint8_t>(i * 12);
+  save_map_server(graded, d / "raw.yaml", raw);
+  EXPECT_EQ(load_map_server(d / "raw.yaml").data(), graded.data());
+}
+
+TEST(MapServer, PngInput) {
+  TempDir d;
+  // Save a trinary map as scale (PNG with alpha), then load the PNG in trinary mode.
+  costmap::Costmap2D m(3, 2, 0.1, 0, 0, 0);
+  m.set_cost(0, 0, 254);
+  m.set_cost(2, 1, 255);
+  SaveOptions so;
+  so.mode = MapMode::kScale;
+  save_map_server(m, d / "p.yaml", so);
+  EXPECT_EQ(load_map_server(d / "p.yaml").data(), m.data());
+  write_text(d / "q.yaml", "image: p.png\nresolution: 0.1\norigin: [0, 0, 0]\nmode: trinary\n");
+  const costmap::Costmap2D t = load_map_server(d / "q.yaml");
+  EXPECT_EQ(t.cost(0, 0), 254);
+  EXPECT_EQ(t.cost(2, 1), 255);  // grey 205 pixel (alpha is ignored in trinary mode)
+  EXPECT_EQ(t.cost(1, 0), 0);
+}
+
+TEST(MapServer, MalformedYaml) {
+  TempDir d;
+  write_text(d / "ok.pgm", "P2\n1 1\n255\n0\n");
+  auto yaml = [&](const std::string& text) {
+    write_text(d / "m.yaml", text);
+    return error_of(d / "m.yaml");
+  };
+  const std::string f = (d / "m.yaml").string();
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n"),
+            f + ":2:13: 'resolution': expected a number > 0 [m/cell]");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: .nan\norigin: [0, 0, 0]\n"),
+            f + ":2:13: 'resolution': expected a finite number");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0]\n"),
+            f + ":3:9: 'origin': expected a list of 3 numbers [x, y, yaw]");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, zero, 0]\n"),
+            f + ":3:13: 'origin[1]': expected a number, found 'zero'");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n"),
+            f + ":4:18: 'occupied_thresh': expected a number in [0, 1]");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
+            f + ":4:7: 'mode': expected trinary, scale or raw, found 'fancy'");
+  EXPECT_EQ(yaml("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+            f + ":1:8: 'image': file '" + (d / "missing.pgm").string() + "' not found");
+  EXPECT_EQ(yaml("resolution: 0.05\norigin: [0, 0, 0]\n"),
+            f + ": image: missing required key (the PGM/PNG file name)");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nressolution: 1\n"),
+            f + ":4:1: unknown key 'ressolution' (expected image, resolution, origin, negate, "
+                "occupied_thresh, free_thresh, mode)");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: [0.05\norigin: [0, 0, 0]\n").substr(0, f.size() + 3),
+            f + ":3:");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: maybe\n"),
+            f + ":4:9: 'negate': expected 0, 1, true or false");
+  EXPECT_EQ(error_of(d / "nope.yaml"), (d / "nope.yaml").string() + ": cannot open map YAML file");
+}
+
+TEST(MapServer, MalformedPgm) {
+  TempDir d;
+  write_text(d / "m.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  const std::string img = (d / "m.pgm").string();
+  auto pgm = [&](const std::string& bytes) {
+    write_text(d / "m.pgm", bytes);
+    return error_of(d / "m.yaml");
+  };
+  EXPECT_EQ(pgm("P5\n4 x\n255\n"),
+            img + ":2:3: expected image height (a non-negative integer) at byte 5, found 'x'");
+  EXPECT_EQ(pgm("P5\n# comment\n4"), img + ":3:2: unexpected end of file at byte 14: expected image height");
+  EXPECT_EQ(pgm("P5\n4 2\n255\nabc"),
+            img + ": truncated PGM pixel data: expected 8 bytes from byte offset 11, found 3");
+  EXPECT_EQ(pgm("P5\n30000 2\n255\n"), img + ":2:1: image width out of range: expected 1..20000, found 30000");
+  EXPECT_EQ(pgm("P5\n20000 20000\n255\n"),
+            img + ":2:7: image 20000x20000 exceeds the size limit (20000 per side, 100000000 cells)");
+  EXPECT_EQ(pgm("P5\n0 2\n255\n"), img + ":2:1: image width out of range: expected 1..20000, found 0");
+  EXPECT_EQ(pgm("P2\n2 1\n100\n5 101\n"), img + ":4:3: pixel value out of range: expected 0..100, found 101");
+  EXPECT_EQ(pgm("GIF89a"), img + ":1:1: unsupported image format: expected a PGM (P5 or P2) or PNG file");
+  EXPECT_EQ(pgm(""), img + ":1:1: unsupported image format: expected a PGM (P5 or P2) or PNG file");
+  EXPECT_EQ(pgm("\x89PNG\r\n\x1a\ngarbage").substr(0, img.size() + 15), img + ": invalid PNG: ");
+}
+
+TEST(MapServer, SixteenBitPgmIsScaled) {
+  TempDir d;
+  write_text(d / "m.pgm", std::string("P5\n2 1\n65535\n\xff\xff\x00\x00", 19));
+  write_text(d / "m.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  EXPECT_EQ(load_map_server(d / "m.yaml").data(), (std::vector<std::uint8_t>{0, 254}));
+}
+
+}  // namespace
+}  // namespace proxnav::io
