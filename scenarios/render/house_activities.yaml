@@ -2,10 +2,10 @@
 #   proxnav render scenarios/render/house_activities.yaml --out docs/img/house_activities.png
 title: "House: cooking, running, standing, bathroom (heading unknown), approaching"
 map: ../maps/house.yaml
-robot: {x: -1.0, y: -3.0, yaw: 0.0}
+robot: {x: 0.5, y: -5.5, yaw: 0.5}
 people:
   - {id: cook, x: 11.8, y: -4.0, yaw: 0.0, activity: cooking}        # facing the counter at x 12.3
-  - {id: jogger, x: -3.0, y: -5.6, yaw: 0.0, activity: running, speed: 1.5}
+  - {id: jogger, x: -4.2, y: -3.8, yaw: 0.0, activity: running, speed: 1.5}
   - {id: guest, x: 2.5, y: -3.0, yaw: 3.14159, activity: standing}   # the experiments' person
   - {id: bather, x: 6.0, y: 3.0, activity: bathroom, heading_known: false}
   - {id: visitor, x: 10.5, y: 3.0, yaw: -1.5708, activity: approaching}

@@ -68,6 +68,7 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
   }
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   cairo_t* cr = cairo_create(surf);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   // Cells: write pixels directly (exact colours, no antialiasing).
@@ -95,6 +96,7 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
   for (const auto& p : people) {
     const auto [cx, cy] = to_px(p.pose.x, p.pose.y);
     const double r = std::max(3.0, p.radius * ppm);
+    cairo_new_path(cr);  // no line from the previous text's end point
     cairo_arc(cr, cx, cy, r, 0, 2 * geometry::kPi);
     cairo_set_source_rgb(cr, 0.10, 0.55, 0.25);
     cairo_fill_preserve(cr);
@@ -123,7 +125,7 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
     }
     if (opt.labels) {
       const std::string label = p.activity.empty() ? p.id : p.activity;
-      text_with_halo(cr, cx, cy - r - 0.45 * ppm, label, font);
+      text_with_halo(cr, cx, cy - r - opt.label_offset * ppm, label, font);
     }
   }
   if (opt.robot) {
@@ -131,6 +133,7 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
     const double r = std::max(3.0, opt.robot_radius * ppm);
     cairo_set_source_rgb(cr, 0.1, 0.2, 0.8);
     cairo_set_line_width(cr, std::max(1.5, 0.05 * ppm));
+    cairo_new_path(cr);
     cairo_arc(cr, cx, cy, r, 0, 2 * geometry::kPi);
     cairo_stroke(cr);
     cairo_move_to(cr, cx, cy);
@@ -167,11 +170,13 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
       cairo_fill(cr);
     }
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_move_to(cr, x, y0 + 20);
-    cairo_show_text(cr, "1");
-    cairo_move_to(cr, x + 104, y0 + 20);
-    cairo_show_text(cr, "252");
-    x += 128;
+    cairo_move_to(cr, x + 124, y0 + 35);
+    cairo_show_text(cr, "graded 1-252");
+    {
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, "graded 1-252", &e);
+      x += 124 + e.x_advance + 12;
+    }
     swatch(cost_colour(253), "inscribed 253");
     swatch(cost_colour(254), "lethal 254");
     swatch(cost_colour(255), "unknown 255");
@@ -320,7 +325,8 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       } else if (k == "layer") job.layer = to_string(kv.second, file, "render.layer");
       else if (k == "labels") job.options.labels = to_bool(kv.second, file, "render.labels");
       else if (k == "legend") job.options.legend = to_bool(kv.second, file, "render.legend");
-      else fail(kv.first, file, "render: unknown key '" + k + "' (scale|layer|labels|legend)");
+      else if (k == "label_offset") job.options.label_offset = to_double(kv.second, file, "render.label_offset");
+      else fail(kv.first, file, "render: unknown key '" + k + "' (scale|layer|labels|legend|label_offset)");
     }
   }
   job.options.title = job.title;

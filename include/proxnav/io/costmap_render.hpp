@@ -22,6 +22,7 @@ Rgb cost_colour(std::uint8_t cost);
 struct RenderOptions {
   int scale = 2;          ///< pixels per cell (1..16)
   bool labels = true;     ///< activity (or id) above each person
+  double label_offset = 0.45;  ///< [m] from the person's disc edge up to the label's baseline
   bool legend = true;     ///< colour legend strip under the map
   std::string title;      ///< printed in the legend strip
   std::optional<geometry::Pose2D> robot;  ///< drawn as a ring with a heading tick
@@ -46,7 +47,7 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
 ///   profiles_file: my_profiles.yaml          # optional, applied before `profiles`
 ///   nav2_params: params.yaml                 # optional: profiles and radii from a Nav2 file
 ///   costmap: {...}                           # layers (parse_costmap_config); default: all five
-///   render: {scale: 2, layer: master, labels: true, legend: true}
+///   render: {scale: 2, layer: master, labels: true, legend: true, label_offset: 0.45}
 struct RenderJob {
   std::string file;
   std::string title;
