@@ -1,0 +1,294 @@
+// `proxnav experiment approach|escort|follow`: the paper's experiments (issue 6) run as many
+// missions over conditions x iterations in parallel; writes tables, summaries, series and plots.
+// Exit codes: 0 every run completed (failed missions included), 1 error, 2 input error, 130 Ctrl-C.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "proxnav/io/experiment_output.hpp"
+#include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/metrics/experiment_table.hpp"
+#include "proxnav/mission/experiment.hpp"
+
+namespace proxnav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_experiment_sigint(int) { g_stop.store(true); }
+
+constexpr int kExitCancelled = 130;
+
+struct ExperimentArgs {
+  std::string name;  // approach | escort | follow
+  int iterations = 0;  // 0 = the experiment's default
+  std::string conditions;
+  std::uint64_t seed = 1;
+  int jobs = 0;  // 0 = hardware concurrency
+  std::string out;
+  std::string mission;
+  std::string person;
+  std::vector<double> doorway;
+  bool quiet = false;
+};
+
+/// The bundled mission of an experiment: ./scenarios/experiments/NAME.yaml, else next to the
+/// executable's parent (build/../scenarios/...), else /usr/share/proxnav/... .
+fs::path default_mission(const std::string& name) {
+  const fs::path rel = fs::path("scenarios") / "experiments" / (name + ".yaml");
+  std::vector<fs::path> candidates{rel};
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path().parent_path() / rel);
+    candidates.push_back(exe.parent_path() / rel);
+    candidates.push_back(exe.parent_path().parent_path() / "share" / "proxnav" / rel);
+  }
+  for (const auto& c : candidates)
+    if (fs::exists(c, ec)) return c;
+  return rel;
+}
+
+std::vector<mission::Condition> parse_conditions(const std::string& text, std::string& error) {
+  std::vector<mission::Condition> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item.erase(0, item.find_first_not_of(' '));
+    item.erase(item.find_last_not_of(' ') + 1);
+    if (item.empty()) continue;
+    const auto c = mission::condition_from_string(item);
+    if (!c) {
+      error = "--conditions: expected default, concentric or proposed, got '" + item + "'";
+      return {};
+    }
+    if (std::find(out.begin(), out.end(), *c) != out.end()) {
+      error = "--conditions: '" + item + "' is given twice";
+      return {};
+    }
+    out.push_back(*c);
+  }
+  if (out.empty()) error = "--conditions: expected at least one condition";
+  return out;
+}
+
+/// Progress on stderr: a bar updated in place on a terminal, else a line every 10%.
+class Progress {
+ public:
+  Progress(bool quiet, std::string name) : quiet_(quiet), tty_(!quiet && ::isatty(STDERR_FILENO)),
+                                           name_(std::move(name)), t0_(std::chrono::steady_clock::now()) {}
+  void operator()(std::size_t done, std::size_t total) {
+    if (quiet_ || total == 0) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const int pct = static_cast<int>(100.0 * static_cast<double>(done) / static_cast<double>(total));
+    char buf[160];
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int fill = static_cast<int>(kWidth * static_cast<double>(done) / static_cast<double>(total));
+      std::string bar(static_cast<std::size_t>(fill), '#');
+      bar.resize(kWidth, '.');
+      std::snprintf(buf, sizeof buf, "\r%s [%s] %zu/%zu runs %3d%%  %.1f s", name_.c_str(), bar.c_str(),
+                    done, total, pct, elapsed);
+      std::cerr << buf << std::flush;
+      open_ = true;
+    } else if (pct / 10 > last_decile_ || done == total) {
+      last_decile_ = pct / 10;
+      std::snprintf(buf, sizeof buf, "%s: %zu/%zu runs (%d%%), %.1f s\n", name_.c_str(), done, total, pct, elapsed);
+      std::cerr << buf << std::flush;
+    }
+  }
+  void finish() {
+    if (open_) std::cerr << "\n" << std::flush;
+    open_ = false;
+  }
+
+ private:
+  bool quiet_, tty_;
+  std::string name_;
+  std::chrono::steady_clock::time_point t0_;
+  bool open_ = false;
+  int last_decile_ = -1;
+};
+
+std::string speed_line(const mission::ExperimentResult& r) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%zu/%zu runs in %.2f s wall, %.0f s simulated (%.0f simulated s per wall s)",
+                r.runs.size(), r.planned_runs, r.wall_seconds, r.sim_seconds,
+                r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0);
+  return buf;
+}
+
+int run_experiment_command(const ExperimentArgs& a) {
+  const bool approach = a.name == "approach";
+  const fs::path mission_file = a.mission.empty() ? default_mission(a.name) : fs::path(a.mission);
+  if (!fs::exists(mission_file)) {
+    std::cerr << "error: mission file " << mission_file.string()
+              << " not found (run from the source tree or give --mission FILE)\n";
+    return kExitInputError;
+  }
+  mission::MissionSpec base = io::load_mission(mission_file);
+
+  std::string err;
+  const std::string cond_text =
+      !a.conditions.empty() ? a.conditions : (approach ? "default,concentric,proposed" : "proposed,concentric");
+  const auto conditions = parse_conditions(cond_text, err);
+  if (!err.empty()) {
+    std::cerr << "error: " << err << "\n";
+    return kExitInputError;
+  }
+  const int iterations = a.iterations > 0 ? a.iterations : (approach ? 100 : 1);
+  std::string person = a.person;
+  if (person.empty()) {
+    if (base.world.people.empty()) {
+      std::cerr << "error: " << mission_file.string() << ": the mission has no person\n";
+      return kExitInputError;
+    }
+    person = base.world.people.front().id;
+  } else if (std::none_of(base.world.people.begin(), base.world.people.end(),
+                          [&](const auto& p) { return p.id == person; })) {
+    std::cerr << "error: --person: no person '" << person << "' in " << mission_file.string() << "\n";
+    return kExitInputError;
+  }
+  // A spec that cannot run is an input error, found before any worker thread starts.
+  try {
+    mission::MissionSpec probe = base;
+    probe.condition = conditions.front();
+    mission::MissionRunner check(std::move(probe), 0);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << mission_file.string() << ": " << e.what() << "\n";
+    return kExitInputError;
+  }
+
+  mission::ExperimentPlan plan;
+  if (approach) {
+    plan = mission::approach_protocol(base, person, iterations, a.seed);
+  } else {
+    plan.name = a.name;
+    plan.base = base;
+    plan.iterations = iterations;
+    plan.seed = a.seed;
+    plan.keep_samples = true;
+    plan.parameter_name = "";
+  }
+  plan.conditions = conditions;
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  plan.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
+
+  io::ExperimentInfo info;
+  info.name = a.name;
+  info.conditions = conditions;
+  info.iterations = iterations;
+  info.seed = a.seed;
+  info.parameter_name = approach ? plan.parameter_name : "parameter";
+  info.mission_file = mission_file.string();
+  const fs::path out = a.out.empty() ? fs::path("out") / ("experiment_" + a.name) : fs::path(a.out);
+
+  if (!a.quiet) {
+    std::cerr << a.name << ": " << conditions.size() << " condition(s) x " << iterations << " iteration(s) on "
+              << plan.jobs << " thread(s), mission " << mission_file.string() << ", seed " << a.seed << "\n";
+  }
+  g_stop.store(false);
+  auto* previous = std::signal(SIGINT, on_experiment_sigint);
+  Progress progress(a.quiet, a.name);
+  std::mutex mu;
+  const mission::ExperimentResult result = mission::run_experiment(
+      plan,
+      [&](std::size_t done, std::size_t total) {
+        std::lock_guard<std::mutex> lock(mu);
+        progress(done, total);
+      },
+      &g_stop);
+  progress.finish();
+  std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
+
+  if (approach) {
+    io::write_approach_outputs(result, base, info, out);
+    const auto summaries = io::summarise_conditions(result, conditions);
+    metrics::TableOptions opt;
+    opt.extended_rows = true;
+    std::cout << metrics::approach_table_markdown(summaries, opt);
+  } else {
+    io::AccompanyConfig cfg;
+    cfg.person = person;
+    cfg.action = a.name;
+    if (!a.doorway.empty()) {
+      if (a.doorway.size() != 4 || !(a.doorway[2] > a.doorway[0]) || !(a.doorway[3] > a.doorway[1])) {
+        std::cerr << "error: --doorway: expected xmin,ymin,xmax,ymax with xmin < xmax, ymin < ymax\n";
+        return kExitInputError;
+      }
+      cfg.doorway = {{a.doorway[0], a.doorway[1]}, {a.doorway[2], a.doorway[1]},
+                     {a.doorway[2], a.doorway[3]}, {a.doorway[0], a.doorway[3]}};
+    }
+    io::write_accompany_outputs(result, base, info, cfg, out);
+    const double dt = 1.0 / std::max(1e-9, base.world.rates.sim_hz);
+    std::cout << io::accompany_summary_text(io::accompany_runs(result, cfg, dt), info);
+  }
+  std::size_t failed = 0;
+  for (const auto& r : result.runs) failed += r.result.success ? 0 : 1;
+  std::cout << "\n" << speed_line(result) << "\n";
+  if (failed > 0) std::cout << failed << " run(s) failed their mission (see failure_reason)\n";
+  std::cout << "outputs in " << out.string() << (result.complete ? "" : " (partial: stopped by Ctrl-C)") << "\n";
+  if (!result.complete) return kExitCancelled;
+  return kExitOk;
+}
+
+void register_experiment(CLI::App& app, Context& ctx) {
+  auto* e = app.add_subcommand("experiment", "Run one of the paper's experiments (approach, escort, follow)");
+  e->require_subcommand(1);
+  struct Def {
+    const char* name;
+    const char* help;
+  };
+  for (const Def d : {Def{"approach", "Approach a standing person and return home; random heading per iteration "
+                                      "(paper Table 1). Default 100 iterations, conditions default,concentric,proposed"},
+                      Def{"escort", "Escort a person through the doorway to the kitchen; robot-person distance and "
+                                    "zones over time. Default 1 iteration, conditions proposed,concentric"},
+                      Def{"follow", "Follow a person through the doorway; robot-person distance and zones over time. "
+                                    "Default 1 iteration, conditions proposed,concentric"}}) {
+    auto args = std::make_shared<ExperimentArgs>();
+    args->name = d.name;
+    auto* s = e->add_subcommand(d.name, d.help);
+    s->add_option("--iterations", args->iterations, "Iterations per condition (default: 100 approach, 1 otherwise)")
+        ->check(CLI::Range(1, 1000000));
+    s->add_option("--conditions", args->conditions, "Comma-separated: default,concentric,proposed");
+    s->add_option("--seed", args->seed, "Seed of the headings and of every iteration's world")->capture_default_str();
+    s->add_option("--jobs,-j", args->jobs, "Worker threads (default: hardware concurrency); results do not depend on it")
+        ->check(CLI::Range(1, 1024));
+    s->add_option("--out", args->out, std::string("Output directory (default: out/experiment_") + d.name + ")");
+    s->add_option("--mission", args->mission,
+                  std::string("Mission file (default: scenarios/experiments/") + d.name + ".yaml)");
+    s->add_option("--person", args->person, "The person the experiment measures (default: the mission's first)");
+    if (std::string(d.name) != "approach") {
+      s->add_option("--doorway", args->doorway, "Doorway box xmin,ymin,xmax,ymax [m] (default 4.3,-3.6,5.7,-2.4)")
+          ->delimiter(',')
+          ->expected(4);
+    }
+    s->add_flag("--quiet", args->quiet, "No progress on stderr");
+    s->footer(std::string(d.name) == "approach"
+                  ? "Writes DIR/iterations.csv, summary.json, table.md, dist_<metric>.png, paths_<condition>.png.\n"
+                    "Exit: 0 every run completed (failed missions count as completed: see success_rate), "
+                    "2 input error, 130 stopped by Ctrl-C (partial results written, \"complete\": false)."
+                  : "Writes DIR/series.csv, summary.json, distance.png, paths.png.\n"
+                    "Exit: 0 every run completed, 2 input error, 130 stopped by Ctrl-C (partial results written).");
+    s->callback([&ctx, args] { ctx.exit_code = run_experiment_command(*args); });
+  }
+}
+
+const RegisterCommand kReg(&register_experiment);
+
+}  // namespace
+}  // namespace proxnav::cli

@@ -1,0 +1,535 @@
+#include "proxnav/io/experiment_output.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "proxnav/common/atomic_file.hpp"
+#include "proxnav/io/csv.hpp"
+#include "proxnav/io/metrics_json.hpp"
+#include "proxnav/io/plot.hpp"
+#include "proxnav/io/run_metrics_csv.hpp"
+#include "proxnav/metrics/experiment_table.hpp"
+
+namespace proxnav::io {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using mission::Condition;
+using mission::ExperimentResult;
+using mission::RelativeSample;
+
+namespace {
+
+Json num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+/// Colour of a condition: its position in the canonical list default, concentric, proposed, so
+/// a condition has the same colour in every picture whatever subset ran.
+Rgb condition_colour(Condition c) {
+  switch (c) {
+    case Condition::kDefault: return palette_colour(1);
+    case Condition::kConcentric: return palette_colour(2);
+    case Condition::kProposed: return palette_colour(0);
+  }
+  return palette_colour(7);
+}
+
+double sim_per_wall(const ExperimentResult& r) {
+  return r.wall_seconds > 0 ? r.sim_seconds / r.wall_seconds : 0.0;
+}
+
+Json condition_names(const std::vector<Condition>& conditions) {
+  Json a = Json::array();
+  for (Condition c : conditions) a.push_back(mission::to_string(c));
+  return a;
+}
+
+/// The world window around some points, with a margin, clamped to the map.
+std::array<double, 4> view_around(const costmap::Costmap2D& map, const std::vector<geometry::Vec2>& pts,
+                                  double margin_m) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const auto& p : pts) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
+  }
+  const double mx0 = map.origin_x(), my0 = map.origin_y();
+  const double mx1 = mx0 + map.size_x() * map.resolution(), my1 = my0 + map.size_y() * map.resolution();
+  if (!(x0 <= x1)) return {mx0, my0, mx1, my1};
+  return {std::max(mx0, x0 - margin_m), std::max(my0, y0 - margin_m), std::min(mx1, x1 + margin_m),
+          std::min(my1, y1 + margin_m)};
+}
+
+/// Pixels per cell so the view is about `target_px` wide (1..8).
+int scale_for(const costmap::Costmap2D& map, const std::array<double, 4>& view, double target_px) {
+  const double cells = (view[2] - view[0]) / map.resolution();
+  return std::clamp(static_cast<int>(std::floor(target_px / std::max(1.0, cells))), 1, 8);
+}
+
+void write_text_file(std::vector<fs::path>& written, const fs::path& path, const std::string& text) {
+  write_file_atomic(path, text);
+  written.push_back(path);
+}
+
+void write_image(std::vector<fs::path>& written, const fs::path& path, const RgbImage& img) {
+  write_png(img, path);
+  written.push_back(path);
+}
+
+std::string incomplete_note(const ExperimentResult& r) {
+  if (r.complete) return "";
+  return "INCOMPLETE: stopped after " + std::to_string(r.runs.size()) + " of " +
+         std::to_string(r.planned_runs) + " runs.";
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- approach
+
+std::vector<metrics::ConditionSummary> summarise_conditions(const ExperimentResult& result,
+                                                            const std::vector<Condition>& conditions) {
+  std::vector<metrics::ConditionSummary> out;
+  for (Condition c : conditions) {
+    std::vector<metrics::RunMetrics> runs;
+    for (const auto& r : result.runs)
+      if (r.condition == c) runs.push_back(r.result.metrics);
+    out.push_back(metrics::summarise(mission::to_string(c), runs));
+  }
+  return out;
+}
+
+std::string iterations_csv(const ExperimentResult& result, const std::string& parameter_name) {
+  std::vector<std::string> header{"condition", "iteration", parameter_name, "seed"};
+  for (const auto& c : run_metrics_csv_columns()) header.push_back(c);
+  CsvWriter w(header);
+  for (const auto& r : result.runs) {
+    CsvRow row;
+    row.add(mission::to_string(r.condition)).add(r.iteration).add(r.parameter).add(r.seed);
+    append_run_metrics(row, r.result.metrics);
+    w.add_row(row);
+  }
+  return w.text();
+}
+
+std::vector<std::pair<std::string, std::vector<metrics::RunMetrics>>> read_iterations_csv(
+    const fs::path& path) {
+  const CsvDocument doc = read_csv(path);
+  doc.column("condition");  // LoadError at the header when missing
+  std::vector<std::pair<std::string, std::vector<metrics::RunMetrics>>> out;
+  for (std::size_t i = 0; i < doc.size(); ++i) {
+    const std::string& c = doc.text(i, "condition");
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& p) { return p.first == c; });
+    if (it == out.end()) {
+      out.emplace_back(c, std::vector<metrics::RunMetrics>{});
+      it = std::prev(out.end());
+    }
+    it->second.push_back(run_metrics_from_csv(doc, i));
+  }
+  return out;
+}
+
+Json approach_summary_json(std::span<const metrics::ConditionSummary> summaries,
+                           const ExperimentResult& result, const ExperimentInfo& info) {
+  SummaryInfo si;
+  si.iterations = static_cast<std::size_t>(std::max(0, info.iterations));
+  si.seed = info.seed;
+  si.wall_seconds = result.wall_seconds;
+  const Json base = summary_to_json(summaries, si);
+  Json j;
+  for (auto it = base.begin(); it != base.end(); ++it) {
+    j[it.key()] = it.value();
+    if (it.key() == "wall_seconds") {
+      j["sim_seconds"] = num(result.sim_seconds);
+      j["sim_per_wall"] = num(sim_per_wall(result));
+      j["complete"] = result.complete;
+      j["planned_runs"] = result.planned_runs;
+      j["finished_runs"] = result.runs.size();
+      j["experiment"] = info.name;
+      j["conditions"] = condition_names(info.conditions);
+    }
+  }
+  return j;
+}
+
+std::string approach_table_text(std::span<const metrics::ConditionSummary> summaries,
+                                const ExperimentResult& result, const ExperimentInfo& info) {
+  metrics::TableOptions opt;
+  opt.extended_rows = true;
+  std::string out = "# Approach experiment (paper Table 1)\n\n";
+  if (!result.complete) out += "**" + incomplete_note(result) + "**\n\n";
+  out += metrics::approach_table_markdown(summaries, opt);
+  out += "\nConditions: default = \"ROS2 Navigation\" (no people filter, no social layer: people are "
+         "obstacles seen by the laser); concentric = social layer with every person drawn as "
+         "concentric circles; proposed = people filter + activity-aware social layer. ";
+  if (!summaries.empty()) {
+    const auto& c = summaries.front();
+    out += "r_i " + fmt("%g", c.intimate_radius_m) + " m, personal " + fmt("%g", c.personal_radius_m) +
+           " m, Ψ sampled " + (c.sample_rate_hz > 0 ? fmt("%g Hz", c.sample_rate_hz) : std::string("every tick")) +
+           "" + (c.radii_consistent ? "" : " (runs disagree on radii or rate!)") + ". ";
+  }
+  out += std::to_string(info.iterations) + " iterations per condition, seed " + std::to_string(info.seed) +
+         ", person heading random per iteration (the same sequence in every condition). τ is simulated "
+         "time (the paper's is wall-clock in Gazebo). Wall " + fmt("%.2f s", result.wall_seconds) +
+         ", " + fmt("%.0f", result.sim_seconds) + " simulated s (" + fmt("%.0f", sim_per_wall(result)) +
+         "× real time).\n";
+  return out;
+}
+
+const std::vector<MetricPlot>& approach_metric_plots() {
+  static const std::vector<MetricPlot> kPlots = {
+      {"tau", "τ [s]", [](const metrics::RunMetrics& m) { return m.tau_s; }},
+      {"d_t", "d_t, path length [m]", [](const metrics::RunMetrics& m) { return m.path_length_m; }},
+      {"d_min", "d_min, centre to centre [m]", [](const metrics::RunMetrics& m) { return m.d_min_m; }},
+      {"clearance", "d_min clearance, body to body [m]",
+       [](const metrics::RunMetrics& m) { return m.clearance_min_m; }},
+      {"psi_personal", "Ψ personal, ruler [%]",
+       [](const metrics::RunMetrics& m) { return m.psi_personal_percent; }},
+      {"psi_intimate", "Ψ intimate, ruler [%]",
+       [](const metrics::RunMetrics& m) { return m.psi_intimate_percent; }},
+      {"psi_personal_geometric", "Ψ personal, geometric [%]",
+       [](const metrics::RunMetrics& m) { return m.psi_personal_geometric_percent; }},
+      {"psi_intimate_geometric", "Ψ intimate, geometric [%]",
+       [](const metrics::RunMetrics& m) { return m.psi_intimate_geometric_percent; }},
+  };
+  return kPlots;
+}
+
+std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
+                                             const mission::MissionSpec& base,
+                                             const ExperimentInfo& info, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::vector<fs::path> written;
+  const auto summaries = summarise_conditions(result, info.conditions);
+  write_text_file(written, dir / "iterations.csv", iterations_csv(result, info.parameter_name));
+  write_text_file(written, dir / "summary.json", approach_summary_json(summaries, result, info).dump(2) + "\n");
+  write_text_file(written, dir / "table.md", approach_table_text(summaries, result, info));
+
+  const std::string suffix = result.complete ? "" : " (incomplete)";
+  for (const auto& mp : approach_metric_plots()) {
+    std::vector<Group> groups;
+    for (Condition c : info.conditions) {
+      Group g;
+      g.label = mission::to_string(c);
+      g.colour = condition_colour(c);
+      for (const auto& r : result.runs)
+        if (r.condition == c) g.values.push_back(mp.value(r.result.metrics));
+      groups.push_back(std::move(g));
+    }
+    PlotFrame f;
+    f.title = info.name + ": " + mp.label + " per condition" + suffix;
+    f.y_label = mp.label;
+    f.legend = false;
+    write_image(written, dir / ("dist_" + mp.key + ".png"), group_plot(f, groups));
+  }
+
+  // Path overlays: one picture per condition, all in the same view.
+  std::vector<geometry::Vec2> pts{base.world.robot.start.position()};
+  for (const auto& p : base.world.people) pts.push_back(p.pose.position());
+  for (const auto& r : result.runs)
+    for (const auto& q : r.robot_path) pts.push_back(q.position());
+  const auto view = view_around(base.static_map, pts, 1.0);
+  const int scale = scale_for(base.static_map, view, 900.0);
+  for (Condition c : info.conditions) {
+    MapOverlay o;
+    o.view = view;
+    o.scale = scale;
+    std::size_t n = 0;
+    for (const auto& r : result.runs) {
+      if (r.condition != c) continue;
+      MapPath p;
+      p.colour = condition_colour(c);
+      p.alpha = 0.35;
+      for (const auto& q : r.robot_path) p.points.push_back(q.position());
+      o.paths.push_back(std::move(p));
+      ++n;
+    }
+    for (const auto& p : base.world.people) {
+      MapMarker m;
+      m.position = p.pose.position();
+      m.radius_m = p.radius_m;
+      m.label = p.id + (info.parameter_name == "heading_rad" ? " (heading random)" : "");
+      m.colour = {90, 90, 90};
+      o.markers.push_back(m);
+    }
+    MapMarker home;
+    home.position = base.world.robot.start.position();
+    home.radius_m = base.world.robot.radius_m;
+    home.heading_rad = base.world.robot.start.yaw;
+    home.label = "robot start";
+    home.colour = {60, 60, 60};
+    o.markers.push_back(home);
+    o.title = info.name + ", " + mission::to_string(c) + ": " + std::to_string(n) + " robot paths" + suffix;
+    o.legend.push_back({std::string(mission::to_string(c)) + " robot paths", condition_colour(c)});
+    write_image(written, dir / (std::string("paths_") + mission::to_string(c) + ".png"),
+                map_overlay(base.static_map, o));
+  }
+  return written;
+}
+
+// ---------------------------------------------------------------- escort / follow
+
+std::vector<AccompanyRun> accompany_runs(const ExperimentResult& result, const AccompanyConfig& config,
+                                         double dt_s) {
+  std::vector<AccompanyRun> out;
+  for (const auto& r : result.runs) {
+    AccompanyRun a;
+    a.condition = r.condition;
+    a.iteration = r.iteration;
+    a.success = r.result.success;
+    a.window_start_s = 0.0;
+    a.window_end_s = r.result.sim_time_s;
+    for (const auto& act : r.result.actions) {
+      if (act.label == config.action || act.label.rfind(config.action + " ", 0) == 0) {
+        a.window_start_s = act.start_s;
+        a.window_end_s = act.end_s;
+        break;
+      }
+    }
+    a.tau_s = a.window_end_s - a.window_start_s;
+    a.series = mission::relative_series(r.result, config.person, config.doorway, a.window_start_s,
+                                        a.window_end_s);
+    for (auto& q : a.series) q.time_s -= a.window_start_s;
+    a.summary = mission::summarise_relative(a.series, dt_s);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+std::string series_csv(const std::vector<AccompanyRun>& runs) {
+  CsvWriter w({"condition", "iteration", "time_s", "distance_m", "bearing_rad", "zone", "in_doorway"});
+  for (const auto& a : runs) {
+    for (const auto& q : a.series) {
+      CsvRow row;
+      row.add(mission::to_string(a.condition)).add(a.iteration).add(q.time_s).add(q.distance_m)
+          .add(q.bearing_rad).add(mission::to_string(q.zone)).add(q.in_region);
+      w.add_row(row);
+    }
+  }
+  return w.text();
+}
+
+Json accompany_summary_json(const std::vector<AccompanyRun>& runs, const ExperimentResult& result,
+                            const ExperimentInfo& info, const AccompanyConfig& config) {
+  Json j;
+  j["experiment"] = info.name;
+  j["conditions"] = condition_names(info.conditions);
+  j["iterations"] = info.iterations;
+  j["seed"] = info.seed;
+  j["wall_seconds"] = num(result.wall_seconds);
+  j["sim_seconds"] = num(result.sim_seconds);
+  j["sim_per_wall"] = num(sim_per_wall(result));
+  j["complete"] = result.complete;
+  j["planned_runs"] = result.planned_runs;
+  j["finished_runs"] = result.runs.size();
+  j["person"] = config.person;
+  j["action"] = config.action;
+  Json door = Json::array();
+  for (const auto& p : config.doorway) door.push_back(Json::array({p.x(), p.y()}));
+  j["doorway"] = door;
+  j["zones"] = "bearing of the robot in the person's frame: |b| < 45 deg front, 45..135 deg beside, > 135 deg behind; "
+               "\"doorway\" = the person inside the doorway polygon; values are means over the runs";
+  for (Condition c : info.conditions) {
+    std::size_t n = 0;
+    double success = 0, tau = 0, mean_d = 0, beside_share = 0, behind_share = 0;
+    mission::RelativeSummary s{};
+    for (const auto& a : runs) {
+      if (a.condition != c) continue;
+      ++n;
+      success += a.success ? 1.0 : 0.0;
+      tau += a.tau_s;
+      mean_d += a.summary.mean_distance_m;
+      beside_share += a.summary.beside_share_open;
+      behind_share += a.summary.behind_share_region;
+      s.beside_s += a.summary.beside_s;
+      s.behind_s += a.summary.behind_s;
+      s.front_s += a.summary.front_s;
+      s.region_beside_s += a.summary.region_beside_s;
+      s.region_behind_s += a.summary.region_behind_s;
+      s.region_front_s += a.summary.region_front_s;
+    }
+    const double k = n > 0 ? 1.0 / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+    Json o;
+    o["runs"] = n;
+    o["success_rate"] = num(success * k);
+    o["tau_s"] = num(tau * k);
+    o["open"] = {{"beside_s", num(s.beside_s * k)}, {"behind_s", num(s.behind_s * k)}, {"front_s", num(s.front_s * k)}};
+    o["doorway"] = {{"beside_s", num(s.region_beside_s * k)},
+                    {"behind_s", num(s.region_behind_s * k)},
+                    {"front_s", num(s.region_front_s * k)}};
+    o["beside_share_open"] = num(beside_share * k);
+    o["behind_share_doorway"] = num(behind_share * k);
+    o["mean_distance_m"] = num(mean_d * k);
+    j[mission::to_string(c)] = std::move(o);
+  }
+  return j;
+}
+
+namespace {
+
+std::vector<std::pair<double, double>> doorway_intervals(const AccompanyRun& a, double dt_s) {
+  std::vector<std::pair<double, double>> out;
+  for (const auto& q : a.series) {
+    if (!q.in_region) continue;
+    if (!out.empty() && q.time_s - out.back().second <= 1.5 * dt_s) {
+      out.back().second = q.time_s;
+    } else {
+      out.emplace_back(q.time_s, q.time_s);
+    }
+  }
+  return out;
+}
+
+Rgb tint(Rgb c, double k) {
+  return {static_cast<std::uint8_t>(255 - (255 - c[0]) * k), static_cast<std::uint8_t>(255 - (255 - c[1]) * k),
+          static_cast<std::uint8_t>(255 - (255 - c[2]) * k)};
+}
+
+}  // namespace
+
+std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
+                                              const mission::MissionSpec& base,
+                                              const ExperimentInfo& info,
+                                              const AccompanyConfig& config, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::vector<fs::path> written;
+  const double dt = 1.0 / std::max(1e-9, base.world.rates.sim_hz);
+  const auto runs = accompany_runs(result, config, dt);
+  write_text_file(written, dir / "series.csv", series_csv(runs));
+  write_text_file(written, dir / "summary.json", accompany_summary_json(runs, result, info, config).dump(2) + "\n");
+  const std::string suffix = result.complete ? "" : " (incomplete)";
+
+  // distance.png
+  std::vector<LineSeries> lines;
+  std::vector<XShade> shades;
+  std::map<Condition, bool> labelled;
+  for (const auto& a : runs) {
+    LineSeries s;
+    if (!labelled[a.condition]) s.label = mission::to_string(a.condition);
+    s.colour = condition_colour(a.condition);
+    for (const auto& q : a.series) {
+      s.x.push_back(q.time_s);
+      s.y.push_back(q.distance_m);
+    }
+    lines.push_back(std::move(s));
+    XShade sh;
+    if (!labelled[a.condition]) sh.label = std::string(config.person) + " in doorway (" + mission::to_string(a.condition) + ")";
+    sh.colour = tint(condition_colour(a.condition), 0.35);
+    sh.alpha = 0.6;
+    sh.intervals = doorway_intervals(a, dt);
+    if (!sh.intervals.empty()) shades.push_back(std::move(sh));
+    labelled[a.condition] = true;
+  }
+  PlotFrame f;
+  f.title = info.name + ": robot–" + config.person + " distance over time" + suffix;
+  f.x_label = "time since " + config.action + " started [s]";
+  f.y_label = "distance, centre to centre [m]";
+  f.y_min = 0.0;
+  write_image(written, dir / "distance.png", line_plot(f, lines, shades));
+
+  // paths.png: robot paths per condition, the person's path, the doorway.
+  MapOverlay o;
+  std::vector<geometry::Vec2> pts{base.world.robot.start.position()};
+  std::map<Condition, bool> in_legend;
+  bool person_path = false;
+  for (const auto& r : result.runs) {
+    MapPath rp, pp;
+    rp.colour = condition_colour(r.condition);
+    rp.alpha = 0.8;
+    rp.width_px = 2.5;
+    pp.colour = {90, 90, 90};
+    pp.alpha = 0.6;
+    pp.width_px = 2.0;
+    for (const auto& s : r.result.samples) {
+      rp.points.push_back(s.robot.position());
+      for (const auto& p : s.people)
+        if (p.id == config.person) pp.points.push_back(p.pose.position());
+    }
+    if (rp.points.empty())
+      for (const auto& q : r.robot_path) rp.points.push_back(q.position());
+    pts.insert(pts.end(), rp.points.begin(), rp.points.end());
+    pts.insert(pts.end(), pp.points.begin(), pp.points.end());
+    if (!pp.points.empty()) {
+      o.paths.push_back(std::move(pp));
+      person_path = true;
+    }
+    o.paths.push_back(std::move(rp));
+    if (!in_legend[r.condition]) {
+      o.legend.push_back({std::string("robot, ") + mission::to_string(r.condition), condition_colour(r.condition)});
+      in_legend[r.condition] = true;
+    }
+  }
+  if (person_path) o.legend.push_back({config.person + "'s path", {90, 90, 90}});
+  for (const auto& p : base.world.people) {
+    MapMarker m;
+    m.position = p.pose.position();
+    m.radius_m = p.radius_m;
+    m.heading_rad = p.pose.yaw;
+    m.label = p.id + " start";
+    m.colour = {90, 90, 90};
+    o.markers.push_back(m);
+    pts.push_back(m.position);
+  }
+  MapMarker home;
+  home.position = base.world.robot.start.position();
+  home.radius_m = base.world.robot.radius_m;
+  home.heading_rad = base.world.robot.start.yaw;
+  home.label = "robot start";
+  home.colour = {60, 60, 60};
+  o.markers.push_back(home);
+  o.regions.push_back(config.doorway);
+  o.view = view_around(base.static_map, pts, 1.0);
+  o.scale = scale_for(base.static_map, *o.view, 1000.0);
+  o.title = info.name + ": robot paths per condition, " + config.person + "'s path in grey, doorway dashed" + suffix;
+  write_image(written, dir / "paths.png", map_overlay(base.static_map, o));
+  return written;
+}
+
+std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const ExperimentInfo& info) {
+  std::string out;
+  for (Condition c : info.conditions) {
+    std::size_t n = 0, ok = 0;
+    double tau = 0, md = 0, bs = 0, bh = 0, beside = 0, behind = 0, front = 0, rbeside = 0, rbehind = 0,
+           rfront = 0;
+    for (const auto& a : runs) {
+      if (a.condition != c) continue;
+      ++n;
+      ok += a.success ? 1 : 0;
+      tau += a.tau_s;
+      md += a.summary.mean_distance_m;
+      bs += a.summary.beside_share_open;
+      bh += a.summary.behind_share_region;
+      beside += a.summary.beside_s;
+      behind += a.summary.behind_s;
+      front += a.summary.front_s;
+      rbeside += a.summary.region_beside_s;
+      rbehind += a.summary.region_behind_s;
+      rfront += a.summary.region_front_s;
+    }
+    out += std::string(mission::to_string(c)) + ": " + std::to_string(n) + " run(s), success " +
+           std::to_string(ok) + "/" + std::to_string(n);
+    if (n == 0) {
+      out += "\n";
+      continue;
+    }
+    const double k = 1.0 / static_cast<double>(n);
+    out += ", " + info.name + " τ " + fmt("%.1f s", tau * k) + ", mean distance " + fmt("%.2f m", md * k) + "\n";
+    out += "  open space: beside " + fmt("%.1f s", beside * k) + ", behind " + fmt("%.1f s", behind * k) +
+           ", front " + fmt("%.1f s", front * k) + "  (beside share " + fmt("%.0f%%", 100 * bs * k) + ")\n";
+    out += "  doorway:    beside " + fmt("%.1f s", rbeside * k) + ", behind " + fmt("%.1f s", rbehind * k) +
+           ", front " + fmt("%.1f s", rfront * k) + "  (behind share " + fmt("%.0f%%", 100 * bh * k) + ")\n";
+  }
+  return out;
+}
+
+}  // namespace proxnav::io

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "proxnav/io/image.hpp"
+#include "proxnav_test/helpers.hpp"
+
+namespace pt = proxnav::testing;
+
+namespace {
+
+std::string exe() { return std::string(PROXNAV_EXE); }
+std::string mission(const std::string& name) {
+  return (pt::source_dir() / "scenarios" / "experiments" / (name + ".yaml")).string();
+}
+
+pt::CommandResult approach(const std::string& out, int jobs, int seed, const std::string& extra = "") {
+  return pt::run_command(exe() + " experiment approach --iterations 2 --conditions default,proposed --quiet" +
+                         " --jobs " + std::to_string(jobs) + " --seed " + std::to_string(seed) + " --out " + out +
+                         " --mission " + mission("approach") + " " + extra);
+}
+
+}  // namespace
+
+TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
+  pt::TempDir tmp;
+  const auto a = approach((tmp / "a").string(), 1, 5);
+  ASSERT_EQ(a.exit_code, 0) << a.err << a.out;
+  const auto b = approach((tmp / "b").string(), 2, 5);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string csv = pt::read_text(tmp / "a" / "iterations.csv");
+  EXPECT_EQ(csv, pt::read_text(tmp / "b" / "iterations.csv"));
+  // Header + 2 conditions x 2 iterations.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_EQ(csv.rfind("condition,iteration,heading_rad,seed,tau_s,", 0), 0u);
+
+  // The table is printed and written; the summary has the issue-6 keys.
+  EXPECT_NE(a.out.find("| metric | default | proposed | paper: ROS2 Navigation | paper: proposed |"),
+            std::string::npos);
+  EXPECT_NE(a.out.find("simulated s per wall s"), std::string::npos);
+  EXPECT_NE(pt::read_text(tmp / "a" / "table.md").find("| τ (s) |"), std::string::npos);
+  const auto j = nlohmann::json::parse(pt::read_text(tmp / "a" / "summary.json"));
+  EXPECT_EQ(j["iterations"], 2);
+  EXPECT_EQ(j["seed"], 5);
+  EXPECT_EQ(j["complete"], true);
+  EXPECT_TRUE(j["wall_seconds"].is_number());
+  for (const char* c : {"default", "proposed"}) {
+    ASSERT_TRUE(j.contains(c)) << c;
+    EXPECT_EQ(j[c]["runs"], 2);
+    for (const char* k : {"tau", "d_t", "d_min", "psi_personal", "psi_intimate", "psi_personal_geometric",
+                          "psi_intimate_geometric", "success_rate", "collisions"}) {
+      EXPECT_TRUE(j[c][k]["mean"].is_number()) << c << "." << k;
+      EXPECT_TRUE(j[c][k]["std"].is_number()) << c << "." << k;
+    }
+  }
+  EXPECT_EQ(proxnav::io::png_size(tmp / "a" / "dist_psi_personal.png"), (std::array<int, 2>{1000, 600}));
+  EXPECT_GT(proxnav::io::png_size(tmp / "a" / "paths_proposed.png")[0], 0);
+  EXPECT_GT(proxnav::io::png_size(tmp / "a" / "paths_default.png")[0], 0);
+
+  // Another seed draws other headings.
+  const auto c = approach((tmp / "c").string(), 2, 6);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(pt::read_text(tmp / "c" / "iterations.csv"), csv);
+}
+
+TEST(ExperimentCli, InputErrorsExitTwo) {
+  pt::TempDir tmp;
+  auto r = pt::run_command(exe() + " experiment approach --conditions default,fast --quiet --out " +
+                           (tmp / "x").string() + " --mission " + mission("approach"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--conditions: expected default, concentric or proposed, got 'fast'"), std::string::npos);
+  r = pt::run_command(exe() + " experiment approach --quiet --mission " + (tmp / "none.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  r = pt::run_command(exe() + " experiment approach --quiet --person nobody --mission " + mission("approach"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--person: no person 'nobody'"), std::string::npos);
+  r = pt::run_command(exe() + " experiment");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(tmp / "x"));
+}
+
+TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {
+  pt::TempDir tmp;
+  // A long experiment interrupted after 2 s: partial outputs, "complete": false, exit 130.
+  const auto r = pt::run_command("timeout --preserve-status -s INT 2 " + exe() +
+                                 " experiment approach --iterations 1000 --jobs 2 --quiet --out " +
+                                 (tmp / "p").string() + " --mission " + mission("approach"));
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  const auto j = nlohmann::json::parse(pt::read_text(tmp / "p" / "summary.json"));
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["planned_runs"], 3000);
+  EXPECT_LT(j["finished_runs"].get<int>(), 3000);
+  EXPECT_NE(pt::read_text(tmp / "p" / "table.md").find("INCOMPLETE"), std::string::npos);
+}
+
+TEST(ExperimentCli, EscortWritesSeriesAndSummary) {
+  pt::TempDir tmp;
+  const auto r = pt::run_command(exe() + " experiment escort --quiet --jobs 2 --out " + (tmp / "e").string() +
+                                 " --mission " + mission("escort"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string csv = pt::read_text(tmp / "e" / "series.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "condition,iteration,time_s,distance_m,bearing_rad,zone,in_doorway");
+  EXPECT_NE(csv.find("\nproposed,0,"), std::string::npos);
+  EXPECT_NE(csv.find("\nconcentric,0,"), std::string::npos);
+  EXPECT_NE(csv.find(",true\n"), std::string::npos);  // p1 passes the doorway
+  const auto j = nlohmann::json::parse(pt::read_text(tmp / "e" / "summary.json"));
+  EXPECT_EQ(j["complete"], true);
+  for (const char* c : {"proposed", "concentric"}) {
+    EXPECT_EQ(j[c]["runs"], 1) << c;
+    EXPECT_TRUE(j[c]["beside_share_open"].is_number()) << c;
+    EXPECT_TRUE(j[c]["doorway"]["behind_s"].is_number()) << c;
+  }
+  EXPECT_EQ(proxnav::io::png_size(tmp / "e" / "distance.png"), (std::array<int, 2>{1000, 600}));
+  EXPECT_GT(proxnav::io::png_size(tmp / "e" / "paths.png")[0], 0);
+  EXPECT_NE(r.out.find("open space: beside"), std::string::npos);
+}

@@ -1,0 +1,294 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "proxnav/io/experiment_output.hpp"
+#include "proxnav/io/image.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using namespace proxnav;
+using namespace proxnav::io;
+using mission::Condition;
+namespace pt = proxnav::testing;
+
+namespace {
+
+metrics::RunMetrics run(double tau, double d_t, double d_min, double psi_p, double psi_i, double geo_p,
+                        double geo_i, bool success, int walls) {
+  metrics::RunMetrics m;
+  m.tau_s = tau;
+  m.end_time_s = tau;
+  m.path_length_m = d_t;
+  m.d_min_m = d_min;
+  m.clearance_min_m = d_min - 0.5;
+  m.closest_person_id = "p1";
+  m.psi_personal_percent = psi_p;
+  m.psi_intimate_percent = psi_i;
+  m.psi_personal_geometric_percent = geo_p;
+  m.psi_intimate_geometric_percent = geo_i;
+  m.psi_samples = 200;
+  m.ticks = 200;
+  m.success = success;
+  m.failure_reason = success ? "" : "approach p1: timed out";
+  m.wall_collisions = walls;
+  m.mean_speed_mps = d_t / tau;
+  return m;
+}
+
+mission::RunRecord record(Condition c, int it, double heading, const metrics::RunMetrics& m) {
+  mission::RunRecord r;
+  r.condition = c;
+  r.iteration = it;
+  r.parameter = heading;
+  r.seed = 100 + static_cast<std::uint64_t>(it);
+  r.result.metrics = m;
+  r.result.success = m.success;
+  r.result.sim_time_s = m.tau_s;
+  r.robot_path = {{-1, -3, 0}, {0, -3, 0}, {1.5, -3, 0}};
+  return r;
+}
+
+/// Two conditions x two iterations with hand-checkable statistics.
+mission::ExperimentResult synthetic() {
+  mission::ExperimentResult r;
+  r.runs.push_back(record(Condition::kDefault, 0, 0.5, run(10, 3, 0.5, 40, 0, 30, 0, true, 0)));
+  r.runs.push_back(record(Condition::kDefault, 1, -1.25, run(12, 5, 0.75, 20, 0, 10, 0, false, 2)));
+  r.runs.push_back(record(Condition::kProposed, 0, 0.5, run(11, 4, 0.625, 5, 0, 4, 0, true, 0)));
+  r.runs.push_back(record(Condition::kProposed, 1, -1.25, run(11, 4, 0.625, 15, 0, 8, 0, true, 0)));
+  r.wall_seconds = 2.0;
+  r.sim_seconds = 44.0;
+  r.planned_runs = 4;
+  return r;
+}
+
+ExperimentInfo info() {
+  ExperimentInfo i;
+  i.name = "approach";
+  i.conditions = {Condition::kDefault, Condition::kProposed};
+  i.iterations = 2;
+  i.seed = 7;
+  return i;
+}
+
+mission::MissionSpec small_base() {
+  mission::MissionSpec m;
+  m.static_map = costmap::Costmap2D(120, 80, 0.05, -2.0, -5.0, 0);
+  m.world.robot.start = {-1, -3, 0};
+  simulation::PersonSpec p;
+  p.id = "p1";
+  p.pose = {2.5, -3, 3.14};
+  m.world.people.push_back(p);
+  return m;
+}
+
+}  // namespace
+
+TEST(ExperimentOutput, SummaryJsonStatistics) {
+  const auto res = synthetic();
+  const auto sums = summarise_conditions(res, info().conditions);
+  ASSERT_EQ(sums.size(), 2u);
+  const auto j = approach_summary_json(sums, res, info());
+  EXPECT_EQ(j["iterations"], 2);
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(j["wall_seconds"], 2.0);
+  EXPECT_EQ(j["sim_seconds"], 44.0);
+  EXPECT_EQ(j["sim_per_wall"], 22.0);
+  EXPECT_EQ(j["complete"], true);
+  EXPECT_EQ(j["conditions"], nlohmann::json::parse(R"(["default", "proposed"])"));
+  EXPECT_EQ(j["intimate_radius_m"], 0.4);
+  EXPECT_EQ(j["personal_radius_m"], 1.2);
+  EXPECT_EQ(j["psi_sample_rate_hz"], 0.0);
+  const auto& d = j["default"];
+  EXPECT_EQ(d["runs"], 2);
+  EXPECT_DOUBLE_EQ(d["tau"]["mean"].get<double>(), 11.0);
+  EXPECT_DOUBLE_EQ(d["tau"]["std"].get<double>(), std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(d["d_t"]["mean"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(d["d_min"]["mean"].get<double>(), 0.625);
+  EXPECT_DOUBLE_EQ(d["d_min"]["std"].get<double>(), std::sqrt(0.03125));
+  EXPECT_DOUBLE_EQ(d["psi_personal"]["mean"].get<double>(), 30.0);
+  EXPECT_DOUBLE_EQ(d["psi_personal"]["std"].get<double>(), std::sqrt(200.0));
+  EXPECT_DOUBLE_EQ(d["psi_intimate"]["mean"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(d["psi_personal_geometric"]["mean"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(d["success_rate"]["mean"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(d["success_rate"]["std"].get<double>(), std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(d["collisions"]["mean"].get<double>(), 1.0);
+  const auto& p = j["proposed"];
+  EXPECT_DOUBLE_EQ(p["tau"]["std"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(p["psi_personal"]["mean"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(p["success_rate"]["mean"].get<double>(), 1.0);
+  // Every metric holds exactly {"mean", "std"}.
+  for (const char* k : {"tau", "d_t", "d_min", "psi_personal", "psi_intimate", "psi_personal_geometric",
+                        "psi_intimate_geometric", "success_rate", "collisions"}) {
+    ASSERT_TRUE(p.contains(k)) << k;
+    EXPECT_EQ(p[k].size(), 2u) << k;
+  }
+}
+
+TEST(ExperimentOutput, IncompleteIsMarked) {
+  auto res = synthetic();
+  res.runs.pop_back();
+  res.complete = false;
+  const auto sums = summarise_conditions(res, info().conditions);
+  const auto j = approach_summary_json(sums, res, info());
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["finished_runs"], 3);
+  EXPECT_EQ(j["planned_runs"], 4);
+  EXPECT_EQ(j["proposed"]["runs"], 1);
+  EXPECT_NE(approach_table_text(sums, res, info()).find("INCOMPLETE: stopped after 3 of 4 runs."),
+            std::string::npos);
+}
+
+TEST(ExperimentOutput, TableLayout) {
+  const auto res = synthetic();
+  const auto sums = summarise_conditions(res, info().conditions);
+  const std::string t = approach_table_text(sums, res, info());
+  const std::string expected_head =
+      "# Approach experiment (paper Table 1)\n\n"
+      "| metric | default | proposed | paper: ROS2 Navigation | paper: proposed |\n"
+      "|---|---|---|---|---|\n"
+      "| τ (s) | 11.00 (1.41) | 11.00 (0.00) | 89.4 (22.02) | 89.28 (17.64) |\n"
+      "| d_t (m) | 4.00 (1.41) | 4.00 (0.00) | 7.06 (1.37) | 7.71 (1.67) |\n"
+      "| d_min (m) | 0.62 (0.18) | 0.62 (0.00) | 0.68 (0.1) | 0.57 (0.035) |\n"
+      "| Ψ personal (%) | 30.00 (14.14) | 10.00 (7.07) | 39.86 (10.03) | 7.83 (5.33) |\n"
+      "| Ψ intimate (%) | 0.00 (0.00) | 0.00 (0.00) | 0 (0) | 0 (0) |\n"
+      "| Ψ personal, geometric (%) | 20.00 (14.14) | 6.00 (2.83) | – | – |\n"
+      "| Ψ intimate, geometric (%) | 0.00 (0.00) | 0.00 (0.00) | – | – |\n"
+      "| d_min clearance (m) | 0.12 (0.18) | 0.12 (0.00) | – | – |\n"
+      "| success (%) | 50.00 (70.71) | 100.00 (0.00) | – | – |\n"
+      "| collisions | 1.00 (1.41) | 0.00 (0.00) | – | – |\n";
+  ASSERT_GE(t.size(), expected_head.size());
+  EXPECT_EQ(t.substr(0, expected_head.size()), expected_head);
+  EXPECT_NE(t.find("default = \"ROS2 Navigation\""), std::string::npos);
+  EXPECT_NE(t.find("r_i 0.4 m, personal 1.2 m, Ψ sampled every tick"), std::string::npos);
+  EXPECT_NE(t.find("2 iterations per condition, seed 7"), std::string::npos);
+  EXPECT_EQ(t.find("INCOMPLETE"), std::string::npos);
+}
+
+TEST(ExperimentOutput, IterationsCsvHeaderRowAndRoundTrip) {
+  pt::TempDir tmp;
+  const auto res = synthetic();
+  const std::string csv = iterations_csv(res);
+  const std::string header =
+      "condition,iteration,heading_rad,seed,tau_s,d_t_m,d_min_m,clearance_min_m,closest_person_id,"
+      "psi_personal_percent,psi_intimate_percent,psi_personal_geometric_percent,"
+      "psi_intimate_geometric_percent,psi_samples,success,failure_reason,wall_collisions,"
+      "people_collisions,mean_speed_mps,heading_change_rad,stalled_s,ticks,sample_rate_hz,"
+      "intimate_radius_m,personal_radius_m\n";
+  ASSERT_EQ(csv.substr(0, header.size()), header);
+  const std::string row2 = csv.substr(header.size()).substr(csv.substr(header.size()).find('\n') + 1);
+  EXPECT_EQ(row2.substr(0, row2.find('\n')),
+            "default,1,-1.25,101,12,5,0.75,0.25,p1,20,0,10,0,200,false,approach p1: timed out,2,0,"
+            "0.4166666666666667,0,0,200,0,0.4,1.2");
+  // Read back: the same statistics.
+  pt::write_text(tmp / "iterations.csv", csv);
+  const auto back = read_iterations_csv(tmp / "iterations.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].first, "default");
+  ASSERT_EQ(back[0].second.size(), 2u);
+  const auto s = metrics::summarise("default", back[0].second);
+  const auto direct = summarise_conditions(res, info().conditions)[0];
+  EXPECT_EQ(s.tau.mean, direct.tau.mean);
+  EXPECT_EQ(s.d_min.std, direct.d_min.std);
+  EXPECT_EQ(s.success_rate.mean, direct.success_rate.mean);
+  EXPECT_EQ(s.collisions.std, direct.collisions.std);
+}
+
+TEST(ExperimentOutput, ApproachFilesWritten) {
+  pt::TempDir tmp;
+  const auto written = write_approach_outputs(synthetic(), small_base(), info(), tmp.path() / "out");
+  // 3 text files, 8 distributions, 2 path pictures.
+  ASSERT_EQ(written.size(), 3u + approach_metric_plots().size() + 2u);
+  EXPECT_EQ(written[0].filename(), "iterations.csv");
+  EXPECT_EQ(written[1].filename(), "summary.json");
+  EXPECT_EQ(written[2].filename(), "table.md");
+  EXPECT_EQ(png_size(tmp.path() / "out" / "dist_d_min.png"), (std::array<int, 2>{1000, 600}));
+  EXPECT_GT(png_size(tmp.path() / "out" / "paths_proposed.png")[0], 0);
+  EXPECT_GT(png_size(tmp.path() / "out" / "paths_default.png")[0], 0);
+  const auto j = nlohmann::json::parse(pt::read_text(tmp.path() / "out" / "summary.json"));
+  EXPECT_EQ(j["default"]["runs"], 2);
+}
+
+namespace {
+
+/// A run where p1 walks +x along y = 0 at 1 m/s from x = 0; the robot 0.7 m to its right
+/// (beside) for t < 2 and 0.8 m behind after. The doorway is x in [2.25, 3.75]. The escort action
+/// runs from t = 0.5 to t = 3.5; samples every 0.5 s from 0 to 4.
+mission::ExperimentResult walking_run() {
+  mission::RunRecord r;
+  r.condition = Condition::kProposed;
+  r.result.success = true;
+  for (int i = 0; i <= 8; ++i) {
+    metrics::Sample s;
+    s.time_s = 0.5 * i;
+    const double px = s.time_s;
+    s.people.push_back({"p1", {px, 0.0, 0.0}, 0.25});
+    s.robot = s.time_s < 2.0 ? geometry::Pose2D{px, -0.7, 0.0} : geometry::Pose2D{px - 0.8, 0.0, 0.0};
+    r.result.samples.push_back(s);
+  }
+  mission::ActionRecord a;
+  a.label = "escort r1 p1 start kitchen";
+  a.start_s = 0.5;
+  a.end_s = 3.5;
+  r.result.actions.push_back(a);
+  mission::ExperimentResult res;
+  res.runs.push_back(r);
+  res.planned_runs = 1;
+  res.wall_seconds = 0.5;
+  res.sim_seconds = 4.0;
+  return res;
+}
+
+}  // namespace
+
+TEST(ExperimentOutput, AccompanySeriesAndSummary) {
+  AccompanyConfig cfg;
+  cfg.doorway = {{2.25, -1}, {3.75, -1}, {3.75, 1}, {2.25, 1}};
+  const auto res = walking_run();
+  const auto runs = accompany_runs(res, cfg, 0.5);
+  ASSERT_EQ(runs.size(), 1u);
+  // Window t = 0.5 .. 3.5: 7 samples, times 0 .. 3 since the escort started.
+  ASSERT_EQ(runs[0].series.size(), 7u);
+  EXPECT_DOUBLE_EQ(runs[0].tau_s, 3.0);
+  const std::string csv = series_csv(runs);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "condition,iteration,time_s,distance_m,bearing_rad,zone,in_doorway");
+  // Second row: t = 0.5 since start (sim 1.0): beside, distance 0.7, bearing -pi/2.
+  const std::string rest = csv.substr(csv.find('\n') + 1);
+  const std::string row2 = rest.substr(rest.find('\n') + 1);
+  EXPECT_EQ(row2.substr(0, row2.find('\n')), "proposed,0,0.5,0.7,-1.5707963267948966,beside,false");
+  // Beside at sim 0.5, 1.0, 1.5 (open); behind at 2.0 (open), 2.5, 3.0, 3.5 (doorway: p1 x 2.5..3.5).
+  const auto& s = runs[0].summary;
+  EXPECT_DOUBLE_EQ(s.beside_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.behind_s, 0.5);
+  EXPECT_DOUBLE_EQ(s.region_behind_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.beside_share_open, 0.75);
+  EXPECT_DOUBLE_EQ(s.behind_share_region, 1.0);
+
+  ExperimentInfo in;
+  in.name = "escort";
+  in.conditions = {Condition::kProposed, Condition::kConcentric};
+  in.iterations = 1;
+  in.seed = 3;
+  const auto j = accompany_summary_json(runs, res, in, cfg);
+  EXPECT_EQ(j["complete"], true);
+  EXPECT_EQ(j["sim_per_wall"], 8.0);
+  EXPECT_EQ(j["proposed"]["runs"], 1);
+  EXPECT_EQ(j["proposed"]["success_rate"], 1.0);
+  EXPECT_EQ(j["proposed"]["tau_s"], 3.0);
+  EXPECT_EQ(j["proposed"]["open"]["beside_s"], 1.5);
+  EXPECT_EQ(j["proposed"]["doorway"]["behind_s"], 1.5);
+  EXPECT_EQ(j["proposed"]["beside_share_open"], 0.75);
+  EXPECT_EQ(j["proposed"]["behind_share_doorway"], 1.0);
+  EXPECT_DOUBLE_EQ(j["proposed"]["mean_distance_m"].get<double>(), (3 * 0.7 + 4 * 0.8) / 7.0);
+  EXPECT_EQ(j["concentric"]["runs"], 0);
+  EXPECT_TRUE(j["concentric"]["tau_s"].is_null());
+
+  pt::TempDir tmp;
+  auto base = small_base();
+  base.static_map = costmap::Costmap2D(120, 60, 0.05, -1.0, -1.5, 0);
+  const auto written = write_accompany_outputs(res, base, in, cfg, tmp.path());
+  ASSERT_EQ(written.size(), 4u);
+  EXPECT_EQ(png_size(tmp / "distance.png"), (std::array<int, 2>{1000, 600}));
+  EXPECT_GT(png_size(tmp / "paths.png")[0], 0);
+}
