@@ -58,7 +58,6 @@ void register_profiles(CLI::App& app, Context& ctx) {
           q["cooperation_zones"].push_back({{"direction", z.direction}, {"width", z.width}});
         }
         q["max_radius"] = p.max_radius ? nlohmann::ordered_json(*p.max_radius) : nlohmann::ordered_json();
-        q["heading_known"] = p.heading_known;
         j["profiles"].push_back(q);
       }
       j["intimate_radius"] = intimate;

@@ -1,0 +1,34 @@
+#include <gtest/gtest.h>
+
+#include "proxnav/io/image.hpp"
+#include "proxnav_test/helpers.hpp"
+
+using proxnav::testing::run_command;
+using proxnav::testing::source_dir;
+using proxnav::testing::TempDir;
+
+TEST(CliRender, HouseMasterAndSocialLayer) {
+  TempDir tmp;
+  const auto out = tmp / "house.png";
+  const std::string cfg = (source_dir() / "scenarios/render/house_activities.yaml").string();
+  auto r = run_command(std::string(PROXNAV_EXE) + " render " + cfg + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(proxnav::io::png_size(out), (std::array<int, 2>{800, 646}));  // 400x300 cells x 2 + legend
+  r = run_command(std::string(PROXNAV_EXE) + " render " + cfg + " --layer social_layer --scale 1 --no-legend --out " +
+                  out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(proxnav::io::png_size(out), (std::array<int, 2>{400, 300}));
+}
+
+TEST(CliRender, UnknownLayerAndBadConfigFail) {
+  TempDir tmp;
+  const std::string cfg = (source_dir() / "scenarios/render/activity_shapes.yaml").string();
+  auto r = run_command(std::string(PROXNAV_EXE) + " render " + cfg + " --layer nope --out " + (tmp / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no layer named 'nope'"), std::string::npos) << r.err;
+  proxnav::testing::write_text(tmp / "bad.yaml", "area: {size: [2, 2]}\npeople:\n  - {x: 0, why: 1}\n");
+  r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "bad.yaml").string() + " --out " + (tmp / "y.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:3:"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "y.png"));
+}
