@@ -12,11 +12,11 @@
 namespace {
 
 namespace fs = std::filesystem;
-using proxnav_test::read_text;
-using proxnav_test::run_command;
-using proxnav_test::source_dir;
-using proxnav_test::TempDir;
-using proxnav_test::write_text;
+using proxnav::testing::read_text;
+using proxnav::testing::run_command;
+using proxnav::testing::source_dir;
+using proxnav::testing::TempDir;
+using proxnav::testing::write_text;
 
 std::string exe() { return PROXNAV_EXE; }
 

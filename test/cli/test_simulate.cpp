@@ -10,10 +10,10 @@
 namespace {
 
 namespace fs = std::filesystem;
-using proxnav_test::read_text;
-using proxnav_test::run_command;
-using proxnav_test::source_dir;
-using proxnav_test::TempDir;
+using proxnav::testing::read_text;
+using proxnav::testing::run_command;
+using proxnav::testing::source_dir;
+using proxnav::testing::TempDir;
 
 std::string simulate(const std::string& args) {
   return std::string(PROXNAV_EXE) + " simulate " + (source_dir() / "scenarios/house.yaml").string() +

@@ -17,7 +17,7 @@ using mission::Condition;
 using mission::MissionEvent;
 using mission::Trigger;
 
-fs::path missions_dir() { return proxnav_test::source_dir() / "scenarios" / "missions"; }
+fs::path missions_dir() { return proxnav::testing::source_dir() / "scenarios" / "missions"; }
 
 /// A mission text in the bundled missions folder, so its relative paths resolve like theirs.
 mission::MissionSpec parse(const std::string& text) {
