@@ -109,6 +109,27 @@ TEST(RunCommand, FailedMissionStillWritesOutputs) {
   EXPECT_NE(j["reason"].get<std::string>().find("time limit"), std::string::npos) << j["reason"];
 }
 
+TEST(RunCommand, SigintCancelsAndStillWritesOutputs) {
+  TempDir dir;
+  // A follow that cannot end by itself (p1 never walks), with a long time limit.
+  const fs::path m = dir / "endless.yaml";
+  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                    "\nproblem: " + (source_dir() / "domains/problems/mission_follow_walker.pddl").string() +
+                    "\nbindings: {living_room: {waypoint: home}}\nactions: {follow: {timeout_s: 100000}}\n"
+                    "limits: {max_time_s: 100000}\n");
+  const auto r = run_command("timeout --preserve-status -s INT 1 " + exe() + " run " + m.string() +
+                             " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 130) << r.out << r.err;
+  EXPECT_NE(r.out.find("result: CANCELLED"), std::string::npos) << r.out;
+  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / f)) << f;
+  const auto j = nlohmann::json::parse(read_text(dir / "out" / "metrics.json"));
+  EXPECT_EQ(j["cancelled"], true);
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["actions"][0]["outcome"], "cancelled");
+}
+
 TEST(RunCommand, JsonOutput) {
   TempDir dir;
   const auto r = run_command(exe() + " run " +
