@@ -1,7 +1,7 @@
 # The escort experiment (SPEC §8, issue 6): p1 starts in the living room west of the doorway
-# (x = 5, y in [-3.6, -2.4]) and walks through it to the kitchen at 0.2 m/s (the robot's top speed
+# (x = 5, y in [-3.6, -2.4]) and walks through it to the kitchen at 0.2 m/s (scripted; the robot's top speed
 # is 0.3 m/s); the robot starts 1 m behind p1 and escorts p1 (on the right) to the kitchen.
-# p1 sets off 3 s after the escort starts, so the robot can take its place first.
+# p1 sets off 3 s after the start, so the robot can take its place first.
 name: experiment_escort
 description: escort a walking person through the doorway into the kitchen
 scenario:
@@ -23,7 +23,16 @@ scenario:
       pose: [0.5, -3.0, 0.0]          # 1 m ahead of the robot, facing the doorway
       radius: 0.25
       activity: standing
-      behaviour: standing
+      # Scripted walk ([t s, x m, y m, yaw rad], world time): waits 3 s, then 0.2 m/s along
+      # y = -3 through the doorway to the kitchen. A scripted person does not dodge the robot
+      # (a social-force walker is pushed off its line by a robot at its side).
+      behaviour: scripted
+      script:
+        - [0.0,  0.5, -3.0, 0.0]
+        - [3.0,  0.5, -3.0, 0.0]
+        - [22.0, 4.3, -3.0, 0.0]
+        - [29.0, 5.7, -3.0, 0.0]
+        - [50.5, 10.0, -3.0, 0.0]
   costmap:
     social_layer: {intimate_radius: 0.4}
 domain: ../../domains/social_nav.pddl
@@ -33,7 +42,4 @@ condition: proposed
 actions:
   escort: {intimate_radius: 0.4}
 metrics: {intimate_radius: 0.4, personal_radius: 1.2}
-events:
-  - on: {start: escort, delay: 3.0}
-    start_route: {person: p1, waypoints: [door_living, door_kitchen, kitchen], cycle: false, speed: 0.2}
 limits: {max_time_s: 200}

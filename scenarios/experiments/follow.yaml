@@ -1,6 +1,7 @@
 # The follow experiment (issue 6, not measured by the paper): p1 starts in the living room west
-# of the doorway (x = 5, y in [-3.6, -2.4]) and walks through it to the kitchen at 0.2 m/s; the
-# robot starts 1 m behind p1 and follows until p1 stops at the end of the route.
+# of the doorway (x = 5, y in [-3.6, -2.4]) and walks through it to the kitchen at 0.2 m/s
+# (scripted, setting off after 3 s); the robot starts 1 m behind p1 and follows until p1 stops
+# at the end of the route.
 name: experiment_follow
 description: follow a walking person through the doorway into the kitchen
 scenario:
@@ -22,7 +23,16 @@ scenario:
       pose: [0.5, -3.0, 0.0]          # 1 m ahead of the robot, facing the doorway
       radius: 0.25
       activity: standing
-      behaviour: standing
+      # Scripted walk ([t s, x m, y m, yaw rad], world time): waits 3 s, then 0.2 m/s along
+      # y = -3 through the doorway to the kitchen. A scripted person does not dodge the robot
+      # (a social-force walker is pushed off its line by a robot at its side).
+      behaviour: scripted
+      script:
+        - [0.0,  0.5, -3.0, 0.0]
+        - [3.0,  0.5, -3.0, 0.0]
+        - [22.0, 4.3, -3.0, 0.0]
+        - [29.0, 5.7, -3.0, 0.0]
+        - [50.5, 10.0, -3.0, 0.0]
   costmap:
     social_layer: {intimate_radius: 0.4}
 domain: ../../domains/social_nav.pddl
@@ -32,7 +42,4 @@ condition: proposed
 actions:
   follow: {intimate_radius: 0.4}
 metrics: {intimate_radius: 0.4, personal_radius: 1.2}
-events:
-  - on: {start: follow, delay: 1.0}
-    start_route: {person: p1, waypoints: [door_living, door_kitchen, kitchen], cycle: false, speed: 0.2}
 limits: {max_time_s: 200}

@@ -409,10 +409,19 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   write_text_file(written, dir / "summary.json", accompany_summary_json(runs, result, info, config).dump(2) + "\n");
   const std::string suffix = result.complete ? "" : " (incomplete)";
 
-  // distance.png
+  // distance.png: one line per run; the doorway intervals of each condition shaded (conditions
+  // whose intervals agree within two ticks share one shade).
   std::vector<LineSeries> lines;
   std::vector<XShade> shades;
+  std::vector<std::vector<std::pair<double, double>>> shade_intervals;
+  std::vector<std::string> shade_names;
   std::map<Condition, bool> labelled;
+  auto same = [dt](const std::vector<std::pair<double, double>>& a, const std::vector<std::pair<double, double>>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::abs(a[i].first - b[i].first) > 2 * dt || std::abs(a[i].second - b[i].second) > 2 * dt) return false;
+    return true;
+  };
   for (const auto& a : runs) {
     LineSeries s;
     if (!labelled[a.condition]) s.label = mission::to_string(a.condition);
@@ -422,14 +431,27 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
       s.y.push_back(q.distance_m);
     }
     lines.push_back(std::move(s));
-    XShade sh;
-    if (!labelled[a.condition]) sh.label = std::string(config.person) + " in doorway (" + mission::to_string(a.condition) + ")";
-    sh.colour = tint(condition_colour(a.condition), 0.35);
-    sh.alpha = 0.6;
-    sh.intervals = doorway_intervals(a, dt);
-    if (!sh.intervals.empty()) shades.push_back(std::move(sh));
+    const auto iv = doorway_intervals(a, dt);
+    if (!iv.empty() && !labelled[a.condition]) {
+      std::size_t k = 0;
+      while (k < shade_intervals.size() && !same(shade_intervals[k], iv)) ++k;
+      if (k == shade_intervals.size()) {
+        shade_intervals.push_back(iv);
+        shade_names.push_back(mission::to_string(a.condition));
+        XShade sh;
+        sh.colour = tint(condition_colour(a.condition), 0.3);
+        sh.alpha = 0.6;
+        sh.intervals = iv;
+        shades.push_back(std::move(sh));
+      } else {
+        shade_names[k] += std::string(", ") + mission::to_string(a.condition);
+        shades[k].colour = {190, 190, 190};
+      }
+    }
     labelled[a.condition] = true;
   }
+  for (std::size_t k = 0; k < shades.size(); ++k)
+    shades[k].label = config.person + " in doorway (" + shade_names[k] + ")";
   PlotFrame f;
   f.title = info.name + ": robot–" + config.person + " distance over time" + suffix;
   f.x_label = "time since " + config.action + " started [s]";
@@ -442,14 +464,18 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   std::vector<geometry::Vec2> pts{base.world.robot.start.position()};
   std::map<Condition, bool> in_legend;
   bool person_path = false;
+  std::vector<MapPath> person_paths;  // drawn over the robot paths
   for (const auto& r : result.runs) {
     MapPath rp, pp;
     rp.colour = condition_colour(r.condition);
     rp.alpha = 0.8;
     rp.width_px = 2.5;
-    pp.colour = {90, 90, 90};
-    pp.alpha = 0.6;
-    pp.width_px = 2.0;
+    pp.colour = tint(condition_colour(r.condition), 0.55);
+    pp.colour = {static_cast<std::uint8_t>(pp.colour[0] * 0.5), static_cast<std::uint8_t>(pp.colour[1] * 0.5),
+                 static_cast<std::uint8_t>(pp.colour[2] * 0.5)};
+    pp.alpha = 0.9;
+    pp.width_px = 1.5;
+    pp.dashed = true;
     for (const auto& s : r.result.samples) {
       rp.points.push_back(s.robot.position());
       for (const auto& p : s.people)
@@ -459,17 +485,18 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
       for (const auto& q : r.robot_path) rp.points.push_back(q.position());
     pts.insert(pts.end(), rp.points.begin(), rp.points.end());
     pts.insert(pts.end(), pp.points.begin(), pp.points.end());
+    o.paths.push_back(std::move(rp));
     if (!pp.points.empty()) {
-      o.paths.push_back(std::move(pp));
+      person_paths.push_back(std::move(pp));
       person_path = true;
     }
-    o.paths.push_back(std::move(rp));
     if (!in_legend[r.condition]) {
       o.legend.push_back({std::string("robot, ") + mission::to_string(r.condition), condition_colour(r.condition)});
       in_legend[r.condition] = true;
     }
   }
-  if (person_path) o.legend.push_back({config.person + "'s path", {90, 90, 90}});
+  o.paths.insert(o.paths.end(), person_paths.begin(), person_paths.end());
+  if (person_path) o.legend.push_back({config.person + "'s path (dashed, dark shade of the condition's colour)", {70, 70, 70}});
   for (const auto& p : base.world.people) {
     MapMarker m;
     m.position = p.pose.position();
@@ -490,7 +517,7 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   o.regions.push_back(config.doorway);
   o.view = view_around(base.static_map, pts, 1.0);
   o.scale = scale_for(base.static_map, *o.view, 1000.0);
-  o.title = info.name + ": robot paths per condition, " + config.person + "'s path in grey, doorway dashed" + suffix;
+  o.title = info.name + ": robot paths per condition, " + config.person + "'s path dashed, doorway box" + suffix;
   write_image(written, dir / "paths.png", map_overlay(base.static_map, o));
   return written;
 }

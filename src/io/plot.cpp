@@ -213,13 +213,33 @@ struct LegendEntry {
   bool filled;  // a swatch (shade) instead of a line sample
 };
 
-void draw_legend(cairo_t* cr, const Axes& a, const std::vector<LegendEntry>& entries) {
+/// Draws the legend in the corner of the plot area that covers the fewest of `points` (pixels).
+void draw_legend(cairo_t* cr, const Axes& a, const std::vector<LegendEntry>& entries,
+                 const std::vector<std::array<double, 2>>& points) {
   if (entries.empty()) return;
   font(cr, 14);
   double w = 0;
   for (const auto& e : entries) w = std::max(w, text_width(cr, e.label));
   const double row = 22, bw = w + 56, bh = row * static_cast<double>(entries.size()) + 10;
-  const double x0 = a.right - bw - 10, y0 = a.top + 10;
+  // Corners: top right, bottom right, top left, bottom left; ties keep the earlier.
+  const std::array<std::array<double, 2>, 4> corners{{{a.right - bw - 10, a.top + 10},
+                                                      {a.right - bw - 10, a.bottom - bh - 10},
+                                                      {a.left + 10, a.top + 10},
+                                                      {a.left + 10, a.bottom - bh - 10}}};
+  std::size_t best = 0, best_count = std::numeric_limits<std::size_t>::max();
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    std::size_t n = 0;
+    for (const auto& p : points) {
+      if (p[0] >= corners[c][0] - 4 && p[0] <= corners[c][0] + bw + 4 && p[1] >= corners[c][1] - 4 &&
+          p[1] <= corners[c][1] + bh + 4)
+        ++n;
+    }
+    if (n < best_count) {
+      best = c;
+      best_count = n;
+    }
+  }
+  const double x0 = corners[best][0], y0 = corners[best][1];
   cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
   cairo_rectangle(cr, x0, y0, bw, bh);
   cairo_fill_preserve(cr);
@@ -387,7 +407,11 @@ RgbImage line_plot(const PlotFrame& frame, const std::vector<LineSeries>& series
       if (!s.label.empty()) entries.push_back({s.label, s.colour, false});
     for (const auto& sh : shades)
       if (!sh.label.empty()) entries.push_back({sh.label, sh.colour, true});
-    draw_legend(cr, a, entries);
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& s : series)
+      for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) pts.push_back({a.px(s.x[i]), a.py(s.y[i])});
+    draw_legend(cr, a, entries, pts);
   }
   return c.image();
 }
@@ -537,19 +561,26 @@ RgbImage map_overlay(const costmap::Costmap2D& map, const MapOverlay& o) {
     if (p.points.size() < 2) continue;
     set_colour(cr, p.colour, p.alpha);
     cairo_set_line_width(cr, p.width_px);
+    const double dash[] = {3.0 * p.width_px, 2.5 * p.width_px};
+    if (p.dashed) cairo_set_dash(cr, dash, 2, 0);
     for (std::size_t i = 0; i < p.points.size(); ++i) {
       const auto q = pix(p.points[i]);
       if (i == 0) cairo_move_to(cr, q[0], q[1]);
       else cairo_line_to(cr, q[0], q[1]);
     }
     cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
   }
   for (const auto& m : o.markers) {
     const auto q = pix(m.position);
     const double r = std::max(3.0, m.radius_m * ppm);
-    set_colour(cr, m.colour, 0.85);
+    set_colour(cr, m.colour, 0.45);
+    cairo_new_path(cr);  // show_text leaves a current point; arc would join it
     cairo_arc(cr, q[0], q[1], r, 0, 2 * M_PI);
-    cairo_fill(cr);
+    cairo_fill_preserve(cr);
+    set_colour(cr, m.colour, 0.9);
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
     if (m.heading_rad) {
       cairo_set_source_rgb(cr, 1, 1, 1);
       cairo_set_line_width(cr, 2);
@@ -562,6 +593,20 @@ RgbImage map_overlay(const costmap::Costmap2D& map, const MapOverlay& o) {
       set_colour(cr, {20, 20, 20});
       text(cr, q[0], q[1] - r - 5, m.label, 0.5);
     }
+  }
+  // 1 m scale bar, lower right of the map.
+  if (ppm * 1.0 < crop.width * 0.5) {
+    const double x1 = crop.width - 14.0, x0 = x1 - ppm, y = kMapTitleHeight + crop.height - 14.0;
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.8);
+    cairo_rectangle(cr, x0 - 6, y - 20, ppm + 12, 28);
+    cairo_fill(cr);
+    set_colour(cr, {20, 20, 20});
+    cairo_set_line_width(cr, 3);
+    cairo_move_to(cr, x0, y);
+    cairo_line_to(cr, x1, y);
+    cairo_stroke(cr);
+    font(cr, 12);
+    text(cr, (x0 + x1) / 2, y - 6, "1 m", 0.5);
   }
   cairo_restore(cr);
 

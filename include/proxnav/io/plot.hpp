@@ -76,6 +76,7 @@ struct MapPath {
   Rgb colour{31, 119, 180};
   double width_px = 1.5;
   double alpha = 0.5;                  ///< opacity (many overlaid paths stay readable)
+  bool dashed = false;
 };
 
 /// A marked point on a map (a person or a start): a disc of `radius_m`, a heading arrow when set.
@@ -99,7 +100,8 @@ struct MapOverlay {
 };
 
 /// The map (B's renderer, static costs) cropped to the view, with a title bar, the regions,
-/// paths and markers drawn on top, and a legend strip.
+/// paths (in order) and markers (translucent) drawn on top, a 1 m scale bar in the map's
+/// lower-right corner and a legend strip.
 RgbImage map_overlay(const costmap::Costmap2D& map, const MapOverlay& overlay);
 
 /// Pixel of a world point in map_overlay's picture (before the title bar offset is added):
