@@ -222,8 +222,14 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
       Group g;
       g.label = mission::to_string(c);
       g.colour = condition_colour(c);
-      for (const auto& r : result.runs)
-        if (r.condition == c) g.values.push_back(mp.value(r.result.metrics));
+      std::size_t n = 0, ok = 0;
+      for (const auto& r : result.runs) {
+        if (r.condition != c) continue;
+        g.values.push_back(mp.value(r.result.metrics));
+        ++n;
+        ok += r.result.success ? 1 : 0;
+      }
+      if (ok < n) g.label += " (" + std::to_string(ok) + "/" + std::to_string(n) + " succeeded)";
       groups.push_back(std::move(g));
     }
     PlotFrame f;
