@@ -67,8 +67,17 @@ std::array<double, 4> view_around(const costmap::Costmap2D& map, const std::vect
   const double mx0 = map.origin_x(), my0 = map.origin_y();
   const double mx1 = mx0 + map.size_x() * map.resolution(), my1 = my0 + map.size_y() * map.resolution();
   if (!(x0 <= x1)) return {mx0, my0, mx1, my1};
-  return {std::max(mx0, x0 - margin_m), std::max(my0, y0 - margin_m), std::min(mx1, x1 + margin_m),
-          std::min(my1, y1 + margin_m)};
+  x0 -= margin_m;
+  x1 += margin_m;
+  y0 -= margin_m;
+  y1 += margin_m;
+  // At least 0.35 as tall as wide, so a straight walk still shows the rooms around it.
+  const double grow = 0.35 * (x1 - x0) - (y1 - y0);
+  if (grow > 0) {
+    y0 -= grow / 2;
+    y1 += grow / 2;
+  }
+  return {std::max(mx0, x0), std::max(my0, y0), std::min(mx1, x1), std::min(my1, y1)};
 }
 
 /// Pixels per cell so the view is about `target_px` wide (1..8).
