@@ -26,7 +26,7 @@ std::vector<costmap::TrackedPerson> people(int n, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> ux(-4.5, 12.5), uy(-6.5, 5.5), ua(-3.1, 3.1);
   std::vector<costmap::TrackedPerson> v(n);
   for (int i = 0; i < n; ++i) {
-    v[i].id = "p" + std::to_string(i);
+    v[i].id = std::string("p").append(std::to_string(i));
     v[i].pose = {ux(rng), uy(rng), ua(rng)};
     v[i].activity = "zone12";
   }

@@ -1,5 +1,6 @@
 #include "proxnav/actions/goal_selection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -25,6 +26,7 @@ std::string to_string(Verdict v) {
 
 std::string Selection::explain() const {
   std::string s = ok() ? "chose " + best().label : std::string("no free candidate");
+  if (relaxed) s += " (cheapest; none below its threshold)";
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const auto& c = candidates[i];
     s += i == 0 ? ": " : "; ";
@@ -43,7 +45,8 @@ Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
 }  // namespace
 
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
-                              double max_nudge_m, const ReachabilityCheck& reachable) {
+                              double max_nudge_m, bool accept_cheapest,
+                              const ReachabilityCheck& reachable) {
   Selection sel;
   sel.candidates = std::move(candidates);
   if (max_nudge_m < 0) max_nudge_m = map.resolution() * std::sqrt(2.0);
@@ -81,6 +84,27 @@ Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candida
     }
     if (c.verdict == Verdict::kAccepted) sel.chosen = i;
   }
+  if (!sel.chosen && accept_cheapest) {
+    // Cheapest too-costly candidate first (ties: the earlier one), if it is reachable.
+    std::vector<std::size_t> costly;
+    for (std::size_t i = 0; i < sel.candidates.size(); ++i) {
+      if (sel.candidates[i].verdict == Verdict::kTooCostly) costly.push_back(i);
+    }
+    std::stable_sort(costly.begin(), costly.end(), [&](std::size_t a, std::size_t b) {
+      return sel.candidates[a].cost < sel.candidates[b].cost;
+    });
+    for (std::size_t i : costly) {
+      Candidate& c = sel.candidates[i];
+      if (reachable && !reachable(c.pose)) {
+        c.verdict = Verdict::kUnreachable;
+        continue;
+      }
+      c.verdict = Verdict::kAccepted;
+      sel.chosen = i;
+      sel.relaxed = true;
+      break;
+    }
+  }
   return sel;
 }
 
@@ -117,7 +141,7 @@ Selection select_approach_goal(const costmap::Costmap2D& map, const Pose2D& pers
     cands.push_back(make(std::string(pt.name) + " " + metres(pt.d), person, {pt.d, 0.0},
                          person.yaw + geometry::kPi, p.cost_threshold));
   }
-  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, reachable);
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable);
 }
 
 Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person,
@@ -131,7 +155,7 @@ Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person
     cands.push_back(make("behind (" + metres(v.x()) + ", " + metres(v.y()) + ")", person, v,
                          person.yaw, p.fallback_cost_threshold));
   }
-  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, reachable);
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable);
 }
 
 Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person,
@@ -140,7 +164,7 @@ Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person
   for (double d : p.behind_distances) {
     cands.push_back(make("behind " + metres(d), person, {-d, 0.0}, person.yaw, p.cost_threshold));
   }
-  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, reachable);
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable);
 }
 
 }  // namespace proxnav::actions

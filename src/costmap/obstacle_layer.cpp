@@ -50,7 +50,6 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
   for (const LaserScan& scan : input.scans) {
     const geometry::Pose2D& s = scan.sensor;
     if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) continue;
-    const geometry::CellIndex from_cell = geometry::cell_of(g, s.position());
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const double r = scan.ranges[i];
       if (std::isnan(r) || r < scan.range_min) continue;  // invalid reading
@@ -60,23 +59,24 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
       // Clearing: from raytrace_min_range to min(range, raytrace_max_range).
       const double clear_to = std::min(hit ? r : scan.range_max, params_.raytrace_max_range);
       if (clear_to > params_.raytrace_min_range) {
-        const geometry::CellIndex a =
-            params_.raytrace_min_range > 0.0
-                ? geometry::cell_of(g, s.position() + params_.raytrace_min_range * dir)
-                : from_cell;
-        const geometry::CellIndex b = geometry::cell_of(g, s.position() + clear_to * dir);
+        // Exact ray traversal from the sensor's true position: every cell the beam crosses is
+        // cleared, including one marked by the same beam earlier (Bresenham between cell centres
+        // can miss it and leave a ghost obstacle behind a person who walked away).
+        const geometry::Vec2 a = s.position() + params_.raytrace_min_range * dir;
+        const geometry::Vec2 b = s.position() + clear_to * dir;
         bool any = false;
-        geometry::for_each_cell_on_line(a.x, a.y, b.x, b.y, [&](int x, int y) {
+        geometry::for_each_cell_on_ray(g, a, b, [&](int x, int y) {
           if (!grid_.contains(x, y)) return;
           grid_.set_cost(x, y, kFreeSpace);
           any = true;
         });
         if (any) {
-          // The line's cells lie in the bounding box of its two end cells.
-          const int x0 = std::clamp(std::min(a.x, b.x), 0, grid_.size_x() - 1);
-          const int x1 = std::clamp(std::max(a.x, b.x), 0, grid_.size_x() - 1);
-          const int y0 = std::clamp(std::min(a.y, b.y), 0, grid_.size_y() - 1);
-          const int y1 = std::clamp(std::max(a.y, b.y), 0, grid_.size_y() - 1);
+          // The ray's cells lie in the bounding box of its two end points.
+          const geometry::CellIndex ca = geometry::cell_of(g, a), cb = geometry::cell_of(g, b);
+          const int x0 = std::clamp(std::min(ca.x, cb.x), 0, grid_.size_x() - 1);
+          const int x1 = std::clamp(std::max(ca.x, cb.x), 0, grid_.size_x() - 1);
+          const int y0 = std::clamp(std::min(ca.y, cb.y), 0, grid_.size_y() - 1);
+          const int y1 = std::clamp(std::max(ca.y, cb.y), 0, grid_.size_y() - 1);
           touch_cell(x0, y0);
           touch_cell(x1, y1);
         }

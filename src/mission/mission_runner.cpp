@@ -510,7 +510,19 @@ class MissionRunner::Impl final : public actions::ActionContext {
         case EventKind::ActionFailed:
         case EventKind::ActionCancelled: {
           const auto key = e.step_id + 1000003u * static_cast<std::size_t>(e.plan_index);
-          const auto it = running_.find(key);
+          auto it = running_.find(key);
+          if (it == running_.end() && e.kind == EventKind::ActionFailed) {
+            // Failed before it started (at-start timeout, arguments not bound, person lost):
+            // still one record, of zero duration.
+            ActionRecord r;
+            r.label = label;
+            r.plan_index = e.plan_index;
+            r.start_s = r.end_s = e.time_s;
+            r.robot_start = r.robot_end = world_.robot().pose;
+            it = running_.emplace(key, actions_.size()).first;
+            actions_.push_back(std::move(r));
+            recorder_.mark(label);
+          }
           if (it != running_.end()) {
             ActionRecord& r = actions_[it->second];
             r.end_s = e.time_s;
@@ -522,7 +534,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
             running_.erase(it);
             recorder_.end_segment();
           }
-          if (e.kind == EventKind::ActionSucceeded) arm_action_triggers(e.action, false, e.time_s);
+          arm_action_triggers(e.action, false, e.time_s);  // "end" = any outcome
           break;
         }
         case EventKind::PlanStarted:

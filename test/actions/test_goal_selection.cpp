@@ -183,3 +183,40 @@ TEST(FollowSelector, ChoosesBehindFacingTheHeading) {
   EXPECT_NEAR(s.best().pose.y, -0.62, 1e-12);
   EXPECT_NEAR(s.best().pose.yaw, kPi / 2, 1e-12);
 }
+
+TEST(ApproachSelector, NoCandidateBelowThresholdTakesTheCheapestStandableOne) {
+  // Concentric baseline: every frontal point lies in the circular personal zone.
+  auto m = open_map();
+  const Pose2D person{0, 0, 0};
+  paint_intimate(m, person, 0.4, 0.22);
+  paint_box(m, 0.55, -0.1, 0.75, 0.1, 101);  // around 0.62
+  paint_box(m, 0.76, -0.1, 0.95, 0.1, 62);   // around 0.84
+  Selection s = select_approach_goal(m, person, SelectorParams{});
+  ASSERT_TRUE(s.ok());
+  EXPECT_TRUE(s.relaxed);
+  EXPECT_EQ(*s.chosen, 2u);
+  EXPECT_EQ(s.best().cost, 62);
+  EXPECT_EQ(s.candidates[1].verdict, Verdict::kTooCostly);
+  EXPECT_EQ(s.explain(),
+            "chose front r_i+2r_robot 0.84 (cheapest; none below its threshold): front r_i 0.40: "
+            "occupied (254); front r_i+r_robot 0.62: too costly (101); front r_i+2r_robot 0.84: "
+            "accepted (62)");
+  SelectorParams strict;
+  strict.accept_cheapest = false;
+  s = select_approach_goal(m, person, strict);
+  EXPECT_FALSE(s.ok());
+  EXPECT_FALSE(s.relaxed);
+}
+
+TEST(ApproachSelector, CheapestFallbackSkipsUnreachablePoints) {
+  auto m = open_map();
+  paint_box(m, 0.3, -0.1, 0.5, 0.1, 30);
+  paint_box(m, 0.55, -0.1, 0.75, 0.1, 40);
+  paint_box(m, 0.76, -0.1, 0.95, 0.1, 50);
+  const ReachabilityCheck not_first = [](const Pose2D& g) { return g.x > 0.5; };
+  const Selection s = select_approach_goal(m, {0, 0, 0}, SelectorParams{}, not_first);
+  ASSERT_TRUE(s.ok());
+  EXPECT_TRUE(s.relaxed);
+  EXPECT_EQ(s.candidates[0].verdict, Verdict::kUnreachable);
+  EXPECT_EQ(*s.chosen, 1u);
+}

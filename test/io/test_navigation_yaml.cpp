@@ -101,9 +101,9 @@ TEST(NavigationYaml, UnknownKeysNameTheKeyPath) {
             "approach_velocity_scaling_dist, cost_scaling_dist, cost_scaling_gain, desired_linear_vel, "
             "inflation_cost_scaling_factor, inscribed_radius, lookahead_dist, lookahead_time, "
             "max_angular_accel, max_angular_vel, max_lookahead_dist, min_approach_linear_velocity, "
-            "min_lookahead_dist, regulated_linear_scaling_min_radius, regulated_linear_scaling_min_speed, "
+            "min_collision_lookahead_dist, min_lookahead_dist, regulated_linear_scaling_min_radius, regulated_linear_scaling_min_speed, "
             "rotate_to_heading_angular_vel, rotate_to_heading_min_angle, transform_tolerance, "
-            "use_cost_regulated_linear_velocity_scaling, use_regulated_linear_velocity_scaling, "
+            "use_collision_aware_lookahead, use_cost_regulated_linear_velocity_scaling, use_regulated_linear_velocity_scaling, "
             "use_rotate_to_heading, use_velocity_scaled_lookahead_dist)");
   EXPECT_EQ(error_of("navigation:\n  planner:\n    ompl: {seeds: 3}\n"),
             "nav.yaml:3:12: navigation.planner.ompl.seeds: unknown key (expected one of: max_iterations, "

@@ -85,12 +85,13 @@ TEST(MissionRunner, SameSeedSameTrajectory) {
 
 TEST(MissionRunner, BlockedApproachFailsWithReasonAfterBoundedReplans) {
   auto spec = room_mission(0.0);
-  // A wall right in front of p1: every frontal candidate is occupied.
-  spec.world.walls.push_back(Segment{{2.9, -4.0}, {2.9, -2.0}});
+  // A wall just in front of p1 (x = 3.2): r_i is in the intimate zone, 0.62 and 0.84 are within
+  // the wall's inscribed radius: every frontal candidate is occupied.
+  spec.world.walls.push_back(Segment{{3.2, -4.0}, {3.2, -2.0}});
   for (int y = 0; y < spec.static_map.size_y(); ++y)
     for (int x = 0; x < spec.static_map.size_x(); ++x) {
       const Vec2 q = spec.static_map.map_to_world(x, y);
-      if (std::abs(q.x() - 2.9) <= 0.05 && q.y() >= -4.0 && q.y() <= -2.0)
+      if (std::abs(q.x() - 3.2) <= 0.05 && q.y() >= -4.0 && q.y() <= -2.0)
         spec.static_map.set_cost(x, y, 254);
     }
   spec.limits.max_replans = 2;

@@ -42,6 +42,9 @@ struct Candidate {
 struct Selection {
   std::vector<Candidate> candidates;  ///< in the order tried
   std::optional<std::size_t> chosen;  ///< index into candidates
+  /// True when no candidate was below its threshold and the cheapest standable one was taken
+  /// (SelectorParams::accept_cheapest).
+  bool relaxed = false;
   bool ok() const { return chosen.has_value(); }
   const Candidate& best() const { return candidates.at(*chosen); }
   /// One-line summary, e.g. "no free candidate: front r_i: occupied (253); ...".
@@ -58,6 +61,11 @@ struct SelectorParams {
   /// Largest outward move of a candidate whose cell is occupied [m]; negative = one cell
   /// diagonal of the map (default), 0 = off.
   double max_nudge_m = -1.0;
+  /// When no candidate is below its threshold, take the cheapest one the robot can stand on
+  /// (cost < 253) and reach, instead of failing. Without cooperation zones (e.g. the concentric
+  /// baseline) every frontal point carries personal-zone cost; the robot then stops where the
+  /// cost is lowest, which is farther away.
+  bool accept_cheapest = true;
 };
 
 /// Approach: three points on the person's heading ray at r_i, r_i + r_robot, r_i + 2 r_robot,
@@ -90,6 +98,7 @@ Selection select_follow_goal(const costmap::Costmap2D& map, const geometry::Pose
 /// Evaluates an ordered list of candidates (each with its own threshold): the first acceptable
 /// one is chosen; the rest are marked kNotTried.
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
-                              double max_nudge_m, const ReachabilityCheck& reachable);
+                              double max_nudge_m, bool accept_cheapest,
+                              const ReachabilityCheck& reachable);
 
 }  // namespace proxnav::actions

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <type_traits>
 #include <utility>
@@ -73,6 +74,41 @@ bool for_each_cell_on_line(const CellT& a, const CellT& b, Visitor&& visit) {
 /// end, so it is never broken. Only cells on the grid are visited. Wall corners: extend one wall
 /// by thickness/2 past the corner.
 /// `visit(int x, int y)` returns void.
+/// Visits, in order, every cell the straight segment from `from` to `to` (world metres) passes
+/// through (Amanatides & Woo 1987 grid traversal), both end cells included. Unlike the
+/// Bresenham line between cell centres it never skips a cell the exact ray crosses, so a beam
+/// always clears the cell its own earlier end point marked. `visit(int x, int y)`; cells are
+/// not bounds-checked. At most `max_cells` cells (guards against non-finite input).
+template <class Visitor>
+void for_each_cell_on_ray(const GridGeometry& g, const Vec2& from, const Vec2& to, Visitor&& visit,
+                          int max_cells = 1 << 20) {
+  if (!from.allFinite() || !to.allFinite() || g.resolution <= 0) return;
+  const double fx = (from.x() - g.origin_x) / g.resolution, fy = (from.y() - g.origin_y) / g.resolution;
+  const double tx = (to.x() - g.origin_x) / g.resolution, ty = (to.y() - g.origin_y) / g.resolution;
+  int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
+  const int ex = static_cast<int>(std::floor(tx)), ey = static_cast<int>(std::floor(ty));
+  const double dx = tx - fx, dy = ty - fy;
+  const int sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Parameter t in [0, 1] along the segment at which the next x / y cell boundary is crossed.
+  double t_max_x = sx > 0 ? (std::floor(fx) + 1 - fx) / dx : (sx < 0 ? (fx - std::floor(fx)) / -dx : kInf);
+  double t_max_y = sy > 0 ? (std::floor(fy) + 1 - fy) / dy : (sy < 0 ? (fy - std::floor(fy)) / -dy : kInf);
+  const double t_dx = sx != 0 ? 1.0 / std::abs(dx) : kInf, t_dy = sy != 0 ? 1.0 / std::abs(dy) : kInf;
+  for (int n = 0; n < max_cells; ++n) {
+    visit(x, y);
+    if (x == ex && y == ey) return;
+    if (t_max_x < t_max_y) {
+      if (t_max_x > 1.0) return;
+      x += sx;
+      t_max_x += t_dx;
+    } else {
+      if (t_max_y > 1.0) return;
+      y += sy;
+      t_max_y += t_dy;
+    }
+  }
+}
+
 template <class Visitor>
 void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness_m, Visitor&& visit);
 
