@@ -2,6 +2,13 @@
 # p1 standing at (2.5, -3), 3.5 m away. The robot approaches p1, then returns home. The
 # experiment turns p1 to a random heading each iteration (`proxnav experiment approach`).
 # r_i = 0.4 m everywhere (social layer, approach selector, metrics), personal 1.2 m, 0.3 m/s.
+#
+# The paper's protocol: p1 is in the `approaching` profile for the whole iteration. In the
+# reference implementation the approach action switched the person's profile and never restored
+# it, so over the paper's 100 consecutive iterations the person stayed `approaching`, also while
+# the robot returned home. proxnav restores profiles when actions end; this file reproduces the
+# paper's conditions by giving p1 that activity explicitly. approach_restore.yaml is the same
+# experiment with p1 `standing` (restored after the approach), proxnav's own semantics.
 name: experiment_approach
 description: approach a standing person, then return home (paper Table 1)
 scenario:
@@ -20,7 +27,7 @@ scenario:
     - id: p1
       pose: [2.5, -3.0, 3.14159265]   # heading replaced per iteration
       radius: 0.25
-      activity: standing
+      activity: approaching   # as in the reference after its first approach (never restored)
       behaviour: standing
   costmap:
     social_layer: {intimate_radius: 0.4}

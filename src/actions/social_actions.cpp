@@ -120,6 +120,16 @@ class ApproachAction final : public PersonAction {
                                                [this](const Pose2D& g) { return ctx_.reachable(g); });
       if (!s.ok()) return ActionFeedback::failed(s.explain());
       goal_ = s.best();
+      // Drive to the centre of the cell that was evaluated (the costmap is discrete: a point at
+      // the edge of the intimate ring may share a cell with ring cells), facing the person. With
+      // a tolerance under half a cell the robot stops inside that cell.
+      const auto& map = ctx_.costmap();
+      if (const auto cell = map.world_to_map(goal_.pose.x, goal_.pose.y)) {
+        const auto c = map.map_to_world(cell->x, cell->y);
+        goal_.pose.x = c.x();
+        goal_.pose.y = c.y();
+        goal_.pose.yaw = std::atan2(person.pose.y - c.y(), person.pose.x - c.x());
+      }
       selected_for_ = person.pose;
       if (!have_goal_) start_distance_ = geometry::distance(ctx_.robot_pose(), goal_.pose);
       ctx_.navigator().set_goal(goal_.pose, p_.tolerance);

@@ -352,8 +352,14 @@ class MissionRunner::Impl final : public actions::ActionContext {
     costmap_ = proxemics::build_costmap(spec_.costmap, spec_.static_map, spec_.profiles);
     nav_social_ = costmap_->find_as<proxemics::SocialLayer>();
     const auto& m = spec_.static_map;
+    const double res = spec_.ruler_resolution_m > 0 ? spec_.ruler_resolution_m : m.resolution();
+    const int nx = static_cast<int>(std::ceil(m.size_x_m() / res - 1e-9));
+    const int ny = static_cast<int>(std::ceil(m.size_y_m() / res - 1e-9));
+    if (static_cast<double>(nx) * ny > 1e8) {
+      throw std::invalid_argument("ruler map too large: use a coarser ruler_resolution_m");
+    }
     ruler_ = std::make_unique<costmap::LayeredCostmap>(
-        costmap::Costmap2D(m.size_x(), m.size_y(), m.resolution(), m.origin_x(), m.origin_y()));
+        costmap::Costmap2D(nx, ny, res, m.origin_x(), m.origin_y()));
     ruler_social_ = static_cast<proxemics::SocialLayer*>(&ruler_->add_layer(
         std::make_unique<proxemics::SocialLayer>("ruler", social_params(spec_.costmap),
                                                  spec_.profiles)));

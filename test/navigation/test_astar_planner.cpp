@@ -73,12 +73,14 @@ TEST(AStarPlanner, DiagonalCostIsOctile) {
 }
 
 TEST(AStarPlanner, GradedCostFollowsTheModel) {
-  // One row, every cell cost 126: per metre 1 + 2 * 126/252 = 2.
+  // One row, every cell cost 126: Smac weights: per metre 1 + 2 * 126/252 = 2.
   Costmap2D m(5, 1, 1.0, 0.0, 0.0, 126);
-  AStarPlanner a;
+  AStarPlanner a(AStarParams{CostModel{1.0, 2.0, false}, 0});
   const auto r = a.plan(m, centre(m, 0, 0), centre(m, 4, 0));
   ASSERT_TRUE(r.ok);
   EXPECT_DOUBLE_EQ(r.cost, 8.0);
+  // The default is NavFn's weighting normalised to free space: 1 + 0.016 * 126 = 3.016 per metre.
+  EXPECT_NEAR(AStarPlanner().plan(m, centre(m, 0, 0), centre(m, 4, 0)).cost, 4 * 3.016, 1e-9);
   AStarPlanner b(AStarParams{CostModel{50.0, 0.8, false}, 0});  // NavFn-like weights
   EXPECT_NEAR(b.plan(m, centre(m, 0, 0), centre(m, 4, 0)).cost, 4 * (50.0 + 0.8 * 0.5), 1e-9);
 }

@@ -18,7 +18,7 @@ TEST(SegmentCost, LineIntegralAndMax) {
   Costmap2D m(4, 1, 1.0, 0.0, 0.0);
   m.set_cost(1, 0, 126);  // per metre 2
   m.set_cost(2, 0, 252);  // per metre 3
-  const CostModel model;
+  const CostModel model{1.0, 2.0, false};  // Smac 2D weights
   const auto s = segment_cost(m, {0.5, 0.5}, {3.5, 0.5}, model);
   EXPECT_FALSE(s.blocked);
   EXPECT_EQ(s.max_cost, 252);

@@ -17,8 +17,9 @@ struct ApproachActionParams {
   SelectorParams selector;
   std::string profile = "approaching";
   double timeout_s = 120.0;            ///< [s] from start to arrival
-  /// Tight: the approach distance is the point of the action (SPEC §8: 0.54–0.65 m).
-  navigation::GoalTolerance tolerance{0.03, 0.15, true};
+  /// Tight: the approach distance is the point of the action (SPEC §8: 0.54–0.65 m). Under half
+  /// a cell (0.025 m at 0.05 m/cell), so the robot stops inside the goal's cell.
+  navigation::GoalTolerance tolerance{0.02, 0.15, true};
   double reselect_distance_m = 0.15;   ///< re-select when the person moved this far ...
   double reselect_turn_rad = 0.3;      ///< ... or turned this much
 };

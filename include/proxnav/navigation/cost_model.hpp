@@ -14,7 +14,10 @@ namespace proxnav::navigation {
 /// 2.0 with a unit neutral cost): a cell of cost 252 costs three times a free cell per metre.
 struct CostModel {
   double neutral_cost = 1.0;  ///< cost per metre of free space (> 0)
-  double cost_factor = 2.0;   ///< weight of the graded cost (>= 0)
+  /// Weight of the graded cost (>= 0). Default: Nav2 NavFn's weighting (COST_NEUTRAL 50,
+  /// COST_FACTOR 0.8: a cell costs 50 + 0.8 c, i.e. 1 + 4.032 c / 252 relative to free space),
+  /// the planner of the reference implementation (Nav2 0.3 / Eloquent). Smac 2D uses 2.0.
+  double cost_factor = 0.8 * 252.0 / 50.0;
   bool allow_unknown = false; ///< when true, 255 cells are traversable and cost like 252
 
   /// True when a robot centre may be on a cell of cost c (lethal and inscribed are blocked).
