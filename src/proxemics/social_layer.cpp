@@ -11,9 +11,22 @@ namespace proxnav::proxemics {
 using costmap::CellWindow;
 
 namespace {
-CellWindow intersect(const CellWindow& a, const CellWindow& b) {
-  return {std::max(a.min_x, b.min_x), std::max(a.min_y, b.min_y), std::min(a.max_x, b.max_x),
-          std::min(a.max_y, b.max_y)};
+/// costmap::combine(..., kMax) cell for cell, as a branch-free loop the compiler vectorises:
+/// the layer's value replaces the master's when it is known and greater, or the master is unknown.
+void combine_max(costmap::Costmap2D& master, const costmap::Costmap2D& layer, const CellWindow& w) {
+  if (w.empty()) return;
+  std::uint8_t* m = master.data().data();
+  const std::uint8_t* l = layer.data().data();
+  for (int y = w.min_y; y < w.max_y; ++y) {
+    std::uint8_t* mr = m + master.index(w.min_x, y);
+    const std::uint8_t* lr = l + master.index(w.min_x, y);
+    const int n = w.max_x - w.min_x;
+    for (int i = 0; i < n; ++i) {
+      const std::uint8_t lv = lr[i], mv = mr[i];
+      const bool take = lv != costmap::kNoInformation && (mv == costmap::kNoInformation || mv < lv);
+      mr[i] = take ? lv : mv;
+    }
+  }
 }
 }  // namespace
 
@@ -139,20 +152,62 @@ void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::Boun
   std::swap(drawn_, next_);
 }
 
-void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& window) {
-  // Redraw every changed region from scratch: clear it, then draw every zone touching it.
+void SocialLayer::build_dirty_spans() {
+  spans_.clear();
+  row_first_.clear();
+  span_y0_ = span_y1_ = 0;
+  if (dirty_.empty()) return;
+  int y0 = dirty_.front().min_y, y1 = dirty_.front().max_y;
   for (const auto& d : dirty_) {
-    grid_.reset(d, costmap::kFreeSpace);
+    y0 = std::min(y0, d.min_y);
+    y1 = std::max(y1, d.max_y);
+  }
+  span_y0_ = y0;
+  span_y1_ = y1;
+  row_first_.push_back(0);
+  auto& data = grid_.data();
+  for (int y = y0; y < y1; ++y) {
+    row_scratch_.clear();
+    for (const auto& d : dirty_) {
+      if (y >= d.min_y && y < d.max_y) row_scratch_.push_back({d.min_x, d.max_x});
+    }
+    std::sort(row_scratch_.begin(), row_scratch_.end(),
+              [](const Span& a, const Span& b) { return a.x0 < b.x0; });
+    const std::size_t first = spans_.size();
+    for (const Span& s : row_scratch_) {
+      if (spans_.size() > first && s.x0 <= spans_.back().x1) {
+        spans_.back().x1 = std::max(spans_.back().x1, s.x1);
+      } else {
+        spans_.push_back(s);
+      }
+    }
+    std::uint8_t* row = data.data() + grid_.index(0, y);
+    for (std::size_t k = first; k < spans_.size(); ++k) {
+      std::fill(row + spans_[k].x0, row + spans_[k].x1, costmap::kFreeSpace);
+    }
+    row_first_.push_back(static_cast<int>(spans_.size()));
+  }
+}
+
+void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& window) {
+  // Redraw every changed region from scratch: clear the union of the dirty windows, then draw
+  // every zone touching it once (restricted to the dirty cells).
+  if (!dirty_.empty()) {
+    build_dirty_spans();
     for (const auto& f : drawn_) {
-      const CellWindow clip = intersect(f.cells, d);
-      if (!clip.empty()) draw(f, clip);
+      if (f.cells.min_y < span_y1_ && f.cells.max_y > span_y0_) draw(f);
     }
   }
   dirty_.clear();
-  if (master.same_geometry(grid_)) costmap::combine(master, grid_, window, params_.combine);
+  if (!master.same_geometry(grid_)) return;
+  if (params_.combine == costmap::CombineMode::kMax) {
+    combine_max(master, grid_, window);
+  } else {
+    costmap::combine(master, grid_, window, params_.combine);
+  }
 }
 
-void SocialLayer::draw(const Footprint& f, const CellWindow& clip) {
+void SocialLayer::draw(const Footprint& f) {
   const double res = grid_.resolution();
   const double ct = std::cos(f.yaw), st = std::sin(f.yaw);
   const GaussianForm front = gaussian_form(f.yaw, f.sigma_front, f.sigma_side);
@@ -177,41 +232,102 @@ void SocialLayer::draw(const Footprint& f, const CellWindow& clip) {
     uy[k] = std::sin(dir);
     ch[k] = std::cos(std::min(0.5 * f.zones[k].width, geometry::kPi));
   }
+  // Along a row the exponent is quadratic in dx, so g(dx + h) = g(dx) * r and
+  // r(dx + h) = r(dx) * exp(-2 a h^2): two multiplications per cell instead of exp(). Every
+  // decision (discs, sectors, front/rear, cut-off) still uses the exact per-cell exponent; the
+  // product is re-seeded with exp() every kReseed cells, and a cell whose product lies within
+  // kGuard of an integer (where truncation to a cost could differ) is evaluated with exp(), so
+  // costs are exactly those of amp * exp(-e) per cell (the product's relative error is < 1e-12).
+  constexpr int kReseed = 64;
+  constexpr double kGuard = 1e-6;
+  const bool incremental = amp > 0.0 && amp < 1e6;
+  const double h = res;
+  const double q_front = std::exp(-2.0 * front.a * h * h);
+  const double q_rear = std::exp(-2.0 * rear.a * h * h);
   auto& data = grid_.data();
   const double ox = grid_.origin_x(), oy = grid_.origin_y();
-  for (int my = clip.min_y; my < clip.max_y; ++my) {
+  const int y_lo = std::max(f.cells.min_y, span_y0_), y_hi = std::min(f.cells.max_y, span_y1_);
+  for (int my = y_lo; my < y_hi; ++my) {
+    const int s_first = row_first_[my - span_y0_], s_last = row_first_[my - span_y0_ + 1];
+    if (s_first == s_last) continue;
     const double dy = oy + (my + 0.5) * res - f.y;
     const double dy2 = dy * dy;
     if (dy2 > rad2) continue;
-    // Row-incremental terms: the exponent's dy parts and the front test's dy part are per row.
+    // Cells of this row that can be within f.radius (one cell of slack; each cell is still
+    // tested exactly below).
+    const double half = std::sqrt(rad2 - dy2);
+    int x_lo = f.cells.min_x, x_hi = f.cells.max_x;
+    const double dlo = std::floor((f.x - half - ox) / res - 0.5) - 1.0;
+    const double dhi = std::ceil((f.x + half - ox) / res - 0.5) + 2.0;
+    if (dlo > x_lo) x_lo = static_cast<int>(dlo);
+    if (dhi < x_hi) x_hi = static_cast<int>(dhi);
+    if (x_lo >= x_hi) continue;
     const double side_y = st * dy;
     std::uint8_t* row = data.data() + grid_.index(0, my);
-    for (int mx = clip.min_x; mx < clip.max_x; ++mx) {
-      const double dx = ox + (mx + 0.5) * res - f.x;
-      const double r2 = dx * dx + dy2;
-      if (r2 > rad2) continue;
-      std::uint8_t c;
-      if (r2 <= ri2) {
-        c = intimate_cost;
-      } else if (r2 <= ring2) {
-        c = costmap::kInscribedInflatedObstacle;
-      } else {
-        if (r2 > maxr2) continue;
-        if (f.n_zones != 0 && r2 < pers2) {
-          bool in = false;
-          for (std::size_t k = 0; k < f.n_zones && !in; ++k) {
-            in = geometry::vector_in_sector(dx, dy, ux[k], uy[k], ch[k]);
+    for (int s = s_first; s < s_last; ++s) {
+      const int a = std::max(spans_[s].x0, x_lo), b = std::min(spans_[s].x1, x_hi);
+      if (a >= b) continue;
+      bool have = false, cur_front = false;
+      int next_mx = 0, steps = 0;
+      double g = 0.0, r = 1.0, q = 1.0;
+      for (int mx = a; mx < b; ++mx) {
+        const double dx = ox + (mx + 0.5) * res - f.x;
+        const double r2 = dx * dx + dy2;
+        if (r2 > rad2) continue;
+        std::uint8_t c = 0;
+        if (r2 <= ri2) {
+          c = intimate_cost;
+        } else if (r2 <= ring2) {
+          c = costmap::kInscribedInflatedObstacle;
+        } else {
+          if (r2 > maxr2) continue;
+          if (f.n_zones != 0 && r2 < pers2) {
+            bool in = false;
+            for (std::size_t k = 0; k < f.n_zones && !in; ++k) {
+              in = geometry::vector_in_sector(dx, dy, ux[k], uy[k], ch[k]);
+            }
+            if (in) continue;
           }
-          if (in) continue;
+          const bool is_front = ct * dx + side_y > 0.0;
+          const GaussianForm& form = is_front ? front : rear;
+          const double e = form.exponent(dx, dy);
+          if (e >= e_cut) continue;
+          bool exact = !incremental;
+          if (incremental) {
+            if (have && is_front == cur_front && mx == next_mx && steps < kReseed) {
+              g *= r;
+              r *= q;
+              ++steps;
+            } else {
+              g = amp * std::exp(-e);
+              r = std::exp(-(form.a * (2.0 * dx * h + h * h) + 2.0 * form.b * h * dy));
+              q = is_front ? q_front : q_rear;
+              have = true;
+              cur_front = is_front;
+              steps = 0;
+            }
+            next_mx = mx + 1;
+            if (g >= 253.0) {
+              c = costmap::kMaxNonObstacle;
+            } else {
+              const int t = static_cast<int>(g);
+              const double frac = g - t;
+              if (frac < kGuard || frac > 1.0 - kGuard) {
+                exact = true;
+              } else {
+                c = static_cast<std::uint8_t>(std::min(t, int{costmap::kMaxNonObstacle}));
+              }
+            }
+          }
+          if (exact) {
+            const double ge = amp * std::exp(-e);
+            c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
+          }
+          if (c == 0) continue;
         }
-        const double e = (ct * dx + side_y > 0.0) ? front.exponent(dx, dy) : rear.exponent(dx, dy);
-        if (e >= e_cut) continue;
-        const double g = amp * std::exp(-e);
-        c = static_cast<std::uint8_t>(std::min(g, double{costmap::kMaxNonObstacle}));
-        if (c == 0) continue;
+        std::uint8_t& cell = row[mx];
+        if (cell < c) cell = c;
       }
-      std::uint8_t& cell = row[mx];
-      if (cell < c) cell = c;
     }
   }
 }

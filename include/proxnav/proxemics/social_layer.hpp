@@ -66,8 +66,16 @@ class SocialLayer : public costmap::Layer {
   };
 
  private:
+  /// Half-open run [x0, x1) of cells in one row.
+  struct Span {
+    int x0 = 0;
+    int x1 = 0;
+  };
   Footprint make_footprint(const costmap::TrackedPerson& p) const;
-  void draw(const Footprint& f, const costmap::CellWindow& clip);
+  /// Merges dirty_ into disjoint per-row spans (rows span_y0_..span_y1_), clears them.
+  void build_dirty_spans();
+  /// Draws `f` into the cells of the dirty spans it touches.
+  void draw(const Footprint& f);
   void mark_dirty(const costmap::CellWindow& w, costmap::Bounds& bounds);
 
   Params params_;
@@ -77,6 +85,10 @@ class SocialLayer : public costmap::Layer {
   std::vector<Footprint> next_;     ///< scratch for the next set (reused, no allocation)
   std::vector<costmap::CellWindow> dirty_;  ///< windows of grid_ to clear and redraw
   std::vector<unsigned char> matched_;     ///< scratch: drawn_[i] is still present
+  std::vector<Span> spans_;                ///< dirty cells, merged, row by row
+  std::vector<int> row_first_;             ///< spans_ of row y: [row_first_[y-y0], ..[y-y0+1])
+  std::vector<Span> row_scratch_;          ///< scratch: one row's unmerged spans
+  int span_y0_ = 0, span_y1_ = 0;          ///< rows that have spans_ entries [y0, y1)
   bool redraw_all_ = true;
 };
 
