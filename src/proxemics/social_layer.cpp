@@ -244,34 +244,41 @@ void SocialLayer::draw(const Footprint& f) {
   const double h = res;
   const double q_front = std::exp(-2.0 * front.a * h * h);
   const double q_rear = std::exp(-2.0 * rear.a * h * h);
+  const double inner2 = std::max(ri2, ring2);
+  // g at the cut-off, widened by far more than the product's error: outside [g_lo, g_hi] the
+  // product alone decides e >= e_cut; inside it the exponent is evaluated.
+  const double g_cut = amp * std::exp(-e_cut);
+  const double g_lo = g_cut * (1.0 - 1e-7), g_hi = g_cut * (1.0 + 1e-7);
   auto& data = grid_.data();
   const double ox = grid_.origin_x(), oy = grid_.origin_y();
+  // Locals, not f's members: every store to the uint8 grid may alias them otherwise.
+  const double fx = f.x, fy = f.y;
+  const std::size_t nz = f.n_zones;
   const int y_lo = std::max(f.cells.min_y, span_y0_), y_hi = std::min(f.cells.max_y, span_y1_);
   for (int my = y_lo; my < y_hi; ++my) {
     const int s_first = row_first_[my - span_y0_], s_last = row_first_[my - span_y0_ + 1];
     if (s_first == s_last) continue;
-    const double dy = oy + (my + 0.5) * res - f.y;
+    const double dy = oy + (my + 0.5) * res - fy;
     const double dy2 = dy * dy;
     if (dy2 > rad2) continue;
     // Cells of this row that can be within f.radius (one cell of slack; each cell is still
     // tested exactly below).
     const double half = std::sqrt(rad2 - dy2);
     int x_lo = f.cells.min_x, x_hi = f.cells.max_x;
-    const double dlo = std::floor((f.x - half - ox) / res - 0.5) - 1.0;
-    const double dhi = std::ceil((f.x + half - ox) / res - 0.5) + 2.0;
+    const double dlo = std::floor((fx - half - ox) / res - 0.5) - 1.0;
+    const double dhi = std::ceil((fx + half - ox) / res - 0.5) + 2.0;
     if (dlo > x_lo) x_lo = static_cast<int>(dlo);
     if (dhi < x_hi) x_hi = static_cast<int>(dhi);
     if (x_lo >= x_hi) continue;
     const double side_y = st * dy;
     std::uint8_t* row = data.data() + grid_.index(0, my);
-    for (int s = s_first; s < s_last; ++s) {
-      const int a = std::max(spans_[s].x0, x_lo), b = std::min(spans_[s].x1, x_hi);
-      if (a >= b) continue;
+    // Every cell of [from, to) exactly as a per-cell evaluation would draw it.
+    auto draw_cells = [&](int from, int to) {
       bool have = false, cur_front = false;
       int next_mx = 0, steps = 0;
       double g = 0.0, r = 1.0, q = 1.0;
-      for (int mx = a; mx < b; ++mx) {
-        const double dx = ox + (mx + 0.5) * res - f.x;
+      for (int mx = from; mx < to; ++mx) {
+        const double dx = ox + (mx + 0.5) * res - fx;
         const double r2 = dx * dx + dy2;
         if (r2 > rad2) continue;
         std::uint8_t c = 0;
@@ -281,53 +288,92 @@ void SocialLayer::draw(const Footprint& f) {
           c = costmap::kInscribedInflatedObstacle;
         } else {
           if (r2 > maxr2) continue;
-          if (f.n_zones != 0 && r2 < pers2) {
+          if (nz != 0 && r2 < pers2) {
             bool in = false;
-            for (std::size_t k = 0; k < f.n_zones && !in; ++k) {
+            for (std::size_t k = 0; k < nz && !in; ++k) {
               in = geometry::vector_in_sector(dx, dy, ux[k], uy[k], ch[k]);
             }
             if (in) continue;
           }
           const bool is_front = ct * dx + side_y > 0.0;
           const GaussianForm& form = is_front ? front : rear;
-          const double e = form.exponent(dx, dy);
-          if (e >= e_cut) continue;
-          bool exact = !incremental;
-          if (incremental) {
-            if (have && is_front == cur_front && mx == next_mx && steps < kReseed) {
-              g *= r;
-              r *= q;
-              ++steps;
-            } else {
-              g = amp * std::exp(-e);
-              r = std::exp(-(form.a * (2.0 * dx * h + h * h) + 2.0 * form.b * h * dy));
-              q = is_front ? q_front : q_rear;
-              have = true;
-              cur_front = is_front;
-              steps = 0;
-            }
+          if (!incremental) {
+            const double e = form.exponent(dx, dy);
+            if (e >= e_cut) continue;
+            const double ge = amp * std::exp(-e);
+            c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
+          } else if (have && is_front == cur_front && mx == next_mx && steps < kReseed) {
+            g *= r;
+            r *= q;
+            ++steps;
             next_mx = mx + 1;
+            if (g <= g_lo) continue;  // certainly e >= e_cut
+            double e = 0.0;
+            bool have_e = false;
+            if (g < g_hi) {  // too close to the cut-off to tell from g
+              e = form.exponent(dx, dy);
+              have_e = true;
+              if (e >= e_cut) continue;
+            }
             if (g >= 253.0) {
               c = costmap::kMaxNonObstacle;
             } else {
               const int t = static_cast<int>(g);
               const double frac = g - t;
               if (frac < kGuard || frac > 1.0 - kGuard) {
-                exact = true;
+                if (!have_e) e = form.exponent(dx, dy);
+                const double ge = amp * std::exp(-e);
+                c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
               } else {
                 c = static_cast<std::uint8_t>(std::min(t, int{costmap::kMaxNonObstacle}));
               }
             }
-          }
-          if (exact) {
-            const double ge = amp * std::exp(-e);
-            c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
+          } else {
+            const double e = form.exponent(dx, dy);
+            if (e >= e_cut) continue;
+            g = amp * std::exp(-e);
+            r = std::exp(-(form.a * (2.0 * dx * h + h * h) + 2.0 * form.b * h * dy));
+            q = is_front ? q_front : q_rear;
+            have = true;
+            cur_front = is_front;
+            steps = 0;
+            next_mx = mx + 1;
+            c = static_cast<std::uint8_t>(std::min(g, double{costmap::kMaxNonObstacle}));
           }
           if (c == 0) continue;
         }
         std::uint8_t& cell = row[mx];
         if (cell < c) cell = c;
       }
+    };
+    // Cells [in_lo, in_hi) inside the intimate disc or the ring (r2 <= inner2): r2 along a row
+    // is monotone on each side of the person, so testing both ends exactly proves it for all.
+    int in_lo = x_hi, in_hi = x_hi;
+    if (inner2 > dy2 && inner2 <= rad2) {
+      const double ih = std::sqrt(inner2 - dy2);
+      const double dl = std::ceil((fx - ih - ox) / res - 0.5) + 1.0;
+      const double dh = std::floor((fx + ih - ox) / res - 0.5);
+      if (dl >= x_lo && dh < x_hi && dl <= dh) {
+        const int l = static_cast<int>(dl), hh = static_cast<int>(dh);
+        const double dxl = ox + (l + 0.5) * res - fx, dxh = ox + (hh + 0.5) * res - fx;
+        if (dxl * dxl + dy2 <= inner2 && dxh * dxh + dy2 <= inner2) {
+          in_lo = l;
+          in_hi = hh + 1;
+        }
+      }
+    }
+    for (int s = s_first; s < s_last; ++s) {
+      const int a = std::max(spans_[s].x0, x_lo), b = std::min(spans_[s].x1, x_hi);
+      if (a >= b) continue;
+      draw_cells(a, std::min(b, in_lo));
+      for (int mx = std::max(a, in_lo), e = std::min(b, in_hi); mx < e; ++mx) {
+        const double dx = ox + (mx + 0.5) * res - fx;
+        const std::uint8_t c =
+            dx * dx + dy2 <= ri2 ? intimate_cost : costmap::kInscribedInflatedObstacle;
+        std::uint8_t& cell = row[mx];
+        if (cell < c) cell = c;
+      }
+      draw_cells(std::max(a, in_hi), b);
     }
   }
 }
