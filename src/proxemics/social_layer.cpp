@@ -255,30 +255,35 @@ void SocialLayer::draw(const Footprint& f) {
   const double fx = f.x, fy = f.y;
   const std::size_t nz = f.n_zones;
   const int y_lo = std::max(f.cells.min_y, span_y0_), y_hi = std::min(f.cells.max_y, span_y1_);
+  // A monotone predicate (false then true) on [lo, hi): the first index where it holds, or hi.
+  // Starts at a guess and walks, so a good guess costs one or two evaluations.
+  auto first_true = [](int lo, int hi, double guess, auto pred) {
+    int m = guess <= lo ? lo : guess >= hi ? hi : static_cast<int>(guess);
+    if (m < hi && pred(m)) {
+      while (m > lo && pred(m - 1)) --m;
+    } else {
+      while (m < hi && !pred(m)) ++m;
+    }
+    return m;
+  };
+  const int x_lo = f.cells.min_x, x_hi = f.cells.max_x;
   for (int my = y_lo; my < y_hi; ++my) {
     const int s_first = row_first_[my - span_y0_], s_last = row_first_[my - span_y0_ + 1];
     if (s_first == s_last) continue;
     const double dy = oy + (my + 0.5) * res - fy;
     const double dy2 = dy * dy;
-    if (dy2 > rad2) continue;
-    // Cells of this row that can be within f.radius (one cell of slack; each cell is still
-    // tested exactly below).
-    const double half = std::sqrt(rad2 - dy2);
-    int x_lo = f.cells.min_x, x_hi = f.cells.max_x;
-    const double dlo = std::floor((fx - half - ox) / res - 0.5) - 1.0;
-    const double dhi = std::ceil((fx + half - ox) / res - 0.5) + 2.0;
-    if (dlo > x_lo) x_lo = static_cast<int>(dlo);
-    if (dhi < x_hi) x_hi = static_cast<int>(dhi);
-    if (x_lo >= x_hi) continue;
+    if (dy2 > rad2 || x_lo >= x_hi) continue;
     const double side_y = st * dy;
     std::uint8_t* row = data.data() + grid_.index(0, my);
-    // Every cell of [from, to) exactly as a per-cell evaluation would draw it.
-    auto draw_cells = [&](int from, int to) {
-      bool have = false, cur_front = false;
-      int next_mx = 0, steps = 0;
-      double g = 0.0, r = 1.0, q = 1.0;
+    auto dx_of = [&](int m) { return ox + (m + 0.5) * res - fx; };
+    auto r2_of = [&](int m) {
+      const double dx = dx_of(m);
+      return dx * dx + dy2;
+    };
+    // Every cell of [from, to) exactly as the per-cell definition draws it.
+    auto draw_general = [&](int from, int to) {
       for (int mx = from; mx < to; ++mx) {
-        const double dx = ox + (mx + 0.5) * res - fx;
+        const double dx = dx_of(mx);
         const double r2 = dx * dx + dy2;
         if (r2 > rad2) continue;
         std::uint8_t c = 0;
@@ -295,85 +300,113 @@ void SocialLayer::draw(const Footprint& f) {
             }
             if (in) continue;
           }
-          const bool is_front = ct * dx + side_y > 0.0;
-          const GaussianForm& form = is_front ? front : rear;
-          if (!incremental) {
-            const double e = form.exponent(dx, dy);
-            if (e >= e_cut) continue;
-            const double ge = amp * std::exp(-e);
-            c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
-          } else if (have && is_front == cur_front && mx == next_mx && steps < kReseed) {
-            g *= r;
-            r *= q;
-            ++steps;
-            next_mx = mx + 1;
-            if (g <= g_lo) continue;  // certainly e >= e_cut
-            double e = 0.0;
-            bool have_e = false;
-            if (g < g_hi) {  // too close to the cut-off to tell from g
-              e = form.exponent(dx, dy);
-              have_e = true;
-              if (e >= e_cut) continue;
-            }
-            if (g >= 253.0) {
-              c = costmap::kMaxNonObstacle;
-            } else {
-              const int t = static_cast<int>(g);
-              const double frac = g - t;
-              if (frac < kGuard || frac > 1.0 - kGuard) {
-                if (!have_e) e = form.exponent(dx, dy);
-                const double ge = amp * std::exp(-e);
-                c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
-              } else {
-                c = static_cast<std::uint8_t>(std::min(t, int{costmap::kMaxNonObstacle}));
-              }
-            }
-          } else {
-            const double e = form.exponent(dx, dy);
-            if (e >= e_cut) continue;
-            g = amp * std::exp(-e);
-            r = std::exp(-(form.a * (2.0 * dx * h + h * h) + 2.0 * form.b * h * dy));
-            q = is_front ? q_front : q_rear;
-            have = true;
-            cur_front = is_front;
-            steps = 0;
-            next_mx = mx + 1;
-            c = static_cast<std::uint8_t>(std::min(g, double{costmap::kMaxNonObstacle}));
-          }
+          const GaussianForm& form = ct * dx + side_y > 0.0 ? front : rear;
+          const double e = form.exponent(dx, dy);
+          if (e >= e_cut) continue;
+          const double g = amp * std::exp(-e);
+          c = static_cast<std::uint8_t>(std::min(g, double{costmap::kMaxNonObstacle}));
           if (c == 0) continue;
         }
         std::uint8_t& cell = row[mx];
         if (cell < c) cell = c;
       }
     };
-    // Cells [in_lo, in_hi) inside the intimate disc or the ring (r2 <= inner2): r2 along a row
-    // is monotone on each side of the person, so testing both ends exactly proves it for all.
-    int in_lo = x_hi, in_hi = x_hi;
-    if (inner2 > dy2 && inner2 <= rad2) {
-      const double ih = std::sqrt(inner2 - dy2);
-      const double dl = std::ceil((fx - ih - ox) / res - 0.5) + 1.0;
-      const double dh = std::floor((fx + ih - ox) / res - 0.5);
-      if (dl >= x_lo && dh < x_hi && dl <= dh) {
-        const int l = static_cast<int>(dl), hh = static_cast<int>(dh);
-        const double dxl = ox + (l + 0.5) * res - fx, dxh = ox + (hh + 0.5) * res - fx;
-        if (dxl * dxl + dy2 <= inner2 && dxh * dxh + dy2 <= inner2) {
-          in_lo = l;
-          in_hi = hh + 1;
+    // Gaussian cells [p0, p1) of one form (no sectors): the product recurrence. Returns where
+    // it stopped (p1, or earlier if the product could under/overflow; the rest is general).
+    auto draw_product = [&](int p0, int p1, const GaussianForm& form, double q) {
+      double g = 0.0, r = 1.0;
+      int steps = kReseed;
+      for (int mx = p0; mx < p1; ++mx) {
+        if (steps == kReseed) {
+          const double dx = dx_of(mx);
+          const double e = form.exponent(dx, dy);
+          if (!(e < 500.0)) return mx;
+          g = amp * std::exp(-e);
+          r = std::exp(-(form.a * (2.0 * dx * h + h * h) + 2.0 * form.b * h * dy));
+          if (!(r < 1e100)) return mx;
+          steps = 0;
+        } else {
+          g *= r;
+          r *= q;
+          ++steps;
         }
+        if (g <= g_lo) continue;  // certainly e >= e_cut
+        std::uint8_t c;
+        const int t = g >= 253.0 ? 253 : static_cast<int>(g);
+        const double frac = g - t;
+        if (g < g_hi || (t < 253 && (frac < kGuard || frac > 1.0 - kGuard))) {
+          // Near the cut-off or a cost boundary: decide with the exact exponent and exp().
+          const double dx = dx_of(mx);
+          const double e = form.exponent(dx, dy);
+          if (e >= e_cut) continue;
+          const double ge = amp * std::exp(-e);
+          c = static_cast<std::uint8_t>(std::min(ge, double{costmap::kMaxNonObstacle}));
+        } else {
+          c = static_cast<std::uint8_t>(std::min(t, int{costmap::kMaxNonObstacle}));
+        }
+        if (c == 0) continue;
+        std::uint8_t& cell = row[mx];
+        if (cell < c) cell = c;
       }
+      return p1;
+    };
+    // Gaussian cells [from, to) (all with inner2 < r2 <= min(rad2, maxr2)).
+    auto draw_gaussian = [&](int from, int to) {
+      if (from >= to) return;
+      if (nz != 0 || !incremental) {
+        draw_general(from, to);
+        return;
+      }
+      // front(m) is monotone in m (dx is), so the run splits once into front and rear cells.
+      const double guess = ct != 0.0 ? (fx - side_y / ct - ox) / res - 0.5 : from;
+      int sw;
+      bool first_front;
+      if (ct >= 0.0) {
+        sw = first_true(from, to, guess, [&](int m) { return ct * dx_of(m) + side_y > 0.0; });
+        first_front = false;
+      } else {
+        sw = first_true(from, to, guess, [&](int m) { return !(ct * dx_of(m) + side_y > 0.0); });
+        first_front = true;
+      }
+      int stop = draw_product(from, sw, first_front ? front : rear, first_front ? q_front : q_rear);
+      draw_general(stop, sw);
+      stop = draw_product(sw, to, first_front ? rear : front, first_front ? q_rear : q_front);
+      draw_general(stop, to);
+    };
+    // r2 along the row falls to its minimum near the person's column and rises again, so
+    // {r2 <= T} is one run [lo, hi), found exactly from the analytic guess.
+    int mc = static_cast<int>(std::clamp(std::floor((fx - ox) / res), double(x_lo), double(x_hi - 1)));
+    {
+      const double r2c = r2_of(mc);
+      if (mc > x_lo && r2_of(mc - 1) < r2c) --mc;
+      else if (mc + 1 < x_hi && r2_of(mc + 1) < r2c) ++mc;
     }
+    auto run_of = [&](double t, int& lo, int& hi) {
+      if (!(r2_of(mc) <= t)) {
+        lo = hi = mc;
+        return;
+      }
+      const double half = std::sqrt(std::max(0.0, t - dy2));
+      lo = first_true(x_lo, mc, std::ceil((fx - half - ox) / res - 0.5),
+                      [&](int m) { return r2_of(m) <= t; });
+      hi = first_true(mc + 1, x_hi, std::floor((fx + half - ox) / res - 0.5) + 1.0,
+                      [&](int m) { return r2_of(m) > t; });
+    };
+    int a_lo, a_hi, b_lo, b_hi;
+    run_of(std::min(rad2, maxr2), a_lo, a_hi);  // may carry a Gaussian cost
+    run_of(std::min(inner2, rad2), b_lo, b_hi);  // intimate disc or ring
     for (int s = s_first; s < s_last; ++s) {
       const int a = std::max(spans_[s].x0, x_lo), b = std::min(spans_[s].x1, x_hi);
       if (a >= b) continue;
-      draw_cells(a, std::min(b, in_lo));
-      for (int mx = std::max(a, in_lo), e = std::min(b, in_hi); mx < e; ++mx) {
-        const double dx = ox + (mx + 0.5) * res - fx;
+      for (int mx = std::max(a, b_lo), e = std::min(b, b_hi); mx < e; ++mx) {
+        const double dx = dx_of(mx);
         const std::uint8_t c =
             dx * dx + dy2 <= ri2 ? intimate_cost : costmap::kInscribedInflatedObstacle;
         std::uint8_t& cell = row[mx];
         if (cell < c) cell = c;
       }
-      draw_cells(std::max(a, in_hi), b);
+      draw_gaussian(std::max(a, a_lo), std::min({b, a_hi, b_lo}));
+      draw_gaussian(std::max({a, a_lo, b_hi}), std::min(b, a_hi));
     }
   }
 }
