@@ -392,18 +392,22 @@ void SocialLayer::draw(const Footprint& f) {
       hi = first_true(mc + 1, x_hi, std::floor((fx + half - ox) / res - 0.5) + 1.0,
                       [&](int m) { return r2_of(m) > t; });
     };
-    int a_lo, a_hi, b_lo, b_hi;
+    int a_lo, a_hi, b_lo, b_hi, i_lo, i_hi;
     run_of(std::min(rad2, maxr2), a_lo, a_hi);  // may carry a Gaussian cost
     run_of(std::min(inner2, rad2), b_lo, b_hi);  // intimate disc or ring
+    run_of(std::min(ri2, rad2), i_lo, i_hi);     // intimate disc (inside [b_lo, b_hi))
+    auto raise = [row](int from, int to, std::uint8_t c) {
+      for (int mx = from; mx < to; ++mx) row[mx] = std::max(row[mx], c);
+    };
     for (int s = s_first; s < s_last; ++s) {
       const int a = std::max(spans_[s].x0, x_lo), b = std::min(spans_[s].x1, x_hi);
       if (a >= b) continue;
-      for (int mx = std::max(a, b_lo), e = std::min(b, b_hi); mx < e; ++mx) {
-        const double dx = dx_of(mx);
-        const std::uint8_t c =
-            dx * dx + dy2 <= ri2 ? intimate_cost : costmap::kInscribedInflatedObstacle;
-        std::uint8_t& cell = row[mx];
-        if (cell < c) cell = c;
+      if (i_lo < i_hi) {
+        raise(std::max(a, b_lo), std::min(b, i_lo), costmap::kInscribedInflatedObstacle);
+        raise(std::max(a, i_lo), std::min(b, i_hi), intimate_cost);
+        raise(std::max(a, i_hi), std::min(b, b_hi), costmap::kInscribedInflatedObstacle);
+      } else {
+        raise(std::max(a, b_lo), std::min(b, b_hi), costmap::kInscribedInflatedObstacle);
       }
       draw_gaussian(std::max(a, a_lo), std::min({b, a_hi, b_lo}));
       draw_gaussian(std::max({a, a_lo, b_hi}), std::min(b, a_hi));
