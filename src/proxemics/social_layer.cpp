@@ -233,14 +233,23 @@ void SocialLayer::draw(const Footprint& f) {
     ch[k] = std::cos(std::min(0.5 * f.zones[k].width, geometry::kPi));
   }
   // Along a row the exponent is quadratic in dx, so g(dx + h) = g(dx) * r and
-  // r(dx + h) = r(dx) * exp(-2 a h^2): two multiplications per cell instead of exp(). Every
-  // decision (discs, sectors, front/rear, cut-off) still uses the exact per-cell exponent; the
-  // product is re-seeded with exp() every kReseed cells, and a cell whose product lies within
-  // kGuard of an integer (where truncation to a cost could differ) is evaluated with exp(), so
-  // costs are exactly those of amp * exp(-e) per cell (the product's relative error is < 1e-12).
+  // r(dx + h) = r(dx) * exp(-2 a h^2): two multiplications per cell instead of exp(). The costs
+  // stay exactly those of the per-cell definition amp * exp(-e) truncated:
+  //  - the runs of a row (intimate disc, ring, Gaussian part, front/rear) are found exactly
+  //    with the per-cell tests (each is monotone along the row);
+  //  - the product is re-seeded with exp() every kReseed cells; its relative error is then
+  //    below `drift` (products: 64^2 * 2^-53; cell centres not exactly h apart: ~ulp(x) times
+  //    the exponent's slope), and the product is used only where that cannot matter: where it
+  //    lies within kGuard of an integer, or within 1e-7 (relative) of the cut-off, the cell is
+  //    evaluated with exp() as before. Where drift could exceed 1e-10, every cell uses exp().
   constexpr int kReseed = 64;
   constexpr double kGuard = 1e-6;
-  const bool incremental = amp > 0.0 && amp < 1e6;
+  const double slope = 2.0 * (std::max(std::abs(front.a), std::abs(rear.a)) +
+                              std::max(std::abs(front.b), std::abs(rear.b))) * (f.radius + res);
+  const double mag = std::max({std::abs(grid_.origin_x()),
+                               std::abs(grid_.origin_x() + grid_.size_x() * res), std::abs(f.x)}) + 1.0;
+  const double drift = 1e-12 + 1e-15 * slope * (mag + kReseed * res);
+  const bool incremental = amp > 0.0 && amp < 1e6 && drift < 1e-10;
   const double h = res;
   const double q_front = std::exp(-2.0 * front.a * h * h);
   const double q_rear = std::exp(-2.0 * rear.a * h * h);
