@@ -246,8 +246,8 @@ void SocialLayer::draw(const Footprint& f) {
   constexpr double kGuard = 1e-6;
   const double slope = 2.0 * (std::max(std::abs(front.a), std::abs(rear.a)) +
                               std::max(std::abs(front.b), std::abs(rear.b))) * (f.radius + res);
-  const double mag = std::max({std::abs(grid_.origin_x()),
-                               std::abs(grid_.origin_x() + grid_.size_x() * res), std::abs(f.x)}) + 1.0;
+  const double x_end = grid_.origin_x() + grid_.size_x() * res;
+  const double mag = std::max({std::abs(grid_.origin_x()), std::abs(x_end), std::abs(f.x)}) + 1.0;
   const double drift = 1e-12 + 1e-15 * slope * (mag + kReseed * res);
   const bool incremental = amp > 0.0 && amp < 1e6 && drift < 1e-10;
   const double h = res;
@@ -322,7 +322,10 @@ void SocialLayer::draw(const Footprint& f) {
     };
     // Gaussian cells [p0, p1) of one form (no sectors): the product recurrence. Returns where
     // it stopped (p1, or earlier if the product could under/overflow; the rest is general).
-    auto draw_product = [&](int p0, int p1, const GaussianForm& form, double q) {
+    // (always_inline: otherwise GCC keeps these lambdas out of line and reads every capture
+    // from memory on each cell.)
+    auto draw_product = [&](int p0, int p1, const GaussianForm& form,
+                            double q) __attribute__((always_inline)) {
       double g = 0.0, r = 1.0;
       int steps = kReseed;
       for (int mx = p0; mx < p1; ++mx) {
@@ -360,7 +363,7 @@ void SocialLayer::draw(const Footprint& f) {
       return p1;
     };
     // Gaussian cells [from, to) (all with inner2 < r2 <= min(rad2, maxr2)).
-    auto draw_gaussian = [&](int from, int to) {
+    auto draw_gaussian = [&](int from, int to) __attribute__((always_inline)) {
       if (from >= to) return;
       if (nz != 0 || !incremental) {
         draw_general(from, to);
@@ -384,13 +387,14 @@ void SocialLayer::draw(const Footprint& f) {
     };
     // r2 along the row falls to its minimum near the person's column and rises again, so
     // {r2 <= T} is one run [lo, hi), found exactly from the analytic guess.
-    int mc = static_cast<int>(std::clamp(std::floor((fx - ox) / res), double(x_lo), double(x_hi - 1)));
+    int mc = static_cast<int>(
+        std::clamp(std::floor((fx - ox) / res), double(x_lo), double(x_hi - 1)));
     {
       const double r2c = r2_of(mc);
       if (mc > x_lo && r2_of(mc - 1) < r2c) --mc;
       else if (mc + 1 < x_hi && r2_of(mc + 1) < r2c) ++mc;
     }
-    auto run_of = [&](double t, int& lo, int& hi) {
+    auto run_of = [&](double t, int& lo, int& hi) __attribute__((always_inline)) {
       if (!(r2_of(mc) <= t)) {
         lo = hi = mc;
         return;
