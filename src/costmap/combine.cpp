@@ -4,42 +4,53 @@
 
 namespace proxnav::costmap {
 
-void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& w, CombineMode mode) {
-  auto& m = master.data();
-  const auto& l = layer.data();
+namespace {
+// The mode is chosen once per call; the per-cell rule is inlined into each row loop.
+template <class Rule>
+void for_each_cell(Costmap2D& master, const Costmap2D& layer, const CellWindow& w, Rule rule) {
+  auto* m = master.data().data();
+  const auto* l = layer.data().data();
   for (int y = w.min_y; y < w.max_y; ++y) {
     const std::size_t row = master.index(0, y);
-    for (int x = w.min_x; x < w.max_x; ++x) {
-      const std::size_t i = row + x;
-      const std::uint8_t lv = l[i];
-      std::uint8_t& mv = m[i];
-      switch (mode) {
-        case CombineMode::kTrueOverwrite:
-          mv = lv;
-          break;
-        case CombineMode::kOverwrite:
-          if (lv != kNoInformation) mv = lv;
-          break;
-        case CombineMode::kMax:
-          if (lv == kNoInformation) break;
-          if (mv == kNoInformation || mv < lv) mv = lv;
-          break;
-        case CombineMode::kMaxWithoutUnknownOverwrite:
-          if (lv == kNoInformation || mv == kNoInformation) break;
-          if (mv < lv) mv = lv;
-          break;
-        case CombineMode::kAddition:
-          // Nav2 updateWithAddition: unknown master takes the layer value; otherwise the sum,
-          // capped just below inscribed (so addition never creates an obstacle).
-          if (lv == kNoInformation) break;
-          if (mv == kNoInformation) {
-            mv = lv;
-          } else {
-            mv = static_cast<std::uint8_t>(std::min<int>(mv + lv, kMaxNonObstacle));
-          }
-          break;
+    for (int x = w.min_x; x < w.max_x; ++x) rule(m[row + x], l[row + x]);
+  }
+}
+}  // namespace
+
+void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& w, CombineMode mode) {
+  switch (mode) {
+    case CombineMode::kTrueOverwrite:
+      for (int y = w.min_y; y < w.max_y; ++y) {
+        const std::size_t row = master.index(0, y);
+        std::copy(layer.data().begin() + static_cast<long>(row + w.min_x),
+                  layer.data().begin() + static_cast<long>(row + w.max_x),
+                  master.data().begin() + static_cast<long>(row + w.min_x));
       }
-    }
+      break;
+    case CombineMode::kOverwrite:
+      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
+        if (lv != kNoInformation) mv = lv;
+      });
+      break;
+    case CombineMode::kMax:
+      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
+        if (lv != kNoInformation && (mv == kNoInformation || mv < lv)) mv = lv;
+      });
+      break;
+    case CombineMode::kMaxWithoutUnknownOverwrite:
+      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
+        if (lv != kNoInformation && mv != kNoInformation && mv < lv) mv = lv;
+      });
+      break;
+    case CombineMode::kAddition:
+      // Nav2 updateWithAddition: unknown master takes the layer value; otherwise the sum,
+      // capped just below inscribed (so addition never creates an obstacle).
+      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
+        if (lv == kNoInformation) return;
+        mv = mv == kNoInformation ? lv
+                                  : static_cast<std::uint8_t>(std::min<int>(mv + lv, kMaxNonObstacle));
+      });
+      break;
   }
 }
 

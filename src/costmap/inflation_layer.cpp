@@ -76,27 +76,67 @@ void InflationLayer::update_bounds(const UpdateInput& /*input*/, Bounds& bounds)
 
 void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
   if (!grid_.same_geometry(master) || w.empty()) return;
+  const bool full = need_full_;
   if (w == master.full_window()) need_full_ = false;
   const int nx = master.size_x();
   const auto& m = master.data();
   const bool around_unknown = params_.inflate_around_unknown;
+  const int R = cell_radius_;
 
   // 1. Sources inside the window come from the master as the lower layers left it; outside the
-  //    window the lower layers did not change, so the remembered sources are still right.
+  //    window the lower layers did not change, so the remembered sources are still right. Keep
+  //    the bounding box of the sources that changed: only cells within R of them can change.
+  int cx0 = nx, cy0 = master.size_y(), cx1 = -1, cy1 = -1;
   for (int y = w.min_y; y < w.max_y; ++y) {
     const std::size_t row = master.index(0, y);
     for (int x = w.min_x; x < w.max_x; ++x) {
       const std::uint8_t v = m[row + x];
-      sources_[row + x] = (v == kLethalObstacle || (around_unknown && v == kNoInformation)) ? 1 : 0;
+      const std::uint8_t src = (v == kLethalObstacle || (around_unknown && v == kNoInformation)) ? 1 : 0;
+      if (sources_[row + x] != src) {
+        sources_[row + x] = src;
+        cx0 = std::min(cx0, x);
+        cx1 = std::max(cx1, x);
+        cy0 = std::min(cy0, y);
+        cy1 = std::max(cy1, y);
+      }
     }
   }
+  // 2. Recompute the distance transform (into the layer's own grid) only around changed sources;
+  //    elsewhere in the window the cached costs are still exact.
+  CellWindow r = w;
+  if (!full) {
+    r = {std::max(w.min_x, cx0 - R), std::max(w.min_y, cy0 - R), std::min(w.max_x, cx1 + 1 + R),
+         std::min(w.max_y, cy1 + 1 + R)};
+  }
+  if (!r.empty()) recompute(master, r);
 
+  // 3. Write the cached costs into the master over the whole window (Nav2's
+  //    InflationLayer::updateCosts rule).
+  const auto& g = grid_.data();
+  auto& out = master.data();
+  const bool inflate_unknown = params_.inflate_unknown;
+  for (int y = w.min_y; y < w.max_y; ++y) {
+    const std::size_t row = master.index(0, y);
+    for (int x = w.min_x; x < w.max_x; ++x) {
+      const std::uint8_t c = g[row + x];
+      std::uint8_t& mv = out[row + x];
+      if (mv == kNoInformation) {
+        if (inflate_unknown ? c > kFreeSpace : c >= kInscribedInflatedObstacle) mv = c;
+      } else if (c > mv) {
+        mv = c;
+      }
+    }
+  }
+}
+
+void InflationLayer::recompute(const Costmap2D& master, const CellWindow& w) {
+  const int nx = master.size_x();
   const int R = cell_radius_;
   const int qx0 = std::max(0, w.min_x - R), qx1 = std::min(nx, w.max_x + R);
   const int qy0 = std::max(0, w.min_y - R), qy1 = std::min(master.size_y(), w.max_y + R);
   const int cap = R + 1;  // vertical distances beyond R never give a cost
 
-  // 2. Vertical distance to the nearest source in each column of the region (two sweeps).
+  // Vertical distance to the nearest source in each column of the region (two sweeps).
   for (int x = qx0; x < qx1; ++x) col_dist_[master.index(x, qy0)] = sources_[master.index(x, qy0)] ? 0 : cap;
   for (int y = qy0 + 1; y < qy1; ++y) {
     const std::size_t row = master.index(0, y), prev = row - nx;
@@ -111,11 +151,9 @@ void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
     }
   }
 
-  // 3. Per output row: exact squared distance by the lower envelope of parabolas
-  //    (Felzenszwalb & Huttenlocher 2012), then the cost table.
+  // Per output row: exact squared distance by the lower envelope of parabolas
+  // (Felzenszwalb & Huttenlocher 2012), then the cost table.
   auto& g = grid_.data();
-  auto& out = master.data();
-  const bool inflate_unknown = params_.inflate_unknown;
   const int n = qx1 - qx0;
   for (int y = w.min_y; y < w.max_y; ++y) {
     const std::size_t row = master.index(0, y);
@@ -147,15 +185,7 @@ void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
       while (env_z_[j + 1] < i) ++j;
       const int v = env_v_[j];
       const int d2 = (i - v) * (i - v) + row_f_[v];
-      const std::uint8_t c = d2 <= max_sq_ ? cost_by_sq_[d2] : kFreeSpace;
-      g[row + x] = c;
-      std::uint8_t& mv = out[row + x];
-      // Nav2 InflationLayer::updateCosts write rule.
-      if (mv == kNoInformation) {
-        if (inflate_unknown ? c > kFreeSpace : c >= kInscribedInflatedObstacle) mv = c;
-      } else if (c > mv) {
-        mv = c;
-      }
+      g[row + x] = d2 <= max_sq_ ? cost_by_sq_[d2] : kFreeSpace;
     }
   }
 }

@@ -64,22 +64,13 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
         // can miss it and leave a ghost obstacle behind a person who walked away).
         const geometry::Vec2 a = s.position() + params_.raytrace_min_range * dir;
         const geometry::Vec2 b = s.position() + clear_to * dir;
-        bool any = false;
+        // Only cells whose value changes grow the update window: re-clearing free space (most
+        // of every scan) leaves the master as it is, so the layers above need not redraw it.
         geometry::for_each_cell_on_ray(g, a, b, [&](int x, int y) {
-          if (!grid_.contains(x, y)) return;
+          if (!grid_.contains(x, y) || grid_.cost(x, y) == kFreeSpace) return;
           grid_.set_cost(x, y, kFreeSpace);
-          any = true;
+          touch_cell(x, y);
         });
-        if (any) {
-          // The ray's cells lie in the bounding box of its two end points.
-          const geometry::CellIndex ca = geometry::cell_of(g, a), cb = geometry::cell_of(g, b);
-          const int x0 = std::clamp(std::min(ca.x, cb.x), 0, grid_.size_x() - 1);
-          const int x1 = std::clamp(std::max(ca.x, cb.x), 0, grid_.size_x() - 1);
-          const int y0 = std::clamp(std::min(ca.y, cb.y), 0, grid_.size_y() - 1);
-          const int y1 = std::clamp(std::max(ca.y, cb.y), 0, grid_.size_y() - 1);
-          touch_cell(x0, y0);
-          touch_cell(x1, y1);
-        }
       }
       if (hit && r < params_.obstacle_max_range && r >= params_.obstacle_min_range) {
         const geometry::CellIndex m = geometry::cell_of(g, s.position() + r * dir);
@@ -88,18 +79,18 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
     }
   }
   for (const Mark& m : marks) {
+    if (grid_.cost(m.x, m.y) == kLethalObstacle) continue;  // unchanged: no redraw needed
     grid_.set_cost(m.x, m.y, kLethalObstacle);
     touch_cell(m.x, m.y);
   }
   if (params_.footprint_clearing_enabled && std::isfinite(input.robot.x) &&
       std::isfinite(input.robot.y)) {
     const geometry::Vec2 p = input.robot.position();
-    bool any = false;
     geometry::rasterise_disc(g, p, params_.robot_radius, [&](int x, int y) {
+      if (grid_.cost(x, y) == kFreeSpace) return;
       grid_.set_cost(x, y, kFreeSpace);
-      any = true;
+      touch_cell(x, y);
     });
-    if (any) bounds.expand_disc(p.x(), p.y(), params_.robot_radius);
   }
 }
 

@@ -8,6 +8,7 @@
 #include "proxnav/execution/pddl_bridge.hpp"
 #include "proxnav/execution/plan_executor.hpp"
 #include "proxnav/navigation/planner_factory.hpp"
+#include "proxnav/proxemics/social_cost.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
 #include "proxnav/simulation/clock.hpp"
 
@@ -94,7 +95,6 @@ class MissionRunner::Impl final : public actions::ActionContext {
     if (started_) return !finished_;
     started_ = true;
     update_costmap(0.0);
-    update_ruler();
     std::optional<execution::TimedPlan> plan;
     if (spec_.goto_goal) {
       execution::TimedPlan p;
@@ -127,7 +127,6 @@ class MissionRunner::Impl final : public actions::ActionContext {
 
     fire_events(now);
     if (clock_.due(spec_.world.rates.costmap_hz) && clock_.ticks() > 0) update_costmap(now);
-    update_ruler();
 
     if (cancel_requested_) {
       executor_->cancel(now, cancel_reason_);
@@ -311,7 +310,11 @@ class MissionRunner::Impl final : public actions::ActionContext {
   const MissionSpec& spec() const { return spec_; }
   const simulation::World& world() const { return world_; }
   const costmap::LayeredCostmap& layered() const { return *costmap_; }
-  const costmap::LayeredCostmap& ruler() const { return *ruler_; }
+  /// Drawn on request (pictures only; Ψ evaluates the rules at the robot centre every tick).
+  const costmap::LayeredCostmap& ruler() const {
+    update_ruler();
+    return *ruler_;
+  }
   const navigation::Path& path() const { return navigator_.path(); }
   bool finished() const { return finished_; }
 
@@ -352,14 +355,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
     costmap_ = proxemics::build_costmap(spec_.costmap, spec_.static_map, spec_.profiles);
     nav_social_ = costmap_->find_as<proxemics::SocialLayer>();
     const auto& m = spec_.static_map;
-    const double res = spec_.ruler_resolution_m > 0 ? spec_.ruler_resolution_m : m.resolution();
-    const int nx = static_cast<int>(std::ceil(m.size_x_m() / res - 1e-9));
-    const int ny = static_cast<int>(std::ceil(m.size_y_m() / res - 1e-9));
-    if (static_cast<double>(nx) * ny > 1e8) {
-      throw std::invalid_argument("ruler map too large: use a coarser ruler_resolution_m");
-    }
     ruler_ = std::make_unique<costmap::LayeredCostmap>(
-        costmap::Costmap2D(nx, ny, res, m.origin_x(), m.origin_y()));
+        costmap::Costmap2D(m.size_x(), m.size_y(), m.resolution(), m.origin_x(), m.origin_y()));
     ruler_social_ = static_cast<proxemics::SocialLayer*>(&ruler_->add_layer(
         std::make_unique<proxemics::SocialLayer>("ruler", social_params(spec_.costmap),
                                                  spec_.profiles)));
@@ -394,7 +391,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     ++costmap_version_;
   }
 
-  void update_ruler() {
+  void update_ruler() const {
     ruler_input_.time_s = clock_.time_s();
     ruler_input_.robot = world_.robot().pose;
     ruler_input_.people = tracked_people(true);
@@ -410,7 +407,10 @@ class MissionRunner::Impl final : public actions::ActionContext {
     for (const auto& p : world_.people()) {
       if (p.active) s.people.push_back({p.id, p.pose, p.radius_m});
     }
-    s.ruler_cost = ruler_->master().cost_at(s.robot.x, s.robot.y).value_or(0);
+    // Reference-style Ψ: the proposed-profile social cost at the robot centre, exactly (no grid
+    // rounding), for the people as they are at this tick.
+    s.ruler_cost = proxemics::social_cost_at(s.robot.x, s.robot.y, tracked_people(true),
+                                             ruler_social_->catalog(), ruler_social_->params());
     s.master_cost = costmap_->master().cost_at(s.robot.x, s.robot.y).value_or(0);
     s.collision = world_.robot().in_contact;
     if (s.collision && !world_.collisions().empty()) {
@@ -593,10 +593,11 @@ class MissionRunner::Impl final : public actions::ActionContext {
   simulation::World world_;
   simulation::Clock clock_;
   std::unique_ptr<costmap::LayeredCostmap> costmap_;
-  std::unique_ptr<costmap::LayeredCostmap> ruler_;
+  std::unique_ptr<costmap::LayeredCostmap> ruler_;  // mutable content: drawn lazily
   proxemics::SocialLayer* nav_social_ = nullptr;
   proxemics::SocialLayer* ruler_social_ = nullptr;
-  costmap::UpdateInput input_, ruler_input_;
+  costmap::UpdateInput input_;
+  mutable costmap::UpdateInput ruler_input_;
   std::uint64_t costmap_version_ = 0;
   navigation::Navigator navigator_;
   navigation::NavCommand last_nav_;

@@ -58,12 +58,10 @@ TEST(ObstacleLayer, LaterBeamClearsMark) {
   f.lc.update(input_with(one_beam(1.5)));
   EXPECT_EQ(f.lc.master().cost(12, 10), kFreeSpace);
   EXPECT_EQ(f.lc.master().cost(17, 10), kLethalObstacle);
-  // The update window covered the beam from the sensor to the new end point.
+  // The update window covers exactly the cells that changed: the cleared old mark (12) and the
+  // new one (17). Re-clearing free cells along the beam does not make the layers above redraw.
   const CellWindow w = f.lc.last_window();
-  EXPECT_LE(w.min_x, 2);
-  EXPECT_GE(w.max_x, 18);
-  EXPECT_LE(w.min_y, 10);
-  EXPECT_GE(w.max_y, 11);
+  EXPECT_EQ(w, (CellWindow{12, 10, 18, 11}));
 }
 
 TEST(ObstacleLayer, NoReturnClearsUpToRaytraceRange) {

@@ -62,6 +62,8 @@ class InflationLayer : public Layer {
   std::vector<int> row_f_;                 ///< scratch: one row of squared column distances
   int cell_radius_ = 0;
   int max_sq_ = 0;  ///< largest squared cell distance that still gets a cost
+  /// Exact distance transform of the sources into grid_ over window w (reads sources_).
+  void recompute(const Costmap2D& master, const CellWindow& w);
   bool need_full_ = true;
 };
 

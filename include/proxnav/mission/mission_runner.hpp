@@ -83,7 +83,9 @@ class MissionRunner {
   const MissionSpec& spec() const;
   const simulation::World& world() const;
   const costmap::LayeredCostmap& costmap() const;
-  /// The "ruler" social map (proposed profiles, every condition, never used to navigate).
+  /// The "ruler" social map (proposed profiles, every condition, never used to navigate), at the
+  /// navigation resolution and costmap rate, for pictures. Reference-style Ψ does not read this
+  /// grid: each sample evaluates the same rules exactly at the robot centre (social_cost_at).
   const costmap::LayeredCostmap& ruler() const;
   /// The profile the social layer draws for a person now ("" when unknown).
   std::string effective_profile(const std::string& person) const;

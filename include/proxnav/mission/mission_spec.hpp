@@ -87,10 +87,6 @@ struct MissionSpec {
   navigation::NavigatorParams navigation;
   actions::SocialActionParams actions;
   metrics::RecorderParams metrics;
-  /// Cell size of the "ruler" social map that reference-style Ψ reads [m]; 0 = the static map's.
-  /// 1 cm by default: Ψ then measures where the robot centre is, not the 5 cm grid's rounding
-  /// (a 5 cm ring cell reaches 3.5 cm past the ring at its corner).
-  double ruler_resolution_m = 0.01;
   Condition condition = Condition::kProposed;
 
   /// The PDDL task. Without a domain, `goto_goal` must be set (the `simulate` command).
