@@ -50,6 +50,7 @@ void PlanExecutor::start(TimedPlan plan, double now_s) {
   if (status_ == ExecutionStatus::Running) cancel_active(now_s, "superseded by a new plan");
   replans_ = 0;
   plan_index_ = 0;
+  replan_at_.reset();
   reasons_.clear();
   failure_reason_.clear();
   status_ = ExecutionStatus::Running;
@@ -82,6 +83,12 @@ void PlanExecutor::begin_plan(TimedPlan plan, double now_s) {
 
 ExecutionStatus PlanExecutor::tick(double now_s) {
   if (status_ != ExecutionStatus::Running) return status_;
+  if (replan_at_) {
+    if (now_s + 1e-9 < *replan_at_) return status_;
+    replan_at_.reset();
+    do_replan(now_s, replan_why_);
+    return status_;
+  }
   pending_failure_.clear();
   tick_running(now_s);
   if (pending_failure_.empty()) start_ready(now_s);
@@ -254,7 +261,12 @@ void PlanExecutor::handle_failure(double now_s) {
                                       : "replan " + std::to_string(plan_index_) + ": " + failure);
   if (replans_ < params_.max_replans) {
     ++replans_;
-    do_replan(now_s, failure);
+    if (params_.replan_delay_s > 0.0) {
+      replan_at_ = now_s + params_.replan_delay_s;
+      replan_why_ = failure;
+    } else {
+      do_replan(now_s, failure);
+    }
   } else {
     finish_failed(now_s);
   }
@@ -293,6 +305,7 @@ void PlanExecutor::finish_failed(double now_s) {
 
 void PlanExecutor::cancel(double now_s, const std::string& why) {
   if (status_ != ExecutionStatus::Running) return;
+  replan_at_.reset();
   cancel_active(now_s, why);
   status_ = ExecutionStatus::Cancelled;
   emit(now_s, EventKind::Cancelled, why);
@@ -301,6 +314,7 @@ void PlanExecutor::cancel(double now_s, const std::string& why) {
 void PlanExecutor::replan(double now_s, const std::string& why) {
   if (status_ == ExecutionStatus::Succeeded) status_ = ExecutionStatus::Running;  // a new goal
   if (status_ != ExecutionStatus::Running) return;
+  replan_at_.reset();
   cancel_active(now_s, "replanning: " + why);
   do_replan(now_s, why);
 }

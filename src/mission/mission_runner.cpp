@@ -80,6 +80,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     execution::ExecutorParams ep;
     ep.at_start_timeout_s = spec_.limits.at_start_timeout_s;
     ep.max_replans = spec_.limits.max_replans;
+    ep.replan_delay_s = spec_.limits.replan_delay_s;
     executor_ = std::make_unique<execution::PlanExecutor>(registry_, kb_, replanner, ep);
     fired_.assign(spec_.events.size(), false);
     due_at_.assign(spec_.events.size(), -1.0);

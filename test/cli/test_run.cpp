@@ -76,7 +76,14 @@ TEST(RunCommand, ReplanBlockedReplans) {
   EXPECT_GE(m["plans"].get<int>(), 2);
   const std::string events = read_text(dir / "events.jsonl");
   EXPECT_NE(events.find("\"kind\":\"replanning\""), std::string::npos);
-  EXPECT_NE(events.find("person lost: p1"), std::string::npos);
+  // The approach side is blocked by p2 until she walks away at t = 3 s: the first attempts fail
+  // with the selector's reason, the delayed replans (2 s) recover.
+  EXPECT_NE(events.find("no free candidate: front r_i 0.45: occupied (254)"), std::string::npos);
+  EXPECT_EQ(m["plans"].get<int>(), 3);
+  ASSERT_EQ(m["actions"].size(), 4u);
+  EXPECT_EQ(m["actions"][0]["outcome"], "failed");
+  EXPECT_EQ(m["actions"][2]["outcome"], "succeeded");
+  EXPECT_NEAR(m["actions"][1]["start_s"].get<double>() - m["actions"][0]["end_s"].get<double>(), 2.0, 0.06);
 }
 
 TEST(RunCommand, BadMissionIsAnInputErrorWithItsLine) {

@@ -640,4 +640,29 @@ TEST(ExecutorEvent, KindNamesAndDescribe) {
 }
 
 }  // namespace
+
+TEST(PlanExecutor, ReplanDelayWaitsBeforeReplanning) {
+  Fixture fx;
+  fx.world.behaviours["approach r1 p1"] = {{Behaviour::FailAfter, 1, "no free candidate"},
+                                           {Behaviour::SucceedAfter, 1, ""}};
+  int calls = 0;
+  Replanner replanner = [&calls](const KnowledgeBase&, std::string*) -> std::optional<TimedPlan> {
+    ++calls;
+    return TimedPlan{{approach(0, "p1", 0.0)}};
+  };
+  ExecutorParams params;
+  params.replan_delay_s = 1.0;
+  PlanExecutor ex(fx.reg, fx.kb, replanner, params);
+  ex.start(TimedPlan{{approach(0, "p1", 0.0)}}, T(0));
+  fx.run(ex, 0, 10);  // up to 0.5 s: failed at 0.05, replan due at 1.05
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(ex.status(), ExecutionStatus::Running);
+  fx.run(ex, 10, 60);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(ex.status(), ExecutionStatus::Succeeded);
+  EXPECT_NE(std::find(fx.described.begin(), fx.described.end(),
+                      "1.050 replanning: approach r1 p1: no free candidate"),
+            fx.described.end());
+}
+
 }  // namespace proxnav::execution

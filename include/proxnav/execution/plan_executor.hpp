@@ -26,6 +26,9 @@ struct ExecutorParams {
   double at_start_timeout_s = 5.0;  ///< [s] a ready step waits this long for its at-start condition
   int max_replans = 3;              ///< replans after failures before the mission fails
   double epsilon_s = 0.001;         ///< [s] scheduling tolerance (popf's ε)
+  /// [s] wait after a failure before replanning, so the world can change (a blocker walks away).
+  /// 0 = replan in the same tick, as PlanSys2 does.
+  double replan_delay_s = 0.0;
 };
 
 enum class ExecutionStatus { Idle, Running, Succeeded, Failed, Cancelled };
@@ -121,6 +124,8 @@ class PlanExecutor {
   std::vector<std::string> reasons_;    ///< one per failed attempt
   std::string pending_failure_;         ///< first failure of the current tick ("label: reason")
   std::string failure_reason_;
+  std::optional<double> replan_at_;  ///< [s] a delayed replan after a failure is due then
+  std::string replan_why_;
   int replans_ = 0;
   int plan_index_ = 0;
   std::vector<ExecutorEvent> events_;

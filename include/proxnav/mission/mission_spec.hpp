@@ -76,6 +76,7 @@ struct MissionLimits {
   int max_replans = 3;
   double at_start_timeout_s = 5.0;
   double planner_timeout_s = 5.0;    ///< per planning call [s]
+  double replan_delay_s = 0.0;       ///< wait after a failure before replanning [s] (0: at once)
 };
 
 struct MissionSpec {
