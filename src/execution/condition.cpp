@@ -97,7 +97,7 @@ std::string Condition::to_string() const {
     case Kind::And:
     case Kind::Or: {
       std::string s = kind_ == Kind::And ? "(and" : "(or";
-      for (const auto& c : children_) s += " " + c.to_string();
+      for (const auto& c : children_) s.append(" ").append(c.to_string());
       return s + ")";
     }
   }

@@ -11,7 +11,7 @@ std::string PlanStep::label() const {
   return s;
 }
 
-std::string PlanStep::to_string() const { return "(" + label() + ")"; }
+std::string PlanStep::to_string() const { return std::string("(").append(label()).append(")"); }
 
 void TimedPlan::sort() {
   std::stable_sort(steps.begin(), steps.end(), [](const PlanStep& a, const PlanStep& b) {
