@@ -1,6 +1,8 @@
 // Mission YAML loader (format in mission_yaml.hpp and the README).
 #include "proxnav/io/mission_yaml.hpp"
 
+#include "yaml_reader.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -35,100 +37,7 @@ namespace {
 constexpr std::size_t kMaxMissionListItems = 100000;
 constexpr std::size_t kMaxMissionBytes = 16u << 20;
 
-struct Reader {
-  std::string file;
-  fs::path base;
-
-  static std::pair<int, int> where(const YAML::Node& n) {
-    int line = 0, col = 0;
-    if (n.IsDefined()) {
-      const YAML::Mark m = n.Mark();
-      if (m.line >= 0) line = m.line + 1;
-      if (m.column >= 0) col = m.column + 1;
-    }
-    return {line, col};
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& msg) const {
-    const auto [line, col] = where(n);
-    throw LoadError(file, line, col, (path.empty() ? std::string() : path + ": ") + msg);
-  }
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-  static std::string index(const std::string& path, std::size_t i) {
-    return path + "[" + std::to_string(i) + "]";
-  }
-  void only_keys(const YAML::Node& n, const std::string& path,
-                 std::initializer_list<std::string_view> allowed) const {
-    if (!n.IsMap()) fail(n, path, "expected a mapping");
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(kv.first, join(path, key), "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-  void sequence(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsSequence()) fail(n, path, "expected a list");
-    if (n.size() > kMaxMissionListItems) fail(n, path, "too many items");
-  }
-  double number(const YAML::Node& n, const std::string& path) const {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
-      fail(n, path, "expected a number" + (n.IsScalar() ? ", got '" + n.Scalar() + "'" : std::string()));
-    if (!std::isfinite(v)) fail(n, path, "expected a finite number");
-    return v;
-  }
-  double positive(const YAML::Node& n, const std::string& path) const {
-    const double v = number(n, path);
-    if (v <= 0.0) fail(n, path, "expected a number > 0");
-    return v;
-  }
-  double non_negative(const YAML::Node& n, const std::string& path) const {
-    const double v = number(n, path);
-    if (v < 0.0) fail(n, path, "expected a number >= 0");
-    return v;
-  }
-  long integer(const YAML::Node& n, const std::string& path, long lo, long hi) const {
-    const double v = number(n, path);
-    if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
-      fail(n, path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-    return static_cast<long>(v);
-  }
-  bool boolean(const YAML::Node& n, const std::string& path) const {
-    bool b = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, path, "expected true or false");
-    return b;
-  }
-  std::string text(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, path, "expected a non-empty string");
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,
-                              std::size_t hi) const {
-    if (!n.IsSequence() || n.size() < lo || n.size() > hi) {
-      fail(n, path, lo == hi ? "expected a list of " + std::to_string(lo) + " numbers"
-                             : "expected a list of " + std::to_string(lo) + " to " +
-                                   std::to_string(hi) + " numbers");
-    }
-    std::vector<double> out;
-    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], index(path, i)));
-    return out;
-  }
-  fs::path existing_file(const YAML::Node& n, const std::string& path) const {
-    const fs::path p(text(n, path));
-    const fs::path full = p.is_absolute() ? p : base / p;
-    std::error_code ec;
-    if (!fs::is_regular_file(full, ec)) fail(n, path, "file not found: " + full.string());
-    return full;
-  }
-  /// Re-throws a LoadError raised about text that came from node `n` at n's position.
-  [[noreturn]] void relocate(const YAML::Node& n, const std::string& path, const LoadError& e) const {
-    fail(n, path, e.message());
-  }
-};
+using Reader = YamlReader;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -199,7 +108,7 @@ void read_selector(const Reader& r, const YAML::Node& n, const std::string& path
 }
 
 std::vector<geometry::Vec2> read_points(const Reader& r, const YAML::Node& n, const std::string& path) {
-  r.sequence(n, path);
+  r.sequence(n, path, kMaxMissionListItems);
   if (n.size() == 0) r.fail(n, path, "expected at least one [x, y] point");
   std::vector<geometry::Vec2> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -234,7 +143,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
     read_tolerance(r, q, p, a.escort.tolerance);
     if (q["side_points"]) a.escort.selector.side_points = read_points(r, q["side_points"], p + ".side_points");
     if (q["fallback_points"]) {
-      r.sequence(q["fallback_points"], p + ".fallback_points");
+      r.sequence(q["fallback_points"], p + ".fallback_points", kMaxMissionListItems);
       a.escort.selector.fallback_points.clear();
       if (q["fallback_points"].size() > 0)
         a.escort.selector.fallback_points = read_points(r, q["fallback_points"], p + ".fallback_points");
@@ -255,7 +164,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
     if (q["timeout_s"]) a.follow.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
     read_tolerance(r, q, p, a.follow.tolerance);
     if (const YAML::Node b = q["behind_distances"]) {
-      r.sequence(b, p + ".behind_distances");
+      r.sequence(b, p + ".behind_distances", kMaxMissionListItems);
       if (b.size() == 0) r.fail(b, p + ".behind_distances", "expected at least one distance [m]");
       a.follow.selector.behind_distances.clear();
       for (std::size_t i = 0; i < b.size(); ++i)
@@ -398,7 +307,7 @@ std::shared_ptr<const pddl::Problem> replace_goal(const Reader& r, const YAML::N
   if (n.IsScalar()) {
     text = r.text(n, "goals");
   } else {
-    r.sequence(n, "goals");
+    r.sequence(n, "goals", kMaxMissionListItems);
     if (n.size() == 0) r.fail(n, "goals", "expected at least one goal literal");
     text = "(and";
     for (std::size_t i = 0; i < n.size(); ++i) {
@@ -492,7 +401,7 @@ void read_event(const Reader& r, const YAML::Node& e, const std::string& path, c
     ev.person = person(c);
     if (!c["waypoints"]) r.fail(c, cp, "missing key 'waypoints'");
     const YAML::Node w = c["waypoints"];
-    r.sequence(w, cp + ".waypoints");
+    r.sequence(w, cp + ".waypoints", kMaxMissionListItems);
     if (w.size() == 0) r.fail(w, cp + ".waypoints", "expected at least one waypoint id");
     for (std::size_t i = 0; i < w.size(); ++i) {
       const std::string id = r.text(w[i], Reader::index(cp + ".waypoints", i));
@@ -699,7 +608,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   if (!spec.domain) r.fail(root, "", "missing keys 'domain' and 'problem' (the PDDL task of the mission)");
 
   if (const YAML::Node ev = root["events"]) {
-    r.sequence(ev, "events");
+    r.sequence(ev, "events", kMaxMissionListItems);
     for (std::size_t i = 0; i < ev.size(); ++i) {
       mi::MissionEvent e;
       read_event(r, ev[i], Reader::index("events", i), world, spec.profiles, spec.domain.get(),

@@ -1,0 +1,129 @@
+// YamlReader: typed, located reads from yaml-cpp nodes for the io loaders (scenario, mission).
+// Every failure is a LoadError with the file, the node's 1-based line:column and its key path.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/geometry/pose.hpp"
+
+namespace proxnav::io {
+
+struct YamlReader {
+  std::string file;
+  std::filesystem::path base;
+
+  /// 1-based line and column of a node (0, 0 when unknown).
+  static std::pair<int, int> where(const YAML::Node& n) {
+    int line = 0, col = 0;
+    if (n.IsDefined()) {
+      const YAML::Mark m = n.Mark();
+      if (m.line >= 0) line = m.line + 1;
+      if (m.column >= 0) col = m.column + 1;
+    }
+    return {line, col};
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& msg) const {
+    const auto [line, col] = where(n);
+    throw LoadError(file, line, col, (path.empty() ? std::string() : path + ": ") + msg);
+  }
+  /// Re-throws a LoadError raised about text that came from node `n` at n's position.
+  [[noreturn]] void relocate(const YAML::Node& n, const std::string& path, const LoadError& e) const {
+    fail(n, path, e.message());
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+
+  void map(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsMap()) fail(n, path, "expected a mapping");
+  }
+  /// Every key must be one of `allowed` (typos are errors, never ignored).
+  void only_keys(const YAML::Node& n, const std::string& path,
+                 std::initializer_list<std::string_view> allowed) const {
+    map(n, path);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(kv.first, join(path, key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+  void sequence(const YAML::Node& n, const std::string& path, std::size_t max_items) const {
+    if (!n.IsSequence()) fail(n, path, "expected a list");
+    if (n.size() > max_items)
+      fail(n, path, "too many items (" + std::to_string(n.size()) + ", at most " +
+                        std::to_string(max_items) + ")");
+  }
+  double number(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(n, path, "expected a number");
+    double v = 0.0;
+    if (!YAML::convert<double>::decode(n, v)) fail(n, path, "expected a number, got '" + n.Scalar() + "'");
+    if (!std::isfinite(v)) fail(n, path, "expected a finite number");
+    return v;
+  }
+  double positive(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (v <= 0.0) fail(n, path, "expected a number > 0");
+    return v;
+  }
+  double non_negative(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (v < 0.0) fail(n, path, "expected a number >= 0");
+    return v;
+  }
+  long integer(const YAML::Node& n, const std::string& path, long lo, long hi) const {
+    const double v = number(n, path);
+    if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+      fail(n, path, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<long>(v);
+  }
+  bool boolean(const YAML::Node& n, const std::string& path) const {
+    bool b = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, path, "expected true or false");
+    return b;
+  }
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, path, "expected a non-empty string");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,
+                              std::size_t hi) const {
+    if (!n.IsSequence() || n.size() < lo || n.size() > hi) {
+      fail(n, path, lo == hi ? "expected a list of " + std::to_string(lo) + " numbers"
+                             : "expected a list of " + std::to_string(lo) + " to " +
+                                   std::to_string(hi) + " numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], index(path, i)));
+    return out;
+  }
+  geometry::Pose2D pose(const YAML::Node& n, const std::string& path) const {
+    const auto v = numbers(n, path, 2, 3);
+    return {v[0], v[1], v.size() > 2 ? geometry::normalize_angle(v[2]) : 0.0};
+  }
+  std::filesystem::path existing_file(const YAML::Node& n, const std::string& path) const {
+    const std::filesystem::path p = std::filesystem::path(text(n, path));
+    const std::filesystem::path full = p.is_absolute() ? p : base / p;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(full, ec)) fail(n, path, "file not found: " + full.string());
+    return full;
+  }
+};
+
+}  // namespace proxnav::io
