@@ -123,6 +123,22 @@ if(PROXNAV_BUILD_TESTS)
   endif()
 endif()
 
+if(PROXNAV_BUILD_TESTS)
+  # Randomised safety properties over whole missions (test/property/*.cpp). The same binary runs a
+  # reduced sample in the default suite and the full sample under the "slow" label.
+  file(GLOB property_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/property/*.cpp)
+  if(property_tests)
+    add_executable(test_property ${property_tests})
+    target_link_libraries(test_property PRIVATE proxnav_io proxnav_testing GTest::gtest_main proxnav_warnings)
+    add_test(NAME property_safety_reduced COMMAND test_property)
+    set_tests_properties(property_safety_reduced PROPERTIES LABELS "property"
+                         ENVIRONMENT "PROXNAV_PROPERTY_RUNS=100" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    add_test(NAME property_safety_full COMMAND test_property)
+    set_tests_properties(property_safety_full PROPERTIES LABELS "property;slow"
+                         ENVIRONMENT "PROXNAV_PROPERTY_RUNS=1000" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+endif()
+
 if(PROXNAV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
