@@ -1,0 +1,456 @@
+// Safety invariants over randomised approach, escort and follow missions under `proposed`
+// (issue 7): no collision, the robot's body never inside an intimate zone, every run ends with
+// success or a stated reason within its time bound, and the written outputs parse.
+//
+// PROXNAV_PROPERTY_RUNS (default 100) runs; run i has seed PROXNAV_PROPERTY_SEED (default 1000)
+// + i and its kind from the seed (safety_setup.hpp). PROXNAV_PROPERTY_ONLY_SEED=S runs that one
+// seed; PROXNAV_PROPERTY_JOBS (default 2) worker threads (results do not depend on it).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "proxnav/io/csv.hpp"
+#include "proxnav/io/mission_output.hpp"
+#include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/mission/mission_runner.hpp"
+#include "proxnav/proxemics/social_layer.hpp"
+#include "proxnav_test/helpers.hpp"
+#include "safety_setup.hpp"
+
+namespace pt = proxnav::testing;
+namespace sf = proxnav::testing::safety;
+namespace fs = std::filesystem;
+using namespace proxnav;
+
+namespace {
+
+/// Tolerance of the body-outside-the-intimate-disc check [m].
+constexpr double kIntimateTolerance_m = 0.001;
+/// A mission may run this long past limits.max_time_s while its actions are cancelled [s].
+constexpr double kCancelGrace_s = 1.0;
+/// Every n-th run writes its outputs (as `proxnav run` does) and parses them back.
+constexpr int kOutputStride = 10;
+
+std::uint64_t env_u64(const char* name, std::uint64_t fallback) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return fallback;
+  char* end = nullptr;
+  const unsigned long long x = std::strtoull(v, &end, 10);
+  return (end && *end == '\0') ? static_cast<std::uint64_t>(x) : fallback;
+}
+
+/// What one run showed; `violations` is empty when every invariant held.
+struct RunReport {
+  sf::Setup setup;
+  bool success = false;
+  std::string reason;
+  std::size_t ticks = 0;
+  std::size_t max_ticks = 0;
+  double sim_time_s = 0.0;
+  double overshoot_s = 0.0;  ///< simulated time past limits.max_time_s [s]
+  std::size_t samples = 0;
+  double min_clearance_m = std::numeric_limits<double>::infinity();  ///< d − r_robot − r_i
+  double min_clearance_time_s = 0.0;
+  double d_min_m = std::numeric_limits<double>::infinity();
+  int collisions = 0;
+  bool outputs_checked = false;
+  std::vector<std::string> violations;
+};
+
+/// The social layer's r_i (what the navigation keeps the body out of).
+double social_intimate_radius(const mission::MissionSpec& spec) {
+  for (const auto& layer : spec.costmap.layers) {
+    if (const auto* p = std::get_if<proxemics::SocialLayer::Params>(&layer.params)) {
+      return p->intimate_radius;
+    }
+  }
+  return spec.metrics.intimate_radius;
+}
+
+/// Every null in a metrics JSON must be an undefined distance (no person in that stretch);
+/// numbers are finite by construction of the JSON parser (it rejects NaN/inf literals).
+void check_metric_object(const nlohmann::json& m, const std::string& where,
+                         std::vector<std::string>& bad) {
+  static const char* kKeys[] = {"start_time_s", "end_time_s", "tau_s", "d_t_m", "d_min_m",
+                                "clearance_min_m", "closest_person_id", "d_min_time_s",
+                                "psi_personal_percent", "psi_intimate_percent",
+                                "psi_personal_geometric_percent",
+                                "psi_intimate_geometric_percent", "psi_samples", "collisions",
+                                "mean_speed_mps", "heading_change_rad", "stalled_s", "ticks"};
+  for (const char* k : kKeys) {
+    if (!m.contains(k)) {
+      bad.push_back(where + ": missing key " + k);
+      continue;
+    }
+    const auto& v = m[k];
+    const std::string key = k;
+    if (key == "closest_person_id") {
+      if (!v.is_string()) bad.push_back(where + "." + key + ": not a string");
+    } else if (key == "collisions") {
+      if (!v.is_object() || !v.contains("total") || !v["total"].is_number_integer())
+        bad.push_back(where + ".collisions: expected {walls, people, total}");
+    } else if (v.is_null()) {
+      const bool undefined_distance =
+          (key == "d_min_m" || key == "clearance_min_m" || key == "d_min_time_s") &&
+          m["closest_person_id"].is_string() && m["closest_person_id"].get<std::string>().empty();
+      if (!undefined_distance) bad.push_back(where + "." + key + ": null (non-finite value)");
+    } else if (!v.is_number()) {
+      bad.push_back(where + "." + key + ": not a number");
+    } else if (!std::isfinite(v.get<double>())) {
+      bad.push_back(where + "." + key + ": not finite");
+    }
+  }
+}
+
+/// Writes the run's outputs with the io functions of `proxnav run` and reads them back.
+void check_outputs(const mission::MissionResult& r, const mission::MissionRunner& runner,
+                   const fs::path& dir, std::uint64_t seed, std::vector<std::string>& bad) {
+  io::MissionOutputOptions opt;
+  opt.seed = seed;
+  const auto written = io::write_mission_outputs(r, runner, dir, opt);
+  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"}) {
+    if (!fs::exists(dir / f)) bad.push_back(std::string("outputs: ") + f + " not written");
+  }
+  if (!bad.empty()) return;
+
+  // metrics.json
+  try {
+    const auto j = nlohmann::json::parse(pt::read_text(dir / "metrics.json"));
+    for (const char* k : {"mission", "condition", "seed", "success", "cancelled", "reason",
+                          "sim_time_s", "ticks", "plans", "actions", "metrics"}) {
+      if (!j.contains(k)) bad.push_back(std::string("metrics.json: missing key ") + k);
+    }
+    if (bad.empty()) {
+      if (j["condition"] != "proposed") bad.push_back("metrics.json: condition is not proposed");
+      if (j["seed"].get<std::uint64_t>() != seed) bad.push_back("metrics.json: wrong seed");
+      if (j["success"].get<bool>() != r.success) bad.push_back("metrics.json: success differs");
+      if (j["ticks"].get<std::size_t>() != r.ticks) bad.push_back("metrics.json: ticks differ");
+      if (!j["sim_time_s"].is_number()) bad.push_back("metrics.json: sim_time_s not a number");
+      for (const auto& a : j["actions"]) {
+        for (const char* k : {"start_s", "end_s"})
+          if (!a[k].is_number()) bad.push_back(std::string("metrics.json: action ") + k + " not a number");
+        if (a["outcome"] == "running") bad.push_back("metrics.json: an action is still running");
+      }
+      const auto& m = j["metrics"];
+      check_metric_object(m, "metrics.json:metrics", bad);
+      if (m.contains("collisions") && m["collisions"]["total"] != 0)
+        bad.push_back("metrics.json: collisions.total != 0");
+      if (m.contains("psi_intimate_geometric_percent") &&
+          m["psi_intimate_geometric_percent"] != 0.0)
+        bad.push_back("metrics.json: psi_intimate_geometric_percent != 0");
+      if (!m.contains("segments") || !m["segments"].is_array()) {
+        bad.push_back("metrics.json: metrics.segments missing");
+      } else {
+        for (const auto& s : m["segments"]) check_metric_object(s, "metrics.json:segment", bad);
+      }
+    }
+  } catch (const std::exception& e) {
+    bad.push_back(std::string("metrics.json does not parse: ") + e.what());
+  }
+
+  // events.jsonl: one object per line with the documented keys.
+  try {
+    std::istringstream in(pt::read_text(dir / "events.jsonl"));
+    std::string line, last_kind;
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+      const auto e = nlohmann::json::parse(line);
+      for (const char* k : {"time_s", "source", "kind", "action", "progress", "text"})
+        if (!e.contains(k)) bad.push_back(std::string("events.jsonl: missing key ") + k);
+      if (!e["time_s"].is_number() || !e["progress"].is_number())
+        bad.push_back("events.jsonl: time_s/progress not a number: " + line);
+      if (e["source"] == "mission") last_kind = e["kind"].get<std::string>();
+      ++n;
+    }
+    if (n != r.events.size()) bad.push_back("events.jsonl: line count differs from the events");
+    if (last_kind != "mission_succeeded" && last_kind != "mission_failed")
+      bad.push_back("events.jsonl: last mission event is '" + last_kind + "'");
+  } catch (const std::exception& e) {
+    bad.push_back(std::string("events.jsonl does not parse: ") + e.what());
+  }
+
+  // trajectory.csv: one row per sample, every number finite.
+  try {
+    const auto doc = io::read_csv(dir / "trajectory.csv");
+    if (doc.size() != r.samples.size()) bad.push_back("trajectory.csv: row count differs");
+    const std::vector<std::string> numeric{"time_s", "robot_x_m", "robot_y_m", "robot_yaw_rad",
+                                           "robot_v_mps", "robot_w_radps", "robot_radius_m",
+                                           "ruler_cost", "master_cost", "nearest_distance_m",
+                                           "p1.x_m", "p1.y_m", "p1.yaw_rad"};
+    for (const auto& c : numeric) (void)doc.column(c);  // LoadError when missing
+    for (std::size_t i = 0; i < doc.size(); ++i) {
+      for (const auto& c : numeric) {
+        if (!std::isfinite(doc.number(i, c))) {
+          bad.push_back("trajectory.csv: row " + std::to_string(i) + " " + c + " not finite");
+          break;
+        }
+      }
+      (void)doc.boolean(i, "collision");
+    }
+  } catch (const std::exception& e) {
+    bad.push_back(std::string("trajectory.csv does not parse: ") + e.what());
+  }
+
+  const std::string png = pt::read_text(dir / "mission.png");
+  if (png.size() < 8 || png.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0)
+    bad.push_back("mission.png: not a PNG");
+  if (pt::read_text(dir / "plan.txt").empty()) bad.push_back("plan.txt: empty");
+}
+
+/// Runs one set-up and checks every invariant on it.
+RunReport run_one(const mission::MissionSpec& base, const sf::Setup& setup, bool write_outputs,
+                  const fs::path& out_root) {
+  RunReport rep;
+  rep.setup = setup;
+  mission::MissionSpec spec = sf::build_spec(base, setup);
+  const double ri = social_intimate_radius(spec);
+  auto& bad = rep.violations;
+  if (std::abs(ri - spec.metrics.intimate_radius) > 1e-12)
+    bad.push_back("metrics r_i differs from the social layer's r_i");
+  const double sim_hz = spec.world.rates.sim_hz;
+  // The runner cancels at the first tick after max_time_s and the mission ends once every
+  // running action has ended: bound = max_time·rate + kCancelGrace_s·rate ticks.
+  rep.max_ticks = static_cast<std::size_t>(std::ceil((spec.limits.max_time_s + kCancelGrace_s) * sim_hz));
+
+  mission::MissionRunner runner(spec, setup.seed);
+  // Drive the runner with a hard tick cap, so a hang is reported instead of blocking the test.
+  runner.start();
+  std::size_t guard = 0;
+  while (runner.step()) {
+    if (++guard > rep.max_ticks + 100) {
+      bad.push_back("hang: still running after " + std::to_string(guard) + " ticks");
+      runner.cancel("property test tick cap");
+      while (runner.step()) {}
+      break;
+    }
+  }
+  const mission::MissionResult r = runner.result();
+  rep.success = r.success;
+  rep.reason = r.reason;
+  rep.ticks = r.ticks;
+  rep.sim_time_s = r.sim_time_s;
+  rep.samples = r.samples.size();
+
+  // 1. Collisions.
+  rep.collisions = static_cast<int>(r.collisions.size());
+  if (!r.collisions.empty()) {
+    const auto& c = r.collisions.front();
+    bad.push_back("collision with " + c.what + " at t=" + std::to_string(c.time_s) + " s (" +
+                  std::to_string(r.collisions.size()) + " in all)");
+  }
+  if (r.metrics.collisions() != 0)
+    bad.push_back("metrics count " + std::to_string(r.metrics.collisions()) + " collisions");
+  for (const auto& s : r.samples) {
+    if (s.collision) {
+      bad.push_back("sample in contact at t=" + std::to_string(s.time_s) + " s");
+      break;
+    }
+  }
+
+  // 2. Intimate zone: centre distance − robot radius >= r_i − tolerance at every sample, for
+  // every person; and both Ψ intimate definitions 0.
+  for (const auto& s : r.samples) {
+    for (const auto& p : s.people) {
+      const double d = std::hypot(s.robot.x - p.pose.x, s.robot.y - p.pose.y);
+      const double clearance = d - s.robot_radius - ri;
+      rep.d_min_m = std::min(rep.d_min_m, d);
+      if (clearance < rep.min_clearance_m) {
+        rep.min_clearance_m = clearance;
+        rep.min_clearance_time_s = s.time_s;
+      }
+    }
+  }
+  if (rep.min_clearance_m < -kIntimateTolerance_m) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "body inside the intimate zone by %.4f m at t=%.2f s (d=%.4f m)",
+                  -rep.min_clearance_m, rep.min_clearance_time_s, rep.d_min_m);
+    bad.push_back(buf);
+  }
+  if (r.metrics.psi_intimate_geometric_percent != 0.0)
+    bad.push_back("psi_intimate_geometric " + std::to_string(r.metrics.psi_intimate_geometric_percent) + " %");
+  if (r.metrics.psi_intimate_percent != 0.0)
+    bad.push_back("psi_intimate (ruler) " + std::to_string(r.metrics.psi_intimate_percent) + " %");
+
+  // 3. Ends with success or a stated reason, within the time bound.
+  if (r.cancelled) bad.push_back("cancelled: " + r.reason);
+  if (r.success && !r.reason.empty()) bad.push_back("success with a reason: " + r.reason);
+  if (!r.success && (r.reason.empty() || r.reason == "running"))
+    bad.push_back("failed without a stated reason ('" + r.reason + "')");
+  if (r.metrics.success != r.success) bad.push_back("metrics.success differs from the result");
+  for (const auto& a : r.actions) {
+    if (a.outcome != "succeeded" && a.outcome != "failed" && a.outcome != "cancelled")
+      bad.push_back("action " + a.label + " ended '" + a.outcome + "'");
+  }
+  if (r.ticks > rep.max_ticks)
+    bad.push_back("ran " + std::to_string(r.ticks) + " ticks > bound " + std::to_string(rep.max_ticks));
+  if (r.sim_time_s > spec.limits.max_time_s + kCancelGrace_s + 1e-9)
+    bad.push_back("simulated " + std::to_string(r.sim_time_s) + " s > limit + grace");
+  rep.overshoot_s = std::max(0.0, r.sim_time_s - spec.limits.max_time_s);
+
+  // 4. Outputs parse (a sample of runs).
+  if (write_outputs) {
+    rep.outputs_checked = true;
+    const fs::path dir = out_root / ("run_" + std::to_string(setup.seed));
+    try {
+      check_outputs(r, runner, dir, setup.seed, bad);
+    } catch (const std::exception& e) {
+      bad.push_back(std::string("writing outputs threw: ") + e.what());
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  return rep;
+}
+
+/// Shortens a failure reason to its kind (numbers stripped) for the counts.
+std::string reason_class(const std::string& reason) {
+  std::string out;
+  for (char c : reason) {
+    if ((c >= '0' && c <= '9') || c == '.') {
+      if (out.empty() || out.back() != '#') out += '#';
+    } else {
+      out += c;
+    }
+  }
+  return out.size() > 140 ? out.substr(0, 140) + "..." : out;
+}
+
+}  // namespace
+
+TEST(SafetyProperty, RandomisedMissionsKeepEveryInvariant) {
+  const int runs = static_cast<int>(env_u64("PROXNAV_PROPERTY_RUNS", 100));
+  const std::uint64_t base_seed = env_u64("PROXNAV_PROPERTY_SEED", 1000);
+  const std::uint64_t only = env_u64("PROXNAV_PROPERTY_ONLY_SEED", 0);
+  const int jobs = std::max(1, static_cast<int>(env_u64("PROXNAV_PROPERTY_JOBS", 2)));
+
+  const fs::path exp = pt::source_dir() / "scenarios/experiments";
+  std::map<sf::Kind, mission::MissionSpec> bases;
+  bases[sf::Kind::kApproach] = io::load_mission(exp / "approach_restore.yaml");
+  bases[sf::Kind::kEscort] = io::load_mission(exp / "escort.yaml");
+  bases[sf::Kind::kFollow] = io::load_mission(exp / "follow.yaml");
+  const sf::SetupGenerator gen(bases[sf::Kind::kApproach].static_map);
+
+  std::vector<std::uint64_t> seeds;
+  if (only != 0) {
+    seeds.push_back(only);
+  } else {
+    for (int i = 0; i < runs; ++i) seeds.push_back(base_seed + static_cast<std::uint64_t>(i));
+  }
+  std::vector<sf::Setup> setups;
+  for (auto s : seeds) setups.push_back(gen.draw(s));
+
+  pt::TempDir tmp;
+  std::vector<RunReport> reports(setups.size());
+  std::atomic<std::size_t> next{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    for (std::size_t k = next.fetch_add(1); k < setups.size(); k = next.fetch_add(1)) {
+      const auto& s = setups[k];
+      const bool outputs = only != 0 || (s.seed - base_seed) % kOutputStride == 0;
+      reports[k] = run_one(bases.at(s.kind), s, outputs, tmp.path());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Counts.
+  std::map<std::string, int> per_kind, ok_kind;
+  std::map<std::string, int> failures;
+  std::size_t samples = 0, outputs = 0, violating = 0;
+  int collisions = 0;
+  double min_clear = std::numeric_limits<double>::infinity();
+  const RunReport* min_run = nullptr;
+  double sim_s = 0.0, overshoot = 0.0;
+  std::size_t max_ticks_seen = 0;
+  std::vector<std::string> offending;
+  for (const auto& r : reports) {
+    const std::string k = sf::to_string(r.setup.kind);
+    ++per_kind[k];
+    if (r.success) ++ok_kind[k];
+    else ++failures[k + ": " + reason_class(r.reason)];
+    samples += r.samples;
+    collisions += r.collisions;
+    sim_s += r.sim_time_s;
+    overshoot = std::max(overshoot, r.overshoot_s);
+    max_ticks_seen = std::max(max_ticks_seen, r.ticks);
+    if (r.outputs_checked) ++outputs;
+    if (r.min_clearance_m < min_clear) {
+      min_clear = r.min_clearance_m;
+      min_run = &r;
+    }
+    if (!r.violations.empty()) {
+      ++violating;
+      std::string line = r.setup.describe() + "\n    outcome: " +
+                         (r.success ? std::string("success") : "failed: " + r.reason);
+      for (const auto& v : r.violations) line += "\n    violation: " + v;
+      offending.push_back(line);
+    }
+  }
+  int successes = 0;
+  for (const auto& [k, n] : ok_kind) successes += n;
+
+  std::printf("safety property: %zu runs (%d jobs), %.1f s wall, %.0f simulated s\n",
+              reports.size(), jobs, wall_s, sim_s);
+  for (const auto& [k, n] : per_kind)
+    std::printf("  %-8s %4d runs, %4d succeeded (%.1f %%)\n", k.c_str(), n, ok_kind[k],
+                100.0 * ok_kind[k] / n);
+  std::printf("  success %d / %zu (%.1f %%)\n", successes, reports.size(),
+              reports.empty() ? 0.0 : 100.0 * successes / static_cast<double>(reports.size()));
+  for (const auto& [why, n] : failures) std::printf("  failed %3d x  %s\n", n, why.c_str());
+  std::printf("  collisions %d, samples %zu, min clearance to the intimate boundary %.4f m%s%s\n",
+              collisions, samples, min_clear, min_run ? " in " : "",
+              min_run ? (std::string(sf::to_string(min_run->setup.kind)) + " seed " +
+                         std::to_string(min_run->setup.seed))
+                            .c_str()
+                      : "");
+  std::printf("  longest run %zu ticks; most simulated time past the limit %.2f s (grace %.1f s)\n",
+              max_ticks_seen, overshoot, kCancelGrace_s);
+  std::printf("  outputs written and parsed for %zu runs; runs violating an invariant: %zu\n",
+              outputs, violating);
+  for (const auto& o : offending) std::printf("  OFFENDING %s\n", o.c_str());
+  std::fflush(stdout);
+
+  RecordProperty("runs", static_cast<int>(reports.size()));
+  for (const auto& [k, n] : per_kind) {
+    RecordProperty("runs_" + k, n);
+    RecordProperty("successes_" + k, ok_kind[k]);
+  }
+  RecordProperty("successes", successes);
+  RecordProperty("collisions", collisions);
+  RecordProperty("samples", static_cast<int>(samples));
+  RecordProperty("max_ticks", static_cast<int>(max_ticks_seen));
+  RecordProperty("outputs_checked", static_cast<int>(outputs));
+  RecordProperty("violating_runs", static_cast<int>(violating));
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4f", min_clear);
+  RecordProperty("min_intimate_clearance_m", buf);
+  int fi = 0;
+  for (const auto& [why, n] : failures)
+    RecordProperty("failure_" + std::to_string(fi++), std::to_string(n) + " x " + why);
+
+  std::string listing;
+  for (const auto& o : offending) listing += "\n  " + o;
+  EXPECT_EQ(violating, 0u) << "runs violating a safety invariant:" << listing;
+  EXPECT_EQ(collisions, 0);
+  EXPECT_GE(min_clear, -kIntimateTolerance_m);
+}
