@@ -4,7 +4,8 @@
 //
 // PROXNAV_PROPERTY_RUNS (default 100) runs; run i has seed PROXNAV_PROPERTY_SEED (default 1000)
 // + i and its kind from the seed (safety_setup.hpp). PROXNAV_PROPERTY_ONLY_SEED=S runs that one
-// seed; PROXNAV_PROPERTY_JOBS (default 2) worker threads (results do not depend on it).
+// seed; PROXNAV_PROPERTY_JOBS (default 2) worker threads (results do not depend on it);
+// PROXNAV_PROPERTY_OUT=DIR keeps the written outputs in DIR/run_<seed>/.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,7 +56,10 @@ std::uint64_t env_u64(const char* name, std::uint64_t fallback) {
   return (end && *end == '\0') ? static_cast<std::uint64_t>(x) : fallback;
 }
 
-/// What one run showed; `violations` is empty when every invariant held.
+/// The invariants, one test each.
+enum Invariant { kCollision, kIntimate, kRobotIntoIntimate, kOutcome, kOutputs, kInvariants };
+
+/// What one run showed; `violations[i]` lists what broke invariant i (empty: it held).
 struct RunReport {
   sf::Setup setup;
   bool success = false;
@@ -68,9 +72,17 @@ struct RunReport {
   double min_clearance_m = std::numeric_limits<double>::infinity();  ///< d − r_robot − r_i
   double min_clearance_time_s = 0.0;
   double d_min_m = std::numeric_limits<double>::infinity();
+  std::size_t intimate_samples = 0;       ///< samples with clearance < −tolerance
+  double robot_closing_inside_m = 0.0;    ///< robot's own approach while its body was inside
+  bool entered_by_robot = false;          ///< the deepest intrusion: the robot closed more of it
   int collisions = 0;
   bool outputs_checked = false;
-  std::vector<std::string> violations;
+  std::vector<std::string> violations[kInvariants];
+  bool any_violation() const {
+    for (const auto& v : violations)
+      if (!v.empty()) return true;
+    return false;
+  }
 };
 
 /// The social layer's r_i (what the navigation keeps the body out of).
@@ -213,19 +225,63 @@ void check_outputs(const mission::MissionResult& r, const mission::MissionRunner
   if (pt::read_text(dir / "plan.txt").empty()) bad.push_back("plan.txt: empty");
 }
 
+/// Who closed the robot–person distance while the robot's body went into an intimate zone: from
+/// the last sample with clearance >= 0 before `deepest_s` to `deepest_s`, the distance change
+/// split into the robot's displacement and the person's, each projected on the line between them.
+struct GapShare {
+  double entry_time_s = 0.0;
+  double by_robot_m = 0.0;   ///< > 0: the robot moved towards the person
+  double by_person_m = 0.0;  ///< > 0: the person moved towards the robot
+  double robot_speed_mps = 0.0;
+};
+GapShare who_closed_the_gap(const std::vector<metrics::Sample>& samples, double ri, double deepest_s) {
+  GapShare g;
+  std::size_t k = 0;
+  while (k < samples.size() && samples[k].time_s < deepest_s - 1e-9) ++k;
+  if (k >= samples.size() || samples[k].people.empty()) return g;
+  const std::string id = samples[k].people.front().id;
+  const auto person_of = [&](const metrics::Sample& s) -> const metrics::PersonSample* {
+    for (const auto& p : s.people)
+      if (p.id == id) return &p;
+    return nullptr;
+  };
+  g.robot_speed_mps = std::abs(samples[k].velocity.v);
+  std::size_t j = k;
+  while (j > 0) {
+    const auto* p = person_of(samples[j - 1]);
+    if (!p) break;
+    const auto& s = samples[j - 1];
+    const double d = std::hypot(s.robot.x - p->pose.x, s.robot.y - p->pose.y);
+    --j;
+    if (d - s.robot_radius - ri >= 0) break;
+  }
+  g.entry_time_s = samples[j].time_s;
+  for (std::size_t i = j + 1; i <= k; ++i) {
+    const auto* p0 = person_of(samples[i - 1]);
+    const auto* p1 = person_of(samples[i]);
+    if (!p0 || !p1) continue;
+    const geometry::Vec2 r0 = samples[i - 1].robot.position(), r1 = samples[i].robot.position();
+    const geometry::Vec2 q0 = p0->pose.position(), q1 = p1->pose.position();
+    const geometry::Vec2 u = (r0 - q0).normalized();  // from the person to the robot
+    g.by_robot_m += -(r1 - r0).dot(u);
+    g.by_person_m += (q1 - q0).dot(u);
+  }
+  return g;
+}
+
 /// Runs one set-up and checks every invariant on it.
 RunReport run_one(const mission::MissionSpec& base, const sf::Setup& setup, bool write_outputs,
-                  const fs::path& out_root) {
+                  const fs::path& out_root, bool keep_outputs) {
   RunReport rep;
   rep.setup = setup;
   mission::MissionSpec spec = sf::build_spec(base, setup);
   const double ri = social_intimate_radius(spec);
   auto& bad = rep.violations;
   if (std::abs(ri - spec.metrics.intimate_radius) > 1e-12)
-    bad.push_back("metrics r_i differs from the social layer's r_i");
+    bad[kIntimate].push_back("metrics r_i differs from the social layer's r_i");
   const double sim_hz = spec.world.rates.sim_hz;
   // The runner cancels at the first tick after max_time_s and the mission ends once every
-  // running action has ended: bound = max_time·rate + kCancelGrace_s·rate ticks.
+  // running action has ended: bound = (max_time + kCancelGrace_s)·rate ticks.
   rep.max_ticks = static_cast<std::size_t>(std::ceil((spec.limits.max_time_s + kCancelGrace_s) * sim_hz));
 
   mission::MissionRunner runner(spec, setup.seed);
@@ -234,7 +290,7 @@ RunReport run_one(const mission::MissionSpec& base, const sf::Setup& setup, bool
   std::size_t guard = 0;
   while (runner.step()) {
     if (++guard > rep.max_ticks + 100) {
-      bad.push_back("hang: still running after " + std::to_string(guard) + " ticks");
+      bad[kOutcome].push_back("hang: still running after " + std::to_string(guard) + " ticks");
       runner.cancel("property test tick cap");
       while (runner.step()) {}
       break;
@@ -247,78 +303,105 @@ RunReport run_one(const mission::MissionSpec& base, const sf::Setup& setup, bool
   rep.sim_time_s = r.sim_time_s;
   rep.samples = r.samples.size();
 
-  // 1. Collisions.
+  // 1. Collisions: none recorded by the world, none counted by the metrics, no sample in contact.
   rep.collisions = static_cast<int>(r.collisions.size());
   if (!r.collisions.empty()) {
     const auto& c = r.collisions.front();
-    bad.push_back("collision with " + c.what + " at t=" + std::to_string(c.time_s) + " s (" +
-                  std::to_string(r.collisions.size()) + " in all)");
+    bad[kCollision].push_back("collision with " + c.what + " at t=" + std::to_string(c.time_s) +
+                              " s (" + std::to_string(r.collisions.size()) + " in all)");
   }
   if (r.metrics.collisions() != 0)
-    bad.push_back("metrics count " + std::to_string(r.metrics.collisions()) + " collisions");
+    bad[kCollision].push_back("metrics count " + std::to_string(r.metrics.collisions()) + " collisions");
   for (const auto& s : r.samples) {
     if (s.collision) {
-      bad.push_back("sample in contact at t=" + std::to_string(s.time_s) + " s");
+      bad[kCollision].push_back("sample in contact at t=" + std::to_string(s.time_s) + " s");
       break;
     }
   }
 
   // 2. Intimate zone: centre distance − robot radius >= r_i − tolerance at every sample, for
-  // every person; and both Ψ intimate definitions 0.
-  for (const auto& s : r.samples) {
+  // every person; and both Ψ intimate definitions 0. 3. While the body is inside (clearance < 0
+  // after a tick), the robot's own displacement never brings it closer (summed, <= tolerance).
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const auto& s = r.samples[k];
     for (const auto& p : s.people) {
       const double d = std::hypot(s.robot.x - p.pose.x, s.robot.y - p.pose.y);
       const double clearance = d - s.robot_radius - ri;
       rep.d_min_m = std::min(rep.d_min_m, d);
+      if (clearance < -kIntimateTolerance_m) ++rep.intimate_samples;
       if (clearance < rep.min_clearance_m) {
         rep.min_clearance_m = clearance;
         rep.min_clearance_time_s = s.time_s;
       }
+      if (clearance < 0 && k > 0) {
+        const geometry::Vec2 u = (s.robot.position() - p.pose.position()).normalized();
+        const double closing = -(s.robot.position() - r.samples[k - 1].robot.position()).dot(u);
+        rep.robot_closing_inside_m += std::max(0.0, closing);
+      }
     }
   }
   if (rep.min_clearance_m < -kIntimateTolerance_m) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "body inside the intimate zone by %.4f m at t=%.2f s (d=%.4f m)",
-                  -rep.min_clearance_m, rep.min_clearance_time_s, rep.d_min_m);
-    bad.push_back(buf);
+    const GapShare share = who_closed_the_gap(r.samples, ri, rep.min_clearance_time_s);
+    rep.entered_by_robot = share.by_robot_m > share.by_person_m;
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "body inside the intimate zone by %.4f m at t=%.2f s (d=%.4f m, %zu samples; "
+                  "entered at t=%.2f s; from there to the deepest point the robot's motion closed "
+                  "%.3f m, the person's %.3f m; robot speed there %.3f m/s)",
+                  -rep.min_clearance_m, rep.min_clearance_time_s, rep.d_min_m,
+                  rep.intimate_samples, share.entry_time_s, share.by_robot_m, share.by_person_m,
+                  share.robot_speed_mps);
+    bad[kIntimate].push_back(buf);
   }
   if (r.metrics.psi_intimate_geometric_percent != 0.0)
-    bad.push_back("psi_intimate_geometric " + std::to_string(r.metrics.psi_intimate_geometric_percent) + " %");
+    bad[kIntimate].push_back("psi_intimate_geometric " +
+                             std::to_string(r.metrics.psi_intimate_geometric_percent) + " %");
   if (r.metrics.psi_intimate_percent != 0.0)
-    bad.push_back("psi_intimate (ruler) " + std::to_string(r.metrics.psi_intimate_percent) + " %");
+    bad[kIntimate].push_back("psi_intimate (ruler) " + std::to_string(r.metrics.psi_intimate_percent) + " %");
+  if (rep.robot_closing_inside_m > kIntimateTolerance_m) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "the robot's own motion took it %.4f m closer while its body was inside an "
+                  "intimate zone (deepest %.4f m at t=%.2f s)",
+                  rep.robot_closing_inside_m, -rep.min_clearance_m, rep.min_clearance_time_s);
+    bad[kRobotIntoIntimate].push_back(buf);
+  }
 
-  // 3. Ends with success or a stated reason, within the time bound.
-  if (r.cancelled) bad.push_back("cancelled: " + r.reason);
-  if (r.success && !r.reason.empty()) bad.push_back("success with a reason: " + r.reason);
+  // 4. Ends with success or a stated reason, within the time bound.
+  auto& out = bad[kOutcome];
+  if (r.cancelled) out.push_back("cancelled: " + r.reason);
+  if (r.success && !r.reason.empty()) out.push_back("success with a reason: " + r.reason);
   if (!r.success && (r.reason.empty() || r.reason == "running"))
-    bad.push_back("failed without a stated reason ('" + r.reason + "')");
-  if (r.metrics.success != r.success) bad.push_back("metrics.success differs from the result");
+    out.push_back("failed without a stated reason ('" + r.reason + "')");
+  if (r.metrics.success != r.success) out.push_back("metrics.success differs from the result");
   for (const auto& a : r.actions) {
     if (a.outcome != "succeeded" && a.outcome != "failed" && a.outcome != "cancelled")
-      bad.push_back("action " + a.label + " ended '" + a.outcome + "'");
+      out.push_back("action " + a.label + " ended '" + a.outcome + "'");
   }
   if (r.ticks > rep.max_ticks)
-    bad.push_back("ran " + std::to_string(r.ticks) + " ticks > bound " + std::to_string(rep.max_ticks));
+    out.push_back("ran " + std::to_string(r.ticks) + " ticks > bound " + std::to_string(rep.max_ticks));
   if (r.sim_time_s > spec.limits.max_time_s + kCancelGrace_s + 1e-9)
-    bad.push_back("simulated " + std::to_string(r.sim_time_s) + " s > limit + grace");
+    out.push_back("simulated " + std::to_string(r.sim_time_s) + " s > limit + grace");
   rep.overshoot_s = std::max(0.0, r.sim_time_s - spec.limits.max_time_s);
 
-  // 4. Outputs parse (a sample of runs).
+  // 5. Outputs parse (a sample of runs).
   if (write_outputs) {
     rep.outputs_checked = true;
     const fs::path dir = out_root / ("run_" + std::to_string(setup.seed));
     try {
-      check_outputs(r, runner, dir, setup.seed, bad);
+      check_outputs(r, runner, dir, setup.seed, bad[kOutputs]);
     } catch (const std::exception& e) {
-      bad.push_back(std::string("writing outputs threw: ") + e.what());
+      bad[kOutputs].push_back(std::string("writing outputs threw: ") + e.what());
     }
-    std::error_code ec;
-    fs::remove_all(dir, ec);
+    if (!keep_outputs) {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
   }
   return rep;
 }
 
-/// Shortens a failure reason to its kind (numbers stripped) for the counts.
+/// Shortens a failure reason to its kind (numbers replaced by #) for the counts.
 std::string reason_class(const std::string& reason) {
   std::string out;
   for (char c : reason) {
@@ -331,106 +414,135 @@ std::string reason_class(const std::string& reason) {
   return out.size() > 140 ? out.substr(0, 140) + "..." : out;
 }
 
+/// Every run of this process, run once (by the first test that asks).
+struct Campaign {
+  std::vector<RunReport> reports;
+  int jobs = 1;
+  double wall_s = 0.0;
+};
+
+const Campaign& campaign() {
+  static const Campaign c = [] {
+    Campaign out;
+    const int runs = static_cast<int>(env_u64("PROXNAV_PROPERTY_RUNS", 100));
+    const std::uint64_t base_seed = env_u64("PROXNAV_PROPERTY_SEED", 1000);
+    const std::uint64_t only = env_u64("PROXNAV_PROPERTY_ONLY_SEED", 0);
+    out.jobs = std::max(1, static_cast<int>(env_u64("PROXNAV_PROPERTY_JOBS", 2)));
+
+    const fs::path exp = pt::source_dir() / "scenarios/experiments";
+    std::map<sf::Kind, mission::MissionSpec> bases;
+    bases[sf::Kind::kApproach] = io::load_mission(exp / "approach_restore.yaml");
+    bases[sf::Kind::kEscort] = io::load_mission(exp / "escort.yaml");
+    bases[sf::Kind::kFollow] = io::load_mission(exp / "follow.yaml");
+    const sf::SetupGenerator gen(bases[sf::Kind::kApproach].static_map);
+
+    std::vector<sf::Setup> setups;
+    if (only != 0) {
+      setups.push_back(gen.draw(only));
+    } else {
+      for (int i = 0; i < runs; ++i) setups.push_back(gen.draw(base_seed + static_cast<std::uint64_t>(i)));
+    }
+
+    pt::TempDir tmp;
+    const char* keep = std::getenv("PROXNAV_PROPERTY_OUT");  // keep the outputs there (debugging)
+    const bool keep_outputs = keep && *keep;
+    const fs::path out_root = keep_outputs ? fs::path(keep) : tmp.path();
+    out.reports.resize(setups.size());
+    std::atomic<std::size_t> next{0};
+    const auto t0 = std::chrono::steady_clock::now();
+    auto worker = [&] {
+      for (std::size_t k = next.fetch_add(1); k < setups.size(); k = next.fetch_add(1)) {
+        const auto& s = setups[k];
+        const bool outputs = only != 0 || (s.seed - base_seed) % kOutputStride == 0;
+        out.reports[k] = run_one(bases.at(s.kind), s, outputs, out_root, keep_outputs);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 1; j < out.jobs; ++j) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }();
+  return c;
+}
+
+/// The reproducers of the runs that broke invariant `inv`, one block per run.
+std::string offending(Invariant inv, std::size_t* count) {
+  std::string listing;
+  *count = 0;
+  for (const auto& r : campaign().reports) {
+    if (r.violations[inv].empty()) continue;
+    ++*count;
+    listing += "\n  " + r.setup.describe() + "\n    outcome: " +
+               (r.success ? std::string("success") : "failed: " + r.reason);
+    for (const auto& v : r.violations[inv]) listing += "\n    violation: " + v;
+  }
+  return listing;
+}
+
 }  // namespace
 
-TEST(SafetyProperty, RandomisedMissionsKeepEveryInvariant) {
-  const int runs = static_cast<int>(env_u64("PROXNAV_PROPERTY_RUNS", 100));
-  const std::uint64_t base_seed = env_u64("PROXNAV_PROPERTY_SEED", 1000);
-  const std::uint64_t only = env_u64("PROXNAV_PROPERTY_ONLY_SEED", 0);
-  const int jobs = std::max(1, static_cast<int>(env_u64("PROXNAV_PROPERTY_JOBS", 2)));
-
-  const fs::path exp = pt::source_dir() / "scenarios/experiments";
-  std::map<sf::Kind, mission::MissionSpec> bases;
-  bases[sf::Kind::kApproach] = io::load_mission(exp / "approach_restore.yaml");
-  bases[sf::Kind::kEscort] = io::load_mission(exp / "escort.yaml");
-  bases[sf::Kind::kFollow] = io::load_mission(exp / "follow.yaml");
-  const sf::SetupGenerator gen(bases[sf::Kind::kApproach].static_map);
-
-  std::vector<std::uint64_t> seeds;
-  if (only != 0) {
-    seeds.push_back(only);
-  } else {
-    for (int i = 0; i < runs; ++i) seeds.push_back(base_seed + static_cast<std::uint64_t>(i));
-  }
-  std::vector<sf::Setup> setups;
-  for (auto s : seeds) setups.push_back(gen.draw(s));
-
-  pt::TempDir tmp;
-  std::vector<RunReport> reports(setups.size());
-  std::atomic<std::size_t> next{0};
-  const auto t0 = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (std::size_t k = next.fetch_add(1); k < setups.size(); k = next.fetch_add(1)) {
-      const auto& s = setups[k];
-      const bool outputs = only != 0 || (s.seed - base_seed) % kOutputStride == 0;
-      reports[k] = run_one(bases.at(s.kind), s, outputs, tmp.path());
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  // Counts.
-  std::map<std::string, int> per_kind, ok_kind;
-  std::map<std::string, int> failures;
-  std::size_t samples = 0, outputs = 0, violating = 0;
+// Counts (printed and recorded as test properties): runs per kind, successes, failures by
+// reason, samples, collisions, intimate samples, the smallest clearance to the intimate boundary.
+TEST(SafetyProperty, Summary) {
+  const Campaign& c = campaign();
+  std::map<std::string, int> per_kind, ok_kind, failures;
+  std::size_t samples = 0, outputs = 0, violating = 0, intimate_samples = 0, intimate_runs = 0,
+              robot_into_runs = 0, max_ticks_seen = 0, robot_entries = 0;
   int collisions = 0;
-  double min_clear = std::numeric_limits<double>::infinity();
+  double min_clear = std::numeric_limits<double>::infinity(), sim_s = 0.0, overshoot = 0.0;
   const RunReport* min_run = nullptr;
-  double sim_s = 0.0, overshoot = 0.0;
-  std::size_t max_ticks_seen = 0;
-  std::vector<std::string> offending;
-  for (const auto& r : reports) {
+  for (const auto& r : c.reports) {
     const std::string k = sf::to_string(r.setup.kind);
     ++per_kind[k];
     if (r.success) ++ok_kind[k];
     else ++failures[k + ": " + reason_class(r.reason)];
     samples += r.samples;
+    intimate_samples += r.intimate_samples;
+    if (!r.violations[kIntimate].empty()) ++intimate_runs;
+    if (!r.violations[kIntimate].empty() && r.entered_by_robot) ++robot_entries;
+    if (!r.violations[kRobotIntoIntimate].empty()) ++robot_into_runs;
     collisions += r.collisions;
     sim_s += r.sim_time_s;
     overshoot = std::max(overshoot, r.overshoot_s);
     max_ticks_seen = std::max(max_ticks_seen, r.ticks);
     if (r.outputs_checked) ++outputs;
+    if (r.any_violation()) ++violating;
     if (r.min_clearance_m < min_clear) {
       min_clear = r.min_clearance_m;
       min_run = &r;
     }
-    if (!r.violations.empty()) {
-      ++violating;
-      std::string line = r.setup.describe() + "\n    outcome: " +
-                         (r.success ? std::string("success") : "failed: " + r.reason);
-      for (const auto& v : r.violations) line += "\n    violation: " + v;
-      offending.push_back(line);
-    }
   }
   int successes = 0;
   for (const auto& [k, n] : ok_kind) successes += n;
+  const double n_runs = static_cast<double>(c.reports.size());
 
-  std::printf("safety property: %zu runs (%d jobs), %.1f s wall, %.0f simulated s\n",
-              reports.size(), jobs, wall_s, sim_s);
+  std::printf("safety property: %zu runs under proposed (%d jobs), %.1f s wall, %.0f simulated s\n",
+              c.reports.size(), c.jobs, c.wall_s, sim_s);
   for (const auto& [k, n] : per_kind)
     std::printf("  %-8s %4d runs, %4d succeeded (%.1f %%)\n", k.c_str(), n, ok_kind[k],
                 100.0 * ok_kind[k] / n);
-  std::printf("  success %d / %zu (%.1f %%)\n", successes, reports.size(),
-              reports.empty() ? 0.0 : 100.0 * successes / static_cast<double>(reports.size()));
+  std::printf("  success %d / %zu (%.1f %%)\n", successes, c.reports.size(),
+              n_runs > 0 ? 100.0 * successes / n_runs : 0.0);
   for (const auto& [why, n] : failures) std::printf("  failed %3d x  %s\n", n, why.c_str());
-  std::printf("  collisions %d, samples %zu, min clearance to the intimate boundary %.4f m%s%s\n",
-              collisions, samples, min_clear, min_run ? " in " : "",
-              min_run ? (std::string(sf::to_string(min_run->setup.kind)) + " seed " +
-                         std::to_string(min_run->setup.seed))
-                            .c_str()
+  std::printf("  collisions %d; samples %zu, %zu with the body inside an intimate zone (> %.0f mm) "
+              "in %zu runs, the robot's own motion deeper in %zu runs\n",
+              collisions, samples, intimate_samples, kIntimateTolerance_m * 1000, intimate_runs,
+              robot_into_runs);
+  std::printf("  deepest intrusion closed mostly by the robot's motion in %zu of those runs, by "
+              "the person's in %zu\n", robot_entries, intimate_runs - robot_entries);
+  std::printf("  min clearance to the intimate boundary (d - r_robot - r_i) %.4f m%s\n", min_clear,
+              min_run ? (" (" + std::string(sf::to_string(min_run->setup.kind)) + " seed " +
+                         std::to_string(min_run->setup.seed) + ")").c_str()
                       : "");
   std::printf("  longest run %zu ticks; most simulated time past the limit %.2f s (grace %.1f s)\n",
               max_ticks_seen, overshoot, kCancelGrace_s);
-  std::printf("  outputs written and parsed for %zu runs; runs violating an invariant: %zu\n",
+  std::printf("  outputs written and parsed for %zu runs; runs breaking any invariant: %zu\n",
               outputs, violating);
-  for (const auto& o : offending) std::printf("  OFFENDING %s\n", o.c_str());
   std::fflush(stdout);
 
-  RecordProperty("runs", static_cast<int>(reports.size()));
+  RecordProperty("runs", static_cast<int>(c.reports.size()));
   for (const auto& [k, n] : per_kind) {
     RecordProperty("runs_" + k, n);
     RecordProperty("successes_" + k, ok_kind[k]);
@@ -438,6 +550,10 @@ TEST(SafetyProperty, RandomisedMissionsKeepEveryInvariant) {
   RecordProperty("successes", successes);
   RecordProperty("collisions", collisions);
   RecordProperty("samples", static_cast<int>(samples));
+  RecordProperty("intimate_samples", static_cast<int>(intimate_samples));
+  RecordProperty("intimate_runs", static_cast<int>(intimate_runs));
+  RecordProperty("intimate_runs_entered_by_robot", static_cast<int>(robot_entries));
+  RecordProperty("robot_into_intimate_runs", static_cast<int>(robot_into_runs));
   RecordProperty("max_ticks", static_cast<int>(max_ticks_seen));
   RecordProperty("outputs_checked", static_cast<int>(outputs));
   RecordProperty("violating_runs", static_cast<int>(violating));
@@ -448,9 +564,45 @@ TEST(SafetyProperty, RandomisedMissionsKeepEveryInvariant) {
   for (const auto& [why, n] : failures)
     RecordProperty("failure_" + std::to_string(fi++), std::to_string(n) + " x " + why);
 
-  std::string listing;
-  for (const auto& o : offending) listing += "\n  " + o;
-  EXPECT_EQ(violating, 0u) << "runs violating a safety invariant:" << listing;
-  EXPECT_EQ(collisions, 0);
-  EXPECT_GE(min_clear, -kIntimateTolerance_m);
+  // Every kind is exercised (the split is by seed, so a run count of 10+ covers all three).
+  if (c.reports.size() >= 10) {
+    EXPECT_EQ(per_kind.size(), 3u);
+  }
+}
+
+TEST(SafetyProperty, NoCollisions) {
+  std::size_t n = 0;
+  const std::string listing = offending(kCollision, &n);
+  EXPECT_EQ(n, 0u) << "runs with a collision:" << listing;
+}
+
+// The robot's body (disc of robot_radius) never overlaps anyone's intimate disc (r_i of the
+// social layer), at any sample, whoever moved: d − r_robot ≥ r_i − 1 mm; Ψ intimate 0 in both
+// definitions (geometric d < r_i; ruler cost ≥ 253 at the robot centre).
+TEST(SafetyProperty, RobotBodyNeverInsideAnIntimateZone) {
+  std::size_t n = 0;
+  const std::string listing = offending(kIntimate, &n);
+  EXPECT_EQ(n, 0u) << "runs with the robot's body inside an intimate zone:" << listing;
+}
+
+// Weaker, about the robot alone: while its body is inside an intimate zone (e.g. a walker came
+// to it), the robot's own displacement never takes it closer (summed over the run, <= 1 mm).
+TEST(SafetyProperty, RobotNeverMovesFurtherIntoAnIntimateZone) {
+  std::size_t n = 0;
+  const std::string listing = offending(kRobotIntoIntimate, &n);
+  EXPECT_EQ(n, 0u) << "runs where the robot itself moved into an intimate zone:" << listing;
+}
+
+TEST(SafetyProperty, EveryRunEndsWithSuccessOrAStatedReasonWithinItsTimeBound) {
+  std::size_t n = 0;
+  const std::string listing = offending(kOutcome, &n);
+  EXPECT_EQ(n, 0u) << "runs without a defined end in time:" << listing;
+}
+
+TEST(SafetyProperty, OutputsOfSampledRunsParse) {
+  std::size_t n = 0, checked = 0;
+  for (const auto& r : campaign().reports) checked += r.outputs_checked ? 1 : 0;
+  EXPECT_GT(checked, 0u);
+  const std::string listing = offending(kOutputs, &n);
+  EXPECT_EQ(n, 0u) << "runs whose outputs do not parse:" << listing;
 }
