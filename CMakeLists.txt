@@ -15,6 +15,7 @@ endif()
 option(PROXNAV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PROXNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PROXNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PROXNAV_FUZZ "Build the libFuzzer targets test/fuzz/fuzz_*.cpp (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ompl 1.5 REQUIRED)
@@ -47,6 +48,17 @@ target_compile_options(proxnav_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(PROXNAV_SANITIZE)
   target_compile_options(proxnav_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
+  target_link_options(proxnav_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(PROXNAV_FUZZ)
+  # Coverage instrumentation for libFuzzer plus ASan/UBSan in every proxnav library and program.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PROXNAV_FUZZ=ON needs clang with libFuzzer (compiler here: "
+            "${CMAKE_CXX_COMPILER_ID}). Use -DCMAKE_CXX_COMPILER=clang++ in a fresh build dir; "
+            "Debian packages: clang libclang-rt-14-dev (scripts/fuzz.sh does all of this).")
+  endif()
+  target_compile_options(proxnav_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(proxnav_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -147,5 +159,17 @@ if(PROXNAV_BUILD_BENCH)
     add_executable(${bname} ${b})
     target_link_libraries(${bname} PRIVATE proxnav_io benchmark::benchmark_main proxnav_warnings)
     target_compile_definitions(${bname} PRIVATE PROXNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
+
+if(PROXNAV_FUZZ)
+  # One libFuzzer program per test/fuzz/fuzz_<name>.cpp (libFuzzer provides main).
+  file(GLOB fuzz_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/fuzz/fuzz_*.cpp)
+  foreach(f ${fuzz_srcs})
+    get_filename_component(fname ${f} NAME_WE)
+    add_executable(${fname} ${f})
+    target_link_libraries(${fname} PRIVATE proxnav_io proxnav_warnings)
+    target_link_options(${fname} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(${fname} PRIVATE PROXNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()

@@ -16,6 +16,11 @@ pkgs=(
   nlohmann-json3-dev     # JSON output
   libpugixml-dev         # PedSim scenario XML
 )
+# Optional: clang with libFuzzer and the sanitizer runtimes, only for scripts/fuzz.sh
+# (which sets PROXNAV_FUZZ_DEPS=1). The normal build and test need none of it.
+if [ "${PROXNAV_FUZZ_DEPS:-0}" = 1 ]; then
+  pkgs+=(clang libclang-rt-14-dev)
+fi
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 missing=()
 for p in "${pkgs[@]}"; do

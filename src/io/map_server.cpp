@@ -192,17 +192,25 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
       img.value[i] = to8(v);
     }
   } else {
+    // Each value takes at least one digit and one separator: check before allocating.
+    const std::size_t have = b.size() - std::min(b.size(), r.pos());
+    if (have < 2 * n) {
+      throw LoadError(shown, 0, 0,
+                      "truncated PGM pixel data: " + std::to_string(n) + " pixel values need at least " +
+                          std::to_string(2 * n) + " bytes from byte offset " + std::to_string(r.pos()) +
+                          ", found " + std::to_string(have));
+    }
     img.value.resize(n);
     for (std::size_t i = 0; i < n; ++i) img.value[i] = to8(r.integer("pixel value", 0, maxval));
   }
   return img;
 }
 
-GreyImage read_png(const fs::path& path, const std::string& shown) {
+GreyImage read_png(const std::string& bytes, const std::string& shown) {
   png_image image;
   std::memset(&image, 0, sizeof image);
   image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, path.c_str())) {
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
     throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + image.message);
   }
   const long long w = image.width, h = image.height;
@@ -235,18 +243,11 @@ GreyImage read_png(const fs::path& path, const std::string& shown) {
   return img;
 }
 
-GreyImage read_image(const fs::path& path, const std::string& shown) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw LoadError(shown, 0, 0, "image file not found");
-  std::array<char, 8> head{};
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw LoadError(shown, 0, 0, "cannot open image file");
-    in.read(head.data(), head.size());
-  }
+/// Decodes a PGM (P5/P2) or PNG held in memory; `shown` names it in messages.
+GreyImage read_image_bytes(const std::string& bytes, const std::string& shown) {
   static const unsigned char kPngSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (std::memcmp(head.data(), kPngSig, 8) == 0) return read_png(path, shown);
-  if (head[0] == 'P' && (head[1] == '5' || head[1] == '2')) return read_pgm(read_file_bytes(path, shown), shown);
+  if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPngSig, 8) == 0) return read_png(bytes, shown);
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2')) return read_pgm(bytes, shown);
   throw LoadError(shown, 1, 1, "unsupported image format: expected a PGM (P5 or P2) or PNG file");
 }
 
@@ -307,13 +308,15 @@ std::uint8_t pixel_to_cost(std::uint8_t v, std::uint8_t alpha, const MapMetadata
   return static_cast<std::uint8_t>(q / 100.0 * costmap::kLethalObstacle);
 }
 
-LoadedMap load_map_server_file(const fs::path& yaml_path) {
-  const std::string file = yaml_path.string();
+namespace {
+
+constexpr std::uintmax_t kMaxMapYamlBytes = 1u << 20;
+
+/// The YAML's keys into `meta` (meta.image = the image name as written); returns the image node.
+YAML::Node parse_metadata(const std::string& text, const std::string& file, MapMetadata& meta) {
   YAML::Node root;
   try {
-    std::ifstream in(yaml_path, std::ios::binary);
-    if (!in) throw LoadError(file, 0, 0, "cannot open map YAML file");
-    root = YAML::Load(in);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw LoadError(file, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -321,7 +324,6 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
   }
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with keys image, resolution, origin, ...");
 
-  MapMetadata meta;
   YAML::Node image_node;
   bool have_image = false, have_res = false, have_origin = false;
   for (const auto& kv : root) {
@@ -369,15 +371,11 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
     throw LoadError::at_key(file, "free_thresh", "expected free_thresh < occupied_thresh");
   }
 
-  fs::path image = image_node.Scalar();
-  if (image.is_relative()) image = yaml_path.parent_path() / image;
-  meta.image = image;
-  std::error_code ec;
-  if (!fs::is_regular_file(image, ec)) {
-    throw error_at(file, image_node, "'image': file '" + image.string() + "' not found");
-  }
-  const GreyImage img = read_image(image, image.string());
+  meta.image = image_node.Scalar();
+  return image_node;
+}
 
+LoadedMap build_map(const MapMetadata& meta, const GreyImage& img) {
   LoadedMap out;
   out.meta = meta;
   out.map = costmap::Costmap2D(img.width, img.height, meta.resolution, meta.origin_x, meta.origin_y,
@@ -397,6 +395,38 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+LoadedMap load_map_server_file(const fs::path& yaml_path) {
+  const std::string file = yaml_path.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(yaml_path, ec)) throw LoadError(file, 0, 0, "cannot open map YAML file");
+  const auto size = fs::file_size(yaml_path, ec);
+  if (ec) throw LoadError(file, 0, 0, "cannot open map YAML file");
+  if (size > kMaxMapYamlBytes) throw LoadError(file, 0, 0, "map YAML file larger than 1 MiB");
+  std::ifstream in(yaml_path, std::ios::binary);
+  if (!in) throw LoadError(file, 0, 0, "cannot open map YAML file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  MapMetadata meta;
+  const YAML::Node image_node = parse_metadata(text.str(), file, meta);
+  fs::path image = meta.image;
+  if (image.is_relative()) image = yaml_path.parent_path() / image;
+  meta.image = image;
+  if (!fs::is_regular_file(image, ec)) {
+    throw error_at(file, image_node, "'image': file '" + image.string() + "' not found");
+  }
+  return build_map(meta, read_image_bytes(read_file_bytes(image, image.string()), image.string()));
+}
+
+LoadedMap parse_map_server(const std::string& yaml_text, const std::string& file,
+                           const std::string& image_bytes, const fs::path& base_dir) {
+  MapMetadata meta;
+  (void)parse_metadata(yaml_text, file, meta);
+  if (meta.image.is_relative()) meta.image = base_dir / meta.image;
+  return build_map(meta, read_image_bytes(image_bytes, meta.image.string()));
 }
 
 costmap::Costmap2D load_map_server(const fs::path& yaml) { return load_map_server_file(yaml).map; }

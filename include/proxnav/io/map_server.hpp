@@ -47,6 +47,10 @@ inline constexpr long long kMaxMapCells = 100000000;  ///< [cells]
 LoadedMap load_map_server_file(const std::filesystem::path& yaml);
 /// Same, only the grid.
 costmap::Costmap2D load_map_server(const std::filesystem::path& yaml);
+/// Same from memory: `yaml_text` is labelled `file` in messages, `image_bytes` is the PGM/PNG the
+/// YAML's `image:` names (resolved against `base_dir` for meta.image and messages; not opened).
+LoadedMap parse_map_server(const std::string& yaml_text, const std::string& file,
+                           const std::string& image_bytes, const std::filesystem::path& base_dir = {});
 
 /// Cost of one pixel value `v` (0..255, `alpha` 0..255) under a mode and thresholds.
 std::uint8_t pixel_to_cost(std::uint8_t v, std::uint8_t alpha, const MapMetadata& meta);

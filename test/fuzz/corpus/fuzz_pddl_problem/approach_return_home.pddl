@@ -1,0 +1,17 @@
+; Approach p1 in the living room, then return home (the approach experiment, SPEC §8).
+(define (problem approach_return_home)
+  (:domain social_nav)
+  (:objects
+    r1 - robot
+    p1 - person
+    home hall living_room kitchen - waypoint)
+  (:init
+    (robot_at r1 home)
+    (home r1 home)
+    (destination kitchen)
+    (connected home hall) (connected hall home)
+    (connected hall living_room) (connected living_room hall)
+    (connected hall kitchen) (connected kitchen hall)
+    (person_at p1 living_room))
+  (:goal (and (approached p1) (robot_at r1 home)))
+)
