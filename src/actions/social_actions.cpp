@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "proxnav/costmap/cost_values.hpp"
+
 namespace proxnav::actions {
 
 using execution::ActionFeedback;
@@ -65,7 +67,7 @@ class PersonAction : public execution::ActionExecutor {
     const auto p = ctx_.person(person_);
     if (!p) return end(ActionFeedback::failed("person lost: " + person_));
     if (timeout_s_ > 0 && now_s - start_s_ > timeout_s_) {
-      return end(ActionFeedback::failed("timeout after " + fmt("%.1f s", now_s - start_s_)));
+      return end(ActionFeedback::failed("timeout after " + fmt("%.1f s", timeout_s_)));
     }
     // The social layer must have drawn the new profile before goals are chosen on it.
     if (ctx_.costmap_version() <= costmap_version_at_start_) {
@@ -115,10 +117,23 @@ class ApproachAction final : public PersonAction {
                                           p_.reselect_distance_m ||
                        std::abs(geometry::angle_diff(person.pose.yaw, selected_for_.yaw)) >
                            p_.reselect_turn_rad;
-    if (moved) {
+    // Something appeared on the chosen goal (another person, a new wall): choose again on the
+    // new costmap rather than letting navigation fail on a blocked goal.
+    std::string blocked;
+    if (have_goal_ && !moved && ctx_.costmap_version() != checked_version_) {
+      checked_version_ = ctx_.costmap_version();
+      const auto c = ctx_.costmap().cost_at(goal_.pose.x, goal_.pose.y);
+      if (c && *c >= costmap::kInscribedInflatedObstacle) {
+        blocked = "goal " + goal_.label + " blocked (cost " + std::to_string(*c) + ")";
+      }
+    }
+    if (moved || !blocked.empty()) {
       const Selection s = select_approach_goal(ctx_.costmap(), person.pose, p_.selector,
                                                [this](const Pose2D& g) { return ctx_.reachable(g); });
-      if (!s.ok()) return ActionFeedback::failed(s.explain());
+      if (!s.ok()) {
+        return ActionFeedback::failed(blocked.empty() ? s.explain() : blocked + "; " + s.explain());
+      }
+      checked_version_ = ctx_.costmap_version();
       goal_ = s.best();
       // Drive to the centre of the cell that was evaluated (the costmap is discrete: a point at
       // the edge of the intimate ring may share a cell with ring cells), facing the person. With
@@ -134,7 +149,8 @@ class ApproachAction final : public PersonAction {
       if (!have_goal_) start_distance_ = geometry::distance(ctx_.robot_pose(), goal_.pose);
       ctx_.navigator().set_goal(goal_.pose, p_.tolerance);
       have_goal_ = true;
-      return ActionFeedback::running(0.0, "goal " + goal_.label);
+      return ActionFeedback::running(0.0, (blocked.empty() ? "" : blocked + ", new ") + "goal " +
+                                              goal_.label);
     }
     const NavStatus st = ctx_.navigator().status();
     if (st == NavStatus::kSucceeded) {
@@ -153,6 +169,7 @@ class ApproachAction final : public PersonAction {
   ApproachActionParams p_;
   Candidate goal_;
   Pose2D selected_for_;
+  std::uint64_t checked_version_ = 0;  ///< costmap version the goal's cell was last checked on
   bool have_goal_ = false;
   double start_distance_ = 0.0;
 };
@@ -326,7 +343,7 @@ class MoveAction final : public execution::ActionExecutor {
     auto& nav = ctx_.navigator();
     if (p_.timeout_s > 0 && now_s - start_s_ > p_.timeout_s) {
       nav.cancel();
-      return ActionFeedback::failed("timeout after " + fmt("%.1f s", now_s - start_s_));
+      return ActionFeedback::failed("timeout after " + fmt("%.1f s", p_.timeout_s));
     }
     const NavStatus st = nav.status();
     if (st == NavStatus::kSucceeded) return ActionFeedback::succeeded("at " + target_);

@@ -321,6 +321,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
 
  private:
   static MissionSpec prepare(MissionSpec spec) {
+    // Non-finite numbers would stall time limits or poison poses and metrics: refused here, like
+    // the world refuses a non-finite person pose.
+    if (const std::string why = validate(spec); !why.empty()) throw std::invalid_argument(why);
     if (spec.goto_goal) {
       // The goal pose is reached through the same move action as a named waypoint.
       spec.bindings[kGotoWaypoint] = Binding{EntityKind::kWaypoint, kGotoWaypoint};

@@ -1,5 +1,6 @@
 #include "proxnav/mission/mission_spec.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace proxnav::mission {
@@ -47,6 +48,68 @@ std::string MissionEvent::description() const {
       return buf;
   }
   return "event";
+}
+
+namespace {
+bool finite(double v) { return std::isfinite(v); }
+bool finite_pose(const geometry::Pose2D& p) { return finite(p.x) && finite(p.y) && finite(p.yaw); }
+bool non_negative(double v) { return finite(v) && v >= 0.0; }
+
+/// What is wrong with one event's numbers ("" when nothing).
+std::string event_problem(const MissionEvent& e) {
+  const Trigger& t = e.trigger;
+  if (t.kind == Trigger::Kind::kTime && !non_negative(t.time_s)) return "time must be finite and >= 0";
+  if (t.kind != Trigger::Kind::kTime && !non_negative(t.delay_s)) return "delay must be finite and >= 0";
+  switch (e.kind) {
+    case MissionEvent::Kind::kStartRoute:
+      if (e.speed_mps && !(finite(*e.speed_mps) && *e.speed_mps > 0.0)) return "speed must be finite and > 0";
+      break;
+    case MissionEvent::Kind::kSetBehaviour: {
+      const auto& b = e.behaviour;
+      if (b.speed_mps && !(finite(*b.speed_mps) && *b.speed_mps > 0.0)) return "speed must be finite and > 0";
+      if (b.kind == simulation::BehaviourKind::kRotating &&
+          !(finite(b.target_yaw) && finite(b.rate_radps) && b.rate_radps > 0.0))
+        return "heading and turn rate must be finite (rate > 0)";
+      for (const auto& s : b.script)
+        if (!finite(s.t_s) || !finite_pose(s.pose)) return "a script pose is not finite";
+      break;
+    }
+    case MissionEvent::Kind::kSetPose:
+      if (!finite_pose(e.pose)) return "pose is not finite";
+      break;
+    case MissionEvent::Kind::kSetProfileParam:
+      if (!finite(e.value)) return "value is not finite";
+      break;
+    case MissionEvent::Kind::kAddWall:
+      if (!e.wall.a.allFinite() || !e.wall.b.allFinite()) return "wall is not finite";
+      break;
+    default:
+      break;
+  }
+  return {};
+}
+}  // namespace
+
+std::string validate(const MissionSpec& spec) {
+  for (std::size_t i = 0; i < spec.events.size(); ++i) {
+    const std::string why = event_problem(spec.events[i]);
+    if (!why.empty()) {
+      return "event " + std::to_string(i) + " (" + spec.events[i].description() + "): " + why;
+    }
+  }
+  const MissionLimits& l = spec.limits;
+  if (!(finite(l.max_time_s) && l.max_time_s > 0.0)) return "limits.max_time_s must be finite and > 0";
+  if (l.max_replans < 0) return "limits.max_replans must be >= 0";
+  if (!non_negative(l.at_start_timeout_s) || !non_negative(l.planner_timeout_s) ||
+      !non_negative(l.replan_delay_s))
+    return "limits: timeouts and the replan delay must be finite and >= 0";
+  const auto& a = spec.actions;
+  for (double t : {a.approach.timeout_s, a.escort.timeout_s, a.follow.timeout_s, a.move.timeout_s,
+                   a.follow.max_duration_s}) {
+    if (!non_negative(t)) return "action timeouts must be finite and >= 0";
+  }
+  if (spec.goto_goal && !finite_pose(*spec.goto_goal)) return "the goal pose is not finite";
+  return {};
 }
 
 }  // namespace proxnav::mission

@@ -38,6 +38,14 @@ PedestrianMotion RouteWalkerModel::step(const PedestrianMotion& current,
     ++next_;
     if (next_ == route_.size() && cycle_) next_ = 0;
   }
+  // Arrived at the end of a non-cycling route: the person stands there, facing the way they
+  // walked. (Left to the social force, the robot's and the walls' pushes kept a finished walker
+  // drifting, its heading flipping with every small velocity, so an approach never settled.)
+  if (finished()) {
+    PedestrianMotion out = current;
+    out.velocity = Vec2(0.0, 0.0);
+    return out;
+  }
   std::optional<Vec2> goal;
   if (next_ < route_.size()) goal = Vec2(route_[next_].x, route_[next_].y);
 

@@ -15,6 +15,9 @@ using geometry::Vec2;
 namespace {
 constexpr std::size_t kNpos = static_cast<std::size_t>(-1);
 constexpr double kContactHysteresis_m = 0.02;  // a contact ends once 2 cm clear
+bool finite_pose(const geometry::Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
 }  // namespace
 
 struct World::PersonRuntime {
@@ -268,7 +271,18 @@ bool World::set_behaviour(const std::string& id, const Behaviour& behaviour) {
     if (behaviour.speed_mps && !(*behaviour.speed_mps > 0.0 && std::isfinite(*behaviour.speed_mps)))
       return false;
   }
-  if (behaviour.kind == BehaviourKind::kScripted && behaviour.script.empty()) return false;
+  if (behaviour.kind == BehaviourKind::kRotating &&
+      !(std::isfinite(behaviour.target_yaw) && std::isfinite(behaviour.rate_radps) &&
+        behaviour.rate_radps > 0.0))
+    return false;
+  if (behaviour.kind == BehaviourKind::kScripted) {
+    if (behaviour.script.empty()) return false;
+    for (std::size_t k = 0; k < behaviour.script.size(); ++k) {
+      const ScriptedPose& s = behaviour.script[k];
+      if (!std::isfinite(s.t_s) || !finite_pose(s.pose)) return false;
+      if (k > 0 && s.t_s < behaviour.script[k - 1].t_s) return false;
+    }
+  }
   double speed = 0.0;
   auto model = make_model(behaviour, speed);
   if (!model) return false;
@@ -281,7 +295,7 @@ bool World::set_behaviour(const std::string& id, const Behaviour& behaviour) {
 
 bool World::set_person_pose(const std::string& id, const geometry::Pose2D& pose) {
   const auto i = index_of(id);
-  if (i == kNpos) return false;
+  if (i == kNpos || !finite_pose(pose)) return false;
   people_[i].pose = pose;
   people_[i].pose.yaw = geometry::normalize_angle(pose.yaw);
   people_[i].velocity = Vec2(0.0, 0.0);
@@ -298,12 +312,14 @@ bool World::set_person_active(const std::string& id, bool active) {
   return true;
 }
 
-void World::reset_robot(const geometry::Pose2D& pose) {
+bool World::reset_robot(const geometry::Pose2D& pose) {
+  if (!finite_pose(pose)) return false;
   robot_.pose = pose;
   robot_.pose.yaw = geometry::normalize_angle(pose.yaw);
   robot_.velocity = {};
   contacts_.clear();
   check_contacts(false);
+  return true;
 }
 
 }  // namespace proxnav::simulation

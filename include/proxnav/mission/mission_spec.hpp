@@ -67,7 +67,7 @@ struct MissionEvent {
   std::string param;  ///< sigma_front | sigma_side | sigma_rear | max_radius
   double value = 0.0;
   std::string goal;   ///< e.g. "(approached p2)"
-  geometry::Segment wall;
+  geometry::Segment wall{geometry::Vec2::Zero(), geometry::Vec2::Zero()};
   std::string description() const;
 };
 
@@ -99,5 +99,11 @@ struct MissionSpec {
   std::vector<MissionEvent> events;
   MissionLimits limits;
 };
+
+/// Checks what the world's own validation does not: finite event triggers and values (times,
+/// delays, poses, walls, speeds, headings, profile values), finite non-negative limits (max_time_s
+/// > 0) and finite action timeouts. Returns "" when valid, else what is wrong, e.g.
+/// "event 2 (set_pose p1 (nan, -3.000, 0.000)): pose is not finite".
+std::string validate(const MissionSpec& spec);
 
 }  // namespace proxnav::mission

@@ -62,7 +62,7 @@ class RotatingModel final : public PedestrianModel {
 
 /// Walks a waypoint route with the social force; heading follows the velocity (above 0.05 m/s).
 /// A waypoint counts as reached within its radius; a cycling route starts over, otherwise the
-/// person stops after the last one.
+/// person stops at the last one and stands there (velocity zero, heading kept, no longer pushed).
 class RouteWalkerModel final : public PedestrianModel {
  public:
   RouteWalkerModel(std::vector<Waypoint> route, bool cycle, double desired_speed_mps)

@@ -89,15 +89,20 @@ class World {
   bool start_route(const std::string& id, const Route& route,
                    std::optional<double> speed_mps = std::nullopt);
   /// Replaces the behaviour (standing, rotating, walking, scripted; scripts use world time).
+  /// False (nothing changes) for an empty or unknown route, a non-finite or non-positive speed or
+  /// turn rate, a non-finite heading, an empty script, a non-finite script entry or script times
+  /// that decrease.
   bool set_behaviour(const std::string& id, const Behaviour& behaviour);
-  /// Teleports a person (velocity zero); behaviour unchanged.
+  /// Teleports a person (velocity zero); behaviour unchanged. False (nothing changes) for a
+  /// non-finite pose.
   bool set_person_pose(const std::string& id, const geometry::Pose2D& pose);
   bool set_person_active(const std::string& id, bool active);
   /// Adds a wall segment (e.g. a door closes); the laser and collisions see it from now on.
   /// False for a degenerate or non-finite segment.
   bool add_wall(const geometry::Segment& wall);
   /// Teleports the robot (velocity zero, contacts cleared); used between mission iterations.
-  void reset_robot(const geometry::Pose2D& pose);
+  /// False (nothing changes) for a non-finite pose.
+  bool reset_robot(const geometry::Pose2D& pose);
 
  private:
   struct PersonRuntime;
