@@ -1,0 +1,225 @@
+// Ctrl-C in the middle of `proxnav run` and `proxnav experiment` (issue 7): the binary is spawned,
+// interrupted with SIGINT once it reports progress, and must exit 130 with every output written
+// atomically, parseable and marked incomplete, and no temporary file left behind.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "proxnav_test/helpers.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using proxnav::testing::read_text;
+using proxnav::testing::source_dir;
+using proxnav::testing::TempDir;
+using proxnav::testing::write_text;
+
+/// The binary, running with stdout and stderr redirected to files.
+class Spawned {
+ public:
+  Spawned(const std::vector<std::string>& args, const fs::path& out, const fs::path& err)
+      : out_(out), err_(err) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    // The child starts with SIGINT at its default disposition (gtest may run under a shell that
+    // ignores it; an ignored signal stays ignored across exec).
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t def;
+    sigemptyset(&def);
+    sigaddset(&def, SIGINT);
+    posix_spawnattr_setsigdefault(&attr, &def);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+    spawned_ = posix_spawn(&pid_, argv[0], &fa, &attr, argv.data(), environ) == 0;
+    posix_spawnattr_destroy(&attr);
+    posix_spawn_file_actions_destroy(&fa);
+  }
+  ~Spawned() {
+    if (spawned_ && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      int st = 0;
+      ::waitpid(pid_, &st, 0);
+    }
+  }
+  bool ok() const { return spawned_; }
+  /// True once the child has exited (then exit_code() is valid).
+  bool exited() {
+    if (reaped_) return true;
+    int st = 0;
+    if (::waitpid(pid_, &st, WNOHANG) == pid_) {
+      reaped_ = true;
+      status_ = st;
+    }
+    return reaped_;
+  }
+  void interrupt() { ::kill(pid_, SIGINT); }
+  /// Waits for the exit (at most `limit`); -1 when it did not exit or was killed by a signal.
+  int wait(std::chrono::seconds limit) {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (!exited() && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!reaped_) return -1;
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
+  }
+  std::string out() const { return read_text(out_); }
+  std::string err() const { return read_text(err_); }
+
+ private:
+  fs::path out_, err_;
+  pid_t pid_ = -1;
+  bool spawned_ = false;
+  bool reaped_ = false;
+  int status_ = 0;
+};
+
+/// Polls `ready` every 20 ms for at most `limit` (generous: the machine may be loaded).
+bool wait_for(const std::function<bool()>& ready, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < until) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return ready();
+}
+
+/// Files in `dir` whose name contains ".tmp." (a write that was never committed).
+std::vector<std::string> temp_files(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) out.push_back(e.path().string());
+  return out;
+}
+
+int count_lines(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) n += line.empty() ? 0 : 1;
+  return n;
+}
+
+TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
+  TempDir dir;
+  // A follow that cannot end by itself (p1 never walks) and no time limit to speak of.
+  const fs::path m = dir / "endless.yaml";
+  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                    "\nproblem: " + (source_dir() / "domains/problems/mission_follow_walker.pddl").string() +
+                    "\nbindings: {living_room: {waypoint: home}}\nactions: {follow: {timeout_s: 100000}}\n"
+                    "limits: {max_time_s: 100000}\n");
+  const fs::path out = dir / "out";
+  Spawned child({PROXNAV_EXE, "run", m.string(), "--out", out.string()}, dir / "stdout.txt", dir / "stderr.txt");
+  ASSERT_TRUE(child.ok());
+  // Running: the live status names the follow action (printed from inside the mission loop,
+  // after the SIGINT handler is installed).
+  ASSERT_TRUE(wait_for([&] { return child.err().find("follow r1 p1") != std::string::npos || child.exited(); },
+                       std::chrono::seconds(120)))
+      << child.err();
+  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  child.interrupt();
+  const int code = child.wait(std::chrono::seconds(120));
+  EXPECT_EQ(code, 130) << child.out() << child.err();
+  EXPECT_NE(child.out().find("result: CANCELLED (cancelled by the user (SIGINT))"), std::string::npos) << child.out();
+
+  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
+
+  const auto j = nlohmann::json::parse(read_text(out / "metrics.json"));
+  EXPECT_EQ(j["success"], false);
+  EXPECT_EQ(j["cancelled"], true);
+  EXPECT_EQ(j["reason"], "cancelled by the user (SIGINT)");
+  ASSERT_EQ(j["actions"].size(), 1u);
+  EXPECT_EQ(j["actions"][0]["outcome"], "cancelled");
+  EXPECT_GT(j["sim_time_s"].get<double>(), 0.0);
+
+  // Every line of the log parses; it ends with the cancellation.
+  std::istringstream events(read_text(out / "events.jsonl"));
+  std::string line, last_kind;
+  bool action_cancelled = false;
+  while (std::getline(events, line)) {
+    const auto e = nlohmann::json::parse(line);
+    last_kind = e["kind"];
+    if (e["kind"] == "action_cancelled") action_cancelled = true;
+  }
+  EXPECT_TRUE(action_cancelled);
+  EXPECT_EQ(last_kind, "mission_cancelled");
+
+  // The trajectory has one row per recorded sample and ends with the robot standing still.
+  const std::string traj = read_text(out / "trajectory.csv");
+  EXPECT_EQ(traj.rfind("time_s,", 0), 0u);
+  EXPECT_GT(count_lines(traj), 2);
+  std::istringstream rows(traj);
+  std::string header, row, last;
+  std::getline(rows, header);
+  while (std::getline(rows, row))
+    if (!row.empty()) last = row;
+  std::vector<std::string> names, values;
+  for (std::istringstream h(header); std::getline(h, row, ',');) names.push_back(row);
+  for (std::istringstream v(last); std::getline(v, row, ',');) values.push_back(row);
+  int checked = 0;
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    if (names[i] == "robot_v_mps" || names[i] == "robot_w_radps") {
+      EXPECT_EQ(std::stod(values[i]), 0.0) << names[i];
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 2);
+}
+
+TEST(Sigint, ExperimentWritesPartialResultsMarkedIncomplete) {
+  TempDir dir;
+  const fs::path out = dir / "exp";
+  // One worker: 60 runs take seconds, so the signal arrives in the middle.
+  Spawned child({PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
+                 (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
+                dir / "stdout.txt", dir / "stderr.txt");
+  ASSERT_TRUE(child.ok());
+  // Running: the first progress line ("approach: 1/60 runs (1%), ...") comes after the first run.
+  ASSERT_TRUE(wait_for([&] { return child.err().find("/60 runs") != std::string::npos || child.exited(); },
+                       std::chrono::seconds(120)))
+      << child.err();
+  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  child.interrupt();
+  const int code = child.wait(std::chrono::seconds(120));
+  EXPECT_EQ(code, 130) << child.out() << child.err();
+  EXPECT_NE(child.out().find("(partial: stopped by Ctrl-C)"), std::string::npos) << child.out();
+
+  for (const char* f : {"iterations.csv", "summary.json", "table.md"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
+
+  const auto s = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_EQ(s["complete"], false);
+  EXPECT_EQ(s["planned_runs"], 60);
+  const int finished = s["finished_runs"].get<int>();
+  EXPECT_GE(finished, 1);
+  EXPECT_LT(finished, 60);
+  // iterations.csv: a header and one row per finished run.
+  EXPECT_EQ(count_lines(read_text(out / "iterations.csv")), 1 + finished);
+  EXPECT_NE(read_text(out / "table.md").find("INCOMPLETE"), std::string::npos);
+}
+
+}  // namespace
