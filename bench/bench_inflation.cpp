@@ -52,11 +52,11 @@ void BM_InflationIncremental(benchmark::State& st) {
     st.PauseTiming();
     const double old = px;
     px = px > 3.0 ? 0.0 : px + 0.1;
-    Bounds b;
-    b.expand_disc(old, -5.0, 0.25);
-    b.expand_disc(px, -5.0, 0.25);
-    inf.update_bounds({}, b);
-    const CellWindow w = master.window_for(b);
+    UpdateRegion region;
+    region.add_disc(old, -5.0, 0.25);
+    region.add_disc(px, -5.0, 0.25);
+    inf.update_bounds({}, region);
+    const CellWindow w = master.window_for(region.bounding_box());
     Costmap2D now = map;
     stamp(now, px, -5.0, 0.25, kLethalObstacle);
     for (int y = w.min_y; y < w.max_y; ++y)

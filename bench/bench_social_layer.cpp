@@ -60,9 +60,9 @@ void BM_SocialLayer(benchmark::State& st) {
     move(ps, tick++);
     costmap::UpdateInput in;
     in.people = ps;
-    costmap::Bounds b;
-    layer.update_bounds(in, b);
-    const auto w = master.window_for(b);
+    costmap::UpdateRegion region;
+    layer.update_bounds(in, region);
+    const auto w = master.window_for(region.bounding_box());
     master.reset(w, 0);
     layer.update_costs(master, w);
     benchmark::DoNotOptimize(master.data().data());

@@ -58,20 +58,16 @@ void InflationLayer::rebuild_table() {
   }
 }
 
-void InflationLayer::update_bounds(const UpdateInput& /*input*/, Bounds& bounds) {
+void InflationLayer::update_bounds(const UpdateInput& /*input*/, UpdateRegion& region) {
   if (grid_.size_x() == 0) return;
   if (need_full_) {
-    bounds.expand(grid_.origin_x(), grid_.origin_y());
-    bounds.expand(grid_.origin_x() + grid_.size_x_m(), grid_.origin_y() + grid_.size_y_m());
+    region.add_grid(grid_);
     return;
   }
-  if (bounds.empty()) return;
-  // One extra cell covers cells whose centres lie just outside the incoming rectangle.
-  const double grow = (cell_radius_ + 1) * grid_.resolution();
-  bounds.min_x -= grow;
-  bounds.min_y -= grow;
-  bounds.max_x += grow;
-  bounds.max_y += grow;
+  // Every changed area below grows by the inflation radius (one extra cell covers cells whose
+  // centres lie just outside a rectangle). Disjoint windows then never share a source within R
+  // of each other's cells, so each window's cached distances stay exact (update_costs).
+  region.grow((cell_radius_ + 1) * grid_.resolution());
 }
 
 void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {

@@ -14,20 +14,23 @@ Layer& LayeredCostmap::add_layer(std::unique_ptr<Layer> layer) {
 }
 
 void LayeredCostmap::update(const UpdateInput& input) {
-  Bounds bounds;
+  region_.clear();
   for (const auto& l : layers_) {
-    if (l->enabled()) l->update_bounds(input, bounds);
+    if (l->enabled()) l->update_bounds(input, region_);
   }
-  CellWindow w = master_.window_for(bounds);
   if (full_update_pending_) {
-    w = master_.full_window();
+    last_windows_.assign(1, master_.full_window());
     full_update_pending_ = false;
+  } else {
+    last_windows_ = disjoint_windows(master_, region_);
   }
-  last_window_ = w;
-  if (w.empty()) return;
-  master_.reset(w, master_.default_value());
-  for (const auto& l : layers_) {
-    if (l->enabled()) l->update_costs(master_, w);
+  last_window_ = bounding_window(last_windows_);
+  for (const CellWindow& w : last_windows_) {
+    if (w.empty()) continue;
+    master_.reset(w, master_.default_value());
+    for (const auto& l : layers_) {
+      if (l->enabled()) l->update_costs(master_, w);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/geometry/raster.hpp"
 
 namespace proxnav::costmap {
@@ -29,18 +30,21 @@ void ObstacleLayer::reset() {
   need_full_ = true;
 }
 
-void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
+void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region) {
   if (grid_.size_x() == 0) return;
   if (need_full_) {
-    bounds.expand(grid_.origin_x(), grid_.origin_y());
-    bounds.expand(grid_.origin_x() + grid_.size_x_m(), grid_.origin_y() + grid_.size_y_m());
+    region.add_grid(grid_);
     need_full_ = false;
   }
   const geometry::GridGeometry g = geometry_of(grid_);
   const double half_cell = 0.5 * grid_.resolution();
+  const Costmap2D* mask = lethal_mask();
   auto touch_cell = [&](int x, int y) {
+    // A cell the map below already makes lethal stays lethal in the master whatever this layer
+    // holds there (max combination): the change needs no redraw.
+    if (mask && mask->cost(x, y) == kLethalObstacle) return;
     const geometry::Vec2 c = g.centre(x, y);
-    bounds.expand_disc(c.x(), c.y(), half_cell * 0.999);
+    region.add_disc(c.x(), c.y(), half_cell * 0.999);
   };
 
   struct Mark {
@@ -92,6 +96,25 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, Bounds& bounds) {
       touch_cell(x, y);
     });
   }
+}
+
+const Costmap2D* ObstacleLayer::lethal_mask() const {
+  if (params_.combination_method != CombineMode::kMax &&
+      params_.combination_method != CombineMode::kMaxWithoutUnknownOverwrite)
+    return nullptr;
+  const LayeredCostmap* lc = parent();
+  if (!lc) return nullptr;
+  // Only when a single static layer alone writes before this one: then its lethal cells are
+  // lethal in the master when this layer combines.
+  const Costmap2D* mask = nullptr;
+  for (const auto& l : lc->layers()) {
+    if (l.get() == this) break;
+    if (!l->enabled()) continue;
+    if (mask || l->type() != "static" || !l->own_grid() || !l->own_grid()->same_geometry(grid_))
+      return nullptr;
+    mask = l->own_grid();
+  }
+  return mask;
 }
 
 void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {

@@ -31,10 +31,8 @@ void StaticLayer::set_map(Costmap2D map) {
   need_full_ = true;
 }
 
-void StaticLayer::update_bounds(const UpdateInput& /*input*/, Bounds& bounds) {
-  if (!need_full_) return;
-  bounds.expand(map_.origin_x(), map_.origin_y());
-  bounds.expand(map_.origin_x() + map_.size_x_m(), map_.origin_y() + map_.size_y_m());
+void StaticLayer::update_bounds(const UpdateInput& /*input*/, UpdateRegion& region) {
+  if (need_full_) region.add_grid(map_);
 }
 
 void StaticLayer::update_costs(Costmap2D& master, const CellWindow& window) {

@@ -15,15 +15,15 @@ void PeopleFilterLayer::reset() {
   last_.clear();
 }
 
-void PeopleFilterLayer::update_bounds(const costmap::UpdateInput& input, costmap::Bounds& bounds) {
+void PeopleFilterLayer::update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) {
   std::swap(last_, people_);
   people_.clear();
   const double r = std::max(0.0, params_.filter_radius);
   for (const auto& p : input.people) {
     people_.push_back(p.pose.position());
-    bounds.expand_disc(p.pose.x, p.pose.y, r);
+    region.add_disc(p.pose.x, p.pose.y, r);
   }
-  for (const auto& q : last_) bounds.expand_disc(q.x(), q.y(), r);
+  for (const auto& q : last_) region.add_disc(q.x(), q.y(), r);
 }
 
 void PeopleFilterLayer::update_costs(costmap::Costmap2D& master, const costmap::CellWindow& window) {

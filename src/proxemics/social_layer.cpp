@@ -110,22 +110,24 @@ SocialLayer::Footprint SocialLayer::make_footprint(const costmap::TrackedPerson&
   return f;
 }
 
-void SocialLayer::mark_dirty(const CellWindow& w, costmap::Bounds& bounds) {
+void SocialLayer::mark_dirty(const CellWindow& w, costmap::UpdateRegion& region) {
   if (w.empty()) return;
   dirty_.push_back(w);
   // Cell centres, so the master's window_for() maps back to exactly these cells.
   const auto lo = grid_.map_to_world(w.min_x, w.min_y);
   const auto hi = grid_.map_to_world(w.max_x - 1, w.max_y - 1);
-  bounds.expand(lo.x(), lo.y());
-  bounds.expand(hi.x(), hi.y());
+  costmap::Bounds b;
+  b.expand(lo.x(), lo.y());
+  b.expand(hi.x(), hi.y());
+  region.add(b);
 }
 
-void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::Bounds& bounds) {
+void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) {
   next_.clear();
   for (const auto& p : input.people) next_.push_back(make_footprint(p));
   if (redraw_all_) {
-    for (const auto& f : drawn_) mark_dirty(f.cells, bounds);
-    for (const auto& f : next_) mark_dirty(f.cells, bounds);
+    for (const auto& f : drawn_) mark_dirty(f.cells, region);
+    for (const auto& f : next_) mark_dirty(f.cells, region);
     redraw_all_ = false;
   } else {
     matched_.assign(drawn_.size(), 0);
@@ -143,10 +145,10 @@ void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::Boun
           }
         }
       }
-      if (!found) mark_dirty(f.cells, bounds);
+      if (!found) mark_dirty(f.cells, region);
     }
     for (std::size_t j = 0; j < drawn_.size(); ++j) {
-      if (!matched_[j]) mark_dirty(drawn_[j].cells, bounds);
+      if (!matched_[j]) mark_dirty(drawn_[j].cells, region);
     }
   }
   std::swap(drawn_, next_);

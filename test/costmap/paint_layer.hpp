@@ -18,13 +18,13 @@ class PaintLayer : public Layer {
       for (int x = 0; x < g.size_x(); ++x)
         if (g.cost(x, y) != grid_.cost(x, y)) {
           const auto c = g.map_to_world(x, y);
-          dirty_.expand_disc(c.x(), c.y(), 0.49 * g.resolution());
+          dirty_.add_disc(c.x(), c.y(), 0.49 * g.resolution());
         }
     grid_ = g;
   }
-  void update_bounds(const UpdateInput&, Bounds& b) override {
-    b.expand(dirty_);
-    dirty_ = Bounds{};
+  void update_bounds(const UpdateInput&, UpdateRegion& r) override {
+    for (const Bounds& b : dirty_.rects()) r.add(b);
+    dirty_.clear();
   }
   void update_costs(Costmap2D& master, const CellWindow& w) override { combine(master, grid_, w, mode_); }
   const Costmap2D* own_grid() const override { return &grid_; }
@@ -32,7 +32,7 @@ class PaintLayer : public Layer {
  private:
   Costmap2D grid_;
   CombineMode mode_;
-  Bounds dirty_;
+  UpdateRegion dirty_;
 };
 
 }  // namespace proxnav::costmap::testing_layers

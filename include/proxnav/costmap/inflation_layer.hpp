@@ -34,7 +34,7 @@ class InflationLayer : public Layer {
   void match_size(const Costmap2D& master) override;
   /// Grows the incoming window (the lower layers' changes) by the inflation radius; the whole
   /// map after construction, match_size, reset or set_params.
-  void update_bounds(const UpdateInput& input, Bounds& bounds) override;
+  void update_bounds(const UpdateInput& input, UpdateRegion& region) override;
   /// Reads the lethal cells the lower layers left in `master` inside `window`, recomputes the
   /// inflation inside `window` only (sources from window + radius) and writes it with max.
   void update_costs(Costmap2D& master, const CellWindow& window) override;

@@ -1,11 +1,12 @@
 // Layer: one plugin of the layered costmap (static, obstacle, people filter, inflation, social).
-// Nav2's two-pass contract: grow an update window (world metres), then write costs inside it.
+// Nav2's two-pass contract: add the changed areas (world metres), then write costs inside a window.
 #pragma once
 
 #include <string>
 
 #include "proxnav/costmap/costmap_2d.hpp"
 #include "proxnav/costmap/observations.hpp"
+#include "proxnav/costmap/update_region.hpp"
 
 namespace proxnav::costmap {
 
@@ -28,10 +29,12 @@ class Layer {
   virtual void on_initialize(const LayeredCostmap& parent) { parent_ = &parent; }
   /// Called when the master grid gets its geometry (and whenever it changes).
   virtual void match_size(const Costmap2D& /*master*/) {}
-  /// Pass 1: grow `bounds` [m] to cover every cell this layer will change, including where it
-  /// drew last time (so nothing it drew earlier goes stale).
-  virtual void update_bounds(const UpdateInput& input, Bounds& bounds) = 0;
-  /// Pass 2: write this layer's costs into `master`, touching cells inside `window` only.
+  /// Pass 1: add rectangles [m] to `region` covering every cell this layer will change, including
+  /// where it drew last time (so nothing it drew earlier goes stale). Each changed area may be its
+  /// own rectangle (Nav2 grows one box; proxnav keeps them apart, see UpdateRegion).
+  virtual void update_bounds(const UpdateInput& input, UpdateRegion& region) = 0;
+  /// Pass 2: write this layer's costs into `master`, touching cells inside `window` only. Called
+  /// once per disjoint window of the update, every layer in order for one window before the next.
   virtual void update_costs(Costmap2D& master, const CellWindow& window) = 0;
   /// Forgets dynamic state; the next update redraws everything the layer owns.
   virtual void reset() {}

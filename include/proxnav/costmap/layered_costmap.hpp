@@ -1,5 +1,5 @@
 // LayeredCostmap: the master grid and the ordered layers that write into it.
-// Each update grows one window from every layer's bounds, resets it, then lets each layer write.
+// Each update collects every layer's changed areas, then resets and redraws each disjoint window.
 #pragma once
 
 #include <memory>
@@ -24,8 +24,10 @@ class LayeredCostmap {
   void reset();
 
   const Costmap2D& master() const { return master_; }
-  /// Window (cells) written by the last update.
+  /// Bounding box of the windows (cells) written by the last update.
   const CellWindow& last_window() const { return last_window_; }
+  /// The disjoint windows written by the last update, in the order they were drawn.
+  const std::vector<CellWindow>& last_windows() const { return last_windows_; }
   const std::vector<std::unique_ptr<Layer>>& layers() const { return layers_; }
   /// Layer by name, or nullptr.
   Layer* find(std::string_view name) const;
@@ -42,6 +44,8 @@ class LayeredCostmap {
  private:
   Costmap2D master_;
   std::vector<std::unique_ptr<Layer>> layers_;
+  UpdateRegion region_;
+  std::vector<CellWindow> last_windows_;
   CellWindow last_window_;
   bool full_update_pending_ = true;
 };

@@ -29,15 +29,20 @@ class ObstacleLayer : public Layer {
   std::string type() const override { return "obstacle"; }
   void match_size(const Costmap2D& master) override;
   /// Raytraces every scan in input.scans: first clears all beams, then marks all end points
-  /// (so one beam never erases another beam's mark of the same update). Grows `bounds` by
-  /// every cell touched, and by the robot footprint when footprint clearing is on.
-  void update_bounds(const UpdateInput& input, Bounds& bounds) override;
+  /// (so one beam never erases another beam's mark of the same update). Adds every cell whose
+  /// value changed to `region` (the footprint's cells too when footprint clearing is on), except
+  /// cells a static layer below already makes lethal when this layer combines by maximum: the
+  /// master cannot change there.
+  void update_bounds(const UpdateInput& input, UpdateRegion& region) override;
   void update_costs(Costmap2D& master, const CellWindow& window) override;
   /// Forgets all marks.
   void reset() override;
   const Costmap2D* own_grid() const override { return &grid_; }
 
   const Params& params() const { return params_; }
+  /// The static layer grid whose lethal cells hide this layer's changes, or nullptr (see
+  /// update_bounds).
+  const Costmap2D* lethal_mask() const;
   void set_params(const Params& p) { params_ = p; }
 
  private:

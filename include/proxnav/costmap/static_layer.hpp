@@ -23,7 +23,7 @@ class StaticLayer : public Layer {
 
   std::string type() const override { return "static"; }
   void match_size(const Costmap2D& master) override;
-  void update_bounds(const UpdateInput& input, Bounds& bounds) override;
+  void update_bounds(const UpdateInput& input, UpdateRegion& region) override;
   void update_costs(Costmap2D& master, const CellWindow& window) override;
   /// Redraws the whole map on the next update.
   void reset() override { need_full_ = true; }

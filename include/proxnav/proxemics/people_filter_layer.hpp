@@ -21,7 +21,7 @@ class PeopleFilterLayer : public costmap::Layer {
   PeopleFilterLayer(std::string name, Params params);
 
   std::string type() const override { return "people_filter"; }
-  void update_bounds(const costmap::UpdateInput& input, costmap::Bounds& bounds) override;
+  void update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) override;
   void update_costs(costmap::Costmap2D& master, const costmap::CellWindow& window) override;
   void reset() override;
   const Params& params() const { return params_; }

@@ -35,7 +35,7 @@ class SocialLayer : public costmap::Layer {
 
   std::string type() const override { return "social"; }
   void match_size(const costmap::Costmap2D& master) override;
-  void update_bounds(const costmap::UpdateInput& input, costmap::Bounds& bounds) override;
+  void update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) override;
   void update_costs(costmap::Costmap2D& master, const costmap::CellWindow& window) override;
   void reset() override;
   const costmap::Costmap2D* own_grid() const override { return &grid_; }
@@ -76,7 +76,7 @@ class SocialLayer : public costmap::Layer {
   void build_dirty_spans();
   /// Draws `f` into the cells of the dirty spans it touches.
   void draw(const Footprint& f);
-  void mark_dirty(const costmap::CellWindow& w, costmap::Bounds& bounds);
+  void mark_dirty(const costmap::CellWindow& w, costmap::UpdateRegion& region);
 
   Params params_;
   ProfileCatalog catalog_;
