@@ -414,6 +414,32 @@ std::string reason_class(const std::string& reason) {
   return out.size() > 140 ? out.substr(0, 140) + "..." : out;
 }
 
+/// The kinds' base missions: the bundled experiment files (house map and walls, r_i 0.4 m,
+/// personal 1.2 m, robot 0.22 m at 0.3 m/s, 20 Hz), loaded once.
+const std::map<sf::Kind, mission::MissionSpec>& bases() {
+  static const std::map<sf::Kind, mission::MissionSpec> b = [] {
+    const fs::path exp = pt::source_dir() / "scenarios/experiments";
+    std::map<sf::Kind, mission::MissionSpec> m;
+    m[sf::Kind::kApproach] = io::load_mission(exp / "approach_restore.yaml");
+    m[sf::Kind::kEscort] = io::load_mission(exp / "escort.yaml");
+    m[sf::Kind::kFollow] = io::load_mission(exp / "follow.yaml");
+    return m;
+  }();
+  return b;
+}
+
+const sf::SetupGenerator& generator() {
+  static const sf::SetupGenerator g(bases().at(sf::Kind::kApproach).static_map);
+  return g;
+}
+
+/// One seed's run with its outputs written and parsed (a reproducer).
+RunReport run_seed(std::uint64_t seed) {
+  const sf::Setup s = generator().draw(seed);
+  pt::TempDir tmp;
+  return run_one(bases().at(s.kind), s, true, tmp.path(), false);
+}
+
 /// Every run of this process, run once (by the first test that asks).
 struct Campaign {
   std::vector<RunReport> reports;
@@ -429,12 +455,7 @@ const Campaign& campaign() {
     const std::uint64_t only = env_u64("PROXNAV_PROPERTY_ONLY_SEED", 0);
     out.jobs = std::max(1, static_cast<int>(env_u64("PROXNAV_PROPERTY_JOBS", 2)));
 
-    const fs::path exp = pt::source_dir() / "scenarios/experiments";
-    std::map<sf::Kind, mission::MissionSpec> bases;
-    bases[sf::Kind::kApproach] = io::load_mission(exp / "approach_restore.yaml");
-    bases[sf::Kind::kEscort] = io::load_mission(exp / "escort.yaml");
-    bases[sf::Kind::kFollow] = io::load_mission(exp / "follow.yaml");
-    const sf::SetupGenerator gen(bases[sf::Kind::kApproach].static_map);
+    const sf::SetupGenerator& gen = generator();
 
     std::vector<sf::Setup> setups;
     if (only != 0) {
@@ -454,7 +475,7 @@ const Campaign& campaign() {
       for (std::size_t k = next.fetch_add(1); k < setups.size(); k = next.fetch_add(1)) {
         const auto& s = setups[k];
         const bool outputs = only != 0 || (s.seed - base_seed) % kOutputStride == 0;
-        out.reports[k] = run_one(bases.at(s.kind), s, outputs, out_root, keep_outputs);
+        out.reports[k] = run_one(bases().at(s.kind), s, outputs, out_root, keep_outputs);
       }
     };
     std::vector<std::thread> pool;
@@ -540,6 +561,9 @@ TEST(SafetyProperty, Summary) {
               max_ticks_seen, overshoot, kCancelGrace_s);
   std::printf("  outputs written and parsed for %zu runs; runs breaking any invariant: %zu\n",
               outputs, violating);
+  for (const auto& r : c.reports) {
+    if (!r.success) std::printf("  FAILED RUN %s\n    reason: %s\n", r.setup.describe().c_str(), r.reason.c_str());
+  }
   std::fflush(stdout);
 
   RecordProperty("runs", static_cast<int>(c.reports.size()));
@@ -605,4 +629,44 @@ TEST(SafetyProperty, OutputsOfSampledRunsParse) {
   EXPECT_GT(checked, 0u);
   const std::string listing = offending(kOutputs, &n);
   EXPECT_EQ(n, 0u) << "runs whose outputs do not parse:" << listing;
+}
+
+// Reproducers of the violations the campaign found (seeds 1000..1999, December 2026 build), one
+// per mechanism, kept as failing tests until the cause is fixed. Each prints its set-up.
+std::string violations_of(const RunReport& r, Invariant inv) {
+  std::string out = r.setup.describe() + "\n  outcome: " + (r.success ? "success" : "failed: " + r.reason);
+  for (const auto& v : r.violations[inv]) out += "\n  violation: " + v;
+  return out;
+}
+
+// Approach, then return home through the bathroom door: the body touches the door jamb (wall
+// "[6.5, 0] - [10, 0]" ends at the door): the path keeps 0.22 m from the rasterised wall's cell
+// centres, the segment reaches 2.5 cm further.
+TEST(SafetyReproducer, Seed1572ReturnHomeTouchesTheBathroomDoorJamb) {
+  const RunReport r = run_seed(1572);
+  EXPECT_TRUE(r.violations[kCollision].empty()) << violations_of(r, kCollision);
+}
+
+// A standing person: the approach ends at r_i + r_robot, the return home starts with an arc whose
+// first metres go a few millimetres into the ring (robot-driven, person still).
+TEST(SafetyReproducer, Seed1952ReturnHomeArcsIntoTheIntimateRingOfAStandingPerson) {
+  const RunReport r = run_seed(1952);
+  EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
+  EXPECT_TRUE(r.violations[kRobotIntoIntimate].empty()) << violations_of(r, kRobotIntoIntimate);
+}
+
+// Escort at the study door: the walker dawdles at a waypoint, its heading (velocity direction)
+// flips, the side goal swings round, and the robot drives on while its centre is on an
+// inscribed (253) cell, ending 6.6 cm inside.
+TEST(SafetyReproducer, Seed1744EscortDrivesFurtherIntoTheRingOfAWalkerWithAFlippingHeading) {
+  const RunReport r = run_seed(1744);
+  EXPECT_TRUE(r.violations[kRobotIntoIntimate].empty()) << violations_of(r, kRobotIntoIntimate);
+  EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
+}
+
+// Escort: the walker turns into the robot standing at its right side; the robot does not give
+// way (deepest intrusion of the 1000 runs, 14 cm, all of it the person's motion).
+TEST(SafetyReproducer, Seed1354WalkerWalksIntoTheStandingEscortRobot) {
+  const RunReport r = run_seed(1354);
+  EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
