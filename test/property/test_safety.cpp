@@ -510,7 +510,7 @@ TEST(SafetyProperty, Summary) {
   const Campaign& c = campaign();
   std::map<std::string, int> per_kind, ok_kind, failures;
   std::size_t samples = 0, outputs = 0, violating = 0, intimate_samples = 0, intimate_runs = 0,
-              robot_into_runs = 0, max_ticks_seen = 0, robot_entries = 0;
+              robot_into_runs = 0, max_ticks_seen = 0, robot_entries = 0, routes = 0, door_routes = 0;
   int collisions = 0;
   double min_clear = std::numeric_limits<double>::infinity(), sim_s = 0.0, overshoot = 0.0;
   const RunReport* min_run = nullptr;
@@ -519,6 +519,10 @@ TEST(SafetyProperty, Summary) {
     ++per_kind[k];
     if (r.success) ++ok_kind[k];
     else ++failures[k + ": " + reason_class(r.reason)];
+    if (r.setup.kind != sf::Kind::kApproach) {
+      ++routes;
+      if (r.setup.through_door) ++door_routes;
+    }
     samples += r.samples;
     intimate_samples += r.intimate_samples;
     if (!r.violations[kIntimate].empty()) ++intimate_runs;
@@ -544,6 +548,7 @@ TEST(SafetyProperty, Summary) {
   for (const auto& [k, n] : per_kind)
     std::printf("  %-8s %4d runs, %4d succeeded (%.1f %%)\n", k.c_str(), n, ok_kind[k],
                 100.0 * ok_kind[k] / n);
+  std::printf("  escort/follow routes through a doorway: %zu of %zu\n", door_routes, routes);
   std::printf("  success %d / %zu (%.1f %%)\n", successes, c.reports.size(),
               n_runs > 0 ? 100.0 * successes / n_runs : 0.0);
   for (const auto& [why, n] : failures) std::printf("  failed %3d x  %s\n", n, why.c_str());
