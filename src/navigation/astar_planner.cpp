@@ -72,8 +72,13 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   closed_[start_idx] = 0;
   heap_.emplace_back(heuristic(sc->x, sc->y), start_idx);
 
+  // Neighbour k: offsets and step lengths; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
+  // NW, SW), each diagonal allowed only when both orthogonal cells beside it are traversable.
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  static constexpr int kSideA[4] = {0, 0, 1, 1};  // the x-side (E or W) of diagonal 4 + j
+  static constexpr int kSideB[4] = {2, 3, 2, 3};  // the y-side (N or S)
+  const std::int32_t offset[8] = {1, -1, nx, -nx, nx + 1, -nx + 1, nx - 1, -nx - 1};
   const double step_len[8] = {res, res, res, res, res * std::sqrt(2.0), res * std::sqrt(2.0),
                               res * std::sqrt(2.0), res * std::sqrt(2.0)};
   bool found = false;
@@ -95,14 +100,25 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
     ++last_expansions_;
     const int cx = cur % nx, cy = cur / nx;
     const double gcur = g_[cur];
-    for (int k = 0; k < 8; ++k) {
+    // Off-grid neighbours count as blocked; inside the border no bounds check is needed.
+    const bool interior = cx > 0 && cy > 0 && cx + 1 < nx && cy + 1 < ny;
+    double pm[8];
+    for (int k = 0; k < 4; ++k) {
       const int x = cx + kDx[k], y = cy + kDy[k];
-      if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
-      const std::int32_t nb = y * nx + x;
-      const double pm = per_m[cost[nb]];
-      if (pm < 0.0) continue;
-      if (k >= 4 && (per_m[cost[cy * nx + x]] < 0.0 || per_m[cost[y * nx + cx]] < 0.0)) continue;
-      const double g_new = gcur + step_len[k] * pm;
+      pm[k] = interior || (x >= 0 && y >= 0 && x < nx && y < ny) ? per_m[cost[cur + offset[k]]] : -1.0;
+    }
+    for (int j = 0; j < 4; ++j) {
+      const int k = 4 + j;
+      const int x = cx + kDx[k], y = cy + kDy[k];
+      pm[k] = pm[kSideA[j]] >= 0.0 && pm[kSideB[j]] >= 0.0 &&
+                      (interior || (x >= 0 && y >= 0 && x < nx && y < ny))
+                  ? per_m[cost[cur + offset[k]]]
+                  : -1.0;
+    }
+    for (int k = 0; k < 8; ++k) {
+      if (pm[k] < 0.0) continue;
+      const std::int32_t nb = cur + offset[k];
+      const double g_new = gcur + step_len[k] * pm[k];
       if (stamp_[nb] == epoch_) {
         if (closed_[nb] || g_new >= g_[nb]) continue;
       } else {
@@ -111,7 +127,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       }
       g_[nb] = g_new;
       parent_[nb] = cur;
-      heap_.emplace_back(g_new + heuristic(x, y), nb);
+      heap_.emplace_back(g_new + heuristic(cx + kDx[k], cy + kDy[k]), nb);
       std::push_heap(heap_.begin(), heap_.end(), greater);
     }
   }
