@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "mission_cli.hpp"
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -201,6 +202,8 @@ int run_experiment_command(const ExperimentArgs& a) {
     std::cerr << a.name << ": " << conditions.size() << " condition(s) x " << iterations << " iteration(s) on "
               << plan.jobs << " thread(s), mission " << mission_file.string() << ", seed " << a.seed << "\n";
   }
+  // Ctrl-C stops the runs; once they have stopped it is ignored (outputs, exit code 130).
+  ignore_sigint_until_exit();
   g_stop.store(false);
   auto* previous = std::signal(SIGINT, on_experiment_sigint);
   Progress progress(a.quiet, a.name);

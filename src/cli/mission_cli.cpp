@@ -52,6 +52,8 @@ std::string pad(std::string s, std::size_t w) {
 
 }  // namespace
 
+void ignore_sigint_until_exit() { std::signal(SIGINT, SIG_IGN); }
+
 mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet) {
   g_stop.store(false);
   auto* previous = std::signal(SIGINT, on_sigint);

@@ -10,6 +10,13 @@
 
 namespace proxnav::cli {
 
+/// Ignores SIGINT for the rest of the process. A command calls it before it runs missions and
+/// then writes their results and exits: run_with_status (or the experiment) installs its own
+/// Ctrl-C handler inside and restores "ignored" afterwards, so a second Ctrl-C while the outputs
+/// are written, or while the process exits, can neither leave them half done (they are written
+/// atomically, but would be missing) nor change the exit code (130 after a cancel).
+void ignore_sigint_until_exit();
+
 /// Runs the mission to its end. Prints one status line on stderr each time the running action or
 /// its status changes (and, when stderr is a terminal, a carriage-return updated line between);
 /// `quiet` prints nothing. SIGINT cancels the mission (the result is then marked cancelled).

@@ -222,4 +222,57 @@ TEST(Sigint, ExperimentWritesPartialResultsMarkedIncomplete) {
   EXPECT_NE(read_text(out / "table.md").find("INCOMPLETE"), std::string::npos);
 }
 
+// Users press Ctrl-C more than once: further signals while the results are being written are
+// ignored, so every output is still there and complete.
+TEST(Sigint, RepeatedCtrlCStillWritesEveryOutput) {
+  TempDir dir;
+  const fs::path out = dir / "exp";
+  Spawned child({PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
+                 (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
+                dir / "stdout.txt", dir / "stderr.txt");
+  ASSERT_TRUE(child.ok());
+  ASSERT_TRUE(wait_for([&] { return child.err().find("/60 runs") != std::string::npos || child.exited(); },
+                       std::chrono::seconds(120)))
+      << child.err();
+  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  for (int i = 0; i < 40 && !child.exited(); ++i) {
+    child.interrupt();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(child.wait(std::chrono::seconds(120)), 130) << child.out() << child.err();
+  std::vector<std::string> expected{"iterations.csv", "summary.json", "table.md"};
+  for (const auto& f : expected) EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "summary.json"))["complete"], false);
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(out)) pngs += e.path().extension() == ".png";
+  EXPECT_GE(pngs, 4u);  // dist_<metric>.png and paths_<condition>.png
+}
+
+TEST(Sigint, RepeatedCtrlCDuringARunStillWritesEveryOutput) {
+  TempDir dir;
+  const fs::path m = dir / "endless.yaml";
+  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                    "\nproblem: " + (source_dir() / "domains/problems/mission_follow_walker.pddl").string() +
+                    "\nbindings: {living_room: {waypoint: home}}\nactions: {follow: {timeout_s: 100000}}\n"
+                    "limits: {max_time_s: 100000}\n");
+  const fs::path out = dir / "out";
+  Spawned child({PROXNAV_EXE, "run", m.string(), "--out", out.string()}, dir / "stdout.txt", dir / "stderr.txt");
+  ASSERT_TRUE(child.ok());
+  ASSERT_TRUE(wait_for([&] { return child.err().find("follow r1 p1") != std::string::npos || child.exited(); },
+                       std::chrono::seconds(120)))
+      << child.err();
+  ASSERT_FALSE(child.exited());
+  for (int i = 0; i < 40 && !child.exited(); ++i) {
+    child.interrupt();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(child.wait(std::chrono::seconds(120)), 130) << child.out() << child.err();
+  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "metrics.json"))["cancelled"], true);
+}
+
 }  // namespace
