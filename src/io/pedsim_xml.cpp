@@ -110,6 +110,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
   std::map<std::string, sim::Waypoint> waypoints;  // defined so far
   std::mt19937_64 rng(seed);
   long total_agents = 0;
+  double route_entries = 0.0;  // waypoint ids copied into people's routes
   int person_no = 0;
   bool robot_seen = false;
 
@@ -168,6 +169,11 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
           s.unsupported.push_back("agent " + what + " (" + r.where(c) + ")");
         }
       }
+
+      route_entries += count * static_cast<double>(route.waypoints.size());
+      if (route_entries > kMaxPedsimRouteEntries)
+        r.fail(n, "routes too long in all (agents x waypoints above " +
+                      std::to_string(static_cast<long>(kMaxPedsimRouteEntries)) + ")");
 
       if (type == 2.0) {
         if (robot_seen || count != 1.0) {

@@ -22,6 +22,13 @@ struct YamlReader {
   std::string file;
   std::filesystem::path base;
 
+  /// Budgets over one file: a YAML alias is read again at every use, so a small file could
+  /// otherwise name the same long list or string millions of times.
+  static constexpr std::size_t kMaxTotalItems = 2'000'000;     ///< list items read in all
+  static constexpr std::size_t kMaxTotalTextBytes = 64u << 20;  ///< string bytes read in all
+  mutable std::size_t items_read = 0;
+  mutable std::size_t text_bytes_read = 0;
+
   /// 1-based line and column of a node (0, 0 when unknown).
   static std::pair<int, int> where(const YAML::Node& n) {
     int line = 0, col = 0;
@@ -69,6 +76,10 @@ struct YamlReader {
     if (n.size() > max_items)
       fail(n, path, "too many items (" + std::to_string(n.size()) + ", at most " +
                         std::to_string(max_items) + ")");
+    items_read += n.size();
+    if (items_read > kMaxTotalItems)
+      fail(n, path, "too many list items in the file (more than " + std::to_string(kMaxTotalItems) +
+                        " in all; an alias counts at every use)");
   }
   double number(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar()) fail(n, path, "expected a number");
@@ -100,6 +111,10 @@ struct YamlReader {
   }
   std::string text(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, path, "expected a non-empty string");
+    text_bytes_read += n.Scalar().size();
+    if (text_bytes_read > kMaxTotalTextBytes)
+      fail(n, path, "too much text in the file (more than " + std::to_string(kMaxTotalTextBytes >> 20) +
+                        " MiB of strings in all; an alias counts at every use)");
     return n.Scalar();
   }
   std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,

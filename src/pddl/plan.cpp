@@ -7,6 +7,7 @@
 #include "proxnav/pddl/plan.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -85,6 +86,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
       char* end = nullptr;
       const double t = std::strtod(rest.c_str(), &end);
       if (end == rest.c_str()) fail("expected '(' or a start time such as '0.000:'");
+      if (!std::isfinite(t)) fail("expected a finite start time");
       i += static_cast<std::size_t>(end - rest.c_str());
       skip_ws();
       if (i >= line.size() || line[i] != ':') fail("expected ':' after the start time");
@@ -121,6 +123,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
       char* end = nullptr;
       const double d = std::strtod(rest.c_str(), &end);
       if (end == rest.c_str()) fail("expected a duration number");
+      if (!std::isfinite(d)) fail("expected a finite duration");
       i += static_cast<std::size_t>(end - rest.c_str());
       if (i >= line.size() || line[i] != ']') fail("expected ']' after the duration");
       ++i;

@@ -2,6 +2,7 @@
 #include "proxnav/pddl/reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -18,6 +19,10 @@ const std::set<std::string> kKnownRequirements = {
     ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl",
     ":durative-actions", ":duration-inequalities", ":continuous-effects", ":derived-predicates",
     ":timed-initial-literals", ":preferences", ":constraints", ":action-costs"};
+
+/// Limits that keep type checks cheap (each walks the hierarchy).
+constexpr int kMaxTypeDepth = 100;              ///< parent chain length from a type to object
+constexpr std::size_t kMaxEitherTypes = 100;    ///< types in one (either ...)
 
 bool is_number(const std::string& s, double* out = nullptr) {
   if (s.empty()) return false;
@@ -121,6 +126,8 @@ class Reader {
         const auto t = type_spec(e.items[k]);
         out.insert(out.end(), t.begin(), t.end());
       }
+      if (out.size() > kMaxEitherTypes)
+        fail(e, "(either ...) with more than " + std::to_string(kMaxEitherTypes) + " types");
       return out;
     }
     auto it = d_.type_index.find(e.atom);
@@ -188,11 +195,18 @@ class Reader {
     SExpr obj;
     obj.atom = "object";
     declare(obj);
-    // Cycle check: every chain must reach object within #types steps.
+    // Every chain must reach object within kMaxTypeDepth steps (subtype checks walk the chain, so
+    // a deeper one would make them slow); a chain that does not is either cyclic or too deep.
     for (std::size_t t = 0; t < d_.type_names.size(); ++t) {
       int k = static_cast<int>(t);
-      for (std::size_t steps = 0; k > 0; ++steps) {
-        if (steps > d_.type_names.size()) fail(sec, "cyclic type hierarchy involving '" + d_.type_names[t] + "'");
+      for (int steps = 0; k > 0; ++steps) {
+        if (steps > kMaxTypeDepth) {
+          std::set<int> seen;
+          for (k = static_cast<int>(t); k > 0 && seen.insert(k).second;) k = d_.type_parent[k];
+          if (k > 0) fail(sec, "cyclic type hierarchy involving '" + d_.type_names[t] + "'");
+          fail(sec, "type hierarchy deeper than " + std::to_string(kMaxTypeDepth) + " levels at '" +
+                        d_.type_names[t] + "'");
+        }
         k = d_.type_parent[k];
       }
     }
@@ -418,6 +432,7 @@ class Reader {
         double v = 0;
         if (e.items[2].is_list || !is_number(e.items[2].atom, &v))
           unsupported(e.items[2], "non-constant action cost", "expected a number");
+        if (!std::isfinite(v)) fail(e.items[2], "expected a finite action cost, found " + e.items[2].atom);
         if (v < 0) fail(e.items[2], "expected a non-negative action cost, found " + e.items[2].atom);
         x.kind = EffectKind::IncreaseCost;
         x.amount = v;
@@ -498,6 +513,7 @@ class Reader {
     double v = 0;
     if (d->items[2].is_list || !is_number(d->items[2].atom, &v))
       unsupported(d->items[2], "non-constant duration", "expected a number");
+    if (!std::isfinite(v)) fail(d->items[2], "expected a finite duration, found " + d->items[2].atom);
     if (v < 0) fail(d->items[2], "expected a non-negative duration");
     a.duration_s = v;
   }
@@ -592,7 +608,9 @@ class Reader {
         const std::string& fn = e.items[1].items[0].atom;
         if (std::find(d_.functions.begin(), d_.functions.end(), fn) == d_.functions.end())
           fail(e.items[1], "unknown function '" + fn + "'");
-        if (e.items[2].is_list || !is_number(e.items[2].atom)) fail(e.items[2], "expected a number");
+        double v = 0;
+        if (e.items[2].is_list || !is_number(e.items[2].atom, &v) || !std::isfinite(v))
+          fail(e.items[2], "expected a finite number");
         continue;  // numeric values are only used for total-cost, which starts at 0
       }
       if (h == "at" && e.items.size() == 3 && !e.items[1].is_list && is_number(e.items[1].atom))

@@ -22,5 +22,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
 
 /// Limit on the total number of agents (checked before spreading them).
 inline constexpr long kMaxPedsimAgents = 10000;
+/// Limit on the route entries of all people together (each agent of an <agent n=...> gets a copy).
+inline constexpr double kMaxPedsimRouteEntries = 2e6;
 
 }  // namespace proxnav::io
