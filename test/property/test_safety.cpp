@@ -644,9 +644,10 @@ std::string violations_of(const RunReport& r, Invariant inv) {
   return out;
 }
 
-// Approach, then return home through the bathroom door: the body touches the door jamb (wall
-// "[6.5, 0] - [10, 0]" ends at the door): the path keeps 0.22 m from the rasterised wall's cell
-// centres, the segment reaches 2.5 cm further.
+// Approach, then return home through the bathroom door: the body touches the door jamb (the wall
+// segment [6.5, 0]-[10, 0] ends there). Costs are measured between cell centres: the robot centre
+// at (6.283, 0.044) has cost 236 (0.243 m from the nearest lethal cell centre, (6.525, 0.025)),
+// but the segment's end lies on that cell's edge, 0.2217 m away; the next step would touch it.
 TEST(SafetyReproducer, Seed1572ReturnHomeTouchesTheBathroomDoorJamb) {
   const RunReport r = run_seed(1572);
   EXPECT_TRUE(r.violations[kCollision].empty()) << violations_of(r, kCollision);
