@@ -636,43 +636,46 @@ TEST(SafetyProperty, OutputsOfSampledRunsParse) {
   EXPECT_EQ(n, 0u) << "runs whose outputs do not parse:" << listing;
 }
 
-// Reproducers of the violations the campaign found (seeds 1000..1999, December 2026 build), one
-// per mechanism, kept as failing tests until the cause is fixed. Each prints its set-up.
+// Reproducers of the violations the campaign found over seeds 1000..1999 (build of 13:54 UTC,
+// 12 Dec 2026, before the motion guard), one per mechanism, kept as tests of the invariant they
+// broke. Trajectories depend on every part of the stack, so after a change a seed may stop (or
+// start) showing its mechanism; the campaign is the real test, these are quick checks.
 std::string violations_of(const RunReport& r, Invariant inv) {
   std::string out = r.setup.describe() + "\n  outcome: " + (r.success ? "success" : "failed: " + r.reason);
   for (const auto& v : r.violations[inv]) out += "\n  violation: " + v;
   return out;
 }
 
-// Approach, then return home through the bathroom door: the body touches the door jamb (the wall
-// segment [6.5, 0]-[10, 0] ends there). Costs are measured between cell centres: the robot centre
-// at (6.283, 0.044) has cost 236 (0.243 m from the nearest lethal cell centre, (6.525, 0.025)),
-// but the segment's end lies on that cell's edge, 0.2217 m away; the next step would touch it.
-TEST(SafetyReproducer, Seed1572ReturnHomeTouchesTheBathroomDoorJamb) {
+// Found: approach, then return home through the bathroom door; the body touched the door jamb
+// (the wall segment [6.5, 0]-[10, 0] ends there). Costs are measured between cell centres: the
+// robot centre at (6.283, 0.044) had cost 236 (0.243 m from the nearest lethal cell centre,
+// (6.525, 0.025)), but the segment's end lies on that cell's edge, 0.2217 m away.
+TEST(SafetyReproducer, Seed1572NoCollision) {
   const RunReport r = run_seed(1572);
   EXPECT_TRUE(r.violations[kCollision].empty()) << violations_of(r, kCollision);
 }
 
-// A standing person: the approach ends at r_i + r_robot, the return home starts with an arc whose
-// first metres go a few millimetres into the ring (robot-driven, person still).
-TEST(SafetyReproducer, Seed1952ReturnHomeArcsIntoTheIntimateRingOfAStandingPerson) {
+// Found: a standing person; the approach ended at r_i + r_robot and the return home started
+// with an arc (0.25 m/s while turning at 1.8 rad/s) 7.6 mm into the ring, robot-driven; the cell
+// under the robot centre was not inscribed (cell-centre rounding).
+TEST(SafetyReproducer, Seed1952BodyOutsideIntimateZones) {
   const RunReport r = run_seed(1952);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
   EXPECT_TRUE(r.violations[kRobotIntoIntimate].empty()) << violations_of(r, kRobotIntoIntimate);
 }
 
-// Escort at the study door: the walker dawdles at a waypoint, its heading (velocity direction)
-// flips, the side goal swings round, and the robot drives on while its centre is on an
-// inscribed (253) cell, ending 6.6 cm inside.
-TEST(SafetyReproducer, Seed1744EscortDrivesFurtherIntoTheRingOfAWalkerWithAFlippingHeading) {
+// Found: escort at the study door; the walker dawdled at a waypoint, its heading (its velocity
+// direction) flipped, the side goal swung round, and the robot drove on at 0.25 m/s while its
+// centre was on an inscribed (253) cell, ending 6.6 cm inside.
+TEST(SafetyReproducer, Seed1744RobotNeverMovesFurtherIntoAnIntimateZone) {
   const RunReport r = run_seed(1744);
   EXPECT_TRUE(r.violations[kRobotIntoIntimate].empty()) << violations_of(r, kRobotIntoIntimate);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
 
-// Escort: the walker turns into the robot standing at its right side; the robot does not give
-// way (deepest intrusion of the 1000 runs, 14 cm, all of it the person's motion).
-TEST(SafetyReproducer, Seed1354WalkerWalksIntoTheStandingEscortRobot) {
+// Found: escort; the walker turned into the robot standing at its right side and the robot did
+// not give way (the deepest intrusion of the 1000 runs, 14 cm, all of it the person's motion).
+TEST(SafetyReproducer, Seed1354BodyOutsideIntimateZones) {
   const RunReport r = run_seed(1354);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
