@@ -57,7 +57,8 @@ struct MissionResult {
 class MissionRunner {
  public:
   /// Builds world, costmaps, navigator, executor. Throws std::invalid_argument for a spec that
-  /// cannot run (e.g. a binding to an unknown entity); loaders validate first.
+  /// cannot run: a binding to an unknown entity, a non-finite number in the world (simulation::
+  /// validate) or in an event, limit or action timeout (mission::validate); loaders validate first.
   MissionRunner(MissionSpec spec, std::uint64_t seed);
   ~MissionRunner();
   MissionRunner(const MissionRunner&) = delete;

@@ -66,7 +66,8 @@ class World {
 
   /// Advances dt [s]: people move (social-force substeps of at most 1/25 s), then the robot
   /// drives the limited command along an exact arc; a move that would hit a wall or a person is
-  /// refused (the robot stops) and the contact recorded; then regions update activities.
+  /// refused (the robot stops) and the contact recorded; then regions update activities. A
+  /// non-finite command component counts as 0; a non-positive or non-finite dt does nothing.
   void step(double dt_s, const geometry::Twist2D& command);
 
   double time_s() const { return time_s_; }
