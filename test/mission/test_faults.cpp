@@ -251,6 +251,28 @@ TEST(Faults, PersonLeavesTheMapDuringAnApproach) {
   EXPECT_TRUE(r.samples.back().people.empty());
 }
 
+// 5c. With a replan delay the mission outlasts a short absence: p1 leaves 2 s into the approach
+// and comes back 3 s later; the replans 2 s apart fail "person lost" until she is back, then the
+// approach succeeds where she stands.
+TEST(Faults, PersonWhoLeavesAndComesBackIsApproachedAfterDelayedReplans) {
+  auto spec = room_mission(kPi);
+  spec.limits.max_replans = 3;
+  spec.limits.replan_delay_s = 2.0;
+  spec.events.push_back(at_time(2.0, set_active("p1", false)));
+  spec.events.push_back(at_time(5.0, set_active("p1", true)));
+  MissionRunner runner(std::move(spec), 1);
+  const auto r = runner.run();
+  ASSERT_TRUE(r.success) << dump(r);
+  expect_ended_cleanly(runner, r);
+  ASSERT_EQ(r.actions.size(), 4u) << dump(r);
+  EXPECT_EQ(r.actions[0].reason, "person lost: p1");
+  EXPECT_NEAR(r.actions[0].end_s, 2.0, 1e-9);
+  EXPECT_EQ(r.actions[1].reason, "person lost: p1");  // replanned at 4 s, she is still away
+  EXPECT_EQ(r.actions[2].outcome, "succeeded");        // replanned at 6 s
+  EXPECT_NEAR(r.actions[2].start_s, 6.05, 0.06);
+  EXPECT_EQ(r.plans.size(), 3u);
+}
+
 // 5b. p1 leaves while being followed: the follow fails "person lost: p1"; same chain.
 TEST(Faults, PersonLeavesTheMapWhileFollowed) {
   auto spec = room_mission(kPi, "(followed p1)");
