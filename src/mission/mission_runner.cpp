@@ -1,5 +1,6 @@
 #include "proxnav/mission/mission_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -35,6 +36,15 @@ proxemics::SocialLayer::Params social_params(const proxemics::CostmapConfig& cfg
     if (const auto* p = std::get_if<proxemics::SocialLayer::Params>(&l.params)) return *p;
   }
   return {};
+}
+
+/// The guard checks the world robot's body.
+navigation::MotionGuardParams guard_params(const MissionSpec& spec) {
+  navigation::MotionGuardParams g = spec.navigation.guard;
+  g.robot_radius = spec.world.robot.radius_m;
+  g.evade_speed_mps = std::min(g.evade_speed_mps, std::min(spec.world.robot.max_v_mps,
+                                                           spec.world.robot.max_reverse_mps));
+  return g;
 }
 
 std::string step_label_of(const execution::ExecutorEvent& e) {
@@ -144,6 +154,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
                                 costmap_->master());
     geometry::Twist2D cmd = last_nav_.twist;
     if (navigator_.status() != navigation::NavStatus::kRunning) cmd = {};
+    cmd = guard(now, cmd);
 
     record_sample(now);
 
@@ -564,6 +575,28 @@ class MissionRunner::Impl final : public actions::ActionContext {
     }
   }
 
+  /// The motion guard (collision monitor) on the command: walls from the static map, people as
+  /// keep-out discs (intimate radius + robot radius; body + robot radius when people are plain
+  /// obstacles). Logs each change of what it does.
+  geometry::Twist2D guard(double now, const geometry::Twist2D& cmd) {
+    const double rr = world_.robot().radius_m;
+    const double ri = social_params(spec_.costmap).intimate_radius;
+    keep_out_.clear();
+    for (const auto& p : world_.people()) {
+      if (!p.active) continue;
+      const double r = spec_.condition == Condition::kDefault ? p.radius_m + rr : std::max(ri, p.radius_m) + rr;
+      keep_out_.push_back({p.id, p.pose.position(), r});
+    }
+    const auto g = guard_.filter(world_.robot().pose, cmd, &spec_.static_map, keep_out_);
+    if (g.action != last_guard_) {
+      static constexpr const char* kKinds[] = {"guard_clear", "guard_stop", "guard_evade"};
+      log(now, "navigation", kKinds[static_cast<int>(g.action)], "", 0.0,
+          g.action == navigation::GuardAction::kPass ? std::string("commands pass again") : g.why);
+      last_guard_ = g.action;
+    }
+    return g.twist;
+  }
+
   /// Zero commands until the robot stands still (acceleration-limited; at most 1 s, recorded).
   void brake() {
     for (int i = 0; i < static_cast<int>(clock_.rate_hz()); ++i) {
@@ -605,6 +638,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
   std::uint64_t costmap_version_ = 0;
   navigation::Navigator navigator_;
   navigation::NavCommand last_nav_;
+  navigation::MotionGuard guard_{guard_params(spec_)};
+  std::vector<navigation::KeepOut> keep_out_;
+  navigation::GuardAction last_guard_ = navigation::GuardAction::kPass;
   std::unique_ptr<navigation::GlobalPlanner> reach_planner_;
   execution::ExecutorRegistry registry_;
   execution::KnowledgeBase kb_;

@@ -9,6 +9,7 @@
 #include "proxnav/costmap/costmap_2d.hpp"
 #include "proxnav/geometry/pose.hpp"
 #include "proxnav/navigation/global_planner.hpp"
+#include "proxnav/navigation/motion_guard.hpp"
 #include "proxnav/navigation/path.hpp"
 #include "proxnav/navigation/path_smoother.hpp"
 #include "proxnav/navigation/planner_factory.hpp"
@@ -39,6 +40,9 @@ struct NavigatorParams {
   /// Consecutive failed plans (at the replan rate) tolerated before the goal fails; while
   /// waiting the robot keeps following a still-clear old path, or stops.
   int max_planning_failures = 3;
+  /// The collision monitor the mission runner applies to every command (walls from the static
+  /// map, people's keep-out discs); see MotionGuard.
+  MotionGuardParams guard;
 };
 
 enum class NavStatus { kIdle, kRunning, kSucceeded, kFailed, kCanceled };
