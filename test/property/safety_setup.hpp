@@ -232,7 +232,7 @@ class SetupGenerator {
     return std::nullopt;
   }
 
-  /// 2..4 waypoints from the person's position, each leg a straight free walk; ~40 % of the
+  /// 2..4 waypoints from the person's position, each leg a straight free walk; about a third of the
   /// routes pass a doorway (its two door waypoints) into the neighbouring room.
   void draw_route(std::mt19937_64& rng, Setup& s, int room) const {
     const geometry::Vec2 start(s.person.x, s.person.y);
