@@ -155,7 +155,7 @@ void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForcePar
   r.only_keys(n, "social_force",
               {"relaxation_time", "speed_mean", "speed_std", "speed_min", "speed_max", "lambda",
                "gamma", "n", "n_prime", "social_factor", "obstacle_factor", "obstacle_sigma",
-               "desired_factor", "interaction_range", "step"});
+               "desired_factor", "interaction_range", "step", "keep_robot_out"});
   auto pos = [&](const char* key, double& out) {
     if (n[key]) out = r.positive(n[key], std::string("social_force.") + key);
   };
@@ -177,6 +177,7 @@ void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForcePar
   nonneg("desired_factor", p.desired_factor);
   nonneg("interaction_range", p.interaction_range_m);
   pos("step", p.step_s);
+  nonneg("keep_robot_out", p.keep_robot_out_m);
   if (p.speed_max_mps < p.speed_min_mps) r.fail(n, "social_force", "speed_max must be >= speed_min");
 }
 
@@ -327,6 +328,7 @@ std::string read_text_file(const fs::path& path) {
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir) {
   Reader r{file, base_dir};
+  r.set_budget(text.size());
   YAML::Node root;
   try {
     root = YAML::Load(text);

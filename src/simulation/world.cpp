@@ -112,6 +112,24 @@ geometry::LaserScan World::scan() const {
   return laser_.scan(robot_.pose, spec_.walls, discs);
 }
 
+void World::keep_robot_out(const Vec2& from, PedestrianMotion& next) const {
+  const double limit = spec_.social_force.keep_robot_out_m;
+  if (!(limit > 0.0)) return;
+  const Vec2 away = from - robot_.pose.position();
+  const double d = away.norm();
+  const Vec2 to = next.pose.position();
+  if (d < 1e-9 || (to - robot_.pose.position()).norm() >= robot_.radius_m + limit) return;
+  const Vec2 u = away / d;
+  const Vec2 step = to - from;
+  const double inward = step.dot(u);
+  if (inward >= 0.0) return;  // moving away or around: fine
+  const Vec2 slid = from + (step - inward * u);
+  next.pose.x = slid.x();
+  next.pose.y = slid.y();
+  const double vin = next.velocity.dot(u);
+  if (vin < 0.0) next.velocity -= vin * u;
+}
+
 void World::step(double dt_s, const geometry::Twist2D& command) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
 
@@ -137,6 +155,8 @@ void World::step(double dt_s, const geometry::Twist2D& command) {
         if (j != i && (j == people_.size() || people_[j].active)) others.push_back(agents[j]);
       PedestrianContext ctx{spec_.walls, others, &spec_.social_force, time_s_ + k * h};
       next[i] = runtime_[i].model->step(next[i], ctx, h);
+      if (runtime_[i].model->kind() == BehaviourKind::kWalking)
+        keep_robot_out(p.pose.position(), next[i]);
     }
     for (std::size_t i = 0; i < people_.size(); ++i) {
       people_[i].pose = next[i].pose;

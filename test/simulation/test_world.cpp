@@ -234,3 +234,28 @@ TEST(SocialForce, WalkerAvoidsTheStandingRobot) {
   EXPECT_TRUE(w.collisions().empty());
   EXPECT_TRUE(w.people()[0].route_finished);
 }
+
+// A slow walker (the social force barely deflects it) aimed straight at the standing robot: it
+// slides around the robot's 0.22 + 0.4 m keep-out instead of walking into it, and arrives.
+TEST(World, WalkersKeepTheRobotOutOfTheirIntimateZone) {
+  for (const double limit : {0.4, 0.0}) {
+    WorldSpec spec = open_field();
+    spec.robot.start = {4.0, 0.01, 0.0};
+    spec.social_force.social_factor = 0.0;  // no social force from the robot: only the rule
+    spec.social_force.keep_robot_out_m = limit;
+    spec.people.push_back(walker("a", {0.0, 0.0, 0.0}, {"east"}, false, 0.3));
+    World w(spec, 1);
+    double closest = 1e9;
+    for (int i = 0; i < 1200; ++i) {
+      w.step(0.05, {});
+      closest = std::min(closest, (w.people()[0].pose.position() - Vec2(4.0, 0.01)).norm());
+    }
+    if (limit > 0.0) {
+      EXPECT_GE(closest, 0.22 + 0.4 - 1e-9);
+      EXPECT_LT(closest, 0.22 + 0.4 + 0.05);  // it really came to the boundary
+      EXPECT_TRUE(w.people()[0].route_finished);
+    } else {
+      EXPECT_LT(closest, 0.22 + 0.25);  // off: it walks into the robot
+    }
+  }
+}

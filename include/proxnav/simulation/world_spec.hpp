@@ -150,6 +150,10 @@ struct SocialForceParams {
   double desired_factor = 1.0;
   double interaction_range_m = 6.0;  ///< people and the robot farther away exert no force
   double step_s = 1.0 / 25.0;        ///< largest internal Euler step [s]
+  /// proxnav extension: a walker does not step so that the robot's body comes nearer its centre
+  /// than this [m] (its own intimate zone; the experiments' r_i). The inward part of such a step
+  /// is dropped, so the walker slides around the robot instead of walking into it. 0 = off.
+  double keep_robot_out_m = 0.4;
 };
 
 struct WorldSpec {
