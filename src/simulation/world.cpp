@@ -112,13 +112,13 @@ geometry::LaserScan World::scan() const {
   return laser_.scan(robot_.pose, spec_.walls, discs);
 }
 
-void World::keep_robot_out(const Vec2& from, PedestrianMotion& next) const {
+void World::keep_robot_out(const Vec2& from, PedestrianMotion& next, const Vec2& robot_at) const {
   const double limit = spec_.social_force.keep_robot_out_m;
   if (!(limit > 0.0)) return;
-  const Vec2 away = from - robot_.pose.position();
+  const Vec2 away = from - robot_at;
   const double d = away.norm();
   const Vec2 to = next.pose.position();
-  if (d < 1e-9 || (to - robot_.pose.position()).norm() >= robot_.radius_m + limit) return;
+  if (d < 1e-9 || (to - robot_at).norm() >= robot_.radius_m + limit) return;
   const Vec2 u = away / d;
   const Vec2 step = to - from;
   const double inward = step.dot(u);
@@ -132,6 +132,10 @@ void World::keep_robot_out(const Vec2& from, PedestrianMotion& next) const {
 
 void World::step(double dt_s, const geometry::Twist2D& command) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) return;
+
+  // Where the robot's command would take it (applied in 2., after the people).
+  const geometry::Twist2D twist = limit_command(command, robot_.velocity, spec_.robot, dt_s);
+  const geometry::Pose2D robot_target = integrate_arc(robot_.pose, twist, dt_s);
 
   // 1. People: synchronous social-force substeps of at most step_s.
   const double max_h = spec_.social_force.step_s;
@@ -155,8 +159,13 @@ void World::step(double dt_s, const geometry::Twist2D& command) {
         if (j != i && (j == people_.size() || people_[j].active)) others.push_back(agents[j]);
       PedestrianContext ctx{spec_.walls, others, &spec_.social_force, time_s_ + k * h};
       next[i] = runtime_[i].model->step(next[i], ctx, h);
-      if (runtime_[i].model->kind() == BehaviourKind::kWalking)
-        keep_robot_out(p.pose.position(), next[i]);
+      if (runtime_[i].model->kind() == BehaviourKind::kWalking) {
+        // Both where the robot is and where this step's command takes it (it moves after the
+        // people; if that move is refused it stays where it is).
+        const Vec2 from = p.pose.position();
+        keep_robot_out(from, next[i], robot_.pose.position());
+        keep_robot_out(from, next[i], robot_target.position());
+      }
     }
     for (std::size_t i = 0; i < people_.size(); ++i) {
       people_[i].pose = next[i].pose;
@@ -166,8 +175,7 @@ void World::step(double dt_s, const geometry::Twist2D& command) {
   }
 
   // 2. Robot: limited command along the exact arc; refuse moves into walls or people.
-  const geometry::Twist2D twist = limit_command(command, robot_.velocity, spec_.robot, dt_s);
-  const geometry::Pose2D target = integrate_arc(robot_.pose, twist, dt_s);
+  const geometry::Pose2D& target = robot_target;
   const Vec2 from = robot_.pose.position(), to = target.position();
   const double r = robot_.radius_m;
   std::vector<std::pair<CollisionKind, std::string>> blocked;

@@ -113,8 +113,9 @@ class World {
   void update_regions();
   void check_contacts(bool record);
   /// Drops the part of a walker's step from `from` that brings it inside keep_robot_out_m of the
-  /// robot's body (and the matching part of its velocity).
-  void keep_robot_out(const geometry::Vec2& from, PedestrianMotion& next) const;
+  /// robot's body at `robot_at` (and the matching part of its velocity).
+  void keep_robot_out(const geometry::Vec2& from, PedestrianMotion& next,
+                      const geometry::Vec2& robot_at) const;
 
   WorldSpec spec_;
   std::mt19937_64 rng_;
