@@ -194,6 +194,10 @@ class AccompanyAction : public PersonAction {
       still_since_ = now_s;
     }
     if (auto why = done(p, now_s)) return ActionFeedback::succeeded(*why);
+    if (first_tick_) {  // the grace for "no free candidate" also runs from the start
+      first_tick_ = false;
+      last_ok_s_ = now_s;
+    }
     if (!have_goal_ || now_s - last_select_s_ >= period_s_ - 1e-9) {
       last_select_s_ = now_s;
       const Selection s = select(p);
@@ -207,9 +211,12 @@ class AccompanyAction : public PersonAction {
         } else {
           nav.set_goal(goal_.pose, tol_);
         }
-      } else if (!have_goal_ || now_s - last_ok_s_ > kNoCandidateGrace) {
+      } else if (now_s - last_ok_s_ > kNoCandidateGrace) {
         return ActionFeedback::failed(s.explain());
       }
+    }
+    if (!have_goal_) {  // e.g. the person's back to a wall: she will walk, wait for a place
+      return ActionFeedback::running(0.0, "waiting for a free place by " + person_);
     }
     if (ctx_.navigator().status() == NavStatus::kFailed && have_goal_) {
       // Goals move with the person: one failed goal is retried at the next selection; only a
@@ -241,6 +248,7 @@ class AccompanyAction : public PersonAction {
   bool have_goal_ = false;
   double last_select_s_ = -1e9;
   double last_ok_s_ = 0.0;
+  bool first_tick_ = true;
   double nav_failed_since_ = -1.0;
   bool walked_ = false;
   double still_since_ = 0.0;

@@ -448,3 +448,29 @@ TEST(Faults, WorldRefusesNonFiniteUpdatesAtRuntime) {
   EXPECT_TRUE(finite_pose(w.person("p1")->pose));
   EXPECT_EQ(w.person("p1")->pose.x, before.x);
 }
+
+// A follow that starts with the person's back to a wall has no place behind her yet. It waits
+// (up to the 5 s grace) instead of failing at once; she walks off and it follows her.
+TEST(Faults, FollowWaitsForAPlaceWhenThePersonsBackIsToAWall) {
+  auto spec = room_mission(kPi, "(followed p1)");
+  spec.world.people[0].pose = {4.55, -3.0, kPi};  // 0.45 m from the wall at x = 5, facing -x
+  spec.world.waypoints.push_back({"middle", 1.0, -3.0, 0.2});
+  MissionEvent walk;
+  walk.kind = MissionEvent::Kind::kStartRoute;
+  walk.person = "p1";
+  walk.route.waypoints = {"middle"};
+  walk.route.cycle = false;
+  walk.speed_mps = 0.3;
+  spec.events.push_back(on_start("follow", 2.0, walk));
+  spec.limits.max_replans = 0;
+  MissionRunner runner(std::move(spec), 1);
+  const auto r = runner.run();
+  ASSERT_TRUE(r.success) << dump(r);
+  expect_ended_cleanly(runner, r);
+  ASSERT_EQ(r.actions.size(), 2u) << dump(r);
+  EXPECT_EQ(r.actions[1].label, "follow r1 p1 living");
+  EXPECT_EQ(r.actions[1].outcome, "succeeded");
+  bool waited = false;
+  for (const auto& e : r.events) waited = waited || e.text == "waiting for a free place by p1";
+  EXPECT_TRUE(waited) << dump(r);
+}
