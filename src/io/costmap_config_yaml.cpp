@@ -211,7 +211,8 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
       }
     } else {
       // No block or no plugin key: the default layer of that name.
-      if (const LayerConfig* d = CostmapConfig::defaults().find(name)) type = d->type();
+      const CostmapConfig defaults = CostmapConfig::defaults();  // find() points into it: keep it alive
+      if (const LayerConfig* d = defaults.find(name)) type = d->type();
       else fail(block ? block : pn, file, name + ": missing 'plugin' (static|obstacle|people_filter|inflation|social)");
     }
     LayerConfig l = make_layer(name, type);

@@ -548,6 +548,7 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
 mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
                                    const fs::path& base_dir) {
   Reader r{file, base_dir};
+  r.set_budget(text.size());
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -328,6 +328,7 @@ std::string read_text_file(const fs::path& path) {
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir) {
   Reader r{file, base_dir};
+  r.set_budget(text.size());
   YAML::Node root;
   try {
     root = YAML::Load(text);

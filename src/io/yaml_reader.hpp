@@ -23,11 +23,19 @@ struct YamlReader {
   std::filesystem::path base;
 
   /// Budgets over one file: a YAML alias is read again at every use, so a small file could
-  /// otherwise name the same long list or string millions of times.
-  static constexpr std::size_t kMaxTotalItems = 2'000'000;     ///< list items read in all
-  static constexpr std::size_t kMaxTotalTextBytes = 64u << 20;  ///< string bytes read in all
+  /// otherwise name the same long list or string millions of times. Without aliases a file of
+  /// n bytes holds at most n/2 list items and n bytes of strings; set_budget(n) allows twice that.
+  std::size_t budget_items = 100000;
+  std::size_t budget_text_bytes = 1u << 20;
   mutable std::size_t items_read = 0;
   mutable std::size_t text_bytes_read = 0;
+  std::size_t text_size = 0;
+
+  void set_budget(std::size_t file_bytes) {
+    text_size = file_bytes;
+    budget_items = 100000 + file_bytes;
+    budget_text_bytes = (1u << 20) + 2 * file_bytes;
+  }
 
   /// 1-based line and column of a node (0, 0 when unknown).
   static std::pair<int, int> where(const YAML::Node& n) {
@@ -77,9 +85,9 @@ struct YamlReader {
       fail(n, path, "too many items (" + std::to_string(n.size()) + ", at most " +
                         std::to_string(max_items) + ")");
     items_read += n.size();
-    if (items_read > kMaxTotalItems)
-      fail(n, path, "too many list items in the file (more than " + std::to_string(kMaxTotalItems) +
-                        " in all; an alias counts at every use)");
+    if (items_read > budget_items)
+      fail(n, path, "too many list items for the file's size (more than " + std::to_string(budget_items) +
+                        " in a file of " + std::to_string(text_size) + " bytes; an alias counts at every use)");
   }
   double number(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar()) fail(n, path, "expected a number");
@@ -112,9 +120,10 @@ struct YamlReader {
   std::string text(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, path, "expected a non-empty string");
     text_bytes_read += n.Scalar().size();
-    if (text_bytes_read > kMaxTotalTextBytes)
-      fail(n, path, "too much text in the file (more than " + std::to_string(kMaxTotalTextBytes >> 20) +
-                        " MiB of strings in all; an alias counts at every use)");
+    if (text_bytes_read > budget_text_bytes)
+      fail(n, path, "too much text for the file's size (more than " + std::to_string(budget_text_bytes) +
+                        " bytes of strings in a file of " + std::to_string(text_size) +
+                        " bytes; an alias counts at every use)");
     return n.Scalar();
   }
   std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,

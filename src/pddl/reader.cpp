@@ -90,7 +90,7 @@ class Reader {
     if (top.size() > 1) fail(top[1], "expected end of file after the (define ...) block");
     const SExpr& head = item(def, 1, "(" + kind + " NAME)");
     if (!head.has_head(kind) || head.items.size() != 2 || head.items[1].is_list) {
-      if (head.is_list && !head.items.empty() && !head.items[0].is_list &&
+      if (head.is_list && !head.items.empty() && !head.items[0].is_list && head.items[0].atom != kind &&
           (head.items[0].atom == "domain" || head.items[0].atom == "problem"))
         fail(head, "expected a " + kind + " file, found (" + head.items[0].atom + " ...)");
       fail(head, "expected (" + kind + " NAME), found " + describe(head));

@@ -10,6 +10,7 @@ namespace proxnav::io {
 namespace {
 
 using proxnav::testing::TempDir;
+using proxnav::testing::read_text;
 using proxnav::testing::write_text;
 namespace fs = std::filesystem;
 
@@ -192,14 +193,42 @@ TEST(MapServer, MalformedPgm) {
             img + ":2:7: image 20000x20000 exceeds the size limit (20000 per side, 100000000 cells)");
   EXPECT_EQ(pgm("P5\n0 2\n255\n"), img + ":2:1: image width out of range: expected 1..20000, found 0");
   EXPECT_EQ(pgm("P2\n2 1\n100\n5 101\n"), img + ":4:3: pixel value out of range: expected 0..100, found 101");
+  // A P2 header claiming 10^8 pixels with 3 given: refused before allocating the image.
+  EXPECT_EQ(pgm("P2\n20000 5000\n255\n0 0 0\n"),
+            img + ": truncated PGM pixel data: 100000000 pixel values need at least 200000000 bytes from byte "
+                  "offset 17, found 7");
   EXPECT_EQ(pgm("GIF89a"), img + ":1:1: unsupported image format: expected a PGM (P5 or P2) or PNG file");
   EXPECT_EQ(pgm(""), img + ":1:1: unsupported image format: expected a PGM (P5 or P2) or PNG file");
   EXPECT_EQ(pgm("\x89PNG\r\n\x1a\ngarbage").substr(0, img.size() + 15), img + ": invalid PNG: ");
 }
 
+TEST(MapServer, FromMemoryMatchesTheFileLoader) {
+  const std::string yaml = read_text(data("small.yaml"));
+  const LoadedMap file = load_map_server_file(data("small.yaml"));
+  const LoadedMap mem = parse_map_server(yaml, "mem.yaml", read_text(data("small.pgm")), data(""));
+  EXPECT_EQ(mem.map.data(), file.map.data());
+  EXPECT_EQ(mem.map.size_x(), 5);
+  EXPECT_DOUBLE_EQ(mem.map.origin_y(), -2.0);
+  EXPECT_EQ(mem.meta.image, data("small.pgm"));
+  auto error = [](const std::string& y, const std::string& img) {
+    try {
+      parse_map_server(y, "mem.yaml", img, "dir");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0]\n", "P2\n1 1\n255\n0\n"),
+            "mem.yaml:3:9: 'origin': expected a list of 3 numbers [x, y, yaw]");
+  EXPECT_EQ(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n", "P5\n2 1\n255\n\x01"),
+            "dir/m.pgm: truncated PGM pixel data: expected 2 bytes from byte offset 11, found 1");
+  EXPECT_EQ(error("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n", "P"),
+            "dir/m.pgm:1:1: unsupported image format: expected a PGM (P5 or P2) or PNG file");
+}
+
 TEST(MapServer, SixteenBitPgmIsScaled) {
   TempDir d;
-  write_text(d / "m.pgm", std::string("P5\n2 1\n65535\n\xff\xff\x00\x00", 19));
+  write_text(d / "m.pgm", std::string("P5\n2 1\n65535\n\xff\xff\x00\x00", 17));
   write_text(d / "m.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
   EXPECT_EQ(load_map_server(d / "m.yaml").data(), (std::vector<std::uint8_t>{0, 254}));
 }

@@ -210,5 +210,13 @@ TEST(MissionYaml, ProfilesInlineOverride) {
   EXPECT_NE(spec.profiles.find("approaching"), nullptr);  // built-ins kept
 }
 
+TEST(MissionYaml, AliasesCannotMultiplyTheWork) {
+  // Fuzzing regression: 401 events starting one 5000-waypoint route through a YAML alias.
+  const auto path = proxnav::testing::source_dir() / "test/fuzz/corpus/fuzz_mission_yaml/regress_alias_route_bomb.yaml";
+  const auto [line, what] = error_of(proxnav::testing::read_text(path));
+  EXPECT_EQ(what, "m.yaml:5:50: events[30].start_route.waypoints: too many list items for the file's size (more "
+                  "than 151790 in a file of 51790 bytes; an alias counts at every use)");
+}
+
 }  // namespace
 }  // namespace proxnav::io

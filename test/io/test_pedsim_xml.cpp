@@ -104,3 +104,11 @@ TEST(PedsimXml, BundledHouseRuns) {
   EXPECT_TRUE(w.collisions().empty());
   EXPECT_GT(w.person("p1")->pose.x, 1.5);  // the adult is on its way to the kitchen
 }
+
+TEST(PedsimXml, RouteCopiesAreBounded) {
+  // Fuzzing regression: every agent of an <agent n=...> gets a copy of its route, so a 4 kB file
+  // asked for 10000 x 201 route entries (10^9 with a longer route).
+  const auto path = proxnav::testing::source_dir() / "test/fuzz/corpus/fuzz_pedsim_xml/regress_route_copies.xml";
+  EXPECT_EQ(error_of(proxnav::testing::read_text(path)),
+            "t.xml:3:1: <agent>: routes too long in all (agents x waypoints above 2000000)");
+}

@@ -142,3 +142,13 @@ TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {
   ASSERT_TRUE(s.costmap);
   EXPECT_FALSE(s.costmap->layers.empty());
 }
+
+TEST(ScenarioYaml, AliasesCannotMultiplyTheWork) {
+  // Fuzzing regression: 401 people sharing one 5000-waypoint route through a YAML alias are
+  // 2 million route entries from a 39 kB file (10^9 with larger numbers: a hang, then out of memory).
+  // The work allowed grows with the file's size (alias uses count), so this stops at person 27.
+  const auto path = proxnav::testing::source_dir() / "test/fuzz/corpus/fuzz_scenario_yaml/regress_alias_route_bomb.yaml";
+  EXPECT_EQ(error_of(proxnav::testing::read_text(path)),
+            "s.yaml:5:55: people[27].route: too many list items for the file's size (more than 139040 in a file of "
+            "39040 bytes; an alias counts at every use)");
+}

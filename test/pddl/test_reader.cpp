@@ -144,6 +144,32 @@ TEST(PddlReader, ErrorsCarryLocations) {
   EXPECT_EQ(c.message, "expected :parameters, :precondition or :effect, found ':cost'");
 }
 
+TEST(PddlReader, NonFiniteNumbersAreRejected) {
+  // strtod reads "nan" and "inf": a duration or an action cost must still be a finite number.
+  Caught c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
+                          " :duration (= ?duration nan) :effect (at end (p))))");
+  EXPECT_EQ(c.what, "d.pddl:3:25: expected a finite duration, found nan");
+  c = domain_error("(define (domain d) (:requirements :action-costs) (:predicates (p)) (:functions (total-cost))\n"
+                   "(:action a :parameters () :effect (and (p) (increase (total-cost) inf))))");
+  EXPECT_EQ(c.what, "d.pddl:2:67: expected a finite action cost, found inf");
+}
+
+TEST(PddlReader, TypeHierarchyDepthAndCycles) {
+  // Fuzzing regression (test/fuzz/corpus/fuzz_pddl_domain/regress_deep_type_chain.pddl): a long
+  // parent chain made the cycle check quadratic (a 1.5 MB domain ran for hours).
+  Caught c = domain_error(read_text_file(
+      std::string(PROXNAV_SOURCE_DIR) + "/test/fuzz/corpus/fuzz_pddl_domain/regress_deep_type_chain.pddl", 1 << 20));
+  EXPECT_EQ(c.what, "d.pddl:1:20: type hierarchy deeper than 100 levels at 't1'");
+  c = domain_error("(define (domain d) (:types a - b b - a))");
+  EXPECT_EQ(c.what, "d.pddl:1:20: cyclic type hierarchy involving 'b'");
+  std::string either = "(define (domain d) (:types";
+  for (int i = 0; i < 101; ++i) either += " t" + std::to_string(i);
+  either += ") (:predicates (p ?x - (either";
+  for (int i = 0; i < 101; ++i) either += " t" + std::to_string(i);
+  c = domain_error(either + "))))");
+  EXPECT_EQ(c.message, "(either ...) with more than 100 types");
+}
+
 TEST(PddlReader, UnsupportedFeaturesAreNamed) {
   Caught c = domain_error("(define (domain d) (:requirements :adl)\n (:predicates (p) (q))\n"
                           " (:action a :parameters () :effect (when (p) (q))))");

@@ -40,6 +40,9 @@ TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
   EXPECT_EQ(what("0.0: (a b"), "plan.txt:1:10: expected ')' to close the action");
   EXPECT_EQ(what("0.0: (a b) [5"), "plan.txt:1:14: expected ']' after the duration");
   EXPECT_EQ(what("()"), "plan.txt:1:3: expected an action name after '('");
+  // Non-finite numbers (strtod reads nan, inf and overflowing exponents).
+  EXPECT_EQ(what("nan: (a b) [5]"), "plan.txt:1:1: expected a finite start time");
+  EXPECT_EQ(what("0.0: (a b) [1e999]"), "plan.txt:1:13: expected a finite duration");
 }
 
 TEST(PddlValidator, AcceptsCorrectPlans) {
