@@ -1,6 +1,7 @@
 #include "proxnav/io/map_server.hpp"
 
 #include <png.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -317,6 +318,9 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
+    throw LoadError(file, e.mark.line + 1, e.mark.column + 1,
+                    "invalid YAML: nested too deeply (" + std::to_string(e.depth()) + " levels)");
   } catch (const YAML::ParserException& e) {
     throw LoadError(file, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -137,7 +137,8 @@ TEST(HostileInputs, ScenarioYaml) {
   EXPECT_EQ(scenario_error("robt: {radius: 0.3}\n"),
             "s.yaml:1:1: robt: unknown key (expected one of: name, description, map, walls, boxes, robot, laser, "
             "rates, social_force, waypoints, regions, people, costmap)");
-  EXPECT_EQ(scenario_error("walls: " + repeat("[", 5000) + repeat("]", 5000) + "\n").substr(0, 9), "s.yaml:1:");
+  EXPECT_EQ(scenario_error("walls: " + repeat("[", 5000) + repeat("]", 5000) + "\n"),
+            "s.yaml:1:10008: YAML nested too deeply (500 levels)");
   // Alias bombs (one long route named by every person): test_scenario_yaml.cpp, AliasesCannotMultiplyTheWork.
 }
 
@@ -198,9 +199,8 @@ TEST(HostileInputs, MissionYaml) {
   EXPECT_EQ(mission_error(std::string(kMission) + "event: []\n"),
             "m.yaml:4:1: event: unknown key (expected one of: name, description, scenario, domain, problem, goals, "
             "bindings, condition, profiles, navigation, actions, metrics, events, limits)");
-  EXPECT_EQ(mission_error(std::string(kMission) + "events: " + repeat("[", 5000) + repeat("]", 5000) + "\n")
-                .substr(0, 9),
-            "m.yaml:4:");
+  EXPECT_EQ(mission_error(std::string(kMission) + "events: " + repeat("[", 5000) + repeat("]", 5000) + "\n"),
+            "m.yaml:4:10009: YAML nested too deeply (500 levels)");
   // Alias bombs (one long route started by every event): test_mission_yaml.cpp, AliasesCannotMultiplyTheWork.
 }
 
@@ -240,7 +240,8 @@ TEST(HostileInputs, MapServer) {
   EXPECT_EQ(map_error(std::string(kMapYaml) + "colour: red\n", kPgm),
             "map.yaml:4:1: unknown key 'colour' (expected image, resolution, origin, negate, occupied_thresh, "
             "free_thresh, mode)");
-  EXPECT_EQ(map_error("image: " + repeat("[", 5000) + repeat("]", 5000) + "\n", kPgm).substr(0, 11), "map.yaml:1:");
+  EXPECT_EQ(map_error("image: " + repeat("[", 5000) + repeat("]", 5000) + "\n", kPgm),
+            "map.yaml:1:10008: invalid YAML: nested too deeply (500 levels)");
   EXPECT_EQ(map_error(kMapYaml, std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16)).substr(0, 23), "maps/m.pgm: invalid PNG");
 }
 
