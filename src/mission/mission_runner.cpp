@@ -63,8 +63,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
         clock_(spec_.world.rates.sim_hz),
         navigator_(spec_.navigation),
         reach_planner_(navigation::make_planner(spec_.navigation.planner)),
-        recorder_(spec_.metrics),
-        seed_(seed) {
+        recorder_(spec_.metrics) {
     if (!reach_planner_) {
       throw std::invalid_argument("unknown planner '" + spec_.navigation.planner.plugin + "'");
     }
@@ -647,7 +646,6 @@ class MissionRunner::Impl final : public actions::ActionContext {
   execution::Replanner replanner_;
   std::unique_ptr<execution::PlanExecutor> executor_;
   metrics::Recorder recorder_;
-  std::uint64_t seed_;
 
   std::map<std::string, std::vector<std::pair<int, std::string>>> overrides_;
   int next_token_ = 0;

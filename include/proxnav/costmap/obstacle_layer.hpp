@@ -48,8 +48,6 @@ class ObstacleLayer : public Layer {
  private:
   Params params_;
   Costmap2D grid_;
-  geometry::Pose2D robot_;
-  bool have_robot_ = false;
   bool need_full_ = true;
 };
 
