@@ -3,7 +3,9 @@
 # time on a copy of its seed corpus (test/fuzz/corpus/<target>/). Fails on any crash, hang,
 # out-of-memory or sanitizer report and says where the input was saved.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET (default 30)] [TARGET...]   e.g. fuzz.sh 600 fuzz_pddl_domain
-# Env: BUILD_DIR (build-fuzz), JOBS (2), FUZZ_CXX (clang++), FUZZ_ARGS (extra libFuzzer flags).
+# Env: BUILD_DIR (build-fuzz), JOBS (2), FUZZ_CXX (clang++), FUZZ_ARGS (extra libFuzzer flags),
+#      FUZZ_SEED (libFuzzer's -seed, default 1: the same sequence of inputs every run, how far it
+#      gets depends on the machine's speed; set another seed to explore elsewhere).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -53,7 +55,7 @@ for t in "${targets[@]}"; do
   set +e
   # shellcheck disable=SC2086
   "$BUILD_DIR/$t" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -dict="$dict" -artifact_prefix="$work/artifacts/" ${FUZZ_ARGS:-} \
+    -print_final_stats=1 -seed="${FUZZ_SEED:-1}" -dict="$dict" -artifact_prefix="$work/artifacts/" ${FUZZ_ARGS:-} \
     "$work/corpus" >"$work/log.txt" 2>&1
   rc=$?
   set -e
