@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 
 namespace proxnav::navigation {
 
@@ -20,9 +19,88 @@ std::string_view to_string(PlanFailure f) {
   return "unknown";
 }
 
+namespace {
+// (f, cell) lexicographic order of open-list entries.
+inline bool before(const AStarPlanner::OpenEntry& a, const AStarPlanner::OpenEntry& b) {
+  return a.f < b.f || (a.f == b.f && a.node < b.node);
+}
+}  // namespace
+
+void AStarPlanner::sift_up(std::size_t i, OpenEntry e) {
+  while (i > 0) {
+    const std::size_t up = (i - 1) / 2;
+    if (!before(e, heap_[up])) break;
+    heap_[i] = heap_[up];
+    heap_pos_[heap_[i].node] = static_cast<std::int32_t>(i);
+    i = up;
+  }
+  heap_[i] = e;
+  heap_pos_[e.node] = static_cast<std::int32_t>(i);
+}
+
+void AStarPlanner::heap_push(std::int32_t node, double f) {
+  heap_.push_back({f, node});
+  sift_up(heap_.size() - 1, {f, node});
+}
+
+void AStarPlanner::heap_decrease(std::int32_t node, double f) {
+  sift_up(static_cast<std::size_t>(heap_pos_[node]), {f, node});
+}
+
+std::int32_t AStarPlanner::heap_pop() {
+  const std::int32_t top = heap_.front().node;
+  const OpenEntry last = heap_.back();
+  heap_.pop_back();
+  const std::size_t n = heap_.size();
+  if (n > 0) {
+    std::size_t i = 0;
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= n) break;
+      if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
+      if (!before(heap_[c], last)) break;
+      heap_[i] = heap_[c];
+      heap_pos_[heap_[i].node] = static_cast<std::int32_t>(i);
+      i = c;
+    }
+    heap_[i] = last;
+    heap_pos_[last.node] = static_cast<std::int32_t>(i);
+  }
+  return top;
+}
+
+long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int32_t start,
+                                        std::int32_t goal, const double* per_m) {
+  const int nx = map.size_x(), ny = map.size_y();
+  const std::uint8_t* cost = map.data().data();
+  if (++epoch_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    epoch_ = 1;
+  }
+  flood_.clear();
+  flood_.push_back(start);
+  stamp_[start] = epoch_;
+  for (std::size_t head = 0; head < flood_.size(); ++head) {
+    const std::int32_t cur = flood_[head];
+    if (cur == goal) return 0;
+    const int cx = cur % nx, cy = cur / nx;
+    const std::int32_t nbs[4] = {cx + 1 < nx ? cur + 1 : -1, cx > 0 ? cur - 1 : -1,
+                                 cy + 1 < ny ? cur + nx : -1, cy > 0 ? cur - nx : -1};
+    for (const std::int32_t nb : nbs) {
+      if (nb < 0 || stamp_[nb] == epoch_ || per_m[cost[nb]] < 0.0) continue;
+      stamp_[nb] = epoch_;
+      flood_.push_back(nb);
+    }
+  }
+  return static_cast<long>(flood_.size());
+}
+
 PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pose2D& start,
                               const geometry::Pose2D& goal) {
   last_expansions_ = 0;
+  last_was_flood_ = false;
+  const bool flood_first = last_no_path_;
+  last_no_path_ = false;
   const auto sc = map.world_to_map(start.x, start.y);
   if (!sc) return PlanResult::failure(PlanFailure::kStartOffMap, "start is off the map");
   const auto gc = map.world_to_map(goal.x, goal.y);
@@ -41,6 +119,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
     parent_.assign(n, -1);
     stamp_.assign(n, 0);
     closed_.assign(n, 0);
+    heap_pos_.assign(n, -1);
     epoch_ = 0;
   }
   if (++epoch_ == 0) {  // wrapped: clear stamps once every 2^32 calls
@@ -64,13 +143,28 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   const auto start_idx = static_cast<std::int32_t>(map.index(sc->x, sc->y));
   const auto goal_idx = static_cast<std::int32_t>(map.index(gx, gy));
 
+  if (flood_first) {
+    // A full search that finds no path expands exactly the start's region; answer from the
+    // flood unless the expansion limit would have stopped that search first.
+    const long region = flood_region_without(map, start_idx, goal_idx, per_m.data());
+    if (region > 0 && (params_.max_iterations <= 0 || region <= params_.max_iterations)) {
+      last_expansions_ = region;
+      last_was_flood_ = true;
+      last_no_path_ = true;
+      return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
+    }
+    if (++epoch_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      epoch_ = 1;
+    }
+  }
+
   heap_.clear();
-  auto greater = std::greater<std::pair<double, std::int32_t>>();
   g_[start_idx] = 0.0;
   parent_[start_idx] = -1;
   stamp_[start_idx] = epoch_;
   closed_[start_idx] = 0;
-  heap_.emplace_back(heuristic(sc->x, sc->y), start_idx);
+  heap_push(start_idx, heuristic(sc->x, sc->y));
 
   // Neighbour k: offsets and step lengths; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
   // NW, SW), each diagonal allowed only when both orthogonal cells beside it are traversable.
@@ -83,10 +177,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
                               res * std::sqrt(2.0), res * std::sqrt(2.0)};
   bool found = false;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
-    const std::int32_t cur = heap_.back().second;
-    heap_.pop_back();
-    if (closed_[cur]) continue;  // stale heap entry
+    const std::int32_t cur = heap_pop();
     closed_[cur] = 1;
     if (cur == goal_idx) {
       found = true;
@@ -119,19 +210,24 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       if (pm[k] < 0.0) continue;
       const std::int32_t nb = cur + offset[k];
       const double g_new = gcur + step_len[k] * pm[k];
-      if (stamp_[nb] == epoch_) {
-        if (closed_[nb] || g_new >= g_[nb]) continue;
+      const bool seen = stamp_[nb] == epoch_;
+      if (seen && (closed_[nb] || g_new >= g_[nb])) continue;
+      g_[nb] = g_new;
+      parent_[nb] = cur;
+      const double f = g_new + heuristic(cx + kDx[k], cy + kDy[k]);
+      if (seen) {
+        heap_decrease(nb, f);  // open with a worse key: move it up
       } else {
         stamp_[nb] = epoch_;
         closed_[nb] = 0;
+        heap_push(nb, f);
       }
-      g_[nb] = g_new;
-      parent_[nb] = cur;
-      heap_.emplace_back(g_new + heuristic(cx + kDx[k], cy + kDy[k]), nb);
-      std::push_heap(heap_.begin(), heap_.end(), greater);
     }
   }
-  if (!found) return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
+  if (!found) {
+    last_no_path_ = true;
+    return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
+  }
 
   PlanResult r;
   r.ok = true;

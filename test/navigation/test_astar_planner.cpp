@@ -152,6 +152,79 @@ TEST(AStarPlanner, FailureReasons) {
   EXPECT_EQ(small.plan(m, {1.5, 0.5, 0}, {8.5, 4.5, 0}).reason, PlanFailure::kTimeout);
 }
 
+TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
+  // A wall across row 6 with a one-cell door at x = 4; start below, goal above.
+  Costmap2D m(10, 10, 1.0, 0.0, 0.0);
+  test::wall(m, 0, 6, 9, 6);
+  m.set_cost(3, 6, costmap::kFreeSpace);  // door open
+  AStarPlanner a;
+  const Pose2D start{1.5, 0.5, 0}, goal{1.5, 9.5, 0};
+  const auto open = a.plan(m, start, goal);
+  ASSERT_TRUE(open.ok);
+  m.set_cost(3, 6, costmap::kLethalObstacle);  // door shut
+  const auto full = a.plan(m, start, goal);
+  EXPECT_EQ(full.reason, PlanFailure::kNoPath);
+  EXPECT_FALSE(a.last_was_flood());
+  EXPECT_EQ(a.last_expansions(), 60);  // the whole region below the wall: rows 0-5
+  const auto flood = a.plan(m, start, goal);
+  EXPECT_TRUE(a.last_was_flood());
+  EXPECT_EQ(flood.reason, PlanFailure::kNoPath);
+  EXPECT_EQ(flood.text, full.text);
+  EXPECT_EQ(a.last_expansions(), 60);
+  // A cell made inscribed inside the region shrinks it; still answered by the flood.
+  m.set_cost(9, 0, costmap::kInscribedInflatedObstacle);
+  EXPECT_EQ(a.plan(m, start, goal).reason, PlanFailure::kNoPath);
+  EXPECT_EQ(a.last_expansions(), 59);
+  // Door open again: the flood reaches the goal, the search runs and gives the same path as a
+  // fresh planner.
+  m.set_cost(3, 6, costmap::kFreeSpace);
+  m.set_cost(9, 0, costmap::kFreeSpace);
+  const auto again = a.plan(m, start, goal);
+  EXPECT_FALSE(a.last_was_flood());
+  ASSERT_TRUE(again.ok);
+  EXPECT_DOUBLE_EQ(again.cost, open.cost);
+  ASSERT_EQ(again.path.poses.size(), open.path.poses.size());
+  for (std::size_t i = 0; i < open.path.poses.size(); ++i) {
+    EXPECT_DOUBLE_EQ(again.path.poses[i].x, open.path.poses[i].x);
+    EXPECT_DOUBLE_EQ(again.path.poses[i].y, open.path.poses[i].y);
+  }
+}
+
+TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
+  // With a budget smaller than the region, a full search stops with a timeout: so must the call
+  // after a no-path failure.
+  Costmap2D m(10, 10, 1.0, 0.0, 0.0);
+  test::wall(m, 0, 6, 9, 6);
+  AStarPlanner a(AStarParams{CostModel{}, 59});
+  EXPECT_EQ(a.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kTimeout);
+  AStarPlanner b(AStarParams{CostModel{}, 60});
+  EXPECT_EQ(b.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kNoPath);
+  EXPECT_EQ(b.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kNoPath);
+  EXPECT_TRUE(b.last_was_flood());
+  m.set_cost(9, 0, costmap::kFreeSpace);
+  AStarPlanner c(AStarParams{CostModel{}, 30});
+  Costmap2D small_region = m;
+  test::wall(small_region, 0, 3, 9, 3);  // region rows 0-2: 30 cells
+  EXPECT_EQ(c.plan(small_region, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kNoPath);
+  EXPECT_EQ(c.last_expansions(), 30);
+  EXPECT_EQ(c.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kTimeout);  // 60 > 30
+  EXPECT_FALSE(c.last_was_flood());
+}
+
+TEST(AStarPlanner, EqualCostTiesResolveByCellIndex) {
+  // On a free grid many shortest paths exist (the diagonal step can come first, second or last);
+  // the (f, index) order fixes which one is returned: here the diagonal comes last.
+  Costmap2D m(6, 4, 1.0, 0.0, 0.0);
+  AStarPlanner a;
+  const auto r = a.plan(m, centre(m, 0, 0), centre(m, 3, 1));
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.cost, 2.0 + std::sqrt(2.0), 1e-12);
+  std::vector<std::pair<double, double>> cells;
+  for (const auto& p : r.path.poses) cells.emplace_back(p.x, p.y);
+  const std::vector<std::pair<double, double>> expected{{0.5, 0.5}, {1.5, 0.5}, {2.5, 0.5}, {3.5, 1.5}};
+  EXPECT_EQ(cells, expected);
+}
+
 TEST(AStarPlanner, DiagonalMovesDoNotCutCorners) {
   // Two lethal cells touching at a corner: the diagonal between them is closed.
   Costmap2D m(3, 3, 1.0, 0.0, 0.0);

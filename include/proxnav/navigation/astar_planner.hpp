@@ -1,9 +1,8 @@
 // AStarPlanner: cost-aware 8-connected grid A* on a Nav2 costmap (the default global planner).
-// Flat arrays and a binary heap reused between calls; octile heuristic (admissible).
+// Flat arrays and an indexed binary heap reused between calls; octile heuristic (admissible).
 #pragma once
 
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "proxnav/navigation/cost_model.hpp"
@@ -21,6 +20,12 @@ struct AStarParams {
 /// may be inscribed (the robot escapes from it), only a lethal start is refused. The returned path
 /// runs through cell centres, begins at the exact start and ends at the exact goal pose; its cost
 /// is the grid cost (sum of edges).
+///
+/// Nodes leave the open list in (f, cell index) order, so equal-cost ties always resolve the same
+/// way. After a call that found no path, the next call first floods the start's 4-connected
+/// traversable region (diagonals add no connectivity, as they need both sides free): when the goal
+/// is not in it, the call fails at once with the same result a full search would give, which keeps
+/// the 1 Hz replans cheap while a person blocks a doorway.
 class AStarPlanner : public GlobalPlanner {
  public:
   explicit AStarPlanner(AStarParams params = {}) : params_(params) {}
@@ -29,8 +34,16 @@ class AStarPlanner : public GlobalPlanner {
                   const geometry::Pose2D& goal) override;
 
   const AStarParams& params() const { return params_; }
-  /// Nodes expanded by the last call (for benchmarks).
+  /// Nodes expanded by the last call (for benchmarks); after a fast no-path answer, the size of
+  /// the flooded region (the nodes a full search would have expanded).
   long last_expansions() const { return last_expansions_; }
+  /// Whether the last call was answered by the region flood instead of a search.
+  bool last_was_flood() const { return last_was_flood_; }
+
+  struct OpenEntry {
+    double f;
+    std::int32_t node;
+  };
 
  private:
   AStarParams params_;
@@ -39,9 +52,21 @@ class AStarPlanner : public GlobalPlanner {
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> stamp_;
   std::vector<std::uint8_t> closed_;
-  std::vector<std::pair<double, std::int32_t>> heap_;
+  std::vector<std::int32_t> heap_pos_;  // an open node's place in heap_
+  std::vector<OpenEntry> heap_;         // open nodes, a binary min-heap on (f, node)
+  std::vector<std::int32_t> flood_;     // FIFO of the region flood
   std::uint32_t epoch_ = 0;
   long last_expansions_ = 0;
+  bool last_no_path_ = false;  // the previous call found no path: flood before searching
+  bool last_was_flood_ = false;
+
+  void heap_push(std::int32_t node, double f);
+  void heap_decrease(std::int32_t node, double f);
+  std::int32_t heap_pop();
+  void sift_up(std::size_t i, OpenEntry e);
+  /// Size of the start's traversable 4-connected region, or 0 when it contains the goal.
+  long flood_region_without(const costmap::Costmap2D& map, std::int32_t start, std::int32_t goal,
+                            const double* per_m);
 };
 
 }  // namespace proxnav::navigation
