@@ -23,11 +23,31 @@ void ObstacleLayer::match_size(const Costmap2D& master) {
   grid_ = Costmap2D(master.size_x(), master.size_y(), master.resolution(), master.origin_x(),
                     master.origin_y(), params_.track_unknown_space ? kNoInformation : kFreeSpace);
   need_full_ = true;
+  recount_blocks();
 }
 
 void ObstacleLayer::reset() {
   grid_.reset(grid_.default_value());
   need_full_ = true;
+  recount_blocks();
+}
+
+void ObstacleLayer::recount_blocks() {
+  blocks_x_ = (grid_.size_x() + kBlock - 1) / kBlock;
+  blocks_y_ = (grid_.size_y() + kBlock - 1) / kBlock;
+  block_marks_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0);
+  for (int y = 0; y < grid_.size_y(); ++y)
+    for (int x = 0; x < grid_.size_x(); ++x)
+      if (grid_.cost(x, y) != kFreeSpace) ++block_marks_[(y / kBlock) * blocks_x_ + x / kBlock];
+}
+
+void ObstacleLayer::set_cell(int x, int y, std::uint8_t value) {
+  const std::uint8_t old = grid_.cost(x, y);
+  if ((old == kFreeSpace) != (value == kFreeSpace)) {
+    std::uint8_t& n = block_marks_[(y / kBlock) * blocks_x_ + x / kBlock];
+    n = value == kFreeSpace ? n - 1 : n + 1;
+  }
+  grid_.set_cost(x, y, value);
 }
 
 void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region) {
@@ -37,6 +57,8 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
     need_full_ = false;
   }
   const geometry::GridGeometry g = geometry_of(grid_);
+  const geometry::GridGeometry gb{blocks_x_, blocks_y_, grid_.resolution() * kBlock, grid_.origin_x(),
+                                  grid_.origin_y()};
   const double half_cell = 0.5 * grid_.resolution();
   const Costmap2D* mask = lethal_mask();
   auto touch_cell = [&](int x, int y) {
@@ -70,10 +92,18 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
         const geometry::Vec2 b = s.position() + clear_to * dir;
         // Only cells whose value changes grow the update window: re-clearing free space (most
         // of every scan) leaves the master as it is, so the layers above need not redraw it.
-        geometry::for_each_cell_on_ray(g, a, b, [&](int x, int y) {
-          if (!grid_.contains(x, y) || grid_.cost(x, y) == kFreeSpace) return;
-          grid_.set_cost(x, y, kFreeSpace);
-          touch_cell(x, y);
+        // Blocks without a mark hold only free cells, which clearing leaves as they are: step
+        // over them and walk the beam cell by cell only through the part inside a marked block.
+        const geometry::Vec2 d = b - a;
+        geometry::for_each_cell_span_on_ray(gb, a, b, [&](int bx, int by, double t0, double t1) {
+          if (bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_ ||
+              block_marks_[static_cast<std::size_t>(by) * blocks_x_ + bx] == 0)
+            return;
+          geometry::for_each_cell_on_ray(g, a + t0 * d, a + t1 * d, [&](int x, int y) {
+            if (!grid_.contains(x, y) || grid_.cost(x, y) == kFreeSpace) return;
+            set_cell(x, y, kFreeSpace);
+            touch_cell(x, y);
+          });
         });
       }
       if (hit && r < params_.obstacle_max_range && r >= params_.obstacle_min_range) {
@@ -84,7 +114,7 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
   }
   for (const Mark& m : marks) {
     if (grid_.cost(m.x, m.y) == kLethalObstacle) continue;  // unchanged: no redraw needed
-    grid_.set_cost(m.x, m.y, kLethalObstacle);
+    set_cell(m.x, m.y, kLethalObstacle);
     touch_cell(m.x, m.y);
   }
   if (params_.footprint_clearing_enabled && std::isfinite(input.robot.x) &&
@@ -92,7 +122,7 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
     const geometry::Vec2 p = input.robot.position();
     geometry::rasterise_disc(g, p, params_.robot_radius, [&](int x, int y) {
       if (grid_.cost(x, y) == kFreeSpace) return;
-      grid_.set_cost(x, y, kFreeSpace);
+      set_cell(x, y, kFreeSpace);
       touch_cell(x, y);
     });
   }

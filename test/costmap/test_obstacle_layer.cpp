@@ -4,9 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/costmap/obstacle_layer.hpp"
+#include "proxnav/geometry/raster.hpp"
 
 namespace proxnav::costmap {
 namespace {
@@ -126,6 +129,60 @@ TEST(ObstacleLayer, MaxCombineKeepsStaticCosts) {
   lc.add_layer(std::make_unique<ObstacleLayer>("obstacles"));
   lc.update(input_with(one_beam(1.0)));
   EXPECT_EQ(to_string(lc.find_as<ObstacleLayer>()->params().combination_method), "max");
+}
+
+// The layer skips 8x8 blocks without marks while clearing; a model that walks every cell of every
+// beam (the plain Nav2 semantics: clear all beams, then mark all end points) must give the same
+// grid. Grid sides that are not multiples of 8, sensors inside and outside the grid, beams that
+// leave it, no-return beams.
+TEST(ObstacleLayer, BlockSkippingClearsExactlyLikeAFullTraversal) {
+  const int nx = 97, ny = 83;
+  const double res = 0.05;
+  LayeredCostmap lc{Costmap2D(nx, ny, res, -1.0, -2.0)};
+  ObstacleLayer::Params p;
+  p.footprint_clearing_enabled = false;
+  auto& layer = static_cast<ObstacleLayer&>(lc.add_layer(std::make_unique<ObstacleLayer>("obstacles", p)));
+  std::vector<std::uint8_t> model(static_cast<std::size_t>(nx) * ny, kFreeSpace);
+  const geometry::GridGeometry g{nx, ny, res, -1.0, -2.0};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(-1.5, 4.4), uy(-2.5, 2.6), ua(-M_PI, M_PI), ur(0.05, 7.0);
+  long marked_total = 0;
+  for (int update = 0; update < 40; ++update) {
+    LaserScan s;
+    s.sensor = {ux(rng), uy(rng), ua(rng)};
+    s.angle_min = -M_PI;
+    s.angle_increment = 2 * M_PI / 120;
+    s.range_max = 6.0;
+    for (int i = 0; i < 120; ++i) s.ranges.push_back(i % 17 == 0 ? std::numeric_limits<double>::infinity() : ur(rng));
+    // Model: clear every beam cell by cell, then mark.
+    std::vector<std::pair<int, int>> marks;
+    for (int i = 0; i < 120; ++i) {
+      const double r = s.ranges[i];
+      const bool hit = std::isfinite(r) && r < s.range_max;
+      const double a = s.sensor.yaw + s.angle_min + i * s.angle_increment;
+      const geometry::Vec2 dir(std::cos(a), std::sin(a));
+      const double clear_to = std::min(hit ? r : s.range_max, p.raytrace_max_range);
+      geometry::for_each_cell_on_ray(g, s.sensor.position(), s.sensor.position() + clear_to * dir,
+                                     [&](int x, int y) {
+                                       if (g.contains(x, y)) model[y * nx + x] = kFreeSpace;
+                                     });
+      if (hit && r < p.obstacle_max_range) {
+        const auto c = geometry::cell_of(g, s.sensor.position() + r * dir);
+        if (g.contains(c.x, c.y)) marks.emplace_back(c.x, c.y);
+      }
+    }
+    for (const auto& [x, y] : marks) model[y * nx + x] = kLethalObstacle;
+    lc.update(input_with(s));
+    long marked = 0, differ = 0;
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        marked += model[y * nx + x] != kFreeSpace;
+        differ += model[y * nx + x] != layer.own_grid()->cost(x, y);
+      }
+    ASSERT_EQ(differ, 0) << "update " << update;
+    marked_total += marked;
+  }
+  EXPECT_GT(marked_total, 40 * 30);  // the grids held marks to clear, not an empty map
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -92,6 +93,43 @@ TEST(Raster, DiscAndBox) {
   std::set<std::pair<int, int>> clipped;
   rasterise_box(g, {-5.0, 8.5}, {0.5, 20.0}, [&](int x, int y) { clipped.emplace(x, y); });
   EXPECT_EQ(clipped, (std::set<std::pair<int, int>>{{0, 8}, {0, 9}}));
+}
+
+TEST(Raster, RaySpansTileTheSegmentInOrder) {
+  const GridGeometry g{10, 10, 0.5, -1.0, 0.0};
+  // From (-0.9, 0.1) to (2.6, 1.6): dx = 7 cells, dy = 3 cells in grid units.
+  const Vec2 a(-0.9, 0.1), b(2.6, 1.6);
+  std::vector<std::tuple<int, int, double, double>> spans;
+  for_each_cell_span_on_ray(g, a, b, [&](int x, int y, double t0, double t1) { spans.emplace_back(x, y, t0, t1); });
+  ASSERT_EQ(spans.size(), 11u);  // 7 x-steps + 3 y-steps + the first cell
+  EXPECT_EQ(std::get<0>(spans.front()), 0);
+  EXPECT_EQ(std::get<1>(spans.front()), 0);
+  EXPECT_EQ(std::get<0>(spans.back()), 7);
+  EXPECT_EQ(std::get<1>(spans.back()), 3);
+  EXPECT_DOUBLE_EQ(std::get<2>(spans.front()), 0.0);
+  EXPECT_DOUBLE_EQ(std::get<3>(spans.back()), 1.0);
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    const auto [x, y, t0, t1] = spans[i];
+    EXPECT_LE(t0, t1);
+    if (i > 0) {
+      EXPECT_DOUBLE_EQ(t0, std::get<3>(spans[i - 1]));
+    }
+    // The middle of the span lies in the cell.
+    const Vec2 m = a + 0.5 * (t0 + t1) * (b - a);
+    const CellIndex c = cell_of(g, m);
+    EXPECT_EQ(c.x, x);
+    EXPECT_EQ(c.y, y);
+  }
+  // The first x boundary (x = -0.5) is crossed at t = 0.4 / 3.5.
+  EXPECT_NEAR(std::get<3>(spans.front()), 0.4 / 3.5, 1e-12);
+  // The cell sequence is the one for_each_cell_on_ray gives.
+  std::vector<std::pair<int, int>> cells;
+  for_each_cell_on_ray(g, a, b, [&](int x, int y) { cells.emplace_back(x, y); });
+  ASSERT_EQ(cells.size(), spans.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    EXPECT_EQ(cells[i].first, std::get<0>(spans[i]));
+    EXPECT_EQ(cells[i].second, std::get<1>(spans[i]));
+  }
 }
 
 }  // namespace

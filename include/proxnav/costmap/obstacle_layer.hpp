@@ -2,7 +2,9 @@
 // Nav2 semantics: marks persist in the layer's own grid until a later beam passes through them.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "proxnav/costmap/combine.hpp"
 #include "proxnav/costmap/layer.hpp"
@@ -49,6 +51,13 @@ class ObstacleLayer : public Layer {
   Params params_;
   Costmap2D grid_;
   bool need_full_ = true;
+  // Clearing skips blocks of kBlock x kBlock cells that hold no mark: a beam's traversal steps
+  // block by block and walks cells only inside blocks with a count above zero.
+  static constexpr int kBlock = 8;
+  std::vector<std::uint8_t> block_marks_;  // per block: its cells that are not free space
+  int blocks_x_ = 0, blocks_y_ = 0;
+  void set_cell(int x, int y, std::uint8_t value);
+  void recount_blocks();
 };
 
 }  // namespace proxnav::costmap

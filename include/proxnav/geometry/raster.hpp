@@ -68,20 +68,14 @@ bool for_each_cell_on_line(const CellT& a, const CellT& b, Visitor&& visit) {
   return for_each_cell_on_line(a.x, a.y, b.x, b.y, std::forward<Visitor>(visit));
 }
 
-/// Visits (once each) the grid cells of a wall segment of full width `thickness_m` with flat ends
-/// (a rectangle): every cell whose centre lies within thickness/2 of the segment's line and
-/// projects onto the segment. A wall thinner than a cell also gets its Bresenham cells from end to
-/// end, so it is never broken. Only cells on the grid are visited. Wall corners: extend one wall
-/// by thickness/2 past the corner.
-/// `visit(int x, int y)` returns void.
 /// Visits, in order, every cell the straight segment from `from` to `to` (world metres) passes
-/// through (Amanatides & Woo 1987 grid traversal), both end cells included. Unlike the
-/// Bresenham line between cell centres it never skips a cell the exact ray crosses, so a beam
-/// always clears the cell its own earlier end point marked. `visit(int x, int y)`; cells are
-/// not bounds-checked. At most `max_cells` cells (guards against non-finite input).
+/// through (Amanatides & Woo 1987 grid traversal), both end cells included, with the part of the
+/// segment inside it: `visit(int x, int y, double t_in, double t_out)`, 0 <= t_in <= t_out <= 1
+/// along from -> to. Cells are not bounds-checked. At most `max_cells` cells (guards against
+/// non-finite input).
 template <class Visitor>
-void for_each_cell_on_ray(const GridGeometry& g, const Vec2& from, const Vec2& to, Visitor&& visit,
-                          int max_cells = 1 << 20) {
+void for_each_cell_span_on_ray(const GridGeometry& g, const Vec2& from, const Vec2& to,
+                               Visitor&& visit, int max_cells = 1 << 20) {
   if (!from.allFinite() || !to.allFinite() || g.resolution <= 0) return;
   const double fx = (from.x() - g.origin_x) / g.resolution, fy = (from.y() - g.origin_y) / g.resolution;
   const double tx = (to.x() - g.origin_x) / g.resolution, ty = (to.y() - g.origin_y) / g.resolution;
@@ -94,9 +88,13 @@ void for_each_cell_on_ray(const GridGeometry& g, const Vec2& from, const Vec2& t
   double t_max_x = sx > 0 ? (std::floor(fx) + 1 - fx) / dx : (sx < 0 ? (fx - std::floor(fx)) / -dx : kInf);
   double t_max_y = sy > 0 ? (std::floor(fy) + 1 - fy) / dy : (sy < 0 ? (fy - std::floor(fy)) / -dy : kInf);
   const double t_dx = sx != 0 ? 1.0 / std::abs(dx) : kInf, t_dy = sy != 0 ? 1.0 / std::abs(dy) : kInf;
+  double t_in = 0.0;
   for (int n = 0; n < max_cells; ++n) {
-    visit(x, y);
-    if (x == ex && y == ey) return;
+    const bool last = x == ex && y == ey;
+    const double t_out = last ? 1.0 : std::min(std::min(t_max_x, t_max_y), 1.0);
+    visit(x, y, t_in, t_out);
+    if (last) return;
+    t_in = t_out;
     if (t_max_x < t_max_y) {
       if (t_max_x > 1.0) return;
       x += sx;
@@ -109,6 +107,22 @@ void for_each_cell_on_ray(const GridGeometry& g, const Vec2& from, const Vec2& t
   }
 }
 
+/// The cells of for_each_cell_span_on_ray without their spans: `visit(int x, int y)`. Unlike the
+/// Bresenham line between cell centres it never skips a cell the exact ray crosses, so a beam
+/// always clears the cell its own earlier end point marked.
+template <class Visitor>
+void for_each_cell_on_ray(const GridGeometry& g, const Vec2& from, const Vec2& to, Visitor&& visit,
+                          int max_cells = 1 << 20) {
+  for_each_cell_span_on_ray(
+      g, from, to, [&](int x, int y, double, double) { visit(x, y); }, max_cells);
+}
+
+/// Visits (once each) the grid cells of a wall segment of full width `thickness_m` with flat ends
+/// (a rectangle): every cell whose centre lies within thickness/2 of the segment's line and
+/// projects onto the segment. A wall thinner than a cell also gets its Bresenham cells from end to
+/// end, so it is never broken. Only cells on the grid are visited. Wall corners: extend one wall
+/// by thickness/2 past the corner.
+/// `visit(int x, int y)` returns void.
 template <class Visitor>
 void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness_m, Visitor&& visit);
 
@@ -142,6 +156,12 @@ CellRange cells_spanning(double a, double b, double origin, double resolution, i
 
 // ---- template implementations ----
 
+/// Visits (once each) the grid cells of a wall segment of full width `thickness_m` with flat ends
+/// (a rectangle): every cell whose centre lies within thickness/2 of the segment's line and
+/// projects onto the segment. A wall thinner than a cell also gets its Bresenham cells from end to
+/// end, so it is never broken. Only cells on the grid are visited. Wall corners: extend one wall
+/// by thickness/2 past the corner.
+/// `visit(int x, int y)` returns void.
 template <class Visitor>
 void rasterise_segment(const GridGeometry& g, const Segment& s, double thickness_m, Visitor&& visit) {
   const double h = 0.5 * std::max(0.0, thickness_m);
