@@ -5,14 +5,19 @@
 namespace proxnav::costmap {
 
 namespace {
-// The mode is chosen once per call; the per-cell rule is inlined into each row loop.
+// The mode is chosen once per call; the per-cell rule (new master value from the master's and the
+// layer's) is inlined into each row loop, which stores unconditionally so it vectorises.
 template <class Rule>
 void for_each_cell(Costmap2D& master, const Costmap2D& layer, const CellWindow& w, Rule rule) {
   auto* m = master.data().data();
   const auto* l = layer.data().data();
-  for (int y = w.min_y; y < w.max_y; ++y) {
-    const std::size_t row = master.index(0, y);
-    for (int x = w.min_x; x < w.max_x; ++x) rule(m[row + x], l[row + x]);
+  // Bounds in locals: a store through uint8_t* may alias `w`, which would stop vectorisation.
+  const int x0 = w.min_x, x1 = w.max_x, y0 = w.min_y, y1 = w.max_y;
+  const std::size_t nx = static_cast<std::size_t>(master.size_x());
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* mr = m + nx * static_cast<std::size_t>(y);
+    const std::uint8_t* lr = l + nx * static_cast<std::size_t>(y);
+    for (int x = x0; x < x1; ++x) mr[x] = rule(mr[x], lr[x]);
   }
 }
 }  // namespace
@@ -28,27 +33,27 @@ void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& w, Com
       }
       break;
     case CombineMode::kOverwrite:
-      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
-        if (lv != kNoInformation) mv = lv;
+      for_each_cell(master, layer, w, [](std::uint8_t mv, std::uint8_t lv) {
+        return lv != kNoInformation ? lv : mv;
       });
       break;
     case CombineMode::kMax:
-      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
-        if (lv != kNoInformation && (mv == kNoInformation || mv < lv)) mv = lv;
+      for_each_cell(master, layer, w, [](std::uint8_t mv, std::uint8_t lv) {
+        return lv != kNoInformation && (mv == kNoInformation || mv < lv) ? lv : mv;
       });
       break;
     case CombineMode::kMaxWithoutUnknownOverwrite:
-      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
-        if (lv != kNoInformation && mv != kNoInformation && mv < lv) mv = lv;
+      for_each_cell(master, layer, w, [](std::uint8_t mv, std::uint8_t lv) {
+        return lv != kNoInformation && mv != kNoInformation && mv < lv ? lv : mv;
       });
       break;
     case CombineMode::kAddition:
       // Nav2 updateWithAddition: unknown master takes the layer value; otherwise the sum,
       // capped just below inscribed (so addition never creates an obstacle).
-      for_each_cell(master, layer, w, [](std::uint8_t& mv, std::uint8_t lv) {
-        if (lv == kNoInformation) return;
-        mv = mv == kNoInformation ? lv
-                                  : static_cast<std::uint8_t>(std::min<int>(mv + lv, kMaxNonObstacle));
+      for_each_cell(master, layer, w, [](std::uint8_t mv, std::uint8_t lv) {
+        if (lv == kNoInformation) return mv;
+        return mv == kNoInformation ? lv
+                                    : static_cast<std::uint8_t>(std::min<int>(mv + lv, kMaxNonObstacle));
       });
       break;
   }

@@ -83,11 +83,21 @@ void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
   //    window the lower layers did not change, so the remembered sources are still right. Keep
   //    the bounding box of the sources that changed: only cells within R of them can change.
   int cx0 = nx, cy0 = master.size_y(), cx1 = -1, cy1 = -1;
-  for (int y = w.min_y; y < w.max_y; ++y) {
+  const auto source_of = [around_unknown](std::uint8_t v) -> std::uint8_t {
+    return (v == kLethalObstacle || (around_unknown && v == kNoInformation)) ? 1 : 0;
+  };
+  // Bounds in locals: a store through uint8_t* may alias `w`, which would stop vectorisation.
+  const int wx0 = w.min_x, wx1 = w.max_x, wy0 = w.min_y, wy1 = w.max_y;
+  for (int y = wy0; y < wy1; ++y) {
     const std::size_t row = master.index(0, y);
-    for (int x = w.min_x; x < w.max_x; ++x) {
-      const std::uint8_t v = m[row + x];
-      const std::uint8_t src = (v == kLethalObstacle || (around_unknown && v == kNoInformation)) ? 1 : 0;
+    const std::uint8_t* mr = m.data() + row;
+    const std::uint8_t* sr = sources_.data() + row;
+    // Most rows hold no changed source: find that with a branch-free (vectorised) pass first.
+    std::uint8_t any = 0;
+    for (int x = wx0; x < wx1; ++x) any |= static_cast<std::uint8_t>(sr[x] ^ source_of(mr[x]));
+    if (!any) continue;
+    for (int x = wx0; x < wx1; ++x) {
+      const std::uint8_t src = source_of(m[row + x]);
       if (sources_[row + x] != src) {
         sources_[row + x] = src;
         cx0 = std::min(cx0, x);
@@ -111,16 +121,13 @@ void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
   const auto& g = grid_.data();
   auto& out = master.data();
   const bool inflate_unknown = params_.inflate_unknown;
-  for (int y = w.min_y; y < w.max_y; ++y) {
-    const std::size_t row = master.index(0, y);
-    for (int x = w.min_x; x < w.max_x; ++x) {
-      const std::uint8_t c = g[row + x];
-      std::uint8_t& mv = out[row + x];
-      if (mv == kNoInformation) {
-        if (inflate_unknown ? c > kFreeSpace : c >= kInscribedInflatedObstacle) mv = c;
-      } else if (c > mv) {
-        mv = c;
-      }
+  const std::uint8_t unknown_from = inflate_unknown ? kFreeSpace + 1 : kInscribedInflatedObstacle;
+  for (int y = wy0; y < wy1; ++y) {
+    const std::uint8_t* gr = g.data() + master.index(0, y);
+    std::uint8_t* mr = out.data() + master.index(0, y);
+    for (int x = wx0; x < wx1; ++x) {
+      const std::uint8_t c = gr[x], mv = mr[x];
+      mr[x] = mv == kNoInformation ? (c >= unknown_from ? c : mv) : (c > mv ? c : mv);
     }
   }
 }
