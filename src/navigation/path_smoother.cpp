@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace proxnav::navigation {
@@ -14,6 +15,10 @@ std::vector<Vec2> shortcut(const costmap::Costmap2D& map, const std::vector<Vec2
                            const CostModel& model) {
   std::vector<Vec2> out;
   out.push_back(pts.front());
+  // Each step's cost, computed once: the sub-path sums below add them in the same order as
+  // before, so the sums are the same to the bit.
+  std::vector<SegmentCost> step(pts.size());
+  for (std::size_t j = 1; j < pts.size(); ++j) step[j] = segment_cost(map, pts[j - 1], pts[j], model);
   std::size_t i = 0;
   while (i + 1 < pts.size()) {
     std::size_t best = i + 1;
@@ -23,7 +28,7 @@ std::vector<Vec2> shortcut(const costmap::Costmap2D& map, const std::vector<Vec2
     // so that one awkward vertex does not end the shortcut.
     int misses = 0;
     for (std::size_t j = i + 1; j < pts.size(); ++j) {
-      const auto s = segment_cost(map, pts[j - 1], pts[j], model);
+      const SegmentCost& s = step[j];
       sub_cost += s.cost;
       sub_max = std::max(sub_max, s.max_cost);
       if (j == i + 1) continue;
@@ -59,12 +64,19 @@ void relax(const costmap::Costmap2D& map, std::vector<Vec2>& pts, const CostMode
   const std::vector<Vec2> orig = pts;
   for (int it = 0; it < p.relax_iterations; ++it) {
     bool moved = false;
+    // The cost of the segment into pts[i], carried from the previous point: it is that point's
+    // outgoing segment, before or after its move.
+    std::optional<SegmentCost> into;
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
       const Vec2 cand = pts[i] + p.w_data * (orig[i] - pts[i]) +
                         p.w_smooth * (pts[i - 1] + pts[i + 1] - 2.0 * pts[i]);
-      if ((cand - pts[i]).squaredNorm() < 1e-12) continue;
-      const auto a0 = segment_cost(map, pts[i - 1], pts[i], model);
-      const auto b0 = segment_cost(map, pts[i], pts[i + 1], model);
+      if ((cand - pts[i]).squaredNorm() < 1e-12) {
+        into.reset();
+        continue;
+      }
+      const SegmentCost a0 = into ? *into : segment_cost(map, pts[i - 1], pts[i], model);
+      const SegmentCost b0 = segment_cost(map, pts[i], pts[i + 1], model);
+      into = b0;
       const auto a1 = segment_cost(map, pts[i - 1], cand, model);
       if (a1.blocked) continue;
       const auto b1 = segment_cost(map, cand, pts[i + 1], model);
@@ -72,6 +84,7 @@ void relax(const costmap::Costmap2D& map, std::vector<Vec2>& pts, const CostMode
       if (std::max(a1.max_cost, b1.max_cost) > std::max(a0.max_cost, b0.max_cost)) continue;
       if (a1.cost + b1.cost > a0.cost + b0.cost + 1e-12) continue;
       pts[i] = cand;
+      into = b1;
       moved = true;
     }
     if (!moved) break;
