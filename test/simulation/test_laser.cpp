@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "proxnav/geometry/ray_cast.hpp"
 #include "proxnav/simulation/laser.hpp"
@@ -51,4 +53,49 @@ TEST(Laser, BeamsTurnWithTheSensor) {
   const auto scan = laser.scan({0.0, 0.0, geometry::kPi / 2}, walls, {});
   EXPECT_NEAR(scan.ranges[180], 1.5, 1e-12);  // straight ahead is +y now
   EXPECT_DOUBLE_EQ(scan.ranges[0], 6.0);
+}
+
+// The laser tests each wall only against the beams inside the angle it subtends; a brute-force
+// scan (every beam against every wall) must give the same ranges to the bit: random walls and
+// poses, full and partial fields of view, a sensor on a wall's line and at a wall's end.
+TEST(Laser, WallCullingMatchesEveryBeamAgainstEveryWall) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-6.0, 6.0), ua(-4.0, 4.0);
+  auto brute = [](const LaserSpec& spec, const geometry::Pose2D& s, const std::vector<Segment>& walls) {
+    std::vector<double> r(static_cast<std::size_t>(spec.beams), spec.range_max_m);
+    for (int i = 0; i < spec.beams; ++i) {
+      const double a = s.yaw + (spec.angle_min_rad + i * (spec.fov_rad / spec.beams));
+      const Vec2 dir(std::cos(a), std::sin(a));
+      for (const auto& w : walls) {
+        const auto t = geometry::ray_segment(s.position(), dir, w);
+        if (t && *t >= spec.range_min_m && *t < r[i]) r[i] = *t;
+      }
+    }
+    return r;
+  };
+  std::vector<LaserSpec> specs(3);
+  specs[1].beams = 97;
+  specs[1].angle_min_rad = -2.0;
+  specs[1].fov_rad = 4.0;
+  specs[2].beams = 720;
+  specs[2].angle_min_rad = 0.3;
+  long hits = 0;
+  for (const auto& spec : specs) {
+    Laser laser(spec);
+    for (int trial = 0; trial < 60; ++trial) {
+      std::vector<Segment> walls;
+      for (int k = 0; k < 12; ++k) walls.push_back({{u(rng), u(rng)}, {u(rng), u(rng)}});
+      geometry::Pose2D s{u(rng) * 0.5, u(rng) * 0.5, ua(rng)};
+      if (trial == 0) s = {0.0, 0.0, 0.0}, walls.push_back({{-3.0, 0.0}, {3.0, 0.0}});  // on its line
+      if (trial == 1) s = {walls[0].a.x(), walls[0].a.y(), 1.0};                          // at its end
+      const auto scan = laser.scan(s, walls, {});
+      const auto ref = brute(spec, s, walls);
+      ASSERT_EQ(scan.ranges.size(), ref.size());
+      for (std::size_t i = 0; i < ref.size(); ++i) {
+        ASSERT_EQ(scan.ranges[i], ref[i]) << "beams " << spec.beams << " trial " << trial << " beam " << i;
+        hits += ref[i] < spec.range_max_m;
+      }
+    }
+  }
+  EXPECT_GT(hits, 10000);  // most beams hit a wall: the comparison is not between empty scans
 }
