@@ -114,6 +114,10 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
   }
   for (const Mark& m : marks) {
     if (grid_.cost(m.x, m.y) == kLethalObstacle) continue;  // unchanged: no redraw needed
+    // A return on a cell the static map below already makes lethal adds nothing to the master
+    // (max combination): not marking it keeps the walls out of this grid, so clearing finds
+    // most blocks empty and steps over them.
+    if (mask && mask->cost(m.x, m.y) == kLethalObstacle) continue;
     set_cell(m.x, m.y, kLethalObstacle);
     touch_cell(m.x, m.y);
   }

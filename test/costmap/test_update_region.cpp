@@ -122,7 +122,9 @@ TEST(ObstacleLayer, ChangesOnStaticLethalCellsNeedNoRedraw) {
   lc.update(in);  // the first update is full
   in.scans = {beam(0.25, 1.05, 1.30)};  // hits the wall cell (15, 10)
   lc.update(in);
-  EXPECT_EQ(obs.own_grid()->cost(15, 10), kLethalObstacle);
+  // Not marked in the layer (the static map already makes it lethal in the master): no redraw.
+  EXPECT_EQ(obs.own_grid()->cost(15, 10), kFreeSpace);
+  EXPECT_EQ(lc.master().cost(15, 10), kLethalObstacle);
   EXPECT_TRUE(lc.last_windows().empty());
   EXPECT_EQ(obs.lethal_mask(), lc.find("static")->own_grid());
   in.scans = {beam(0.25, 1.05, 0.80)};  // an obstacle in free space at cell (10, 10)
@@ -135,6 +137,9 @@ TEST(ObstacleLayer, ChangesOnStaticLethalCellsNeedNoRedraw) {
   p.combination_method = CombineMode::kOverwrite;
   obs.set_params(p);
   EXPECT_EQ(obs.lethal_mask(), nullptr);
+  in.scans = {beam(0.25, 1.05, 1.30)};
+  lc.update(in);
+  EXPECT_EQ(obs.own_grid()->cost(15, 10), kLethalObstacle);  // marked: it reaches the master
 }
 
 }  // namespace

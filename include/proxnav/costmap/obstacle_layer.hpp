@@ -34,7 +34,8 @@ class ObstacleLayer : public Layer {
   /// (so one beam never erases another beam's mark of the same update). Adds every cell whose
   /// value changed to `region` (the footprint's cells too when footprint clearing is on), except
   /// cells a static layer below already makes lethal when this layer combines by maximum: the
-  /// master cannot change there.
+  /// master cannot change there, so such cells are not marked either (unlike Nav2, the walls of
+  /// the map do not reappear in this layer's own grid; the master is the same).
   void update_bounds(const UpdateInput& input, UpdateRegion& region) override;
   void update_costs(Costmap2D& master, const CellWindow& window) override;
   /// Forgets all marks.
