@@ -149,8 +149,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
     }
     drain_executor_events();
 
+    // costmap_version_ counts updates from 0; the navigator takes 0 as "unknown".
     last_nav_ = navigator_.tick(now, world_.robot().pose, world_.robot().velocity,
-                                costmap_->master());
+                                costmap_->master(), costmap_version_ + 1);
     geometry::Twist2D cmd = last_nav_.twist;
     if (navigator_.status() != navigation::NavStatus::kRunning) cmd = {};
     cmd = guard(now, cmd);

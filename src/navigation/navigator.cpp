@@ -53,7 +53,7 @@ void Navigator::set_goal(const geometry::Pose2D& goal, const GoalTolerance& tole
   goal_ = goal;
   tolerance_ = tolerance;
   status_ = NavStatus::kRunning;
-  path_ = {};
+  set_path({});
   need_plan_ = true;
   goal_started_ = true;
   collision_ = false;
@@ -88,8 +88,18 @@ NavCommand Navigator::finish(NavStatus s, FailureReason r, std::string text) {
   return last_;
 }
 
-bool Navigator::path_blocked_ahead(const costmap::Costmap2D& map, const geometry::Pose2D& pose) const {
+void Navigator::set_path(Path p) {
+  path_ = std::move(p);
+  blocked_rev_ = 0;  // the per-segment checks belong to the old path
+}
+
+bool Navigator::path_blocked_ahead(const costmap::Costmap2D& map, const geometry::Pose2D& pose,
+                                   std::uint64_t revision) {
   if (path_.poses.size() < 2) return false;
+  if (revision == 0 || revision != blocked_rev_) {
+    segment_blocked_.assign(path_.poses.size(), -1);
+    blocked_rev_ = revision;
+  }
   const std::size_t from = RegulatedPurePursuit::closest_index(path_, pose);
   // Segments right at the robot are skipped: the robot may sit on an inscribed cell it is
   // escaping from, and that must not trigger a replan every tick.
@@ -98,13 +108,16 @@ bool Navigator::path_blocked_ahead(const costmap::Costmap2D& map, const geometry
   for (std::size_t i = from + 1; i < path_.poses.size(); ++i) {
     const auto& a = path_.poses[i - 1];
     if (geometry::distance(a, pose) < skip) continue;
-    if (segment_cost(map, a.position(), path_.poses[i].position(), model).blocked) return true;
+    std::int8_t& known = segment_blocked_[i];
+    if (known < 0) known = segment_cost(map, a.position(), path_.poses[i].position(), model).blocked ? 1 : 0;
+    if (known) return true;
   }
   return false;
 }
 
 NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
-                           const geometry::Twist2D& velocity, const costmap::Costmap2D& costmap) {
+                           const geometry::Twist2D& velocity, const costmap::Costmap2D& costmap,
+                           std::uint64_t costmap_revision) {
   if (status_ == NavStatus::kIdle) return {};
   if (status_ != NavStatus::kRunning) return last_;
   const double dt = have_last_tick_ ? std::max(0.0, time_s - last_tick_s_) : 0.0;
@@ -144,7 +157,7 @@ NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
   }
 
   // Planning: on a new goal, at the replan rate, or when the path ahead became blocked.
-  const bool blocked = path_blocked_ahead(costmap, pose);
+  const bool blocked = path_blocked_ahead(costmap, pose, costmap_revision);
   if (need_plan_ || blocked || time_s - last_plan_s_ >= params_.replan_period_s) {
     need_plan_ = false;
     last_plan_s_ = time_s;
@@ -152,8 +165,8 @@ NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
     PlanResult r = planner_->plan(costmap, pose, goal_);
     if (r.ok) {
       planning_failures_ = 0;
-      path_ = params_.smooth_path ? smooth_path(costmap, r.path, params_.planner.cost, params_.smoother)
-                                  : std::move(r.path);
+      set_path(params_.smooth_path ? smooth_path(costmap, r.path, params_.planner.cost, params_.smoother)
+                                   : std::move(r.path));
     } else {
       ++planning_failures_;
       if (planning_failures_ >= params_.max_planning_failures) {
@@ -162,7 +175,7 @@ NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
         return finish(NavStatus::kFailed, reason,
                       std::string(to_string(r.reason)) + ": " + r.text);
       }
-      if (blocked) path_ = {};  // keep a still-clear old path, drop a blocked one
+      if (blocked) set_path({});  // keep a still-clear old path, drop a blocked one
     }
   }
   if (path_.empty()) return {{}, NavStatus::kRunning, FailureReason::kNone, "waiting for a path"};

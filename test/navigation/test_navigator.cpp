@@ -234,5 +234,33 @@ TEST(Navigator, ReplansWhenThePathAheadIsBlocked) {
   EXPECT_FALSE(path_cost(m, nav.path(), nav.params().planner.cost).blocked);
 }
 
+TEST(Navigator, BlockedChecksAreReusedWhileTheCostmapRevisionStays) {
+  auto m = open_room();
+  Navigator nav;
+  nav.set_goal({4.0, 1.5, 0.0});
+  ASSERT_EQ(nav.tick(0.0, {1.0, 1.5, 0.0}, {}, m, 7).status, NavStatus::kRunning);
+  EXPECT_EQ(nav.plan_count(), 1);
+  EXPECT_EQ(nav.tick(0.05, {1.0, 1.5, 0.0}, {}, m, 7).status, NavStatus::kRunning);
+  // The obstacle appears but the caller says the costmap is still revision 7: the segment checks
+  // from the last tick stand, no replan (the revision is the caller's promise).
+  test::wall(m, 50, 25, 52, 35);
+  test::inflate(m);
+  nav.tick(0.10, {1.0, 1.5, 0.0}, {}, m, 7);
+  EXPECT_EQ(nav.plan_count(), 1);
+  // A new revision: checked again, blocked, replanned around the box.
+  nav.tick(0.15, {1.0, 1.5, 0.0}, {}, m, 8);
+  EXPECT_EQ(nav.plan_count(), 2);
+  EXPECT_FALSE(path_cost(m, nav.path(), nav.params().planner.cost).blocked);
+  // Revision 0 means unknown: never reused.
+  Navigator fresh;
+  fresh.set_goal({4.0, 1.5, 0.0});
+  auto clear = open_room();
+  fresh.tick(0.0, {1.0, 1.5, 0.0}, {}, clear, 0);
+  test::wall(clear, 50, 25, 52, 35);
+  test::inflate(clear);
+  fresh.tick(0.05, {1.0, 1.5, 0.0}, {}, clear, 0);
+  EXPECT_EQ(fresh.plan_count(), 2);
+}
+
 }  // namespace
 }  // namespace proxnav::navigation

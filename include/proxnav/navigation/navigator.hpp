@@ -2,6 +2,9 @@
 // The mission runner ticks it with (time, pose, velocity, costmap) and applies the returned twist.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include <memory>
 #include <string>
 #include <string_view>
@@ -79,7 +82,14 @@ class Navigator {
 
   /// One control step at time_s [s] with the robot's pose and measured twist.
   NavCommand tick(double time_s, const geometry::Pose2D& pose, const geometry::Twist2D& velocity,
-                  const costmap::Costmap2D& costmap);
+                  const costmap::Costmap2D& costmap) {
+    return tick(time_s, pose, velocity, costmap, 0);
+  }
+  /// The same, with a revision number of the costmap's content (changes whenever any cell may
+  /// have changed; 0 = unknown): while it stays, the path's per-segment blocked checks are
+  /// reused instead of recomputed every tick.
+  NavCommand tick(double time_s, const geometry::Pose2D& pose, const geometry::Twist2D& velocity,
+                  const costmap::Costmap2D& costmap, std::uint64_t costmap_revision);
 
   NavStatus status() const { return status_; }
   const geometry::Pose2D& goal() const { return goal_; }
@@ -92,7 +102,9 @@ class Navigator {
 
  private:
   NavCommand finish(NavStatus s, FailureReason r, std::string text);
-  bool path_blocked_ahead(const costmap::Costmap2D& map, const geometry::Pose2D& pose) const;
+  bool path_blocked_ahead(const costmap::Costmap2D& map, const geometry::Pose2D& pose,
+                          std::uint64_t revision);
+  void set_path(Path p);
 
   NavigatorParams params_;
   std::unique_ptr<GlobalPlanner> planner_;
@@ -101,6 +113,9 @@ class Navigator {
   geometry::Pose2D goal_;
   GoalTolerance tolerance_;
   Path path_;
+  // Blocked state of each path segment (-1 not checked yet) for costmap revision blocked_rev_.
+  std::vector<std::int8_t> segment_blocked_;
+  std::uint64_t blocked_rev_ = 0;
   bool need_plan_ = false;
   bool goal_started_ = false;     ///< the first tick after set_goal has not happened yet
   bool collision_ = false;
