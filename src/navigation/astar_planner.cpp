@@ -73,13 +73,11 @@ long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int3
                                         std::int32_t goal, const double* per_m) {
   const int nx = map.size_x(), ny = map.size_y();
   const std::uint8_t* cost = map.data().data();
-  if (++epoch_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    epoch_ = 1;
-  }
+  next_epoch();
+  const std::uint32_t seen = 2 * epoch_;
   flood_.clear();
   flood_.push_back(start);
-  stamp_[start] = epoch_;
+  node_[start].mark = seen;
   for (std::size_t head = 0; head < flood_.size(); ++head) {
     const std::int32_t cur = flood_[head];
     if (cur == goal) return 0;
@@ -87,12 +85,19 @@ long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int3
     const std::int32_t nbs[4] = {cx + 1 < nx ? cur + 1 : -1, cx > 0 ? cur - 1 : -1,
                                  cy + 1 < ny ? cur + nx : -1, cy > 0 ? cur - nx : -1};
     for (const std::int32_t nb : nbs) {
-      if (nb < 0 || stamp_[nb] == epoch_ || per_m[cost[nb]] < 0.0) continue;
-      stamp_[nb] = epoch_;
+      if (nb < 0 || node_[nb].mark == seen || per_m[cost[nb]] < 0.0) continue;
+      node_[nb].mark = seen;
       flood_.push_back(nb);
     }
   }
   return static_cast<long>(flood_.size());
+}
+
+void AStarPlanner::next_epoch() {
+  if (++epoch_ >= (1u << 31)) {  // marks are 2 * epoch (+1): clear them once every 2^31 calls
+    for (Node& nd : node_) nd.mark = 0;
+    epoch_ = 1;
+  }
 }
 
 PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pose2D& start,
@@ -114,18 +119,12 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
 
   const int nx = map.size_x(), ny = map.size_y();
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
-  if (g_.size() != n) {
-    g_.assign(n, 0.0);
-    parent_.assign(n, -1);
-    stamp_.assign(n, 0);
-    closed_.assign(n, 0);
+  if (node_.size() != n) {
+    node_.assign(n, Node{});
     heap_pos_.assign(n, -1);
     epoch_ = 0;
   }
-  if (++epoch_ == 0) {  // wrapped: clear stamps once every 2^32 calls
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    epoch_ = 1;
-  }
+  next_epoch();
   // Cost per metre for each cost value; negative = blocked.
   std::array<double, 256> per_m{};
   for (int c = 0; c < 256; ++c)
@@ -153,17 +152,14 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       last_no_path_ = true;
       return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
     }
-    if (++epoch_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      epoch_ = 1;
-    }
+    next_epoch();
   }
 
   heap_.clear();
-  g_[start_idx] = 0.0;
-  parent_[start_idx] = -1;
-  stamp_[start_idx] = epoch_;
-  closed_[start_idx] = 0;
+  // A node is open (or queued) this call when mark == open_mark, expanded when closed_mark.
+  const std::uint32_t open_mark = 2 * epoch_, closed_mark = 2 * epoch_ + 1;
+  Node* node = node_.data();
+  node[start_idx] = {0.0, -1, open_mark};
   heap_push(start_idx, heuristic(sc->x, sc->y));
 
   // Neighbour k: offsets and step lengths; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
@@ -178,7 +174,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   bool found = false;
   while (!heap_.empty()) {
     const std::int32_t cur = heap_pop();
-    closed_[cur] = 1;
+    node[cur].mark = closed_mark;
     if (cur == goal_idx) {
       found = true;
       break;
@@ -190,7 +186,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
     }
     ++last_expansions_;
     const int cx = cur % nx, cy = cur / nx;
-    const double gcur = g_[cur];
+    const double gcur = node[cur].g;
     // Off-grid neighbours count as blocked; inside the border no bounds check is needed.
     const bool interior = cx > 0 && cy > 0 && cx + 1 < nx && cy + 1 < ny;
     double pm[8];
@@ -210,16 +206,17 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       if (pm[k] < 0.0) continue;
       const std::int32_t nb = cur + offset[k];
       const double g_new = gcur + step_len[k] * pm[k];
-      const bool seen = stamp_[nb] == epoch_;
-      if (seen && (closed_[nb] || g_new >= g_[nb])) continue;
-      g_[nb] = g_new;
-      parent_[nb] = cur;
+      Node& nd = node[nb];
+      if (nd.mark == closed_mark) continue;
+      const bool seen = nd.mark == open_mark;
+      if (seen && g_new >= nd.g) continue;
+      nd.g = g_new;
+      nd.parent = cur;
       const double f = g_new + heuristic(cx + kDx[k], cy + kDy[k]);
       if (seen) {
         heap_decrease(nb, f);  // open with a worse key: move it up
       } else {
-        stamp_[nb] = epoch_;
-        closed_[nb] = 0;
+        nd.mark = open_mark;
         heap_push(nb, f);
       }
     }
@@ -231,9 +228,9 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
 
   PlanResult r;
   r.ok = true;
-  r.cost = g_[goal_idx];
+  r.cost = node[goal_idx].g;
   std::vector<std::int32_t> cells;
-  for (std::int32_t c = goal_idx; c != -1; c = parent_[c]) cells.push_back(c);
+  for (std::int32_t c = goal_idx; c != -1; c = node[c].parent) cells.push_back(c);
   std::reverse(cells.begin(), cells.end());
   auto& poses = r.path.poses;
   poses.reserve(cells.size() + 2);

@@ -47,11 +47,14 @@ class AStarPlanner : public GlobalPlanner {
 
  private:
   AStarParams params_;
-  // Search buffers, sized to the map and reused; a node's data is valid when stamp == epoch.
-  std::vector<double> g_;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint8_t> closed_;
+  // Search buffers, sized to the map and reused; a node's g and parent are valid when its mark
+  // is 2 * epoch (open) or 2 * epoch + 1 (expanded) of the current call.
+  struct Node {
+    double g = 0.0;
+    std::int32_t parent = -1;
+    std::uint32_t mark = 0;
+  };
+  std::vector<Node> node_;
   std::vector<std::int32_t> heap_pos_;  // an open node's place in heap_
   std::vector<OpenEntry> heap_;         // open nodes, a binary min-heap on (f, node)
   std::vector<std::int32_t> flood_;     // FIFO of the region flood
@@ -60,6 +63,7 @@ class AStarPlanner : public GlobalPlanner {
   bool last_no_path_ = false;  // the previous call found no path: flood before searching
   bool last_was_flood_ = false;
 
+  void next_epoch();
   void heap_push(std::int32_t node, double f);
   void heap_decrease(std::int32_t node, double f);
   std::int32_t heap_pop();
