@@ -1,7 +1,6 @@
 #include "proxnav/io/map_server.hpp"
 
 #include <png.h>
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -16,6 +15,8 @@
 
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/common/load_error.hpp"
+
+#include "yaml_text.hpp"
 
 namespace proxnav::io {
 
@@ -315,17 +316,7 @@ constexpr std::uintmax_t kMaxMapYamlBytes = 1u << 20;
 
 /// The YAML's keys into `meta` (meta.image = the image name as written); returns the image node.
 YAML::Node parse_metadata(const std::string& text, const std::string& file, MapMetadata& meta) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
-    throw LoadError(file, e.mark.line + 1, e.mark.column + 1,
-                    "invalid YAML: nested too deeply (" + std::to_string(e.depth()) + " levels)");
-  } catch (const YAML::ParserException& e) {
-    throw LoadError(file, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw LoadError(file, 0, 0, std::string("invalid YAML: ") + e.what());
-  }
+  const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with keys image, resolution, origin, ...");
 
   YAML::Node image_node;

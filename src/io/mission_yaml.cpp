@@ -3,7 +3,6 @@
 
 #include "yaml_reader.hpp"
 
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -26,6 +25,8 @@
 #include "proxnav/io/profile_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/pddl/reader.hpp"
+
+#include "yaml_text.hpp"
 
 namespace proxnav::io {
 
@@ -550,16 +551,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
                                    const fs::path& base_dir) {
   Reader r{file, base_dir};
   r.set_budget(text.size());
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
-    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
-                    "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");
-  } catch (const YAML::Exception& e) {
-    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                    e.mark.column >= 0 ? e.mark.column + 1 : 0, e.msg);
-  }
+  const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) r.fail(root, "", "a mission is a mapping (name, scenario, domain, problem, ...)");
   r.only_keys(root, "", {"name", "description", "scenario", "domain", "problem", "goals", "bindings",
                          "condition", "profiles", "navigation", "actions", "metrics", "events", "limits"});

@@ -9,6 +9,8 @@
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/navigation/planner_factory.hpp"
 
+#include "yaml_text.hpp"
+
 namespace proxnav::io {
 
 namespace {
@@ -207,13 +209,7 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
 
 NavigatorParams parse_navigator_params_text(const std::string& text, const std::string& file,
                                             const std::string& key_path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
-                    e.msg);
-  }
+  const YAML::Node root = load_yaml_text(text, file);
   YAML::Node node = root;
   std::string walked;
   std::stringstream ss(key_path);

@@ -3,7 +3,6 @@
 
 #include "yaml_reader.hpp"
 
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -18,6 +17,8 @@
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/pedsim_xml.hpp"
 #include "proxnav/io/walls_yaml.hpp"
+
+#include "yaml_text.hpp"
 
 namespace proxnav::io {
 
@@ -330,16 +331,7 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir) {
   Reader r{file, base_dir};
   r.set_budget(text.size());
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
-    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
-                    "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");
-  } catch (const YAML::Exception& e) {
-    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                    e.mark.column >= 0 ? e.mark.column + 1 : 0, e.msg);
-  }
+  const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) r.fail(root, "", "a scenario is a mapping (name, map, walls, robot, people, ...)");
   r.only_keys(root, "", {"name", "description", "map", "walls", "boxes", "robot", "laser", "rates",
                          "social_force", "waypoints", "regions", "people", "costmap"});

@@ -9,6 +9,8 @@
 
 #include "proxnav/common/load_error.hpp"
 
+#include "yaml_text.hpp"
+
 namespace proxnav::io::social_yaml {
 
 inline int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
@@ -52,14 +54,9 @@ inline std::string to_string(const YAML::Node& n, const std::string& file, const
   return n.Scalar();
 }
 
-/// Parses YAML text; syntax errors become LoadError with the parser's position.
+/// Parses YAML text (see load_yaml_text).
 inline YAML::Node parse_text(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw LoadError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
-                    e.mark.column >= 0 ? e.mark.column + 1 : 0, "YAML syntax error: " + e.msg);
-  }
+  return load_yaml_text(text, file);
 }
 
 }  // namespace proxnav::io::social_yaml

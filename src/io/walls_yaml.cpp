@@ -10,6 +10,8 @@
 #include "proxnav/geometry/raster.hpp"
 #include "proxnav/io/map_server.hpp"
 
+#include "yaml_text.hpp"
+
 namespace proxnav::io {
 
 namespace {
@@ -41,12 +43,7 @@ std::vector<double> numbers(const std::string& file, const YAML::Node& n, std::s
 }  // namespace
 
 WallsFile parse_walls(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw LoadError(file, e.mark.line + 1, e.mark.column + 1, "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with resolution, origin, size, walls");
   WallsFile w;
   bool have_res = false, have_origin = false, have_size = false;

@@ -11,8 +11,12 @@
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/io/nav2_params.hpp"
+#include "proxnav/io/navigation_yaml.hpp"
 #include "proxnav/io/pedsim_xml.hpp"
+#include "proxnav/io/profile_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
+#include "proxnav/io/walls_yaml.hpp"
 #include "proxnav/pddl/plan.hpp"
 #include "proxnav/pddl/reader.hpp"
 #include "proxnav_test/helpers.hpp"
@@ -128,7 +132,7 @@ std::string scenario_error(const std::string& text) {
 TEST(HostileInputs, ScenarioYaml) {
   EXPECT_EQ(scenario_error(""), "s.yaml: a scenario is a mapping (name, map, walls, robot, people, ...)");
   EXPECT_EQ(scenario_error("robot: {start: [0, 0, 0]\nwalls: [[0, 0, 1, 0]]\n"),
-            "s.yaml:2:1: end of map flow not found");
+            "s.yaml:2:1: YAML syntax error: end of map flow not found");
   EXPECT_EQ(scenario_error("robot: {start: [0, zero, 0]}\n"), "s.yaml:1:20: robot.start[1]: expected a number, got 'zero'");
   EXPECT_EQ(scenario_error("robot: {radius: 1e999}\n"), "s.yaml:1:17: robot.radius: expected a number, got '1e999'");
   EXPECT_EQ(scenario_error("robot: {radius: .nan}\n"), "s.yaml:1:17: robot.radius: expected a finite number");
@@ -185,7 +189,7 @@ constexpr const char* kMission =
 TEST(HostileInputs, MissionYaml) {
   EXPECT_EQ(mission_error(""), "m.yaml: a mission is a mapping (name, scenario, domain, problem, ...)");
   EXPECT_EQ(mission_error(std::string(kMission) + "limits: {max_time_s: 30"),
-            "m.yaml:4:1: end of map flow not found");
+            "m.yaml:4:1: YAML syntax error: end of map flow not found");
   EXPECT_EQ(mission_error(std::string(kMission) + "limits: {max_replans: [1]}\n"),
             "m.yaml:4:23: limits.max_replans: expected a number");
   EXPECT_EQ(mission_error(std::string(kMission) + "limits: {max_time_s: 1e999}\n"),
@@ -241,8 +245,25 @@ TEST(HostileInputs, MapServer) {
             "map.yaml:4:1: unknown key 'colour' (expected image, resolution, origin, negate, occupied_thresh, "
             "free_thresh, mode)");
   EXPECT_EQ(map_error("image: " + repeat("[", 5000) + repeat("]", 5000) + "\n", kPgm),
-            "map.yaml:1:10008: invalid YAML: nested too deeply (500 levels)");
+            "map.yaml:1:10008: YAML nested too deeply (500 levels)");
   EXPECT_EQ(map_error(kMapYaml, std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16)).substr(0, 23), "maps/m.pgm: invalid PNG");
+}
+
+// The smaller YAML files go through the same parser front end: deep nesting and syntax errors
+// read the same everywhere.
+TEST(HostileInputs, EveryYamlLoaderReportsDeepNestingAndSyntaxAlike) {
+  const std::string deep = "a: " + repeat("[", 5000) + repeat("]", 5000) + "\n";
+  const std::string nested = "f.yaml:1:10004: YAML nested too deeply (500 levels)";
+  EXPECT_EQ(what_of([&] { parse_walls(deep, "f.yaml"); }), nested);
+  EXPECT_EQ(what_of([&] { parse_profiles_text(deep, "f.yaml"); }), nested);
+  EXPECT_EQ(what_of([&] { parse_navigator_params_text(deep, "f.yaml", ""); }), nested);
+  EXPECT_EQ(what_of([&] { parse_nav2_social_text(deep, "f.yaml", ""); }), nested);
+  const std::string open_map = "a: {b: 1\nc: 2\n";
+  const std::string syntax = "f.yaml:2:2: YAML syntax error: end of map flow not found";
+  EXPECT_EQ(what_of([&] { parse_walls(open_map, "f.yaml"); }), syntax);
+  EXPECT_EQ(what_of([&] { parse_profiles_text(open_map, "f.yaml"); }), syntax);
+  EXPECT_EQ(what_of([&] { parse_navigator_params_text(open_map, "f.yaml", ""); }), syntax);
+  EXPECT_EQ(what_of([&] { parse_nav2_social_text(open_map, "f.yaml", ""); }), syntax);
 }
 
 }  // namespace

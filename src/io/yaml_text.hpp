@@ -1,0 +1,14 @@
+// load_yaml_text: parses YAML text for every io loader, with yaml-cpp's exceptions turned into
+// one LoadError at the parser's line:column (deep nesting says so instead of "bad file").
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace proxnav::io {
+
+/// Messages: "YAML nested too deeply (N levels)", "YAML syntax error: …", "YAML: …".
+YAML::Node load_yaml_text(const std::string& text, const std::string& file);
+
+}  // namespace proxnav::io
