@@ -11,10 +11,13 @@
 #include <vector>
 
 #include "proxnav_test/helpers.hpp"
+#include "proxnav_test/missions.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using proxnav::testing::kRunOutputs;
+using proxnav::testing::house_mission;
 using proxnav::testing::read_text;
 using proxnav::testing::run_command;
 using proxnav::testing::source_dir;
@@ -48,7 +51,7 @@ FaultRun run_fault(const std::string& name, const TempDir& dir, bool intimate_wh
   f.exit_code = r.exit_code;
   f.out = r.out;
   f.err = r.err;
-  for (const char* file : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+  for (const char* file : kRunOutputs)
     EXPECT_TRUE(fs::is_regular_file(out / file)) << name << ": " << file;
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
@@ -180,11 +183,8 @@ TEST(FaultMissions, ActionTimeoutReplansOnceThenFails) {
 TEST(FaultMissions, NanInAMissionEventIsALocatedInputError) {
   TempDir dir;
   const fs::path m = dir / "nan_event.yaml";
-  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
-                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
-                    "\nproblem: " + (source_dir() / "domains/problems/mission_approach_and_return.pddl").string() +
-                    "\nbindings: {living_room: {waypoint: home}}\nevents:\n  - at: 1.0\n"
-                    "    set_pose: {person: p1, pose: [2.0, .nan, 0.0]}\n");
+  write_text(m, house_mission("mission_approach_and_return",
+                               "events:\n  - at: 1.0\n    set_pose: {person: p1, pose: [2.0, .nan, 0.0]}\n"));
   const auto r = run_command(exe() + " run " + m.string() + " --quiet --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find(m.string() + ":7:40: events[0].set_pose.pose[1]: expected a finite number"), std::string::npos)

@@ -8,10 +8,14 @@
 #include <string>
 
 #include "proxnav_test/helpers.hpp"
+#include "proxnav_test/missions.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using proxnav::testing::endless_follow_mission;
+using proxnav::testing::kRunOutputs;
+using proxnav::testing::house_mission;
 using proxnav::testing::read_text;
 using proxnav::testing::run_command;
 using proxnav::testing::source_dir;
@@ -31,7 +35,7 @@ TEST_P(BundledMission, SucceedsAndWritesAllOutputs) {
   EXPECT_NE(r.out.find("result: SUCCESS"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Psi ruler"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Psi geometric"), std::string::npos) << r.out;
-  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+  for (const char* f : kRunOutputs)
     EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
 
   EXPECT_EQ(read_text(dir / "plan.txt").rfind(";;;; Solution Found", 0), 0u);
@@ -89,10 +93,7 @@ TEST(RunCommand, ReplanBlockedReplans) {
 TEST(RunCommand, BadMissionIsAnInputErrorWithItsLine) {
   TempDir dir;
   const fs::path bad = dir / "bad.yaml";
-  write_text(bad, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
-                      "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
-                      "\nproblem: " + (source_dir() / "domains/problems/mission_approach_and_return.pddl").string() +
-                      "\ncondition: polite\n");
+  write_text(bad, house_mission("mission_approach_and_return", "condition: polite\n", false));
   const auto r = run_command(exe() + " run " + bad.string() + " --quiet --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(bad.string() + ":4:12:"), std::string::npos) << r.err;
@@ -102,14 +103,11 @@ TEST(RunCommand, FailedMissionStillWritesOutputs) {
   TempDir dir;
   // p1 is bound, but the time limit is too short for the approach: the mission fails (exit 1).
   const fs::path m = dir / "short.yaml";
-  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
-                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
-                    "\nproblem: " + (source_dir() / "domains/problems/mission_approach_and_return.pddl").string() +
-                    "\nbindings: {living_room: {waypoint: home}}\nlimits: {max_time_s: 2}\n");
+  write_text(m, house_mission("mission_approach_and_return", "limits: {max_time_s: 2}\n"));
   const auto r = run_command(exe() + " run " + m.string() + " --quiet --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("result: FAILED"), std::string::npos) << r.out;
-  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+  for (const char* f : kRunOutputs)
     EXPECT_TRUE(fs::is_regular_file(dir / "out" / f)) << f;
   const auto j = nlohmann::json::parse(read_text(dir / "out" / "metrics.json"));
   EXPECT_EQ(j["success"], false);
@@ -120,16 +118,12 @@ TEST(RunCommand, SigintCancelsAndStillWritesOutputs) {
   TempDir dir;
   // A follow that cannot end by itself (p1 never walks), with a long time limit.
   const fs::path m = dir / "endless.yaml";
-  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
-                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
-                    "\nproblem: " + (source_dir() / "domains/problems/mission_follow_walker.pddl").string() +
-                    "\nbindings: {living_room: {waypoint: home}}\nactions: {follow: {timeout_s: 100000}}\n"
-                    "limits: {max_time_s: 100000}\n");
+  write_text(m, endless_follow_mission());
   const auto r = run_command("timeout --preserve-status -s INT 1 " + exe() + " run " + m.string() +
                              " --quiet --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 130) << r.out << r.err;
   EXPECT_NE(r.out.find("result: CANCELLED"), std::string::npos) << r.out;
-  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+  for (const char* f : kRunOutputs)
     EXPECT_TRUE(fs::is_regular_file(dir / "out" / f)) << f;
   const auto j = nlohmann::json::parse(read_text(dir / "out" / "metrics.json"));
   EXPECT_EQ(j["cancelled"], true);

@@ -19,12 +19,15 @@
 #include <vector>
 
 #include "proxnav_test/helpers.hpp"
+#include "proxnav_test/missions.hpp"
 
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using proxnav::testing::endless_follow_mission;
+using proxnav::testing::kRunOutputs;
 using proxnav::testing::read_text;
 using proxnav::testing::source_dir;
 using proxnav::testing::TempDir;
@@ -124,11 +127,7 @@ TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
   TempDir dir;
   // A follow that cannot end by itself (p1 never walks) and no time limit to speak of.
   const fs::path m = dir / "endless.yaml";
-  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
-                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
-                    "\nproblem: " + (source_dir() / "domains/problems/mission_follow_walker.pddl").string() +
-                    "\nbindings: {living_room: {waypoint: home}}\nactions: {follow: {timeout_s: 100000}}\n"
-                    "limits: {max_time_s: 100000}\n");
+  write_text(m, endless_follow_mission());
   const fs::path out = dir / "out";
   Spawned child({PROXNAV_EXE, "run", m.string(), "--out", out.string()}, dir / "stdout.txt", dir / "stderr.txt");
   ASSERT_TRUE(child.ok());
@@ -143,7 +142,7 @@ TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
   EXPECT_EQ(code, 130) << child.out() << child.err();
   EXPECT_NE(child.out().find("result: CANCELLED (cancelled by the user (SIGINT))"), std::string::npos) << child.out();
 
-  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+  for (const char* f : kRunOutputs)
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
 
@@ -252,11 +251,7 @@ TEST(Sigint, RepeatedCtrlCStillWritesEveryOutput) {
 TEST(Sigint, RepeatedCtrlCDuringARunStillWritesEveryOutput) {
   TempDir dir;
   const fs::path m = dir / "endless.yaml";
-  write_text(m, "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
-                    "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
-                    "\nproblem: " + (source_dir() / "domains/problems/mission_follow_walker.pddl").string() +
-                    "\nbindings: {living_room: {waypoint: home}}\nactions: {follow: {timeout_s: 100000}}\n"
-                    "limits: {max_time_s: 100000}\n");
+  write_text(m, endless_follow_mission());
   const fs::path out = dir / "out";
   Spawned child({PROXNAV_EXE, "run", m.string(), "--out", out.string()}, dir / "stdout.txt", dir / "stderr.txt");
   ASSERT_TRUE(child.ok());
@@ -269,7 +264,7 @@ TEST(Sigint, RepeatedCtrlCDuringARunStillWritesEveryOutput) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_EQ(child.wait(std::chrono::seconds(120)), 130) << child.out() << child.err();
-  for (const char* f : {"plan.txt", "events.jsonl", "metrics.json", "trajectory.csv", "mission.png"})
+  for (const char* f : kRunOutputs)
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
   EXPECT_EQ(nlohmann::json::parse(read_text(out / "metrics.json"))["cancelled"], true);
