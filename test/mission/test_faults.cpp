@@ -60,6 +60,16 @@ void add_static_wall(MissionSpec& m, const Segment& s) {
     }
 }
 
+/// The invalid_argument a MissionRunner throws for `spec`, or "constructed" when it does not.
+std::string construction_error(MissionSpec spec) {
+  try {
+    MissionRunner runner(std::move(spec), 1);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "constructed";
+}
+
 bool finite_pose(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw); }
 
 /// Nothing lost, nothing poisoned: the mission ended with a logged result, every action record
@@ -376,12 +386,7 @@ TEST(Faults, NanInAMissionEventOrLimitIsRefusedAtConstruction) {
     e.person = "p1";
     e.pose = {nan, -3.0, 0.0};
     spec.events.push_back(at_time(1.0, e));
-    try {
-      MissionRunner runner(std::move(spec), 1);
-      FAIL();
-    } catch (const std::invalid_argument& err) {
-      EXPECT_EQ(std::string(err.what()), "event 0 (set_pose p1 (nan, -3.000, 0.000)): pose is not finite");
-    }
+    EXPECT_EQ(construction_error(std::move(spec)), "event 0 (set_pose p1 (nan, -3.000, 0.000)): pose is not finite");
   }
   {
     auto spec = room_mission(kPi);
@@ -396,22 +401,12 @@ TEST(Faults, NanInAMissionEventOrLimitIsRefusedAtConstruction) {
     e.route.waypoints = {"home"};
     e.speed_mps = nan;
     spec.events.push_back(at_time(nan, e));
-    try {
-      MissionRunner runner(std::move(spec), 1);
-      FAIL();
-    } catch (const std::invalid_argument& err) {
-      EXPECT_EQ(std::string(err.what()), "event 0 (start_route p1 home): time must be finite and >= 0");
-    }
+    EXPECT_EQ(construction_error(std::move(spec)), "event 0 (start_route p1 home): time must be finite and >= 0");
   }
   {
     auto spec = room_mission(kPi);
     spec.limits.max_time_s = nan;  // would never end
-    try {
-      MissionRunner runner(std::move(spec), 1);
-      FAIL();
-    } catch (const std::invalid_argument& err) {
-      EXPECT_EQ(std::string(err.what()), "limits.max_time_s must be finite and > 0");
-    }
+    EXPECT_EQ(construction_error(std::move(spec)), "limits.max_time_s must be finite and > 0");
   }
   {
     auto spec = room_mission(kPi);
