@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -123,20 +124,37 @@ int count_lines(const std::string& text) {
   return n;
 }
 
-TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
-  TempDir dir;
-  // A follow that cannot end by itself (p1 never walks) and no time limit to speak of.
+/// Starts `proxnav run` on a follow that never ends (writing to dir/out) and waits until the
+/// mission loop runs; nullptr with the reason in `why` when it does not get there.
+std::unique_ptr<Spawned> start_endless_run(const fs::path& dir, std::string& why) {
   const fs::path m = dir / "endless.yaml";
   write_text(m, endless_follow_mission());
-  const fs::path out = dir / "out";
-  Spawned child({PROXNAV_EXE, "run", m.string(), "--out", out.string()}, dir / "stdout.txt", dir / "stderr.txt");
-  ASSERT_TRUE(child.ok());
+  auto child = std::make_unique<Spawned>(std::vector<std::string>{PROXNAV_EXE, "run", m.string(), "--out",
+                                                                  (dir / "out").string()},
+                                         dir / "stdout.txt", dir / "stderr.txt");
+  if (!child->ok()) {
+    why = "could not spawn " PROXNAV_EXE;
+    return nullptr;
+  }
   // Running: the live status names the follow action (printed from inside the mission loop,
   // after the SIGINT handler is installed).
-  ASSERT_TRUE(wait_for([&] { return child.err().find("follow r1 p1") != std::string::npos || child.exited(); },
-                       std::chrono::seconds(120)))
-      << child.err();
-  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  const bool running = wait_for(
+      [&] { return child->err().find("follow r1 p1") != std::string::npos || child->exited(); },
+      std::chrono::seconds(120));
+  if (!running || child->exited()) {
+    why = "not running before the signal:\n" + child->out() + child->err();
+    return nullptr;
+  }
+  return child;
+}
+
+TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  std::string why;
+  const auto started = start_endless_run(dir.path(), why);
+  ASSERT_TRUE(started) << why;
+  Spawned& child = *started;
   child.interrupt();
   const int code = child.wait(std::chrono::seconds(120));
   EXPECT_EQ(code, 130) << child.out() << child.err();
@@ -250,15 +268,11 @@ TEST(Sigint, RepeatedCtrlCStillWritesEveryOutput) {
 
 TEST(Sigint, RepeatedCtrlCDuringARunStillWritesEveryOutput) {
   TempDir dir;
-  const fs::path m = dir / "endless.yaml";
-  write_text(m, endless_follow_mission());
   const fs::path out = dir / "out";
-  Spawned child({PROXNAV_EXE, "run", m.string(), "--out", out.string()}, dir / "stdout.txt", dir / "stderr.txt");
-  ASSERT_TRUE(child.ok());
-  ASSERT_TRUE(wait_for([&] { return child.err().find("follow r1 p1") != std::string::npos || child.exited(); },
-                       std::chrono::seconds(120)))
-      << child.err();
-  ASSERT_FALSE(child.exited());
+  std::string why;
+  const auto started = start_endless_run(dir.path(), why);
+  ASSERT_TRUE(started) << why;
+  Spawned& child = *started;
   for (int i = 0; i < 40 && !child.exited(); ++i) {
     child.interrupt();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
