@@ -33,19 +33,23 @@ void ObstacleLayer::reset() {
 }
 
 void ObstacleLayer::recount_blocks() {
-  blocks_x_ = (grid_.size_x() + kBlock - 1) / kBlock;
-  blocks_y_ = (grid_.size_y() + kBlock - 1) / kBlock;
-  block_marks_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0);
-  for (int y = 0; y < grid_.size_y(); ++y)
-    for (int x = 0; x < grid_.size_x(); ++x)
-      if (grid_.cost(x, y) != kFreeSpace) ++block_marks_[(y / kBlock) * blocks_x_ + x / kBlock];
+  for (MarkTiles& t : tiles_) {
+    t.nx = (grid_.size_x() + t.cells - 1) / t.cells;
+    t.ny = (grid_.size_y() + t.cells - 1) / t.cells;
+    t.marks.assign(static_cast<std::size_t>(t.nx) * t.ny, 0);
+    for (int y = 0; y < grid_.size_y(); ++y)
+      for (int x = 0; x < grid_.size_x(); ++x)
+        if (grid_.cost(x, y) != kFreeSpace) ++t.at(x, y);
+  }
 }
 
 void ObstacleLayer::set_cell(int x, int y, std::uint8_t value) {
   const std::uint8_t old = grid_.cost(x, y);
   if ((old == kFreeSpace) != (value == kFreeSpace)) {
-    std::uint8_t& n = block_marks_[(y / kBlock) * blocks_x_ + x / kBlock];
-    n = value == kFreeSpace ? n - 1 : n + 1;
+    for (MarkTiles& t : tiles_) {
+      std::uint16_t& n = t.at(x, y);
+      n = value == kFreeSpace ? n - 1 : n + 1;
+    }
   }
   grid_.set_cost(x, y, value);
 }
@@ -57,8 +61,6 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
     need_full_ = false;
   }
   const geometry::GridGeometry g = geometry_of(grid_);
-  const geometry::GridGeometry gb{blocks_x_, blocks_y_, grid_.resolution() * kBlock, grid_.origin_x(),
-                                  grid_.origin_y()};
   const double half_cell = 0.5 * grid_.resolution();
   const Costmap2D* mask = lethal_mask();
   auto touch_cell = [&](int x, int y) {
@@ -67,6 +69,28 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
     if (mask && mask->cost(x, y) == kLethalObstacle) return;
     const geometry::Vec2 c = g.centre(x, y);
     region.add_disc(c.x(), c.y(), half_cell * 0.999);
+  };
+
+  auto clear_cell = [&](int x, int y) {
+    if (!grid_.contains(x, y) || grid_.cost(x, y) == kFreeSpace) return;
+    set_cell(x, y, kFreeSpace);
+    touch_cell(x, y);
+  };
+  // The part p..q of a beam through the marked tiles of level `level`, down to cells.
+  auto clear_through = [&](auto& self, int level, const geometry::Vec2& p, const geometry::Vec2& q) -> void {
+    const MarkTiles& t = tiles_[level];
+    const geometry::GridGeometry gt{t.nx, t.ny, grid_.resolution() * t.cells, grid_.origin_x(), grid_.origin_y()};
+    const geometry::Vec2 d = q - p;
+    geometry::for_each_cell_span_on_ray(gt, p, q, [&](int tx, int ty, double t0, double t1) {
+      if (tx < 0 || ty < 0 || tx >= t.nx || ty >= t.ny ||
+          t.marks[static_cast<std::size_t>(ty) * t.nx + tx] == 0)
+        return;
+      if (level == 0) {
+        geometry::for_each_cell_on_ray(g, p + t0 * d, p + t1 * d, clear_cell);
+      } else {
+        self(self, level - 1, p + t0 * d, p + t1 * d);
+      }
+    });
   };
 
   struct Mark {
@@ -92,19 +116,9 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
         const geometry::Vec2 b = s.position() + clear_to * dir;
         // Only cells whose value changes grow the update window: re-clearing free space (most
         // of every scan) leaves the master as it is, so the layers above need not redraw it.
-        // Blocks without a mark hold only free cells, which clearing leaves as they are: step
-        // over them and walk the beam cell by cell only through the part inside a marked block.
-        const geometry::Vec2 d = b - a;
-        geometry::for_each_cell_span_on_ray(gb, a, b, [&](int bx, int by, double t0, double t1) {
-          if (bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_ ||
-              block_marks_[static_cast<std::size_t>(by) * blocks_x_ + bx] == 0)
-            return;
-          geometry::for_each_cell_on_ray(g, a + t0 * d, a + t1 * d, [&](int x, int y) {
-            if (!grid_.contains(x, y) || grid_.cost(x, y) == kFreeSpace) return;
-            set_cell(x, y, kFreeSpace);
-            touch_cell(x, y);
-          });
-        });
+        // Tiles without a mark hold only free cells, which clearing leaves as they are: step
+        // over them, and walk the beam cell by cell only through marked 8x8 tiles.
+        clear_through(clear_through, 1, a, b);
       }
       if (hit && r < params_.obstacle_max_range && r >= params_.obstacle_min_range) {
         const geometry::CellIndex m = geometry::cell_of(g, s.position() + r * dir);

@@ -52,11 +52,15 @@ class ObstacleLayer : public Layer {
   Params params_;
   Costmap2D grid_;
   bool need_full_ = true;
-  // Clearing skips blocks of kBlock x kBlock cells that hold no mark: a beam's traversal steps
-  // block by block and walks cells only inside blocks with a count above zero.
-  static constexpr int kBlock = 8;
-  std::vector<std::uint8_t> block_marks_;  // per block: its cells that are not free space
-  int blocks_x_ = 0, blocks_y_ = 0;
+  // Clearing skips tiles that hold no mark: a beam steps over 64x64-cell tiles, inside a marked
+  // one over its 8x8-cell tiles, and walks cells only inside a marked 8x8 tile.
+  struct MarkTiles {
+    int cells = 8;       // tile side [cells]
+    int nx = 0, ny = 0;  // tiles across the grid
+    std::vector<std::uint16_t> marks;  // per tile: its cells that are not free space
+    std::uint16_t& at(int x, int y) { return marks[static_cast<std::size_t>(y / cells) * nx + x / cells]; }
+  };
+  MarkTiles tiles_[2] = {{8, 0, 0, {}}, {64, 0, 0, {}}};
   void set_cell(int x, int y, std::uint8_t value);
   void recount_blocks();
 };
