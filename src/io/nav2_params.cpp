@@ -15,9 +15,14 @@ using geometry::kPi;
 
 namespace {
 
-/// Depth-first search for a mapping with `action_names`; fills `path`.
-bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int depth) {
-  if (depth > 64 || !n.IsMap()) return false;
+/// Mappings the search may visit. A real parameter file has a few hundred; YAML aliases can make
+/// a file of a few hundred bytes name 10^9 of them (each alias use is visited again).
+constexpr long kMaxMappingsVisited = 200000;
+
+/// Depth-first search for a mapping with `action_names`; fills `path`. `budget` counts down the
+/// mappings still allowed; false when none has the key or the budget ran out (budget < 0).
+bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int depth, long& budget) {
+  if (depth > 64 || !n.IsMap() || --budget < 0) return false;
   if (n["action_names"]) {
     out = n;
     return true;
@@ -26,7 +31,8 @@ bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int dep
     if (!kv.second.IsMap()) continue;
     const std::string saved = path;
     path += (path.empty() ? "" : ".") + kv.first.Scalar();
-    if (find_block(kv.second, path, out, depth + 1)) return true;
+    if (find_block(kv.second, path, out, depth + 1, budget)) return true;
+    if (budget < 0) return false;
     path = saved;
   }
   return false;
@@ -53,7 +59,12 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
     out.key_path = key_path;
   } else {
     std::string path;
-    if (!find_block(root, path, block, 0)) {
+    long budget = kMaxMappingsVisited;
+    if (!find_block(root, path, block, 0, budget)) {
+      if (budget < 0)
+        throw LoadError(file, 0, 0, "no social layer block found in the first " +
+                                        std::to_string(kMaxMappingsVisited) +
+                                        " mappings (aliases repeating parts of the file?); name it with --key");
       throw LoadError(file, 0, 0, "no social layer block found (no mapping has 'action_names')");
     }
     out.key_path = path;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <sstream>
 #include <string>
 
 #include "proxnav/common/load_error.hpp"
@@ -264,6 +265,23 @@ TEST(HostileInputs, EveryYamlLoaderReportsDeepNestingAndSyntaxAlike) {
   EXPECT_EQ(what_of([&] { parse_profiles_text(open_map, "f.yaml"); }), syntax);
   EXPECT_EQ(what_of([&] { parse_navigator_params_text(open_map, "f.yaml", ""); }), syntax);
   EXPECT_EQ(what_of([&] { parse_nav2_social_text(open_map, "f.yaml", ""); }), syntax);
+}
+
+// Nine levels of mappings, each naming the one below ten times through an alias: 862 bytes that
+// name 10^9 mappings. The Nav2 search for the social block gives up after 200 000.
+TEST(HostileInputs, Nav2ParamsMappingAliasBomb) {
+  std::ostringstream bomb;
+  bomb << "l0: &l0 {a: 1, b: 2, c: 3, d: 4, e: 5, f: 6, g: 7, h: 8, i: 9, j: 10}\n";
+  for (int i = 1; i <= 8; ++i) {
+    bomb << 'l' << i << ": &l" << i << " {";
+    for (int k = 0; k < 10; ++k) bomb << (k ? ", k" : "k") << k << ": *l" << i - 1;
+    bomb << "}\n";
+  }
+  const std::string text = bomb.str();
+  EXPECT_EQ(text.size(), 862u);
+  EXPECT_EQ(what_of([&] { parse_nav2_social_text(text, "p.yaml"); }),
+            "p.yaml: no social layer block found in the first 200000 mappings (aliases repeating parts of "
+            "the file?); name it with --key");
 }
 
 }  // namespace
