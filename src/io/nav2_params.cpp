@@ -17,7 +17,7 @@ namespace {
 
 /// Mappings the search may visit. A real parameter file has a few hundred; YAML aliases can make
 /// a file of a few hundred bytes name 10^9 of them (each alias use is visited again).
-constexpr long kMaxMappingsVisited = 200000;
+constexpr long kMaxMappingsVisited = 20000;
 
 /// Depth-first search for a mapping with `action_names`; fills `path`. `budget` counts down the
 /// mappings still allowed; false when none has the key or the budget ran out (budget < 0).

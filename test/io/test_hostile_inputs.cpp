@@ -268,7 +268,7 @@ TEST(HostileInputs, EveryYamlLoaderReportsDeepNestingAndSyntaxAlike) {
 }
 
 // Nine levels of mappings, each naming the one below ten times through an alias: 862 bytes that
-// name 10^9 mappings. The Nav2 search for the social block gives up after 200 000.
+// name 10^9 mappings. The Nav2 search for the social block gives up after 20 000.
 TEST(HostileInputs, Nav2ParamsMappingAliasBomb) {
   std::ostringstream bomb;
   bomb << "l0: &l0 {a: 1, b: 2, c: 3, d: 4, e: 5, f: 6, g: 7, h: 8, i: 9, j: 10}\n";
@@ -280,7 +280,7 @@ TEST(HostileInputs, Nav2ParamsMappingAliasBomb) {
   const std::string text = bomb.str();
   EXPECT_EQ(text.size(), 862u);
   EXPECT_EQ(what_of([&] { parse_nav2_social_text(text, "p.yaml"); }),
-            "p.yaml: no social layer block found in the first 200000 mappings (aliases repeating parts of "
+            "p.yaml: no social layer block found in the first 20000 mappings (aliases repeating parts of "
             "the file?); name it with --key");
 }
 
