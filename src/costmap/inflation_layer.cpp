@@ -97,7 +97,7 @@ void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
     for (int x = wx0; x < wx1; ++x) any |= static_cast<std::uint8_t>(sr[x] ^ source_of(mr[x]));
     if (!any) continue;
     for (int x = wx0; x < wx1; ++x) {
-      const std::uint8_t src = source_of(m[row + x]);
+      const std::uint8_t src = source_of(mr[x]);
       if (sources_[row + x] != src) {
         sources_[row + x] = src;
         cx0 = std::min(cx0, x);

@@ -23,16 +23,16 @@ void ObstacleLayer::match_size(const Costmap2D& master) {
   grid_ = Costmap2D(master.size_x(), master.size_y(), master.resolution(), master.origin_x(),
                     master.origin_y(), params_.track_unknown_space ? kNoInformation : kFreeSpace);
   need_full_ = true;
-  recount_blocks();
+  recount_tiles();
 }
 
 void ObstacleLayer::reset() {
   grid_.reset(grid_.default_value());
   need_full_ = true;
-  recount_blocks();
+  recount_tiles();
 }
 
-void ObstacleLayer::recount_blocks() {
+void ObstacleLayer::recount_tiles() {
   for (MarkTiles& t : tiles_) {
     t.nx = (grid_.size_x() + t.cells - 1) / t.cells;
     t.ny = (grid_.size_y() + t.cells - 1) / t.cells;
@@ -130,7 +130,7 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
     if (grid_.cost(m.x, m.y) == kLethalObstacle) continue;  // unchanged: no redraw needed
     // A return on a cell the static map below already makes lethal adds nothing to the master
     // (max combination): not marking it keeps the walls out of this grid, so clearing finds
-    // most blocks empty and steps over them.
+    // most tiles empty and steps over them.
     if (mask && mask->cost(m.x, m.y) == kLethalObstacle) continue;
     set_cell(m.x, m.y, kLethalObstacle);
     touch_cell(m.x, m.y);

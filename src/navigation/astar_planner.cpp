@@ -19,13 +19,6 @@ std::string_view to_string(PlanFailure f) {
   return "unknown";
 }
 
-namespace {
-// (f, cell) lexicographic order of open-list entries.
-inline bool before(const AStarPlanner::OpenEntry& a, const AStarPlanner::OpenEntry& b) {
-  return a.f < b.f || (a.f == b.f && a.node < b.node);
-}
-}  // namespace
-
 void AStarPlanner::sift_up(std::size_t i, OpenEntry e) {
   while (i > 0) {
     const std::size_t up = (i - 1) / 2;
@@ -73,8 +66,7 @@ long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int3
                                         std::int32_t goal, const double* per_m) {
   const int nx = map.size_x(), ny = map.size_y();
   const std::uint8_t* cost = map.data().data();
-  next_epoch();
-  const std::uint32_t seen = 2 * epoch_;
+  const std::uint32_t seen = 2 * epoch_;  // the caller's fresh epoch: nothing is marked yet
   flood_.clear();
   flood_.push_back(start);
   node_[start].mark = seen;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/geometry/ray_cast.hpp"
@@ -46,10 +47,10 @@ geometry::LaserScan Laser::scan(const geometry::Pose2D& sensor,
     dirs[i] = Vec2(std::cos(a), std::sin(a));
   }
   std::vector<double>& best = out.ranges;  // starts at range_max
-  auto try_wall = [&](std::size_t i, const geometry::Segment& w) {
-    const auto t = geometry::ray_segment(o, dirs[i], w);
+  auto keep = [&](std::size_t i, const std::optional<double>& t) {
     if (t && *t >= spec_.range_min_m && *t < best[i]) best[i] = *t;
   };
+  auto try_wall = [&](std::size_t i, const geometry::Segment& w) { keep(i, geometry::ray_segment(o, dirs[i], w)); };
   // Wall by wall, only the beams whose direction lies in the angle the wall subtends (plus one
   // beam either side for rounding): a beam outside it cannot hit the wall, and the nearest hit
   // per beam is a minimum, the same in any order.
@@ -81,12 +82,8 @@ geometry::LaserScan Laser::scan(const geometry::Pose2D& sensor,
       for (std::size_t i = i0; i <= i1; ++i) try_wall(i, *w);
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    for (const auto* d : near_discs) {
-      const auto t = geometry::ray_circle(o, dirs[i], d->centre, d->radius_m);
-      if (t && *t >= spec_.range_min_m && *t < best[i]) best[i] = *t;
-    }
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto* d : near_discs) keep(i, geometry::ray_circle(o, dirs[i], d->centre, d->radius_m));
   return out;
 }
 

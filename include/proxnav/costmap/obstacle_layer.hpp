@@ -62,7 +62,7 @@ class ObstacleLayer : public Layer {
   };
   MarkTiles tiles_[2] = {{8, 0, 0, {}}, {64, 0, 0, {}}};
   void set_cell(int x, int y, std::uint8_t value);
-  void recount_blocks();
+  void recount_tiles();
 };
 
 }  // namespace proxnav::costmap

@@ -40,11 +40,6 @@ class AStarPlanner : public GlobalPlanner {
   /// Whether the last call was answered by the region flood instead of a search.
   bool last_was_flood() const { return last_was_flood_; }
 
-  struct OpenEntry {
-    double f;
-    std::int32_t node;
-  };
-
  private:
   AStarParams params_;
   // Search buffers, sized to the map and reused; a node's g and parent are valid when its mark
@@ -55,6 +50,14 @@ class AStarPlanner : public GlobalPlanner {
     std::uint32_t mark = 0;
   };
   std::vector<Node> node_;
+  struct OpenEntry {
+    double f;
+    std::int32_t node;
+  };
+  /// (f, cell) lexicographic order of open-list entries.
+  static bool before(const OpenEntry& a, const OpenEntry& b) {
+    return a.f < b.f || (a.f == b.f && a.node < b.node);
+  }
   std::vector<std::int32_t> heap_pos_;  // an open node's place in heap_
   std::vector<OpenEntry> heap_;         // open nodes, a binary min-heap on (f, node)
   std::vector<std::int32_t> flood_;     // FIFO of the region flood
@@ -68,7 +71,8 @@ class AStarPlanner : public GlobalPlanner {
   void heap_decrease(std::int32_t node, double f);
   std::int32_t heap_pop();
   void sift_up(std::size_t i, OpenEntry e);
-  /// Size of the start's traversable 4-connected region, or 0 when it contains the goal.
+  /// Size of the start's traversable 4-connected region, or 0 when it contains the goal. Marks
+  /// the cells it visits with the current epoch, which must be fresh.
   long flood_region_without(const costmap::Costmap2D& map, std::int32_t start, std::int32_t goal,
                             const double* per_m);
 };
