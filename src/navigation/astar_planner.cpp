@@ -19,49 +19,6 @@ std::string_view to_string(PlanFailure f) {
   return "unknown";
 }
 
-void AStarPlanner::sift_up(std::size_t i, OpenEntry e) {
-  while (i > 0) {
-    const std::size_t up = (i - 1) / 2;
-    if (!before(e, heap_[up])) break;
-    heap_[i] = heap_[up];
-    heap_pos_[heap_[i].node] = static_cast<std::int32_t>(i);
-    i = up;
-  }
-  heap_[i] = e;
-  heap_pos_[e.node] = static_cast<std::int32_t>(i);
-}
-
-void AStarPlanner::heap_push(std::int32_t node, double f) {
-  heap_.push_back({f, node});
-  sift_up(heap_.size() - 1, {f, node});
-}
-
-void AStarPlanner::heap_decrease(std::int32_t node, double f) {
-  sift_up(static_cast<std::size_t>(heap_pos_[node]), {f, node});
-}
-
-std::int32_t AStarPlanner::heap_pop() {
-  const std::int32_t top = heap_.front().node;
-  const OpenEntry last = heap_.back();
-  heap_.pop_back();
-  const std::size_t n = heap_.size();
-  if (n > 0) {
-    std::size_t i = 0;
-    for (;;) {
-      std::size_t c = 2 * i + 1;
-      if (c >= n) break;
-      if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
-      if (!before(heap_[c], last)) break;
-      heap_[i] = heap_[c];
-      heap_pos_[heap_[i].node] = static_cast<std::int32_t>(i);
-      i = c;
-    }
-    heap_[i] = last;
-    heap_pos_[last.node] = static_cast<std::int32_t>(i);
-  }
-  return top;
-}
-
 long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int32_t start,
                                         std::int32_t goal, const double* per_m) {
   const int nx = map.size_x(), ny = map.size_y();
@@ -113,7 +70,6 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   if (node_.size() != n) {
     node_.assign(n, Node{});
-    heap_pos_.assign(n, -1);
     epoch_ = 0;
   }
   next_epoch();
@@ -147,12 +103,12 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
     next_epoch();
   }
 
-  heap_.clear();
+  open_.clear();
   // A node is open (or queued) this call when mark == open_mark, expanded when closed_mark.
   const std::uint32_t open_mark = 2 * epoch_, closed_mark = 2 * epoch_ + 1;
   Node* node = node_.data();
   node[start_idx] = {0.0, -1, open_mark};
-  heap_push(start_idx, heuristic(sc->x, sc->y));
+  open_.push(heuristic(sc->x, sc->y), start_idx);
 
   // Neighbour k: offsets and step lengths; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
   // NW, SW), each diagonal allowed only when both orthogonal cells beside it are traversable.
@@ -164,8 +120,10 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   const double step_len[8] = {res, res, res, res, res * std::sqrt(2.0), res * std::sqrt(2.0),
                               res * std::sqrt(2.0), res * std::sqrt(2.0)};
   bool found = false;
-  while (!heap_.empty()) {
-    const std::int32_t cur = heap_pop();
+  while (!open_.empty()) {
+    const std::int32_t cur = open_.pop().index;
+    // A node improved after it was queued has a second, smaller entry, which left first.
+    if (node[cur].mark == closed_mark) continue;
     node[cur].mark = closed_mark;
     if (cur == goal_idx) {
       found = true;
@@ -200,17 +158,11 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       const double g_new = gcur + step_len[k] * pm[k];
       Node& nd = node[nb];
       if (nd.mark == closed_mark) continue;
-      const bool seen = nd.mark == open_mark;
-      if (seen && g_new >= nd.g) continue;
+      if (nd.mark == open_mark && g_new >= nd.g) continue;
       nd.g = g_new;
       nd.parent = cur;
-      const double f = g_new + heuristic(cx + kDx[k], cy + kDy[k]);
-      if (seen) {
-        heap_decrease(nb, f);  // open with a worse key: move it up
-      } else {
-        nd.mark = open_mark;
-        heap_push(nb, f);
-      }
+      nd.mark = open_mark;
+      open_.push(g_new + heuristic(cx + kDx[k], cy + kDy[k]), nb);
     }
   }
   if (!found) {

@@ -1,5 +1,5 @@
 // AStarPlanner: cost-aware 8-connected grid A* on a Nav2 costmap (the default global planner).
-// Flat arrays and an indexed binary heap reused between calls; octile heuristic (admissible).
+// Flat arrays and a radix heap reused between calls; octile heuristic (admissible, consistent).
 #pragma once
 
 #include <cstdint>
@@ -7,6 +7,7 @@
 
 #include "proxnav/navigation/cost_model.hpp"
 #include "proxnav/navigation/global_planner.hpp"
+#include "proxnav/navigation/radix_heap.hpp"
 
 namespace proxnav::navigation {
 
@@ -50,16 +51,7 @@ class AStarPlanner : public GlobalPlanner {
     std::uint32_t mark = 0;
   };
   std::vector<Node> node_;
-  struct OpenEntry {
-    double f;
-    std::int32_t node;
-  };
-  /// (f, cell) lexicographic order of open-list entries.
-  static bool before(const OpenEntry& a, const OpenEntry& b) {
-    return a.f < b.f || (a.f == b.f && a.node < b.node);
-  }
-  std::vector<std::int32_t> heap_pos_;  // an open node's place in heap_
-  std::vector<OpenEntry> heap_;         // open nodes, a binary min-heap on (f, node)
+  RadixHeap open_;  // open nodes by (f, cell); an improved node is pushed again
   std::vector<std::int32_t> flood_;     // FIFO of the region flood
   std::uint32_t epoch_ = 0;
   long last_expansions_ = 0;
@@ -67,10 +59,6 @@ class AStarPlanner : public GlobalPlanner {
   bool last_was_flood_ = false;
 
   void next_epoch();
-  void heap_push(std::int32_t node, double f);
-  void heap_decrease(std::int32_t node, double f);
-  std::int32_t heap_pop();
-  void sift_up(std::size_t i, OpenEntry e);
   /// Size of the start's traversable 4-connected region, or 0 when it contains the goal. Marks
   /// the cells it visits with the current epoch, which must be fresh.
   long flood_region_without(const costmap::Costmap2D& map, std::int32_t start, std::int32_t goal,
