@@ -13,6 +13,8 @@ namespace {
 const std::string kSrc = PROXNAV_SOURCE_DIR;
 
 // Issue 4: one robot and two walking people on the house; the robot drives to the kitchen.
+// Arg 0: one thread; arg 1: with the helper thread (the planner's no-path race), as
+// `proxnav simulate` and `proxnav run` use it.
 void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) {
   const auto scenario = io::load_scenario(kSrc + "/scenarios/house_walkers.yaml");
   mission::MissionSpec spec = io::mission_from_scenario(scenario);
@@ -21,7 +23,7 @@ void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) {
   std::size_t ticks = 0;
   bool ok = true;
   for (auto _ : state) {
-    mission::MissionRunner runner(spec, 1);
+    mission::MissionRunner runner(spec, 1, mission::RunOptions{state.range(0) != 0});
     const auto r = runner.run();
     ok = ok && r.success;
     sim += r.sim_time_s;
@@ -31,7 +33,7 @@ void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) {
   state.counters["ticks_per_s"] = benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
   if (!ok) state.SkipWithError("mission failed");
 }
-BENCHMARK(BM_HouseTwoWalkersDriveToKitchen)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HouseTwoWalkersDriveToKitchen)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Issue 6: one iteration of the approach protocol (approach p1, return home), per condition.
 void BM_ApproachIteration(benchmark::State& state) {

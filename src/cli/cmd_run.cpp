@@ -20,6 +20,7 @@ struct RunArgs {
   std::string mission;
   std::string out;
   std::uint64_t seed = 1;
+  int threads = default_run_threads();
   std::string condition;
   bool quiet = false;
   bool json = false;
@@ -38,7 +39,7 @@ int run_mission(const RunArgs& a) {
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(a.out);
   std::unique_ptr<mission::MissionRunner> runner;
   try {
-    runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed);
+    runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed, run_options(a.threads));
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << a.mission << ": " << e.what() << "\n";
     return kExitInputError;
@@ -63,6 +64,11 @@ void register_run(CLI::App& app, Context& ctx) {
   s->add_option("MISSION", args->mission, "Mission YAML file")->required()->check(CLI::ExistingFile);
   s->add_option("--out", args->out, "Output directory (default: out/<mission name>)");
   s->add_option("--seed", args->seed, "Random seed of the world (people's speeds, ...)")->capture_default_str();
+  s->add_option("--threads", args->threads,
+                 "Threads for this run: 2 lends the planner a helper thread for its no-path check "
+                 "(same results, faster), 1 runs on one")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   s->add_option("--condition", args->condition, "Override the mission's condition: proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}));
   s->add_flag("--quiet", args->quiet, "No live status on stderr");

@@ -24,6 +24,7 @@ struct SimulateArgs {
   std::vector<double> goal;
   std::string out;
   std::uint64_t seed = 1;
+  int threads = default_run_threads();
   std::string condition = "proposed";
   double max_time_s = 600.0;
   bool quiet = false;
@@ -48,7 +49,7 @@ int simulate(const SimulateArgs& a) {
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(a.out);
   std::unique_ptr<mission::MissionRunner> runner;
   try {
-    runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed);
+    runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed, run_options(a.threads));
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << a.scenario << ": " << e.what() << "\n";
     return kExitInputError;
@@ -77,6 +78,11 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("--goal", args->goal, "Goal X Y [YAW] [m, m, rad]")->required()->expected(2, 3);
   s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
   s->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  s->add_option("--threads", args->threads,
+                 "Threads for this run: 2 lends the planner a helper thread for its no-path check "
+                 "(same results, faster), 1 runs on one")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   s->add_option("--condition", args->condition, "proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}))
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <ostream>
+#include <thread>
 
 namespace proxnav::cli {
 namespace {
@@ -53,6 +54,8 @@ std::string pad(std::string s, std::size_t w) {
 }  // namespace
 
 void ignore_sigint_until_exit() { std::signal(SIGINT, SIG_IGN); }
+
+int default_run_threads() { return std::thread::hardware_concurrency() >= 2 ? 2 : 1; }
 
 mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet) {
   g_stop.store(false);

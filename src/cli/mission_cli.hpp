@@ -28,6 +28,11 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
                            const mission::MissionSpec& spec, std::uint64_t seed,
                            const std::string& out_dir);
 
+/// Threads a single run uses by default: 2 (a helper thread, mission::RunOptions) when the machine
+/// has two or more, else 1. Results never depend on it.
+int default_run_threads();
+inline mission::RunOptions run_options(int threads) { return mission::RunOptions{threads >= 2}; }
+
 /// 130 when cancelled (SIGINT), 0 on success, 1 otherwise.
 int mission_exit_code(const mission::MissionResult& result);
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "proxnav/common/helper_thread.hpp"
 #include "proxnav/execution/pddl_bridge.hpp"
 #include "proxnav/execution/plan_executor.hpp"
 #include "proxnav/navigation/planner_factory.hpp"
@@ -57,8 +58,9 @@ std::string step_label_of(const execution::ExecutorEvent& e) {
 
 class MissionRunner::Impl final : public actions::ActionContext {
  public:
-  Impl(MissionSpec spec, std::uint64_t seed)
-      : spec_(prepare(std::move(spec))),
+  Impl(MissionSpec spec, std::uint64_t seed, RunOptions options)
+      : helper_(options.helper_thread ? std::make_unique<common::HelperThread>() : nullptr),
+        spec_(prepare(std::move(spec))),
         world_(spec_.world, seed),
         clock_(spec_.world.rates.sim_hz),
         navigator_(spec_.navigation),
@@ -67,6 +69,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
     if (!reach_planner_) {
       throw std::invalid_argument("unknown planner '" + spec_.navigation.planner.plugin + "'");
     }
+    navigator_.set_helper(helper_.get());
+    reach_planner_->set_helper(helper_.get());
     build_costmaps();
     for (const auto& [object, b] : spec_.bindings) check_binding(object, b);
     actions::register_social_actions(registry_, *this, spec_.actions);
@@ -626,6 +630,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     running_.clear();
   }
 
+  std::unique_ptr<common::HelperThread> helper_;  // first: outlives the planners using it
   MissionSpec spec_;
   simulation::World world_;
   simulation::Clock clock_;
@@ -667,8 +672,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
   std::string reason_;
 };
 
-MissionRunner::MissionRunner(MissionSpec spec, std::uint64_t seed)
-    : impl_(std::make_unique<Impl>(std::move(spec), seed)) {}
+MissionRunner::MissionRunner(MissionSpec spec, std::uint64_t seed, RunOptions options)
+    : impl_(std::make_unique<Impl>(std::move(spec), seed, options)) {}
 MissionRunner::~MissionRunner() = default;
 
 bool MissionRunner::start() { return impl_->start(); }

@@ -20,26 +20,36 @@ std::string_view to_string(PlanFailure f) {
 }
 
 long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int32_t start,
-                                        std::int32_t goal, const double* per_m) {
+                                        std::int32_t goal, const double* per_m,
+                                        const std::atomic<bool>* stop) {
   const int nx = map.size_x(), ny = map.size_y();
   const std::uint8_t* cost = map.data().data();
-  const std::uint32_t seen = 2 * epoch_;  // the caller's fresh epoch: nothing is marked yet
-  flood_.clear();
-  flood_.push_back(start);
-  node_[start].mark = seen;
-  for (std::size_t head = 0; head < flood_.size(); ++head) {
-    const std::int32_t cur = flood_[head];
+  if (++flood_epoch_ == 0) {  // wrapped after 2^32 floods: clear the marks once
+    std::fill(flood_seen_.begin(), flood_seen_.end(), 0u);
+    flood_epoch_ = 1;
+  }
+  const std::uint32_t seen = flood_epoch_;
+  // Locals only in the loop: it may run on the helper, and writes to this object's members
+  // would share cache lines with the search's.
+  std::uint32_t* mark = flood_seen_.data();
+  std::int32_t* queue = flood_.data();  // sized to the map: every cell enters at most once
+  std::size_t tail = 0;
+  queue[tail++] = start;
+  mark[start] = seen;
+  for (std::size_t head = 0; head < tail; ++head) {
+    if (stop != nullptr && (head & 255) == 0 && stop->load(std::memory_order_relaxed)) return -1;
+    const std::int32_t cur = queue[head];
     if (cur == goal) return 0;
     const int cx = cur % nx, cy = cur / nx;
     const std::int32_t nbs[4] = {cx + 1 < nx ? cur + 1 : -1, cx > 0 ? cur - 1 : -1,
                                  cy + 1 < ny ? cur + nx : -1, cy > 0 ? cur - nx : -1};
     for (const std::int32_t nb : nbs) {
-      if (nb < 0 || node_[nb].mark == seen || per_m[cost[nb]] < 0.0) continue;
-      node_[nb].mark = seen;
-      flood_.push_back(nb);
+      if (nb < 0 || mark[nb] == seen || per_m[cost[nb]] < 0.0) continue;
+      mark[nb] = seen;
+      queue[tail++] = nb;
     }
   }
-  return static_cast<long>(flood_.size());
+  return static_cast<long>(tail);
 }
 
 void AStarPlanner::next_epoch() {
@@ -71,6 +81,9 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   if (node_.size() != n) {
     node_.assign(n, Node{});
     epoch_ = 0;
+    flood_seen_.assign(n, 0u);
+    flood_epoch_ = 0;
+    flood_.assign(n, 0);
   }
   next_epoch();
   // Cost per metre for each cost value; negative = blocked.
@@ -93,15 +106,40 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   if (flood_first) {
     // A full search that finds no path expands exactly the start's region; answer from the
     // flood unless the expansion limit would have stopped that search first.
-    const long region = flood_region_without(map, start_idx, goal_idx, per_m.data());
+    const long region = flood_region_without(map, start_idx, goal_idx, per_m.data(), nullptr);
     if (region > 0 && (params_.max_iterations <= 0 || region <= params_.max_iterations)) {
       last_expansions_ = region;
       last_was_flood_ = true;
       last_no_path_ = true;
       return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
     }
-    next_epoch();
   }
+
+  // Otherwise, with a helper, race the flood against the search. `region` is written once: the
+  // region's size when the goal is not in it, 0 when it is (or after a flood just done), -1 while
+  // unknown. The guard stops the flood and waits for it on every way out of this function.
+  std::atomic<long> region{flood_first ? 0 : -1};
+  std::atomic<bool> stop_flood{false};
+  auto flood_task = [&] {
+    region.store(flood_region_without(map, start_idx, goal_idx, per_m.data(), &stop_flood),
+                 std::memory_order_release);
+  };
+  struct Race {
+    common::HelperThread* helper;
+    std::atomic<bool>& stop;
+    ~Race() {
+      if (helper == nullptr) return;
+      stop.store(true, std::memory_order_relaxed);
+      helper->wait();
+    }
+  } race{!flood_first ? helper_ : nullptr, stop_flood};
+  if (race.helper != nullptr) race.helper->start(flood_task);
+  // The search's answer when the flood shows the goal outside a region the search would have
+  // expanded completely (a search stopped by max_iterations first gives kTimeout instead).
+  auto flood_says_no_path = [&] {
+    const long r = region.load(std::memory_order_acquire);
+    return r > 0 && (params_.max_iterations <= 0 || r <= params_.max_iterations);
+  };
 
   open_.clear();
   // A node is open (or queued) this call when mark == open_mark, expanded when closed_mark.
@@ -135,6 +173,11 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
                                                             " expansions (max_iterations)");
     }
     ++last_expansions_;
+    if (race.helper != nullptr && (last_expansions_ & 1023) == 0 && flood_says_no_path()) {
+      last_expansions_ = region.load(std::memory_order_relaxed);
+      last_no_path_ = true;
+      return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
+    }
     const int cx = cur % nx, cy = cur / nx;
     const double gcur = node[cur].g;
     // Off-grid neighbours count as blocked; inside the border no bounds check is needed.

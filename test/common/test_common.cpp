@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "proxnav/common/atomic_file.hpp"
+#include "proxnav/common/helper_thread.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav_test/helpers.hpp"
 
@@ -40,4 +44,40 @@ TEST(AtomicFile, FailureLeavesTheOldFileIntact) {
   write_file_atomic(target, "old");
   EXPECT_THROW(write_file_atomic(dir / "missing_dir" / "x.txt", "new"), std::runtime_error);
   EXPECT_EQ(proxnav::testing::read_text(target), "old");
+}
+
+TEST(HelperThread, RunsEachTaskOnceAndWaitOrdersItsWrites) {
+  common::HelperThread helper;
+  helper.wait();  // nothing started: returns at once
+  std::vector<int> seen;
+  const auto caller = std::this_thread::get_id();
+  std::thread::id ran_on;
+  for (int i = 0; i < 50; ++i) {
+    auto task = [&, i] {
+      seen.push_back(i);  // plain writes, read by the owner after wait()
+      ran_on = std::this_thread::get_id();
+    };
+    helper.start(task);
+    helper.wait();
+    ASSERT_EQ(seen.size(), static_cast<std::size_t>(i + 1));
+    EXPECT_EQ(seen.back(), i);
+  }
+  EXPECT_NE(ran_on, caller);
+}
+
+TEST(HelperThread, WaitRethrowsTheTasksException) {
+  common::HelperThread helper;
+  auto bad = [] { throw std::runtime_error("flood failed"); };
+  helper.start(bad);
+  try {
+    helper.wait();
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "flood failed");
+  }
+  int n = 0;
+  auto good = [&] { ++n; };
+  helper.start(good);
+  EXPECT_NO_THROW(helper.wait());  // the error was consumed; the helper still works
+  EXPECT_EQ(n, 1);
 }

@@ -242,6 +242,26 @@ TEST(Faults, DoorClosesNavigationFailsNoPathThenBoundedReplans) {
   EXPECT_LT(runner.world().robot().pose.x, 1.0 - 0.22);
 }
 
+// The same door-closing run with the planner's helper thread (RunOptions): its no-path searches
+// race the region flood, and the run is the same sample for sample.
+TEST(Faults, AHelperThreadGivesTheSameRun) {
+  auto spec = room_mission(kPi);
+  spec.limits.max_replans = 2;
+  add_static_wall(spec, Segment{{1.0, -5.0}, {1.0, -3.5}});
+  add_static_wall(spec, Segment{{1.0, -2.5}, {1.0, -1.0}});
+  spec.events.push_back(at_time(2.0, add_wall(Segment{{1.0, -3.5}, {1.0, -2.5}})));
+  const auto alone = MissionRunner(spec, 1).run();
+  const auto helped = MissionRunner(spec, 1, RunOptions{true}).run();
+  EXPECT_EQ(alone.reason, helped.reason);
+  EXPECT_EQ(alone.plans.size(), helped.plans.size());
+  ASSERT_EQ(alone.samples.size(), helped.samples.size());
+  for (std::size_t i = 0; i < alone.samples.size(); ++i) {
+    ASSERT_EQ(alone.samples[i].robot.x, helped.samples[i].robot.x) << "sample " << i;
+    ASSERT_EQ(alone.samples[i].robot.y, helped.samples[i].robot.y) << "sample " << i;
+    ASSERT_EQ(alone.samples[i].robot.yaw, helped.samples[i].robot.yaw) << "sample " << i;
+  }
+}
+
 // 5a. p1 leaves the map 2 s into the approach: "person lost: p1" at once; each replanned
 // approach fails the same way when it starts; the mission fails after max_replans.
 TEST(Faults, PersonLeavesTheMapDuringAnApproach) {

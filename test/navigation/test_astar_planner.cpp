@@ -190,6 +190,70 @@ TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
   }
 }
 
+// With a helper thread every search races the region flood. Whichever side finishes first, the
+// answers are those of the planner without a helper: paths and costs on random grids, and on a
+// large blocked map the no-path answer, its expansion count and the flood-first next call.
+TEST(AStarPlanner, AHelperThreadNeverChangesAnswers) {
+  common::HelperThread helper;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937_64 rng(seed);
+    Costmap2D m(14, 11, 0.25, -1.0, 2.0);
+    std::uniform_int_distribution<int> pick(0, 99), graded(1, 252);
+    for (int y = 0; y < m.size_y(); ++y)
+      for (int x = 0; x < m.size_x(); ++x) {
+        const int p = pick(rng);
+        m.set_cost(x, y, p < 18 ? 254 : p < 24 ? 253 : p < 50 ? graded(rng) : 0);
+      }
+    m.set_cost(0, 0, 0);
+    m.set_cost(13, 10, 0);
+    AStarPlanner alone, raced;
+    raced.set_helper(&helper);
+    for (int call = 0; call < 2; ++call) {  // the second call follows a no-path with a flood
+      const auto a = alone.plan(m, centre(m, 0, 0), centre(m, 13, 10));
+      const auto b = raced.plan(m, centre(m, 0, 0), centre(m, 13, 10));
+      ASSERT_EQ(a.ok, b.ok) << "seed " << seed;
+      EXPECT_EQ(a.reason, b.reason) << "seed " << seed;
+      EXPECT_EQ(a.text, b.text) << "seed " << seed;
+      EXPECT_EQ(alone.last_expansions(), raced.last_expansions()) << "seed " << seed;
+      EXPECT_EQ(a.cost, b.cost) << "seed " << seed;
+      ASSERT_EQ(a.path.poses.size(), b.path.poses.size()) << "seed " << seed;
+      for (std::size_t i = 0; i < a.path.poses.size(); ++i) {
+        EXPECT_EQ(a.path.poses[i].x, b.path.poses[i].x);
+        EXPECT_EQ(a.path.poses[i].y, b.path.poses[i].y);
+      }
+    }
+  }
+  // 600 x 400 cells, a wall across row 300: the search must expand 180 000 cells to find no
+  // path, the flood visits them about ten times faster, so the race is normally cut short.
+  Costmap2D big(600, 400, 0.05, 0.0, 0.0);
+  test::wall(big, 0, 300, 599, 300);
+  const Pose2D start{1.0, 1.0, 0}, goal{1.0, 19.0, 0};
+  AStarPlanner raced;
+  raced.set_helper(&helper);
+  for (int round = 0; round < 3; ++round) {
+    const auto r = raced.plan(big, start, goal);
+    EXPECT_EQ(r.reason, PlanFailure::kNoPath);
+    EXPECT_EQ(r.text, "no path from start to goal");
+    EXPECT_EQ(raced.last_expansions(), 600 * 300);
+    EXPECT_FALSE(raced.last_was_flood());
+    EXPECT_EQ(raced.plan(big, start, goal).reason, PlanFailure::kNoPath);  // flood first
+    EXPECT_TRUE(raced.last_was_flood());
+    big.set_cost(10, 300, costmap::kFreeSpace);  // a door: the race is lost by the flood
+    const auto open = raced.plan(big, start, goal);
+    AStarPlanner alone;
+    const auto ref = alone.plan(big, start, goal);
+    ASSERT_TRUE(open.ok);
+    EXPECT_EQ(open.cost, ref.cost);
+    EXPECT_EQ(open.path.poses.size(), ref.path.poses.size());
+    big.set_cost(10, 300, costmap::kLethalObstacle);
+  }
+  // An expansion limit below the region: the search times out, helper or not.
+  AStarPlanner limited(AStarParams{CostModel{}, 100000});
+  limited.set_helper(&helper);
+  EXPECT_EQ(limited.plan(big, start, goal).reason, PlanFailure::kTimeout);
+  EXPECT_EQ(limited.last_expansions(), 100000);
+}
+
 TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
   // With a budget smaller than the region, a full search stops with a timeout: so must the call
   // after a no-path failure.

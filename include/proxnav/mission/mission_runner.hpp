@@ -54,12 +54,19 @@ struct MissionResult {
   std::size_t ticks = 0;
 };
 
+/// How a run may use the machine; never changes its results.
+struct RunOptions {
+  /// A second thread for the planner's no-path check (common::HelperThread): faster single
+  /// runs. Leave it off when runs already occupy every core (experiments, campaigns).
+  bool helper_thread = false;
+};
+
 class MissionRunner {
  public:
   /// Builds world, costmaps, navigator, executor. Throws std::invalid_argument for a spec that
   /// cannot run: a binding to an unknown entity, a non-finite number in the world (simulation::
   /// validate) or in an event, limit or action timeout (mission::validate); loaders validate first.
-  MissionRunner(MissionSpec spec, std::uint64_t seed);
+  MissionRunner(MissionSpec spec, std::uint64_t seed, RunOptions options = {});
   ~MissionRunner();
   MissionRunner(const MissionRunner&) = delete;
   MissionRunner& operator=(const MissionRunner&) = delete;

@@ -2,6 +2,7 @@
 // Flat arrays and a radix heap reused between calls; octile heuristic (admissible, consistent).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -26,11 +27,16 @@ struct AStarParams {
 /// way. After a call that found no path, the next call first floods the start's 4-connected
 /// traversable region (diagonals add no connectivity, as they need both sides free): when the goal
 /// is not in it, the call fails at once with the same result a full search would give, which keeps
-/// the 1 Hz replans cheap while a person blocks a doorway.
+/// the 1 Hz replans cheap while a person blocks a doorway. With a helper thread, every search
+/// races the same flood on the helper: when the flood finishes first and the goal is not in the
+/// region, the search stops and answers what it would have answered after expanding the whole
+/// region (the first no-path of a blockage then costs a flood, not a full search). The answer
+/// and last_expansions() never depend on which side finishes first.
 class AStarPlanner : public GlobalPlanner {
  public:
   explicit AStarPlanner(AStarParams params = {}) : params_(params) {}
   std::string name() const override { return "astar"; }
+  void set_helper(common::HelperThread* helper) override { helper_ = helper; }
   PlanResult plan(const costmap::Costmap2D& map, const geometry::Pose2D& start,
                   const geometry::Pose2D& goal) override;
 
@@ -38,7 +44,9 @@ class AStarPlanner : public GlobalPlanner {
   /// Nodes expanded by the last call (for benchmarks); after a fast no-path answer, the size of
   /// the flooded region (the nodes a full search would have expanded).
   long last_expansions() const { return last_expansions_; }
-  /// Whether the last call was answered by the region flood instead of a search.
+  /// Whether the last call was answered by the region flood run before the search (after a
+  /// no-path). A search stopped by the helper's flood does not count: which side finished first
+  /// depends on timing, the answer does not.
   bool last_was_flood() const { return last_was_flood_; }
 
  private:
@@ -52,17 +60,21 @@ class AStarPlanner : public GlobalPlanner {
   };
   std::vector<Node> node_;
   RadixHeap open_;  // open nodes by (f, cell); an improved node is pushed again
-  std::vector<std::int32_t> flood_;     // FIFO of the region flood
+  // The region flood has its own marks (it may run on the helper while the search runs).
+  std::vector<std::int32_t> flood_;       // FIFO of the region flood (one slot per cell)
+  std::vector<std::uint32_t> flood_seen_;  // == flood_epoch_: visited by the current flood
+  std::uint32_t flood_epoch_ = 0;
+  common::HelperThread* helper_ = nullptr;
   std::uint32_t epoch_ = 0;
   long last_expansions_ = 0;
   bool last_no_path_ = false;  // the previous call found no path: flood before searching
   bool last_was_flood_ = false;
 
   void next_epoch();
-  /// Size of the start's traversable 4-connected region, or 0 when it contains the goal. Marks
-  /// the cells it visits with the current epoch, which must be fresh.
+  /// Size of the start's traversable 4-connected region, or 0 when it contains the goal; -1 when
+  /// `stop` became true first (checked every few hundred cells; may be null).
   long flood_region_without(const costmap::Costmap2D& map, std::int32_t start, std::int32_t goal,
-                            const double* per_m);
+                            const double* per_m, const std::atomic<bool>* stop);
 };
 
 }  // namespace proxnav::navigation
