@@ -1,5 +1,8 @@
 #include "proxnav/costmap/layered_costmap.hpp"
 
+#include <thread>
+#include <utility>
+
 namespace proxnav::costmap {
 
 LayeredCostmap::LayeredCostmap(Costmap2D geometry) : master_(std::move(geometry)) {}
@@ -15,8 +18,58 @@ Layer& LayeredCostmap::add_layer(std::unique_ptr<Layer> layer) {
 
 void LayeredCostmap::update(const UpdateInput& input) {
   region_.clear();
+  Layer* side = nullptr;  // the layer whose passes 1 and prepare run on the helper
+  if (helper_ != nullptr) {
+    for (const auto& l : layers_) {
+      if (l->enabled() && l->self_contained()) {
+        side = l.get();
+        break;
+      }
+    }
+  }
+  auto side_task = [&] {
+    try {
+      side->update_bounds(input, side_region_);
+    } catch (...) {
+      side_bounds_.store(2, std::memory_order_release);
+      throw;
+    }
+    side_bounds_.store(1, std::memory_order_release);
+    side->prepare();
+  };
+  // Joins the helper on every way out (an exception in this thread included).
+  struct Join {
+    common::HelperThread* helper = nullptr;
+    void now() {
+      if (helper != nullptr) std::exchange(helper, nullptr)->wait();
+    }
+    ~Join() {  // only reached while unwinding: the normal path joins explicitly
+      if (helper == nullptr) return;
+      try {
+        helper->wait();
+      } catch (...) {
+      }
+    }
+  } join;
+  if (side != nullptr) {
+    side_region_.clear();
+    side_bounds_.store(0, std::memory_order_relaxed);
+    helper_->start(side_task);
+    join.helper = helper_;
+  }
   for (const auto& l : layers_) {
-    if (l->enabled()) l->update_bounds(input, region_);
+    if (!l->enabled()) continue;
+    if (l.get() != side) {
+      l->update_bounds(input, region_);
+      continue;
+    }
+    int state;
+    while ((state = side_bounds_.load(std::memory_order_acquire)) == 0) std::this_thread::yield();
+    if (state == 2) join.now();  // rethrows the layer's exception
+    region_.append(side_region_);
+  }
+  for (const auto& l : layers_) {
+    if (l->enabled() && l.get() != side) l->prepare();
   }
   if (full_update_pending_) {
     last_windows_.assign(1, master_.full_window());
@@ -29,9 +82,12 @@ void LayeredCostmap::update(const UpdateInput& input) {
     if (w.empty()) continue;
     master_.reset(w, master_.default_value());
     for (const auto& l : layers_) {
-      if (l->enabled()) l->update_costs(master_, w);
+      if (!l->enabled()) continue;
+      if (l.get() == side) join.now();  // its drawing is done before it writes the master
+      l->update_costs(master_, w);
     }
   }
+  join.now();
 }
 
 void LayeredCostmap::reset() {

@@ -72,6 +72,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     navigator_.set_helper(helper_.get());
     reach_planner_->set_helper(helper_.get());
     build_costmaps();
+    costmap_->set_helper(helper_.get());
     for (const auto& [object, b] : spec_.bindings) check_binding(object, b);
     actions::register_social_actions(registry_, *this, spec_.actions);
 

@@ -191,7 +191,7 @@ void SocialLayer::build_dirty_spans() {
   }
 }
 
-void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& window) {
+void SocialLayer::prepare() {
   // Redraw every changed region from scratch: clear the union of the dirty windows, then draw
   // every zone touching it once (restricted to the dirty cells).
   if (!dirty_.empty()) {
@@ -201,6 +201,10 @@ void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& win
     }
   }
   dirty_.clear();
+}
+
+void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& window) {
+  prepare();  // nothing left to draw when the LayeredCostmap called it
   if (!master.same_geometry(grid_)) return;
   if (params_.combine == costmap::CombineMode::kMax) {
     combine_max(master, grid_, window);

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <stdexcept>
 
 #include "costmap/paint_layer.hpp"
 #include "proxnav/costmap/inflation_layer.hpp"
+#include "proxnav/common/helper_thread.hpp"
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/costmap/static_layer.hpp"
 
@@ -60,6 +62,93 @@ TEST(LayeredCostmap, InflationGrowsWindowByRadius) {
   EXPECT_LE(w.min_x, 14);
   EXPECT_GE(w.max_x, 27);
   EXPECT_EQ(lc.master().cost(25, 20), 108);  // d = 0.5 m
+}
+
+// A layer that may run beside the others: it takes the painted grid in update_bounds (its own
+// state only) and draws it in prepare(); `fail` makes update_bounds throw.
+class SideLayer : public Layer {
+ public:
+  explicit SideLayer(Costmap2D grid) : Layer("side"), pending_(grid), drawn_(std::move(grid)) {}
+  std::string type() const override { return "side"; }
+  bool self_contained() const override { return true; }
+  void paint(const Costmap2D& g) { pending_ = g; }
+  bool fail = false;
+  void update_bounds(const UpdateInput&, UpdateRegion& r) override {
+    if (fail) throw std::runtime_error("side layer failed");
+    for (int y = 0; y < pending_.size_y(); ++y)
+      for (int x = 0; x < pending_.size_x(); ++x)
+        if (pending_.cost(x, y) != drawn_.cost(x, y)) {
+          const auto c = pending_.map_to_world(x, y);
+          r.add_disc(c.x(), c.y(), 0.49 * pending_.resolution());
+        }
+    todo_ = true;
+  }
+  void prepare() override {
+    if (todo_) drawn_ = pending_;
+    todo_ = false;
+  }
+  void update_costs(Costmap2D& master, const CellWindow& w) override {
+    prepare();
+    combine(master, drawn_, w, CombineMode::kMax);
+  }
+
+ private:
+  Costmap2D pending_, drawn_;
+  bool todo_ = false;
+};
+
+struct SideStack {
+  LayeredCostmap lc{Costmap2D(40, 30, 1.0, 0.0, 0.0)};
+  PaintLayer* paint = nullptr;
+  SideLayer* side = nullptr;
+  SideStack() {
+    paint = static_cast<PaintLayer*>(
+        &lc.add_layer(std::make_unique<PaintLayer>("paint", Costmap2D(40, 30, 1.0, 0.0, 0.0))));
+    side = static_cast<SideLayer*>(&lc.add_layer(std::make_unique<SideLayer>(Costmap2D(40, 30, 1.0, 0.0, 0.0))));
+    InflationLayer::Params ip;
+    ip.inflation_radius = 3.0;
+    ip.inscribed_radius = 0.5;
+    lc.add_layer(std::make_unique<InflationLayer>("inflation", ip));
+  }
+};
+
+// The helper runs the side layer's passes; its rectangles join the region at its place (before
+// the inflation layer, which grows them), so windows and master are those of one thread.
+TEST(LayeredCostmap, AHelperThreadGivesTheSameWindowsAndMaster) {
+  common::HelperThread helper;
+  SideStack alone, helped;
+  helped.lc.set_helper(&helper);
+  for (int step = 0; step <= 12; ++step) {
+    Costmap2D p(40, 30, 1.0, 0.0, 0.0), q(40, 30, 1.0, 0.0, 0.0);
+    p.set_cost((3 * step) % 40, 5, kLethalObstacle);
+    q.set_cost(39 - (5 * step) % 40, 20 + step % 7, static_cast<std::uint8_t>(10 + 20 * step));
+    if (step % 3 == 0) q.set_cost(7, 27, kLethalObstacle);
+    for (SideStack* s : {&alone, &helped}) {
+      s->paint->paint(p);
+      s->side->paint(q);
+      s->lc.update({});
+    }
+    ASSERT_EQ(alone.lc.last_windows(), helped.lc.last_windows()) << "step " << step;
+    ASSERT_EQ(alone.lc.master().data(), helped.lc.master().data()) << "step " << step;
+  }
+  EXPECT_EQ(helped.lc.master().cost(7, 27), kLethalObstacle);  // drawn by the side layer (step 12)
+  EXPECT_EQ(helped.lc.master().cost(7, 26), alone.lc.master().cost(7, 26));
+  EXPECT_GT(helped.lc.master().cost(7, 26), kFreeSpace);  // inflated around it
+}
+
+TEST(LayeredCostmap, AHelperThreadsLayerExceptionReachesTheCaller) {
+  common::HelperThread helper;
+  SideStack s;
+  s.lc.set_helper(&helper);
+  s.lc.update({});
+  s.side->fail = true;
+  EXPECT_THROW(s.lc.update({}), std::runtime_error);
+  s.side->fail = false;
+  Costmap2D q(40, 30, 1.0, 0.0, 0.0);
+  q.set_cost(2, 2, 99);
+  s.side->paint(q);
+  s.lc.update({});  // the helper is free again
+  EXPECT_EQ(s.lc.master().cost(2, 2), 99);
 }
 
 }  // namespace

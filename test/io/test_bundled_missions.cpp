@@ -7,6 +7,7 @@
 #include <map>
 
 #include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/mission/mission_runner.hpp"
 #include "proxnav_test/helpers.hpp"
 
@@ -58,3 +59,26 @@ TEST_P(BundledMission, SucceedsWithTheRightProfilesAndKeepsOutOfIntimateZones) {
 INSTANTIATE_TEST_SUITE_P(Missions, BundledMission,
                          ::testing::Values("approach_and_return", "escort_doorway", "follow_walker",
                                            "combined", "replan_blocked", "reference_approach"));
+
+// The bundled walkers scenario driven to the kitchen, as the full-stack benchmark runs it: its
+// replans behind the walkers include no-path searches (raced by the helper's region flood) and
+// every costmap update draws the social layer on the helper. The run is the same, sample for
+// sample, as on one thread.
+TEST(BundledScenario, HouseWalkersRunIsTheSameWithAHelperThread) {
+  const auto scenario = io::load_scenario(pt::source_dir() / "scenarios/house_walkers.yaml");
+  mission::MissionSpec spec = io::mission_from_scenario(scenario);
+  spec.goto_goal = geometry::Pose2D{9.0, -3.0, 0.0};
+  const auto alone = mission::MissionRunner(spec, 1).run();
+  const auto helped = mission::MissionRunner(spec, 1, mission::RunOptions{true}).run();
+  ASSERT_TRUE(alone.success) << alone.reason;
+  EXPECT_EQ(helped.success, alone.success);
+  EXPECT_EQ(helped.sim_time_s, alone.sim_time_s);
+  EXPECT_EQ(helped.ticks, alone.ticks);
+  ASSERT_EQ(helped.samples.size(), alone.samples.size());
+  for (std::size_t i = 0; i < alone.samples.size(); ++i) {
+    ASSERT_EQ(helped.samples[i].robot.x, alone.samples[i].robot.x) << "sample " << i;
+    ASSERT_EQ(helped.samples[i].robot.y, alone.samples[i].robot.y) << "sample " << i;
+    ASSERT_EQ(helped.samples[i].ruler_cost, alone.samples[i].ruler_cost) << "sample " << i;
+    ASSERT_EQ(helped.samples[i].master_cost, alone.samples[i].master_cost) << "sample " << i;
+  }
+}

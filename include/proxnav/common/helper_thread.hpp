@@ -1,9 +1,11 @@
 // HelperThread: one background thread that runs one task at a time for its owner.
-// A single run hands it work that cannot change the run's results (a no-path check).
+// A single run hands it work that cannot change its results (a no-path check, a layer's drawing).
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -12,18 +14,24 @@
 namespace proxnav::common {
 
 /// The owner starts a task, goes on with its own work and waits for the task before it reads
-/// what the task wrote: start() and wait() order the two threads' memory (mutex hand-off).
+/// what the task wrote: start() publishes, wait() acquires (the two threads' memory is ordered).
 /// One task at a time; the task's callable must outlive wait(). An exception thrown by the task
 /// is rethrown by wait().
+///
+/// The tasks of a simulation run are short (tens of microseconds to a millisecond) and come
+/// every few hundred microseconds, while waking a sleeping thread costs about as much. So both
+/// sides spin for a while (kSpin) before they block: the helper after a task, waiting for the
+/// next; the owner in wait(). An idle helper sleeps.
 class HelperThread {
  public:
   HelperThread() : thread_([this] { loop(); }) {}
   ~HelperThread() {
+    stop_.store(true);
+    seq_.fetch_add(1);
     {
       std::lock_guard lock(mutex_);
-      stop_ = true;
+      wake_.notify_all();
     }
-    wake_.notify_all();
     thread_.join();
   }
   HelperThread(const HelperThread&) = delete;
@@ -32,40 +40,62 @@ class HelperThread {
   /// Runs f() on the helper. A task started earlier must have been waited for.
   template <class F>
   void start(F& f) {
-    std::lock_guard lock(mutex_);
     fn_ = [](void* p) { (*static_cast<F*>(p))(); };
     ctx_ = &f;
     busy_.store(true, std::memory_order_relaxed);
-    wake_.notify_all();
+    seq_.fetch_add(1);  // publishes fn_ and ctx_
+    if (sleeping_.load()) {
+      std::lock_guard lock(mutex_);
+      wake_.notify_one();
+    }
   }
 
-  /// Blocks until the started task has finished; returns at once when none is running. Spins
-  /// briefly first: the tasks are short, and waking a sleeping thread costs tens of microseconds.
+  /// Blocks until the started task has finished; returns at once when none is running.
   void wait() {
-    for (int i = 0; i < 20000 && busy_.load(std::memory_order_acquire); ++i) std::this_thread::yield();
-    std::unique_lock lock(mutex_);
-    done_.wait(lock, [this] { return !busy_.load(std::memory_order_relaxed); });
+    const auto t0 = std::chrono::steady_clock::now();
+    for (unsigned i = 1; busy_.load(std::memory_order_acquire); ++i) {
+      if ((i & 63) == 0 && std::chrono::steady_clock::now() - t0 > kSpin) {
+        std::unique_lock lock(mutex_);
+        done_.wait(lock, [this] { return !busy_.load(std::memory_order_acquire); });
+        break;
+      }
+      relax();
+    }
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
   }
 
  private:
+  static constexpr std::chrono::microseconds kSpin{2000};
+
+  // Spin by yielding: a pause-instruction loop would, under a hypervisor, make the VM exit
+  // (pause-loop exiting) and slow the owner's core as well.
+  static void relax() { std::this_thread::yield(); }
+
   void loop() {
-    std::unique_lock lock(mutex_);
+    std::uint64_t seen = 0;
     for (;;) {
-      wake_.wait(lock, [this] { return stop_ || fn_ != nullptr; });
-      if (stop_) return;
-      void (*fn)(void*) = std::exchange(fn_, nullptr);
-      void* ctx = ctx_;
-      lock.unlock();
-      std::exception_ptr err;
-      try {
-        fn(ctx);
-      } catch (...) {
-        err = std::current_exception();
+      const auto t0 = std::chrono::steady_clock::now();
+      for (unsigned i = 1; seq_.load(std::memory_order_acquire) == seen; ++i) {
+        if ((i & 63) == 0 && std::chrono::steady_clock::now() - t0 > kSpin) {
+          std::unique_lock lock(mutex_);
+          sleeping_.store(true);
+          wake_.wait(lock, [&] { return seq_.load() != seen; });
+          sleeping_.store(false);
+          break;
+        }
+        relax();
       }
-      lock.lock();
-      error_ = err;
-      busy_.store(false, std::memory_order_release);
+      seen = seq_.load(std::memory_order_acquire);
+      if (stop_.load()) return;
+      try {
+        fn_(ctx_);
+      } catch (...) {
+        error_ = std::current_exception();  // read by wait() after busy_ is seen false
+      }
+      {
+        std::lock_guard lock(mutex_);
+        busy_.store(false, std::memory_order_release);
+      }
       done_.notify_all();
     }
   }
@@ -74,8 +104,10 @@ class HelperThread {
   std::condition_variable wake_, done_;
   void (*fn_)(void*) = nullptr;
   void* ctx_ = nullptr;
-  std::atomic<bool> busy_{false};  // a task is started and not finished
-  bool stop_ = false;
+  std::atomic<std::uint64_t> seq_{0};  // tasks started (and the stop request)
+  std::atomic<bool> busy_{false};      // a task is started and not finished
+  std::atomic<bool> sleeping_{false};  // the helper blocks on wake_
+  std::atomic<bool> stop_{false};
   std::exception_ptr error_;
   std::thread thread_;  // last: starts after the members it uses
 };

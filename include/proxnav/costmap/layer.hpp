@@ -33,6 +33,13 @@ class Layer {
   /// where it drew last time (so nothing it drew earlier goes stale). Each changed area may be its
   /// own rectangle (Nav2 grows one box; proxnav keeps them apart, see UpdateRegion).
   virtual void update_bounds(const UpdateInput& input, UpdateRegion& region) = 0;
+  /// Between the passes: work on the layer's own state only (never the master), e.g. drawing
+  /// into its own grid. Called once per update, after every layer's update_bounds.
+  virtual void prepare() {}
+  /// True when update_bounds and prepare read only the input and write only this layer's own
+  /// state (they add to the region they are given): the LayeredCostmap may then run them on a
+  /// helper thread beside the other layers' passes.
+  virtual bool self_contained() const { return false; }
   /// Pass 2: write this layer's costs into `master`, touching cells inside `window` only. Called
   /// once per disjoint window of the update, every layer in order for one window before the next.
   virtual void update_costs(Costmap2D& master, const CellWindow& window) = 0;

@@ -20,6 +20,8 @@ class UpdateRegion {
   void add_disc(double x, double y, double r);
   /// Adds the whole extent of a grid.
   void add_grid(const Costmap2D& grid);
+  /// Adds every rectangle of `other`, in its order.
+  void append(const UpdateRegion& other) { rects_.insert(rects_.end(), other.rects_.begin(), other.rects_.end()); }
   /// Grows every rectangle added so far by m [m] on each side (the inflation layer's pass 1).
   void grow(double m);
   bool empty() const { return rects_.empty(); }

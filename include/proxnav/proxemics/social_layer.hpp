@@ -36,6 +36,9 @@ class SocialLayer : public costmap::Layer {
   std::string type() const override { return "social"; }
   void match_size(const costmap::Costmap2D& master) override;
   void update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) override;
+  /// Redraws the changed areas into the layer's own grid (update_costs does it when not done).
+  void prepare() override;
+  bool self_contained() const override { return true; }
   void update_costs(costmap::Costmap2D& master, const costmap::CellWindow& window) override;
   void reset() override;
   const costmap::Costmap2D* own_grid() const override { return &grid_; }
