@@ -55,6 +55,24 @@ TEST(SimulateCommand, GoalInsideAWallFails) {
   EXPECT_NE(r.err.find("not reached"), std::string::npos) << r.err;
 }
 
+// The walkers scenario to the kitchen (it has no-path replans behind a walker): one thread and a
+// helper thread write the same files byte for byte; a third thread is refused.
+TEST(SimulateCommand, ThreadsChangeNothingButTheWallTime) {
+  TempDir one, two;
+  const std::string walkers =
+      std::string(PROXNAV_EXE) + " simulate " + (source_dir() / "scenarios/house_walkers.yaml").string() +
+      " --quiet --goal 9 -3 ";
+  const auto a = run_command(walkers + "--threads 1 --out " + one.path().string());
+  const auto b = run_command(walkers + "--threads 2 --out " + two.path().string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  for (const char* f : {"metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_EQ(read_text(one / f), read_text(two / f)) << f;
+  const auto bad = run_command(walkers + "--threads 3 --out " + one.path().string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--threads"), std::string::npos) << bad.err;
+}
+
 TEST(SimulateCommand, MissingGoalIsAUsageError) {
   const auto r = run_command(simulate(""));
   EXPECT_EQ(r.exit_code, 2) << r.err;
