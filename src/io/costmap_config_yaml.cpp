@@ -4,6 +4,7 @@
 
 #include "proxnav/common/load_error.hpp"
 #include "social_yaml_util.hpp"
+#include "yaml_text.hpp"
 
 namespace proxnav::io {
 
@@ -224,6 +225,10 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
     if (k != "plugins" && !seen.count(k)) fail(kv.first, file, "'" + k + "' is not listed in plugins");
   }
   return cfg;
+}
+
+CostmapConfig parse_costmap_config_text(const std::string& text, const std::string& file) {
+  return parse_costmap_config(load_yaml_text(text, file), file, "");
 }
 
 }  // namespace proxnav::io

@@ -87,3 +87,22 @@ TEST(CostmapConfigYaml, ErrorsHaveLines) {
   EXPECT_EQ(line_of("socail_layer: {}\n"), 1);
   EXPECT_EQ(line_of("plugins: [social_layer]\nsocial_layer: {intimate_cost: 300}\n"), 2);
 }
+
+// The text entry point (used by the fuzz target): the root is the block; YAML errors are
+// LoadErrors located in the file like every other loader's.
+TEST(CostmapConfigYaml, FromTextWithLocatedErrors) {
+  EXPECT_EQ(io::parse_costmap_config_text("", "c.yaml").layers.size(), 5u);  // defaults
+  const auto c = io::parse_costmap_config_text("inflation_layer: {inflation_radius: 0.8}\n", "c.yaml");
+  ASSERT_NE(c.find("inflation_layer"), nullptr);
+  EXPECT_DOUBLE_EQ(std::get<costmap::InflationLayer::Params>(c.find("inflation_layer")->params).inflation_radius, 0.8);
+  auto what_of = [](const std::string& text) {
+    try {
+      io::parse_costmap_config_text(text, "c.yaml");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what_of("plugins: [a\n"), "c.yaml:2:1: YAML syntax error: end of sequence flow not found");
+  EXPECT_EQ(what_of("inflation_layer: {inflation_radius: 500}\n").rfind("c.yaml:1:", 0), 0u);
+}

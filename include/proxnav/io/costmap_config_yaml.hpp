@@ -23,6 +23,10 @@ namespace proxnav::io {
 proxemics::CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& file,
                                               const std::string& key_path);
 
+/// The same from YAML text whose root mapping is the costmap block (an empty document gives
+/// defaults()); syntax errors and excessive nesting are LoadErrors located in `file`.
+proxemics::CostmapConfig parse_costmap_config_text(const std::string& text, const std::string& file);
+
 /// Parses the keys of a social layer block (intimate_radius, personal_radius, robot_radius,
 /// intimate_cost, amplitude, cutoff, speed_adaptive, speed_gain_s, combine) over `defaults`.
 proxemics::SocialLayer::Params parse_social_params(const YAML::Node& node, const std::string& file,

@@ -1,0 +1,4 @@
+plugins:
+- social_layer
+social_layer:
+  plugin: social
