@@ -20,7 +20,7 @@ struct RunArgs {
   std::string mission;
   std::string out;
   std::uint64_t seed = 1;
-  int threads = default_run_threads();
+  int threads = 1;  // set by add_threads_option
   std::string condition;
   bool quiet = false;
   bool json = false;
@@ -64,11 +64,7 @@ void register_run(CLI::App& app, Context& ctx) {
   s->add_option("MISSION", args->mission, "Mission YAML file")->required()->check(CLI::ExistingFile);
   s->add_option("--out", args->out, "Output directory (default: out/<mission name>)");
   s->add_option("--seed", args->seed, "Random seed of the world (people's speeds, ...)")->capture_default_str();
-  s->add_option("--threads", args->threads,
-                 "Threads for this run: 2 lends the planner a helper thread for its no-path check "
-                 "(same results, faster), 1 runs on one")
-      ->check(CLI::Range(1, 2))
-      ->capture_default_str();
+  add_threads_option(*s, args->threads);
   s->add_option("--condition", args->condition, "Override the mission's condition: proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}));
   s->add_flag("--quiet", args->quiet, "No live status on stderr");

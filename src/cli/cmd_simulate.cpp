@@ -24,7 +24,7 @@ struct SimulateArgs {
   std::vector<double> goal;
   std::string out;
   std::uint64_t seed = 1;
-  int threads = default_run_threads();
+  int threads = 1;  // set by add_threads_option
   std::string condition = "proposed";
   double max_time_s = 600.0;
   bool quiet = false;
@@ -78,11 +78,7 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("--goal", args->goal, "Goal X Y [YAW] [m, m, rad]")->required()->expected(2, 3);
   s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
   s->add_option("--seed", args->seed, "Random seed")->capture_default_str();
-  s->add_option("--threads", args->threads,
-                 "Threads for this run: 2 lends the planner a helper thread for its no-path check "
-                 "(same results, faster), 1 runs on one")
-      ->check(CLI::Range(1, 2))
-      ->capture_default_str();
+  add_threads_option(*s, args->threads);
   s->add_option("--condition", args->condition, "proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}))
       ->capture_default_str();

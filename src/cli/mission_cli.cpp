@@ -1,6 +1,8 @@
 // Live status, Ctrl-C handling and the summary of a mission run (see mission_cli.hpp).
 #include "mission_cli.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <unistd.h>
 
 #include <atomic>
@@ -56,6 +58,16 @@ std::string pad(std::string s, std::size_t w) {
 void ignore_sigint_until_exit() { std::signal(SIGINT, SIG_IGN); }
 
 int default_run_threads() { return std::thread::hardware_concurrency() >= 2 ? 2 : 1; }
+
+void add_threads_option(CLI::App& command, int& threads) {
+  threads = default_run_threads();
+  command
+      .add_option("--threads", threads,
+                  "Threads for this run: 2 lends it a helper thread (the social layer's drawing, the "
+                  "planner's no-path check; same results, faster), 1 runs on one")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+}
 
 mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet) {
   g_stop.store(false);

@@ -8,6 +8,10 @@
 
 #include "proxnav/mission/mission_runner.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace proxnav::cli {
 
 /// Ignores SIGINT for the rest of the process. A command calls it before it runs missions and
@@ -32,6 +36,8 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
 /// has two or more, else 1. Results never depend on it.
 int default_run_threads();
 inline mission::RunOptions run_options(int threads) { return mission::RunOptions{threads >= 2}; }
+/// The `--threads 1|2` option of `run` and `simulate`, into `threads` (default_run_threads()).
+void add_threads_option(CLI::App& command, int& threads);
 
 /// 130 when cancelled (SIGINT), 0 on success, 1 otherwise.
 int mission_exit_code(const mission::MissionResult& result);

@@ -7,6 +7,16 @@
 
 namespace proxnav::costmap::testing_layers {
 
+/// Adds a small square around every cell where `now` differs from `before` (same geometry).
+inline void add_changed_cells(const Costmap2D& before, const Costmap2D& now, UpdateRegion& region) {
+  for (int y = 0; y < now.size_y(); ++y)
+    for (int x = 0; x < now.size_x(); ++x)
+      if (now.cost(x, y) != before.cost(x, y)) {
+        const auto c = now.map_to_world(x, y);
+        region.add_disc(c.x(), c.y(), 0.49 * now.resolution());
+      }
+}
+
 class PaintLayer : public Layer {
  public:
   PaintLayer(std::string name, Costmap2D grid, CombineMode mode = CombineMode::kMax)
@@ -14,12 +24,7 @@ class PaintLayer : public Layer {
   std::string type() const override { return "paint"; }
   /// Replaces the grid; the cells that differ become the next update's bounds.
   void paint(const Costmap2D& g) {
-    for (int y = 0; y < g.size_y(); ++y)
-      for (int x = 0; x < g.size_x(); ++x)
-        if (g.cost(x, y) != grid_.cost(x, y)) {
-          const auto c = g.map_to_world(x, y);
-          dirty_.add_disc(c.x(), c.y(), 0.49 * g.resolution());
-        }
+    add_changed_cells(grid_, g, dirty_);
     grid_ = g;
   }
   void update_bounds(const UpdateInput&, UpdateRegion& r) override {

@@ -75,12 +75,7 @@ class SideLayer : public Layer {
   bool fail = false;
   void update_bounds(const UpdateInput&, UpdateRegion& r) override {
     if (fail) throw std::runtime_error("side layer failed");
-    for (int y = 0; y < pending_.size_y(); ++y)
-      for (int x = 0; x < pending_.size_x(); ++x)
-        if (pending_.cost(x, y) != drawn_.cost(x, y)) {
-          const auto c = pending_.map_to_world(x, y);
-          r.add_disc(c.x(), c.y(), 0.49 * pending_.resolution());
-        }
+    testing_layers::add_changed_cells(drawn_, pending_, r);
     todo_ = true;
   }
   void prepare() override {

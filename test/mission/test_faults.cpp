@@ -132,6 +132,17 @@ constexpr const char* kNoFrontal =
     "no free candidate: front r_i 0.40: occupied (253); front r_i+r_robot 0.62: occupied (253); "
     "front r_i+2r_robot 0.84: occupied (253)";
 
+/// A wall at x = 1 with a 1 m door between the robot and p1; the door closes 2 s into the
+/// approach (add_wall); at most 2 replans.
+MissionSpec door_closing_mission() {
+  auto spec = room_mission(kPi);
+  spec.limits.max_replans = 2;
+  add_static_wall(spec, Segment{{1.0, -5.0}, {1.0, -3.5}});
+  add_static_wall(spec, Segment{{1.0, -2.5}, {1.0, -1.0}});
+  spec.events.push_back(at_time(2.0, add_wall(Segment{{1.0, -3.5}, {1.0, -2.5}})));
+  return spec;
+}
+
 }  // namespace
 
 // 1a. A second person steps in beside the chosen goal (front r_i + r_robot): on the next costmap
@@ -221,12 +232,7 @@ TEST(Faults, PersonWalkingAwayIsReTargetedAndApproachedWhereSheStops) {
 // it, the navigator finds no path, the approach fails; the replanned approaches find every
 // frontal point unreachable; the mission fails after max_replans with the chain of reasons.
 TEST(Faults, DoorClosesNavigationFailsNoPathThenBoundedReplans) {
-  auto spec = room_mission(kPi);
-  spec.limits.max_replans = 2;
-  add_static_wall(spec, Segment{{1.0, -5.0}, {1.0, -3.5}});
-  add_static_wall(spec, Segment{{1.0, -2.5}, {1.0, -1.0}});
-  spec.events.push_back(at_time(2.0, add_wall(Segment{{1.0, -3.5}, {1.0, -2.5}})));
-  MissionRunner runner(std::move(spec), 1);
+  MissionRunner runner(door_closing_mission(), 1);
   const auto r = runner.run();
   ASSERT_FALSE(r.success);
   expect_ended_cleanly(runner, r);
@@ -245,11 +251,7 @@ TEST(Faults, DoorClosesNavigationFailsNoPathThenBoundedReplans) {
 // The same door-closing run with the planner's helper thread (RunOptions): its no-path searches
 // race the region flood, and the run is the same sample for sample.
 TEST(Faults, AHelperThreadGivesTheSameRun) {
-  auto spec = room_mission(kPi);
-  spec.limits.max_replans = 2;
-  add_static_wall(spec, Segment{{1.0, -5.0}, {1.0, -3.5}});
-  add_static_wall(spec, Segment{{1.0, -2.5}, {1.0, -1.0}});
-  spec.events.push_back(at_time(2.0, add_wall(Segment{{1.0, -3.5}, {1.0, -2.5}})));
+  const auto spec = door_closing_mission();
   const auto alone = MissionRunner(spec, 1).run();
   const auto helped = MissionRunner(spec, 1, RunOptions{true}).run();
   EXPECT_EQ(alone.reason, helped.reason);

@@ -85,19 +85,26 @@ TEST(AStarPlanner, GradedCostFollowsTheModel) {
   EXPECT_NEAR(b.plan(m, centre(m, 0, 0), centre(m, 4, 0)).cost, 4 * (50.0 + 0.8 * 0.5), 1e-9);
 }
 
+/// 14 x 11 cells: 18 % lethal, 6 % inscribed, 26 % graded, the rest free; corners (0, 0) and
+/// (13, 10) free.
+Costmap2D random_grid(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  Costmap2D m(14, 11, 0.25, -1.0, 2.0);
+  std::uniform_int_distribution<int> pick(0, 99), graded(1, 252);
+  for (int y = 0; y < m.size_y(); ++y)
+    for (int x = 0; x < m.size_x(); ++x) {
+      const int p = pick(rng);
+      m.set_cost(x, y, p < 18 ? 254 : p < 24 ? 253 : p < 50 ? graded(rng) : 0);
+    }
+  m.set_cost(0, 0, 0);
+  m.set_cost(13, 10, 0);
+  return m;
+}
+
 TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
   const CostModel model;
   for (unsigned seed = 1; seed <= 40; ++seed) {
-    std::mt19937_64 rng(seed);
-    Costmap2D m(14, 11, 0.25, -1.0, 2.0);
-    std::uniform_int_distribution<int> pick(0, 99), graded(1, 252);
-    for (int y = 0; y < m.size_y(); ++y)
-      for (int x = 0; x < m.size_x(); ++x) {
-        const int p = pick(rng);
-        m.set_cost(x, y, p < 18 ? 254 : p < 24 ? 253 : p < 50 ? graded(rng) : 0);
-      }
-    m.set_cost(0, 0, 0);
-    m.set_cost(13, 10, 0);
+    const Costmap2D m = random_grid(seed);
     AStarPlanner a;
     const auto r = a.plan(m, centre(m, 0, 0), centre(m, 13, 10));
     const double ref = dijkstra(m, model, 0, 0, 13, 10);
@@ -196,16 +203,7 @@ TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
 TEST(AStarPlanner, AHelperThreadNeverChangesAnswers) {
   common::HelperThread helper;
   for (unsigned seed = 1; seed <= 40; ++seed) {
-    std::mt19937_64 rng(seed);
-    Costmap2D m(14, 11, 0.25, -1.0, 2.0);
-    std::uniform_int_distribution<int> pick(0, 99), graded(1, 252);
-    for (int y = 0; y < m.size_y(); ++y)
-      for (int x = 0; x < m.size_x(); ++x) {
-        const int p = pick(rng);
-        m.set_cost(x, y, p < 18 ? 254 : p < 24 ? 253 : p < 50 ? graded(rng) : 0);
-      }
-    m.set_cost(0, 0, 0);
-    m.set_cost(13, 10, 0);
+    const Costmap2D m = random_grid(seed);
     AStarPlanner alone, raced;
     raced.set_helper(&helper);
     for (int call = 0; call < 2; ++call) {  // the second call follows a no-path with a flood
