@@ -13,6 +13,7 @@
 #include "proxnav/proxemics/social_cost.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
 #include "proxnav/simulation/clock.hpp"
+#include "proxnav/simulation/diff_drive.hpp"
 
 namespace proxnav::mission {
 
@@ -586,13 +587,48 @@ class MissionRunner::Impl final : public actions::ActionContext {
   geometry::Twist2D guard(double now, const geometry::Twist2D& cmd) {
     const double rr = world_.robot().radius_m;
     const double ri = social_params(spec_.costmap).intimate_radius;
+    last_keep_out_.swap(keep_out_);
     keep_out_.clear();
     for (const auto& p : world_.people()) {
       if (!p.active) continue;
       const double r = spec_.condition == Condition::kDefault ? p.radius_m + rr : std::max(ri, p.radius_m) + rr;
       keep_out_.push_back({p.id, p.pose.position(), r});
     }
-    const auto g = guard_.filter(world_.robot().pose, cmd, &spec_.static_map, keep_out_);
+    auto g = guard_.filter(world_.robot().pose, cmd, &spec_.static_map, keep_out_);
+    if (g.action == navigation::GuardAction::kPass && g.twist.v != 0.0) {
+      // The robot follows a command only as fast as its acceleration limits allow, so its arc
+      // differs from the command's while it speeds up or turns. Check what it really drives this
+      // tick and, from there, the ticks of braking to a stop after it: the command passes only
+      // when stopping next tick still keeps the body out.
+      // A person who came closer since the last tick gets the braking margin on top.
+      braking_keep_out_ = keep_out_;
+      for (auto& k : braking_keep_out_) {
+        const auto prev = std::find_if(last_keep_out_.begin(), last_keep_out_.end(),
+                                       [&](const navigation::KeepOut& o) { return o.id == k.id; });
+        const geometry::Vec2 at = world_.robot().pose.position();
+        if (prev != last_keep_out_.end() && (at - k.centre).norm() < (at - prev->centre).norm())
+          k.radius += guard_.params().braking_margin_m;
+      }
+      geometry::Pose2D p = world_.robot().pose;
+      geometry::Twist2D current = world_.robot().velocity;
+      geometry::Twist2D want = g.twist;
+      for (int i = 0; i < kMaxBrakingTicks; ++i) {
+        const geometry::Twist2D reach =
+            simulation::limit_command(want, current, spec_.world.robot, clock_.dt_s());
+        if (reach.v == 0.0) break;
+        std::string why =
+            guard_.arc_conflict(p, reach, clock_.dt_s(), &spec_.static_map, braking_keep_out_);
+        if (!why.empty()) {
+          g.twist.v = 0.0;
+          g.action = navigation::GuardAction::kStop;
+          g.why = std::move(why) + (i == 0 ? " this tick" : " while braking after this tick");
+          break;
+        }
+        p = simulation::integrate_arc(p, reach, clock_.dt_s());
+        current = reach;
+        want = {0.0, g.twist.w};
+      }
+    }
     if (g.action != last_guard_) {
       static constexpr const char* kKinds[] = {"guard_clear", "guard_stop", "guard_evade"};
       log(now, "navigation", kKinds[static_cast<int>(g.action)], "", 0.0,
@@ -645,7 +681,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
   navigation::Navigator navigator_;
   navigation::NavCommand last_nav_;
   navigation::MotionGuard guard_{guard_params(spec_)};
-  std::vector<navigation::KeepOut> keep_out_;
+  static constexpr int kMaxBrakingTicks = 40;  // the chain checked per command (2 s at 20 Hz)
+  std::vector<navigation::KeepOut> keep_out_, last_keep_out_, braking_keep_out_;
   navigation::GuardAction last_guard_ = navigation::GuardAction::kPass;
   std::unique_ptr<navigation::GlobalPlanner> reach_planner_;
   execution::ExecutorRegistry registry_;

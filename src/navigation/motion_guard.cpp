@@ -79,6 +79,15 @@ bool MotionGuard::arc_hits(const Pose2D& pose, const Twist2D& cmd, double horizo
   return false;
 }
 
+std::string MotionGuard::arc_conflict(const Pose2D& pose, const Twist2D& twist, double horizon_s,
+                                      const costmap::Costmap2D* walls,
+                                      std::span<const KeepOut> keep_out) const {
+  std::string why;
+  if (params_.enabled && twist.v != 0.0 && !arc_hits(pose, twist, horizon_s, walls, keep_out, &why))
+    why.clear();
+  return why;
+}
+
 GuardResult MotionGuard::filter(const Pose2D& pose, const Twist2D& cmd,
                                 const costmap::Costmap2D* walls, std::span<const KeepOut> keep_out) {
   GuardResult out{cmd, GuardAction::kPass, {}};

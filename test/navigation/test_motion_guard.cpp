@@ -103,6 +103,26 @@ TEST(MotionGuard, EvasionNeverDrivesIntoAWall) {
   EXPECT_EQ(r.action, GuardAction::kStop);
 }
 
+// The check the mission runner makes on the twist the robot can reach this tick (and on its
+// braking after it): stateless, over the horizon it is given.
+TEST(MotionGuard, ArcConflictChecksAGivenTwistOverAGivenHorizon) {
+  const MotionGuard g;
+  const std::vector<KeepOut> p1{{"p1", {0.0, 0.0}, 0.62}};
+  // 0.1 mm outside the ring, heading 80 degrees off the direction to the person: at 0.08 m/s for
+  // one tick the centre moves 4 mm, 0.7 mm of it towards her, and ends at 0.61942 m.
+  const geometry::Pose2D at{0.6201, 0.0, 1.7453};
+  const std::string why = g.arc_conflict(at, {0.08, 0.0}, 0.05, nullptr, p1);
+  EXPECT_EQ(why.rfind("stopped: would enter p1's keep-out", 0), 0u) << why;
+  // The same heading turning hard away (w = -10 rad/s): the arc ends outside, at 0.62041 m.
+  EXPECT_EQ(g.arc_conflict(at, {0.08, -10.0}, 0.05, nullptr, p1), "");
+  // Straight away, or not moving at all: nothing to report.
+  EXPECT_EQ(g.arc_conflict({0.6201, 0.0, 0.0}, {0.3, 0.0}, 0.05, nullptr, p1), "");
+  EXPECT_EQ(g.arc_conflict(at, {0.0, 1.0}, 0.05, nullptr, p1), "");
+  // A wall cell within reach of the body is reported too.
+  const auto m = wall_map();
+  EXPECT_NE(g.arc_conflict({0.26, 0.5, 0.0}, {0.3, 0.0}, 0.1, &m, {}), "");
+}
+
 TEST(MotionGuard, DisabledPassesEverything) {
   MotionGuardParams p;
   p.enabled = false;

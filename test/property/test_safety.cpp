@@ -679,3 +679,21 @@ TEST(SafetyReproducer, Seed1354BodyOutsideIntimateZones) {
   const RunReport r = run_seed(1354);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
+
+// Found (session 5, after A* moved to integer edges): escort in the kitchen; the robot, standing
+// 0.1 mm outside the ring, started on an arc the command curved away from p1 but the
+// acceleration-limited twist did not, and its centre ended 0.05 mm inside (the ruler counts it).
+// Fixed by checking the arc the robot can really drive this tick.
+TEST(SafetyReproducer, Seed1936ReachableArcStaysOutside) {
+  const RunReport r = run_seed(1936);
+  EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
+}
+
+// Found (session 5): escort by the bathroom door at 0.3 m/s, 3.7 mm outside the ring; the
+// controller slowed to stop, the robot's braking (0.125 m/s per tick) and p1 stepping 1 mm
+// closer took its centre 0.2 mm inside. Fixed by checking the ticks of braking after each
+// command, with a 1 cm buffer around a person who is coming closer.
+TEST(SafetyReproducer, Seed1196BrakingStaysOutside) {
+  const RunReport r = run_seed(1196);
+  EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
+}

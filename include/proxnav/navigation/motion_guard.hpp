@@ -29,6 +29,10 @@ struct MotionGuardParams {
   /// and that way is clear.
   double evade_margin_m = 0.05;
   double evade_speed_mps = 0.3;  ///< [m/s] forward or backward, clamped by the robot's limits
+  /// [m] buffer the braking check (the arc the robot can really drive this tick, and its stop
+  /// after it) keeps outside the keep-out of a person who came closer since the last tick, so
+  /// her slight motion during the stop does not carry the ring over the robot.
+  double braking_margin_m = 0.01;
 };
 
 /// What the guard did with a command.
@@ -55,6 +59,14 @@ class MotionGuard {
   GuardResult filter(const geometry::Pose2D& pose, const geometry::Twist2D& cmd,
                      const costmap::Costmap2D* walls, std::span<const KeepOut> keep_out);
   void reset() { last_centre_.clear(); }
+
+  /// Stateless: why holding `twist` for `horizon_s` would put the body on a wall cell or deeper
+  /// into a keep-out (the check `filter` makes on a command over its horizon); empty when it
+  /// would not. The caller uses it on the twist the robot can reach within the next tick, whose
+  /// arc differs from the command's while it accelerates or brakes.
+  std::string arc_conflict(const geometry::Pose2D& pose, const geometry::Twist2D& twist,
+                           double horizon_s, const costmap::Costmap2D* walls,
+                           std::span<const KeepOut> keep_out) const;
 
   /// Clearance [m] between a disc and the nearest lethal cell square of `walls` (searched within
   /// radius + one cell; +infinity when none is that near).
