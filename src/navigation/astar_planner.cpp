@@ -92,12 +92,24 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
     per_m[c] = model.traversable(static_cast<std::uint8_t>(c)) ? model.per_metre(static_cast<std::uint8_t>(c)) : -1.0;
 
   const double res = map.resolution();
-  const double h_straight = res * model.neutral_cost;
-  const double h_diag_extra = (std::sqrt(2.0) - 1.0) * res * model.neutral_cost;
+  // Integer edge costs: kUnitsPerStep units for a straight step through free space. Sums are
+  // exact, so f never decreases along the search and equal-cost ties are real ties.
+  // Fewer units per step when graded costs weigh so much that the bucket queue's span (twice
+  // the largest edge) would pass kMaxEdgeUnits.
+  const double heaviest = std::sqrt(2.0) * model.per_metre(costmap::kMaxNonObstacle) / model.neutral_cost;
+  const double units_per_step = std::min(kUnitsPerStep, kMaxEdgeUnits / heaviest);
+  const double units_per_cost_m = units_per_step / (res * model.neutral_cost);
+  std::array<std::int64_t, 256> w_straight{}, w_diag{};
+  for (int c = 0; c < 256; ++c) {
+    w_straight[c] = per_m[c] < 0.0 ? -1 : std::llround(res * per_m[c] * units_per_cost_m);
+    w_diag[c] = per_m[c] < 0.0 ? -1 : std::llround(res * std::sqrt(2.0) * per_m[c] * units_per_cost_m);
+  }
+  const std::int64_t h_straight = w_straight[0];
+  const std::int64_t h_diag_extra = w_diag[0] - w_straight[0];
   const int gx = gc->x, gy = gc->y;
-  auto heuristic = [&](int x, int y) {
+  auto heuristic = [&](int x, int y) -> std::uint64_t {
     const int dx = std::abs(x - gx), dy = std::abs(y - gy);
-    return h_straight * std::max(dx, dy) + h_diag_extra * std::min(dx, dy);
+    return static_cast<std::uint64_t>(h_straight * std::max(dx, dy) + h_diag_extra * std::min(dx, dy));
   };
   const std::uint8_t* cost = map.data().data();
   const auto start_idx = static_cast<std::int32_t>(map.index(sc->x, sc->y));
@@ -141,11 +153,11 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
     return r > 0 && (params_.max_iterations <= 0 || r <= params_.max_iterations);
   };
 
-  open_.clear();
+  open_.reset(static_cast<std::uint64_t>(2 * std::max<std::int64_t>(1, w_diag[costmap::kMaxNonObstacle])));
   // A node is open (or queued) this call when mark == open_mark, expanded when closed_mark.
   const std::uint32_t open_mark = 2 * epoch_, closed_mark = 2 * epoch_ + 1;
   Node* node = node_.data();
-  node[start_idx] = {0.0, -1, open_mark};
+  node[start_idx] = {0, -1, open_mark};
   open_.push(heuristic(sc->x, sc->y), start_idx);
 
   // Neighbour k: offsets and step lengths; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
@@ -155,11 +167,9 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   static constexpr int kSideA[4] = {0, 0, 1, 1};  // the x-side (E or W) of diagonal 4 + j
   static constexpr int kSideB[4] = {2, 3, 2, 3};  // the y-side (N or S)
   const std::int32_t offset[8] = {1, -1, nx, -nx, nx + 1, -nx + 1, nx - 1, -nx - 1};
-  const double step_len[8] = {res, res, res, res, res * std::sqrt(2.0), res * std::sqrt(2.0),
-                              res * std::sqrt(2.0), res * std::sqrt(2.0)};
   bool found = false;
   while (!open_.empty()) {
-    const std::int32_t cur = open_.pop().index;
+    const std::int32_t cur = open_.pop();
     // A node improved after it was queued has a second, smaller entry, which left first.
     if (node[cur].mark == closed_mark) continue;
     node[cur].mark = closed_mark;
@@ -179,26 +189,26 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
     }
     const int cx = cur % nx, cy = cur / nx;
-    const double gcur = node[cur].g;
+    const std::uint64_t gcur = node[cur].g;
     // Off-grid neighbours count as blocked; inside the border no bounds check is needed.
     const bool interior = cx > 0 && cy > 0 && cx + 1 < nx && cy + 1 < ny;
-    double pm[8];
+    std::int64_t w[8];
     for (int k = 0; k < 4; ++k) {
       const int x = cx + kDx[k], y = cy + kDy[k];
-      pm[k] = interior || (x >= 0 && y >= 0 && x < nx && y < ny) ? per_m[cost[cur + offset[k]]] : -1.0;
+      w[k] = interior || (x >= 0 && y >= 0 && x < nx && y < ny) ? w_straight[cost[cur + offset[k]]] : -1;
     }
     for (int j = 0; j < 4; ++j) {
       const int k = 4 + j;
       const int x = cx + kDx[k], y = cy + kDy[k];
-      pm[k] = pm[kSideA[j]] >= 0.0 && pm[kSideB[j]] >= 0.0 &&
-                      (interior || (x >= 0 && y >= 0 && x < nx && y < ny))
-                  ? per_m[cost[cur + offset[k]]]
-                  : -1.0;
+      w[k] = w[kSideA[j]] >= 0 && w[kSideB[j]] >= 0 &&
+                     (interior || (x >= 0 && y >= 0 && x < nx && y < ny))
+                 ? w_diag[cost[cur + offset[k]]]
+                 : -1;
     }
     for (int k = 0; k < 8; ++k) {
-      if (pm[k] < 0.0) continue;
+      if (w[k] < 0) continue;
       const std::int32_t nb = cur + offset[k];
-      const double g_new = gcur + step_len[k] * pm[k];
+      const std::uint64_t g_new = gcur + static_cast<std::uint64_t>(w[k]);
       Node& nd = node[nb];
       if (nd.mark == closed_mark) continue;
       if (nd.mark == open_mark && g_new >= nd.g) continue;
@@ -215,10 +225,15 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
 
   PlanResult r;
   r.ok = true;
-  r.cost = node[goal_idx].g;
   std::vector<std::int32_t> cells;
   for (std::int32_t c = goal_idx; c != -1; c = node[c].parent) cells.push_back(c);
   std::reverse(cells.begin(), cells.end());
+  // The reported cost is the path's exact cost in metres of free space, not its integer units.
+  r.cost = 0.0;
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    const bool diagonal = cells[i] % nx != cells[i - 1] % nx && cells[i] / nx != cells[i - 1] / nx;
+    r.cost += (diagonal ? res * std::sqrt(2.0) : res) * per_m[cost[cells[i]]];
+  }
   auto& poses = r.path.poses;
   poses.reserve(cells.size() + 2);
   poses.push_back(start);

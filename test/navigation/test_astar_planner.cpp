@@ -47,6 +47,54 @@ double dijkstra(const Costmap2D& m, const CostModel& model, int sx, int sy, int 
   return d[gy * nx + gx] >= 1e17 ? -1.0 : d[gy * nx + gx];
 }
 
+/// A*'s integer edge: llround(units per free step * step / resolution * per_metre / neutral),
+/// written as the planner documents it; -1 = blocked.
+std::int64_t edge_units(const Costmap2D& m, const CostModel& model, bool diagonal, std::uint8_t c) {
+  if (!model.traversable(c)) return -1;
+  const double units_per_cost_m = AStarPlanner::kUnitsPerStep / (m.resolution() * model.neutral_cost);
+  return std::llround((diagonal ? std::sqrt(2.0) : 1.0) * m.resolution() * model.per_metre(c) * units_per_cost_m);
+}
+
+/// Brute-force Dijkstra on those integer edges; -1 = unreachable.
+std::int64_t dijkstra_units(const Costmap2D& m, const CostModel& model, int sx, int sy, int gx, int gy) {
+  const int nx = m.size_x(), ny = m.size_y();
+  std::vector<std::int64_t> d(nx * ny, -1);
+  using Item = std::pair<std::int64_t, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  d[sy * nx + sx] = 0;
+  q.push({0, sy * nx + sx});
+  auto ok = [&](int x, int y) { return m.contains(x, y) && model.traversable(m.cost(x, y)); };
+  while (!q.empty()) {
+    auto [dist, i] = q.top();
+    q.pop();
+    if (dist > d[i]) continue;
+    const int x = i % nx, y = i / nx;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((!dx && !dy) || !ok(x + dx, y + dy)) continue;
+        if (dx && dy && (!ok(x + dx, y) || !ok(x, y + dy))) continue;
+        const std::int64_t nd = dist + edge_units(m, model, dx && dy, m.cost(x + dx, y + dy));
+        const int j = (y + dy) * nx + x + dx;
+        if (d[j] < 0 || nd < d[j]) {
+          d[j] = nd;
+          q.push({nd, j});
+        }
+      }
+  }
+  return d[gy * nx + gx];
+}
+
+/// The integer cost of a path through cell centres.
+std::int64_t path_units(const Costmap2D& m, const CostModel& model, const Path& p) {
+  std::int64_t sum = 0;
+  for (std::size_t i = 1; i < p.poses.size(); ++i) {
+    const auto a = m.world_to_map(p.poses[i - 1].x, p.poses[i - 1].y);
+    const auto b = m.world_to_map(p.poses[i].x, p.poses[i].y);
+    sum += edge_units(m, model, a->x != b->x && a->y != b->y, m.cost(b->x, b->y));
+  }
+  return sum;
+}
+
 Pose2D centre(const Costmap2D& m, int x, int y) {
   const auto w = m.map_to_world(x, y);
   return {w.x(), w.y(), 0.0};
@@ -103,6 +151,7 @@ Costmap2D random_grid(unsigned seed) {
 
 TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
   const CostModel model;
+  double worst = 0.0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     const Costmap2D m = random_grid(seed);
     AStarPlanner a;
@@ -114,7 +163,13 @@ TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
       continue;
     }
     ASSERT_TRUE(r.ok) << "seed " << seed << "\n" << testing::ascii(m);
-    EXPECT_NEAR(r.cost, ref, 1e-9) << "seed " << seed;
+    // Optimal on the integer edges it searches ...
+    EXPECT_EQ(path_units(m, model, r.path), dijkstra_units(m, model, 0, 0, 13, 10)) << "seed " << seed;
+    // ... so within the rounding of the exact optimum: each edge is >= 100 units and off by at
+    // most half a unit, i.e. 0.5 % either way.
+    EXPECT_GE(r.cost, ref - 1e-9) << "seed " << seed;
+    EXPECT_LE(r.cost, ref * 1.005 / 0.995) << "seed " << seed;
+    worst = std::max(worst, r.cost / ref - 1.0);
     for (const auto& p : r.path.poses) {
       const auto c = m.cost_at(p.x, p.y);
       ASSERT_TRUE(c);
@@ -122,6 +177,7 @@ TEST(AStarPlanner, MatchesDijkstraOnRandomGrids) {
     }
     EXPECT_FALSE(path_cost(m, r.path, model).blocked) << "seed " << seed;
   }
+  EXPECT_LT(worst, 1e-9);  // on these 40 grids the rounded search finds the exact optimum
 }
 
 TEST(AStarPlanner, ReusesBuffersAcrossCallsAndMaps) {
@@ -273,9 +329,11 @@ TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
   EXPECT_FALSE(c.last_was_flood());
 }
 
-TEST(AStarPlanner, EqualCostTiesResolveByCellIndex) {
-  // On a free grid many shortest paths exist (the diagonal step can come first, second or last);
-  // the (f, index) order fixes which one is returned: here the diagonal comes last.
+TEST(AStarPlanner, EqualCostTiesResolveLastQueuedFirst) {
+  // On a free grid many shortest paths exist (the diagonal step can come first, second or last).
+  // From (0, 0) the east and north-east neighbours tie at f = 341 units; the one queued last
+  // (north-east, neighbour 4 after east, 0) leaves first, and from (1, 1) the straight run east
+  // keeps f = 341: the diagonal comes first.
   Costmap2D m(6, 4, 1.0, 0.0, 0.0);
   AStarPlanner a;
   const auto r = a.plan(m, centre(m, 0, 0), centre(m, 3, 1));
@@ -283,7 +341,7 @@ TEST(AStarPlanner, EqualCostTiesResolveByCellIndex) {
   EXPECT_NEAR(r.cost, 2.0 + std::sqrt(2.0), 1e-12);
   std::vector<std::pair<double, double>> cells;
   for (const auto& p : r.path.poses) cells.emplace_back(p.x, p.y);
-  const std::vector<std::pair<double, double>> expected{{0.5, 0.5}, {1.5, 0.5}, {2.5, 0.5}, {3.5, 1.5}};
+  const std::vector<std::pair<double, double>> expected{{0.5, 0.5}, {1.5, 1.5}, {2.5, 1.5}, {3.5, 1.5}};
   EXPECT_EQ(cells, expected);
 }
 

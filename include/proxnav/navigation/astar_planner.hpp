@@ -1,5 +1,5 @@
 // AStarPlanner: cost-aware 8-connected grid A* on a Nav2 costmap (the default global planner).
-// Flat arrays and a radix heap reused between calls; octile heuristic (admissible, consistent).
+// Flat arrays and a bucket queue reused between calls; octile heuristic (admissible, consistent).
 #pragma once
 
 #include <atomic>
@@ -8,7 +8,7 @@
 
 #include "proxnav/navigation/cost_model.hpp"
 #include "proxnav/navigation/global_planner.hpp"
-#include "proxnav/navigation/radix_heap.hpp"
+#include "proxnav/navigation/bucket_queue.hpp"
 
 namespace proxnav::navigation {
 
@@ -23,8 +23,12 @@ struct AStarParams {
 /// runs through cell centres, begins at the exact start and ends at the exact goal pose; its cost
 /// is the grid cost (sum of edges).
 ///
-/// Nodes leave the open list in (f, cell index) order, so equal-cost ties always resolve the same
-/// way. After a call that found no path, the next call first floods the start's 4-connected
+/// The search runs on integer edge costs (kUnitsPerStep per free straight step, NavFn-style):
+/// sums are exact, so f never decreases and Dial's bucket queue orders the open list in O(1);
+/// among equal f the node queued last leaves first, which runs straight down a corridor of
+/// equal-cost paths instead of widening it, and resolves every tie the same way. The path is
+/// optimal for the rounded edges (within half a unit per edge, 0.5 % of a free step, of the exact
+/// optimum); its reported cost is the exact sum of its edges. After a call that found no path, the next call first floods the start's 4-connected
 /// traversable region (diagonals add no connectivity, as they need both sides free): when the goal
 /// is not in it, the call fails at once with the same result a full search would give, which keeps
 /// the 1 Hz replans cheap while a person blocks a doorway. With a helper thread, every search
@@ -41,6 +45,11 @@ class AStarPlanner : public GlobalPlanner {
                   const geometry::Pose2D& goal) override;
 
   const AStarParams& params() const { return params_; }
+  /// Integer cost units of a straight step through free space (one cell at neutral cost): an
+  /// edge costs llround(units * step / resolution * per_metre(c) / neutral_cost).
+  static constexpr double kUnitsPerStep = 100.0;
+  /// Largest edge in units; very heavy graded costs lower the units per step to stay below it.
+  static constexpr double kMaxEdgeUnits = 65536.0;
   /// Nodes expanded by the last call (for benchmarks); after a fast no-path answer, the size of
   /// the flooded region (the nodes a full search would have expanded).
   long last_expansions() const { return last_expansions_; }
@@ -54,12 +63,12 @@ class AStarPlanner : public GlobalPlanner {
   // Search buffers, sized to the map and reused; a node's g and parent are valid when its mark
   // is 2 * epoch (open) or 2 * epoch + 1 (expanded) of the current call.
   struct Node {
-    double g = 0.0;
+    std::uint64_t g = 0;  // integer cost units (kUnitsPerStep per free straight step)
     std::int32_t parent = -1;
     std::uint32_t mark = 0;
   };
   std::vector<Node> node_;
-  RadixHeap open_;  // open nodes by (f, cell); an improved node is pushed again
+  BucketQueue open_;  // open nodes by f; an improved node is pushed again
   // The region flood has its own marks (it may run on the helper while the search runs).
   std::vector<std::int32_t> flood_;       // FIFO of the region flood (one slot per cell)
   std::vector<std::uint32_t> flood_seen_;  // == flood_epoch_: visited by the current flood
