@@ -100,12 +100,13 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
   for (const LaserScan& scan : input.scans) {
     const geometry::Pose2D& s = scan.sensor;
     if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) continue;
+    const std::vector<geometry::Vec2>& rel = beam_dirs(scan);
+    const double cy = std::cos(s.yaw), sy = std::sin(s.yaw);
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const double r = scan.ranges[i];
       if (std::isnan(r) || r < scan.range_min) continue;  // invalid reading
       const bool hit = std::isfinite(r) && r < scan.range_max;
-      const double angle = s.yaw + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-      const geometry::Vec2 dir(std::cos(angle), std::sin(angle));
+      const geometry::Vec2 dir(cy * rel[i].x() - sy * rel[i].y(), sy * rel[i].x() + cy * rel[i].y());
       // Clearing: from raytrace_min_range to min(range, raytrace_max_range).
       const double clear_to = std::min(hit ? r : scan.range_max, params_.raytrace_max_range);
       if (clear_to > params_.raytrace_min_range) {
@@ -163,6 +164,20 @@ const Costmap2D* ObstacleLayer::lethal_mask() const {
     mask = l->own_grid();
   }
   return mask;
+}
+
+const std::vector<geometry::Vec2>& ObstacleLayer::beam_dirs(const LaserScan& scan) {
+  if (beam_dirs_.size() != scan.ranges.size() || beam_min_ != scan.angle_min ||
+      beam_inc_ != scan.angle_increment) {
+    beam_dirs_.resize(scan.ranges.size());
+    for (std::size_t i = 0; i < beam_dirs_.size(); ++i) {
+      const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+      beam_dirs_[i] = geometry::Vec2(std::cos(a), std::sin(a));
+    }
+    beam_min_ = scan.angle_min;
+    beam_inc_ = scan.angle_increment;
+  }
+  return beam_dirs_;
 }
 
 void ObstacleLayer::update_costs(Costmap2D& master, const CellWindow& window) {

@@ -21,7 +21,7 @@ std::size_t RegulatedPurePursuit::closest_index(const Path& path, const geometry
   std::size_t best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < path.poses.size(); ++i) {
-    const double d = std::hypot(path.poses[i].x - robot.x, path.poses[i].y - robot.y);
+    const double d = geometry::distance(path.poses[i], robot);
     if (d < best_d) {
       best_d = d;
       best = i;
@@ -142,15 +142,15 @@ Twist2D RegulatedPurePursuit::compute(const geometry::Pose2D& robot, const Twist
   double v = std::min(v_curv, v_cost);
   if (v < v_max) v = std::min(v_max, std::max(v, params_.regulated_linear_scaling_min_speed));
   // Approach: slow down over the last approach_velocity_scaling_dist of the path.
-  double remaining = std::hypot(path.poses[near].x - robot.x, path.poses[near].y - robot.y);
+  double remaining = geometry::distance(path.poses[near], robot);
   for (std::size_t i = near + 1; i < path.poses.size(); ++i)
-    remaining += std::hypot(path.poses[i].x - path.poses[i - 1].x, path.poses[i].y - path.poses[i - 1].y);
+    remaining += geometry::distance(path.poses[i], path.poses[i - 1]);
   if (remaining < params_.approach_velocity_scaling_dist && params_.approach_velocity_scaling_dist > 0.0)
     v = std::min(v, std::max(params_.min_approach_linear_vel,
                              v * remaining / params_.approach_velocity_scaling_dist));
   // Never drive past the goal in one period.
   if (dt > 0.0) {
-    const double to_goal = std::hypot(path.poses.back().x - robot.x, path.poses.back().y - robot.y);
+    const double to_goal = geometry::distance(path.poses.back(), robot);
     v = std::min(v, to_goal / dt);
   }
   double w = v * curvature;

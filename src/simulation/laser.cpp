@@ -16,7 +16,12 @@ Laser::Laser(LaserSpec spec) : spec_(spec) {
   const int n = std::max(0, spec_.beams);
   rel_angle_.resize(static_cast<std::size_t>(n));
   const double inc = n > 0 ? spec_.fov_rad / n : 0.0;
-  for (int i = 0; i < n; ++i) rel_angle_[static_cast<std::size_t>(i)] = spec_.angle_min_rad + i * inc;
+  rel_dir_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double a = spec_.angle_min_rad + i * inc;
+    rel_angle_[static_cast<std::size_t>(i)] = a;
+    rel_dir_[static_cast<std::size_t>(i)] = Vec2(std::cos(a), std::sin(a));
+  }
 }
 
 geometry::LaserScan Laser::scan(const geometry::Pose2D& sensor,
@@ -41,10 +46,11 @@ geometry::LaserScan Laser::scan(const geometry::Pose2D& sensor,
     if ((d.centre - o).norm() - d.radius_m <= spec_.range_max_m) near_discs.push_back(&d);
 
   const std::size_t n = rel_angle_.size();
-  std::vector<Vec2> dirs(n);  // each beam's world direction
+  std::vector<Vec2> dirs(n);  // each beam's world direction: its relative one turned by the yaw
+  const double cy = std::cos(sensor.yaw), sy = std::sin(sensor.yaw);
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = sensor.yaw + rel_angle_[i];
-    dirs[i] = Vec2(std::cos(a), std::sin(a));
+    const Vec2& u = rel_dir_[i];
+    dirs[i] = Vec2(cy * u.x() - sy * u.y(), sy * u.x() + cy * u.y());
   }
   std::vector<double>& best = out.ranges;  // starts at range_max
   auto keep = [&](std::size_t i, const std::optional<double>& t) {

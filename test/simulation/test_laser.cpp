@@ -64,8 +64,10 @@ TEST(Laser, WallCullingMatchesEveryBeamAgainstEveryWall) {
   auto brute = [](const LaserSpec& spec, const geometry::Pose2D& s, const std::vector<Segment>& walls) {
     std::vector<double> r(static_cast<std::size_t>(spec.beams), spec.range_max_m);
     for (int i = 0; i < spec.beams; ++i) {
-      const double a = s.yaw + (spec.angle_min_rad + i * (spec.fov_rad / spec.beams));
-      const Vec2 dir(std::cos(a), std::sin(a));
+      // The beam's direction relative to the sensor, turned by the yaw (as the laser does).
+      const double a = spec.angle_min_rad + i * (spec.fov_rad / spec.beams);
+      const Vec2 dir(std::cos(s.yaw) * std::cos(a) - std::sin(s.yaw) * std::sin(a),
+                     std::sin(s.yaw) * std::cos(a) + std::cos(s.yaw) * std::sin(a));
       for (const auto& w : walls) {
         const auto t = geometry::ray_segment(s.position(), dir, w);
         if (t && *t >= spec.range_min_m && *t < r[i]) r[i] = *t;

@@ -63,6 +63,11 @@ class ObstacleLayer : public Layer {
   MarkTiles tiles_[2] = {{8, 0, 0, {}}, {64, 0, 0, {}}};
   void set_cell(int x, int y, std::uint8_t value);
   void recount_tiles();
+  // Beam directions relative to the sensor, (cos, sin) of angle_min + i * increment, cached for
+  // the scan geometry last seen: each scan then costs one sincos (its yaw), not one per beam.
+  std::vector<geometry::Vec2> beam_dirs_;
+  double beam_min_ = 0.0, beam_inc_ = 0.0;
+  const std::vector<geometry::Vec2>& beam_dirs(const LaserScan& scan);
 };
 
 }  // namespace proxnav::costmap

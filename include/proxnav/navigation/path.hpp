@@ -21,7 +21,7 @@ struct Path {
   double length() const {
     double l = 0.0;
     for (std::size_t i = 1; i < poses.size(); ++i)
-      l += std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
+      l += geometry::distance(poses[i], poses[i - 1]);
     return l;
   }
 };

@@ -30,6 +30,7 @@ class Laser {
  private:
   LaserSpec spec_;
   std::vector<double> rel_angle_;  ///< beam angle relative to the sensor yaw [rad]
+  std::vector<geometry::Vec2> rel_dir_;  ///< (cos, sin) of rel_angle_
 };
 
 }  // namespace proxnav::simulation
