@@ -39,7 +39,7 @@ SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
   int mx = static_cast<int>(std::floor(ax)), my = static_cast<int>(std::floor(ay));
   const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
   const double dx = rbx - rax, dy = rby - ray;
-  const double length_m = std::hypot(b.x() - a.x(), b.y() - a.y());
+  const double length_m = (b - a).norm();
   const int step_x = dx > 0 ? 1 : (dx < 0 ? -1 : 0);
   const int step_y = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
   constexpr double kInf = std::numeric_limits<double>::infinity();

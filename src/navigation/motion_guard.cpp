@@ -36,17 +36,17 @@ double MotionGuard::wall_clearance(const costmap::Costmap2D& walls, const Vec2& 
   const double reach = radius + res;
   const costmap::Cell lo = walls.world_to_map_clamped(c.x() - reach, c.y() - reach);
   const costmap::Cell hi = walls.world_to_map_clamped(c.x() + reach, c.y() + reach);
-  double best = std::numeric_limits<double>::infinity();
+  double best2 = std::numeric_limits<double>::infinity();  // squared distance to the nearest square
   for (int y = lo.y; y <= hi.y; ++y) {
     for (int x = lo.x; x <= hi.x; ++x) {
       if (walls.cost(x, y) != costmap::kLethalObstacle) continue;
       const double x0 = walls.origin_x() + x * res, y0 = walls.origin_y() + y * res;
       const double dx = std::max({x0 - c.x(), 0.0, c.x() - (x0 + res)});
       const double dy = std::max({y0 - c.y(), 0.0, c.y() - (y0 + res)});
-      best = std::min(best, std::hypot(dx, dy) - radius);
+      best2 = std::min(best2, dx * dx + dy * dy);
     }
   }
-  return best;
+  return std::sqrt(best2) - radius;
 }
 
 bool MotionGuard::arc_hits(const Pose2D& pose, const Twist2D& cmd, double horizon_s,
