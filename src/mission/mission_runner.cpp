@@ -599,13 +599,13 @@ class MissionRunner::Impl final : public actions::ActionContext {
       // The robot follows a command only as fast as its acceleration limits allow, so its arc
       // differs from the command's while it speeds up or turns. Check what it really drives this
       // tick and, from there, the ticks of braking to a stop after it: the command passes only
-      // when stopping next tick still keeps the body out.
-      // A person who came closer since the last tick gets the braking margin on top.
+      // when stopping next tick still keeps the body out. A person who came closer since the
+      // last tick gets the braking margin on top.
+      const geometry::Vec2 at = world_.robot().pose.position();
       braking_keep_out_ = keep_out_;
       for (auto& k : braking_keep_out_) {
         const auto prev = std::find_if(last_keep_out_.begin(), last_keep_out_.end(),
                                        [&](const navigation::KeepOut& o) { return o.id == k.id; });
-        const geometry::Vec2 at = world_.robot().pose.position();
         if (prev != last_keep_out_.end() && (at - k.centre).norm() < (at - prev->centre).norm())
           k.radius += guard_.params().braking_margin_m;
       }

@@ -160,7 +160,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   node[start_idx] = {0, -1, open_mark};
   open_.push(heuristic(sc->x, sc->y), start_idx);
 
-  // Neighbour k: offsets and step lengths; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
+  // Neighbour k: offsets; 0-3 orthogonal (E, W, N, S), 4-7 diagonal (NE, SE,
   // NW, SW), each diagonal allowed only when both orthogonal cells beside it are traversable.
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};

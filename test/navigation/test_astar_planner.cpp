@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <queue>
 #include <random>
 #include <vector>
@@ -16,35 +17,43 @@ namespace {
 using costmap::Costmap2D;
 using geometry::Pose2D;
 
-/// Brute-force Dijkstra with A*'s cost model (enter-cell cost, no corner cutting); -1 = unreachable.
-double dijkstra(const Costmap2D& m, const CostModel& model, int sx, int sy, int gx, int gy) {
+/// Brute-force Dijkstra with A*'s moves (8-connected, no corner cutting); `edge(diagonal, c)`
+/// prices a move into a cell of cost c. Empty when the goal is unreachable.
+template <class T, class Edge>
+std::optional<T> dijkstra_with(const Costmap2D& m, const CostModel& model, int sx, int sy, int gx,
+                               int gy, Edge edge) {
   const int nx = m.size_x(), ny = m.size_y();
-  std::vector<double> d(nx * ny, 1e18);
-  using Item = std::pair<double, int>;
+  std::vector<std::optional<T>> d(nx * ny);
+  using Item = std::pair<T, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-  d[sy * nx + sx] = 0;
-  q.push({0, sy * nx + sx});
+  d[sy * nx + sx] = T{0};
+  q.push({T{0}, sy * nx + sx});
   auto ok = [&](int x, int y) { return m.contains(x, y) && model.traversable(m.cost(x, y)); };
   while (!q.empty()) {
     auto [dist, i] = q.top();
     q.pop();
-    if (dist > d[i]) continue;
+    if (dist > *d[i]) continue;
     const int x = i % nx, y = i / nx;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        if (!dx && !dy) continue;
-        if (!ok(x + dx, y + dy)) continue;
+        if ((!dx && !dy) || !ok(x + dx, y + dy)) continue;
         if (dx && dy && (!ok(x + dx, y) || !ok(x, y + dy))) continue;
-        const double len = (dx && dy ? std::sqrt(2.0) : 1.0) * m.resolution();
-        const double nd = dist + len * model.per_metre(m.cost(x + dx, y + dy));
+        const T nd = dist + edge(dx && dy, m.cost(x + dx, y + dy));
         const int j = (y + dy) * nx + x + dx;
-        if (nd < d[j]) {
+        if (!d[j] || nd < *d[j]) {
           d[j] = nd;
           q.push({nd, j});
         }
       }
   }
-  return d[gy * nx + gx] >= 1e17 ? -1.0 : d[gy * nx + gx];
+  return d[gy * nx + gx];
+}
+
+/// The exact optimum of A*'s cost model (edge = step length * per_metre); -1 = unreachable.
+double dijkstra(const Costmap2D& m, const CostModel& model, int sx, int sy, int gx, int gy) {
+  return dijkstra_with<double>(m, model, sx, sy, gx, gy, [&](bool diagonal, std::uint8_t c) {
+           return (diagonal ? std::sqrt(2.0) : 1.0) * m.resolution() * model.per_metre(c);
+         }).value_or(-1.0);
 }
 
 /// A*'s integer edge: llround(units per free step * step / resolution * per_metre / neutral),
@@ -55,33 +64,11 @@ std::int64_t edge_units(const Costmap2D& m, const CostModel& model, bool diagona
   return std::llround((diagonal ? std::sqrt(2.0) : 1.0) * m.resolution() * model.per_metre(c) * units_per_cost_m);
 }
 
-/// Brute-force Dijkstra on those integer edges; -1 = unreachable.
+/// The optimum on those integer edges; -1 = unreachable.
 std::int64_t dijkstra_units(const Costmap2D& m, const CostModel& model, int sx, int sy, int gx, int gy) {
-  const int nx = m.size_x(), ny = m.size_y();
-  std::vector<std::int64_t> d(nx * ny, -1);
-  using Item = std::pair<std::int64_t, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-  d[sy * nx + sx] = 0;
-  q.push({0, sy * nx + sx});
-  auto ok = [&](int x, int y) { return m.contains(x, y) && model.traversable(m.cost(x, y)); };
-  while (!q.empty()) {
-    auto [dist, i] = q.top();
-    q.pop();
-    if (dist > d[i]) continue;
-    const int x = i % nx, y = i / nx;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((!dx && !dy) || !ok(x + dx, y + dy)) continue;
-        if (dx && dy && (!ok(x + dx, y) || !ok(x, y + dy))) continue;
-        const std::int64_t nd = dist + edge_units(m, model, dx && dy, m.cost(x + dx, y + dy));
-        const int j = (y + dy) * nx + x + dx;
-        if (d[j] < 0 || nd < d[j]) {
-          d[j] = nd;
-          q.push({nd, j});
-        }
-      }
-  }
-  return d[gy * nx + gx];
+  return dijkstra_with<std::int64_t>(m, model, sx, sy, gx, gy, [&](bool diagonal, std::uint8_t c) {
+           return edge_units(m, model, diagonal, c);
+         }).value_or(-1);
 }
 
 /// The integer cost of a path through cell centres.
