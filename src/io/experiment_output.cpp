@@ -187,6 +187,10 @@ std::string approach_table_text(std::span<const metrics::ConditionSummary> summa
            " m, Ψ sampled " + (c.sample_rate_hz > 0 ? fmt("%g Hz", c.sample_rate_hz) : std::string("every tick")) +
            "" + (c.radii_consistent ? "" : " (runs disagree on radii or rate!)") + ". ";
   }
+  for (const auto& [condition, profile] : info.ruler_profiles) {
+    out += std::string("The Ψ ruler under ") + mission::to_string(condition) + " draws every person with the `" +
+           profile + "` profile (metrics.ruler_profiles), not the profile the social layer draws. ";
+  }
   out += std::to_string(info.iterations) + " iterations per condition, seed " + std::to_string(info.seed) +
          ", person heading random per iteration (the same sequence in every condition). τ is simulated "
          "time (the paper's is wall-clock in Gazebo). Wall " + fmt("%.2f s", result.wall_seconds) +

@@ -187,8 +187,25 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
 }
 #undef PROXNAV_SELECTOR_KEYS
 
-void read_metrics(const Reader& r, const YAML::Node& n, metrics::RecorderParams& m) {
-  r.only_keys(n, "metrics", {"intimate_radius", "personal_radius", "sample_rate_hz"});
+void read_metrics(const Reader& r, const YAML::Node& n, const proxemics::ProfileCatalog& profiles,
+                  metrics::RecorderParams& m, std::map<mi::Condition, std::string>& ruler_profiles) {
+  r.only_keys(n, "metrics", {"intimate_radius", "personal_radius", "sample_rate_hz", "ruler_profiles"});
+  if (const YAML::Node rp = n["ruler_profiles"]) {
+    if (!rp.IsMap()) r.fail(rp, "metrics.ruler_profiles", "expected a mapping condition: profile, e.g. {default: default}");
+    for (const auto& kv : rp) {
+      const std::string key = r.text(kv.first, "metrics.ruler_profiles");
+      const std::string path = "metrics.ruler_profiles." + key;
+      const auto c = mi::condition_from_string(key);
+      if (!c) r.fail(kv.first, path, "expected a condition (proposed, default or concentric), got '" + key + "'");
+      const std::string profile = r.text(kv.second, path);
+      if (!profiles.contains(profile)) {
+        std::string names;
+        for (const auto& s : profiles.names()) names += (names.empty() ? "" : ", ") + s;
+        r.fail(kv.second, path, "unknown profile '" + profile + "' (known: " + names + ")");
+      }
+      ruler_profiles[*c] = profile;
+    }
+  }
   if (n["intimate_radius"]) m.intimate_radius = r.positive(n["intimate_radius"], "metrics.intimate_radius");
   if (n["personal_radius"]) m.personal_radius = r.positive(n["personal_radius"], "metrics.personal_radius");
   if (n["sample_rate_hz"]) m.sample_rate_hz = r.non_negative(n["sample_rate_hz"], "metrics.sample_rate_hz");
@@ -585,7 +602,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation");
 
   if (root["actions"]) read_actions(r, root["actions"], spec.actions);
-  if (root["metrics"]) read_metrics(r, root["metrics"], spec.metrics);
+  if (root["metrics"]) read_metrics(r, root["metrics"], spec.profiles, spec.metrics, spec.ruler_profiles);
 
   // PDDL task.
   if (root["domain"].IsDefined() != root["problem"].IsDefined())

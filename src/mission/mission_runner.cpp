@@ -397,6 +397,10 @@ class MissionRunner::Impl final : public actions::ActionContext {
       t.activity = (!for_ruler && spec_.condition == Condition::kConcentric)
                        ? std::string("concentric")
                        : effective_profile(p.id);
+      if (for_ruler) {
+        if (const auto it = spec_.ruler_profiles.find(spec_.condition); it != spec_.ruler_profiles.end())
+          t.activity = it->second;
+      }
       out.push_back(std::move(t));
     }
     return out;

@@ -109,6 +109,10 @@ std::string validate(const MissionSpec& spec) {
     if (!non_negative(t)) return "action timeouts must be finite and >= 0";
   }
   if (spec.goto_goal && !finite_pose(*spec.goto_goal)) return "the goal pose is not finite";
+  for (const auto& [condition, profile] : spec.ruler_profiles) {
+    if (!spec.profiles.contains(profile))
+      return std::string("ruler profile '") + profile + "' for condition " + to_string(condition) + " is not in the catalog";
+  }
   return {};
 }
 

@@ -164,6 +164,13 @@ TEST(ExperimentOutput, TableLayout) {
   EXPECT_NE(t.find("r_i 0.4 m, personal 1.2 m, Ψ sampled every tick"), std::string::npos);
   EXPECT_NE(t.find("2 iterations per condition, seed 7"), std::string::npos);
   EXPECT_EQ(t.find("INCOMPLETE"), std::string::npos);
+  EXPECT_EQ(t.find("The Ψ ruler under"), std::string::npos);
+  // A fixed ruler profile (metrics.ruler_profiles) changes the instrument: the notes say so.
+  auto with_ruler = info();
+  with_ruler.ruler_profiles[proxnav::mission::Condition::kDefault] = "default";
+  EXPECT_NE(approach_table_text(sums, res, with_ruler)
+                .find("The Ψ ruler under default draws every person with the `default` profile"),
+            std::string::npos);
 }
 
 TEST(ExperimentOutput, IterationsCsvHeaderRowAndRoundTrip) {

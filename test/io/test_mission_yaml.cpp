@@ -162,6 +162,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"BadThreshold", "actions:\n  approach: {cost_threshold: 300}\n", 5, "integer in 1..255"},
         BadCase{"NegativeTimeout", "actions:\n  move: {timeout_s: -1}\n", 5, "expected a number > 0"},
         BadCase{"MetricsRadii", "metrics: {intimate_radius: 2.0}\n", 4, "personal_radius must be larger"},
+        BadCase{"RulerCondition", "metrics:\n  ruler_profiles: {polite: default}\n", 5,
+                "metrics.ruler_profiles.polite: expected a condition"},
+        BadCase{"RulerProfile", "metrics:\n  ruler_profiles: {default: juggling}\n", 5,
+                "metrics.ruler_profiles.default: unknown profile 'juggling'"},
         BadCase{"LimitsType", "limits:\n  max_replans: many\n", 5, "expected a number"},
         BadCase{"EventNoTrigger", "events:\n  - set_active: {person: p1, active: false}\n", 5,
                 "give exactly one trigger"},
@@ -208,6 +212,15 @@ TEST(MissionYaml, ProfilesInlineOverride) {
   ASSERT_NE(spec.profiles.find("cooking"), nullptr);
   EXPECT_DOUBLE_EQ(spec.profiles.get("cooking").sigma_side, 1.25);
   EXPECT_NE(spec.profiles.find("approaching"), nullptr);  // built-ins kept
+}
+
+TEST(MissionYaml, RulerProfilesPerCondition) {
+  const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
+                          "metrics:\n  ruler_profiles: {default: default, concentric: standing}\n");
+  ASSERT_EQ(spec.ruler_profiles.size(), 2u);
+  EXPECT_EQ(spec.ruler_profiles.at(proxnav::mission::Condition::kDefault), "default");
+  EXPECT_EQ(spec.ruler_profiles.at(proxnav::mission::Condition::kConcentric), "standing");
+  EXPECT_EQ(spec.ruler_profiles.count(proxnav::mission::Condition::kProposed), 0u);
 }
 
 TEST(MissionYaml, AliasesCannotMultiplyTheWork) {

@@ -72,6 +72,33 @@ TEST(MissionRunner, DefaultConditionTreatsThePersonAsAnObstacle) {
   EXPECT_GT(min_distance(r), 0.80);
 }
 
+// The ruler's instrument per condition (metrics.ruler_profiles). The robot stands 0.8 m in front
+// of p1 (who faces it), inside the `approaching` cooperation sector: the ruler reads 0 there. With
+// {proposed: default} it draws p1 with the `default` profile (sigma_front 0.45 m, no sector):
+// 254 * exp(-0.8^2 / (2 * 0.45^2)) = 254 * exp(-1.580247) = 52.31 -> 52. Other conditions keep
+// the effective profile.
+TEST(MissionRunner, RulerProfilesReplaceTheDrawnProfileUnderTheirCondition) {
+  auto standing_still = [](Condition c, bool override_ruler) {
+    auto spec = room_mission(kPi);
+    spec.world.people[0].activity = "approaching";
+    spec.world.robot.start = {1.7, -3, 0};
+    spec.domain = nullptr;
+    spec.problem = nullptr;
+    spec.goto_goal = spec.world.robot.start;
+    spec.condition = c;
+    if (override_ruler) spec.ruler_profiles[Condition::kProposed] = "default";
+    const MissionResult r = MissionRunner(std::move(spec), 1).run();
+    EXPECT_FALSE(r.samples.empty());
+    return r.samples.empty() ? -1 : static_cast<int>(r.samples.front().ruler_cost);
+  };
+  EXPECT_EQ(standing_still(Condition::kProposed, false), 0);
+  EXPECT_EQ(standing_still(Condition::kProposed, true), 52);
+  EXPECT_EQ(standing_still(Condition::kDefault, true), 0);
+  auto bad = room_mission(kPi);
+  bad.ruler_profiles[Condition::kDefault] = "juggling";
+  EXPECT_EQ(validate(bad), "ruler profile 'juggling' for condition default is not in the catalog");
+}
+
 TEST(MissionRunner, SameSeedSameTrajectory) {
   const auto a = MissionRunner(room_mission(1.0), 3).run();
   const auto b = MissionRunner(room_mission(1.0), 3).run();

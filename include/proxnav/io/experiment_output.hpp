@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct ExperimentInfo {
   std::uint64_t seed = 0;
   std::string parameter_name = "heading_rad";    ///< iterations.csv column of RunRecord::parameter
   std::string mission_file;                      ///< for the notes ("" = not shown)
+  /// Conditions whose Ψ ruler draws every person with a fixed profile (MissionSpec::ruler_profiles),
+  /// stated in the table's notes: the instrument differs from the effective-profile ruler.
+  std::map<mission::Condition, std::string> ruler_profiles;
 };
 
 // ---------------------------------------------------------------- approach (Table 1) outputs

@@ -89,6 +89,11 @@ struct MissionSpec {
   actions::SocialActionParams actions;
   metrics::RecorderParams metrics;
   Condition condition = Condition::kProposed;
+  /// The Ψ ruler's instrument per condition: under a listed condition the ruler draws every
+  /// person with this profile instead of the one the social layer draws for them (their activity
+  /// or an action's switch). Empty: the ruler follows the effective profile (SPEC §7). Used to
+  /// reconstruct how a reference measured a condition, e.g. {default: "default"}.
+  std::map<Condition, std::string> ruler_profiles;
 
   /// The PDDL task. Without a domain, `goto_goal` must be set (the `simulate` command).
   std::shared_ptr<const pddl::Domain> domain;
