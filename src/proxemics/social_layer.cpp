@@ -104,8 +104,36 @@ SocialLayer::Footprint SocialLayer::make_footprint(const costmap::TrackedPerson&
   eff.sigma_rear = f.sigma_rear;
   eff.heading_known = true;
   f.radius = zone_radius(eff, 0.0);
+  // The window is the zone's axis-aligned extent, not the square around f.radius: a walker's
+  // front lobe (sigma_front 2v) sets the radius, its sides are far narrower. Each half of the
+  // zone lies inside its full ellipse {e < e_cut}, whose half-widths are sqrt(e_cut c / det) and
+  // sqrt(e_cut a / det) (det = ac - b^2); the intimate disc and ring add their radius; nothing
+  // is drawn beyond f.radius. One cell of margin covers rounding, so the window holds every
+  // cell draw() can write, and the drawing is the same as with the square.
+  double hx = 0.0, hy = 0.0;
+  const double amp = params_.amplitude;
+  const double e_cut = params_.cutoff > 0.0 && params_.cutoff < amp ? std::log(amp / params_.cutoff)
+                                                                     : std::log(amp / 0.5);
+  if (e_cut > 0.0) {
+    for (const double s_h : {f.sigma_front, f.sigma_rear}) {
+      const GaussianForm g = gaussian_form(f.yaw, s_h, f.sigma_side);
+      const double det = g.a * g.c - g.b * g.b;
+      if (!(det > 0.0)) {
+        hx = hy = f.radius;
+        break;
+      }
+      hx = std::max(hx, std::sqrt(e_cut * g.c / det));
+      hy = std::max(hy, std::sqrt(e_cut * g.a / det));
+    }
+  }
+  double inner = std::max(0.0, params_.intimate_radius);
+  if (params_.intimate_cost >= costmap::kLethalObstacle) inner += std::max(0.0, params_.robot_radius);
+  const double margin = grid_.resolution();
+  hx = std::min(std::max(hx, inner), f.radius) + margin;
+  hy = std::min(std::max(hy, inner), f.radius) + margin;
   costmap::Bounds b;
-  b.expand_disc(f.x, f.y, f.radius);
+  b.expand(f.x - hx, f.y - hy);
+  b.expand(f.x + hx, f.y + hy);
   f.cells = grid_.window_for(b);
   return f;
 }

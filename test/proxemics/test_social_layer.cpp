@@ -7,6 +7,7 @@
 
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"
+#include "proxnav/proxemics/social_cost.hpp"
 #include "proxnav_test/helpers.hpp"
 
 using namespace proxnav;
@@ -181,6 +182,53 @@ TEST(SocialLayer, MovingPeopleLeaveNoStaleCost) {
   }
   // After everyone left the map is free everywhere.
   EXPECT_EQ(std::count(f.lc.master().data().begin(), f.lc.master().data().end(), 0), 10000);
+}
+
+// A fast walker's zone is long and narrow (standing at 1.5 m/s, speed-adaptive: sigma_front
+// 3.0 m, sides and rear 1.0 m). Its window is the zone's extent, not the square of its 6.76 m
+// radius: facing +x, the rows span the side half-width 1.0 * sqrt(2 ln(254/20)) = 2.2546 m plus
+// one cell, y in [-2.2796, 2.3296] -> rows 114..206 (93 rows, not 271). Every cell still equals
+// the per-point definition (social_cost_at) and an incremental update equals a fresh one.
+TEST(SocialLayer, WalkerWindowHugsTheZoneAndHoldsEveryCell) {
+  SocialLayer::Params params;
+  params.speed_adaptive = true;
+  const auto catalog = ProfileCatalog::builtin();
+  auto walker = [](double x, double y, double yaw) {
+    TrackedPerson p = person("w", x, y, yaw, "standing");
+    p.velocity = {1.5 * std::cos(yaw), 1.5 * std::sin(yaw)};
+    return p;
+  };
+  auto make = [&] {
+    auto lc = std::make_unique<LayeredCostmap>(costmap::Costmap2D(320, 320, kRes, -8.0, -8.0));
+    lc->add_layer(std::make_unique<SocialLayer>("social_layer", params, catalog));
+    return lc;
+  };
+  auto lc = make();
+  UpdateInput in;
+  in.people = {walker(kC, kC, 0.0)};
+  lc->update(in);
+  in.people = {walker(kC + 0.1, kC, 0.0)};
+  lc->update(in);
+  EXPECT_EQ(lc->last_window().min_y, 114);
+  EXPECT_EQ(lc->last_window().max_y, 207);
+  for (int k = 0; k < 12; ++k) {
+    const double yaw = -kPi + k * (2.0 * kPi / 12.0) + 0.1;
+    in.people = {walker(0.3 * std::cos(3.0 * k), 0.3 * std::sin(2.0 * k), yaw)};
+    lc->update(in);
+    auto fresh = make();
+    fresh->update(in);
+    ASSERT_EQ(lc->master().data(), fresh->master().data()) << "yaw " << yaw;
+    const auto& m = lc->master();
+    int mismatches = 0, graded = 0;
+    for (int y = 0; y < m.size_y(); ++y)
+      for (int x = 0; x < m.size_x(); ++x) {
+        const auto c = m.map_to_world(x, y);
+        mismatches += social_cost_at(c.x(), c.y(), in.people, catalog, params) != m.cost(x, y);
+        graded += m.cost(x, y) > 0 && m.cost(x, y) < 253;
+      }
+    EXPECT_EQ(mismatches, 0) << "yaw " << yaw;
+    EXPECT_GT(graded, 10000) << "yaw " << yaw;
+  }
 }
 
 TEST(SocialLayer, UnchangedPeopleGiveAnEmptyWindow) {
