@@ -186,12 +186,21 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
       {"required_movement_radius", num(p.required_movement_radius_m, 0.0)},
       {"movement_time_allowance", num(p.movement_time_allowance_s, 0.0, true)},
   };
+  auto& g = p.guard;
+  const std::map<std::string, Reader::Handler> motion_guard = {
+      {"enabled", flag(g.enabled)},
+      {"horizon", num(g.horizon_s, 0.0, true)},
+      {"evade_margin", num(g.evade_margin_m, 0.0)},
+      {"evade_speed", num(g.evade_speed_mps, 0.0)},
+      {"braking_margin", num(g.braking_margin_m, 0.0)},
+  };
   double replan_hz = 1.0 / p.replan_period_s;
   const std::map<std::string, Reader::Handler> top = {
       {"planner", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, planner); }},
       {"controller", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, controller); }},
       {"goal_checker", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, goal_checker); }},
       {"progress_checker", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, progress_checker); }},
+      {"motion_guard", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, motion_guard); }},
       {"replan_frequency", num(replan_hz, 0.0)},
       {"goal_timeout", num(p.goal_timeout_s, 0.0)},
       {"max_planning_failures", [&](const YAML::Node& n, const std::string& k) {

@@ -43,6 +43,7 @@ const char* kFull = R"(navigation:
     transform_tolerance: 0.1
   goal_checker: {xy_goal_tolerance: 0.15, yaw_goal_tolerance: 0.25, check_yaw: false}
   progress_checker: {required_movement_radius: 0.3, movement_time_allowance: 8.0}
+  motion_guard: {enabled: false, horizon: 0.2, evade_margin: 0.1, evade_speed: 0.2, braking_margin: 0.02}
   replan_frequency: 2.0
   goal_timeout: 60
   max_planning_failures: 2
@@ -73,6 +74,11 @@ TEST(NavigationYaml, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(p.replan_period_s, 0.5);
   EXPECT_DOUBLE_EQ(p.goal_timeout_s, 60.0);
   EXPECT_EQ(p.max_planning_failures, 2);
+  EXPECT_FALSE(p.guard.enabled);
+  EXPECT_DOUBLE_EQ(p.guard.horizon_s, 0.2);
+  EXPECT_DOUBLE_EQ(p.guard.evade_margin_m, 0.1);
+  EXPECT_DOUBLE_EQ(p.guard.evade_speed_mps, 0.2);
+  EXPECT_DOUBLE_EQ(p.guard.braking_margin_m, 0.02);
 }
 
 TEST(NavigationYaml, EmptyBlockGivesDefaults) {
@@ -81,6 +87,9 @@ TEST(NavigationYaml, EmptyBlockGivesDefaults) {
   EXPECT_DOUBLE_EQ(p.controller.desired_linear_vel, 0.3);
   EXPECT_DOUBLE_EQ(p.tolerance.xy_m, 0.1);
   EXPECT_DOUBLE_EQ(p.replan_period_s, 1.0);
+  EXPECT_TRUE(p.guard.enabled);
+  EXPECT_DOUBLE_EQ(p.guard.horizon_s, 0.1);
+  EXPECT_DOUBLE_EQ(p.guard.braking_margin_m, 0.01);
   const auto q = parse_navigator_params(YAML::Node(), "x.yaml", "nav");
   EXPECT_EQ(q.max_planning_failures, 3);
   EXPECT_TRUE(std::isinf(parse_navigator_params_text("replan_frequency: 0\n", "n", "").replan_period_s));
@@ -130,6 +139,10 @@ TEST(NavigationYaml, BadValues) {
   EXPECT_EQ(error_of("navigation:\n  controller: {min_lookahead_dist: 2.0}\n"),
             "nav.yaml: navigation.controller.min_lookahead_dist: must not exceed max_lookahead_dist");
   EXPECT_EQ(error_of("other: {}\n"), "nav.yaml: navigation: missing");
+  EXPECT_EQ(error_of("navigation:\n  motion_guard: {horizon: 0}\n"),
+            "nav.yaml:2:27: navigation.motion_guard.horizon: expected a number > 0, got 0");
+  EXPECT_EQ(error_of("navigation:\n  motion_guard: {enable: false}\n").substr(0, 62),
+            "nav.yaml:2:18: navigation.motion_guard.enable: unknown key (ex");
 }
 
 }  // namespace
