@@ -7,10 +7,31 @@
 
 namespace proxnav::navigation {
 
+CostTable::CostTable(const CostModel& model) {
+  for (int c = 0; c < 256; ++c) {
+    const auto v = static_cast<std::uint8_t>(c);
+    per_metre[static_cast<std::size_t>(c)] = model.per_metre(v);
+    traversable[static_cast<std::size_t>(c)] = model.traversable(v);
+  }
+}
+
 namespace {
 
+// The cost of each touched cell: straight from the model, or looked up in its table.
+struct ModelCosts {
+  const CostModel& model;
+  bool traversable(std::uint8_t c) const { return model.traversable(c); }
+  double per_metre(std::uint8_t c) const { return model.per_metre(c); }
+};
+struct TableCosts {
+  const CostTable& table;
+  bool traversable(std::uint8_t c) const { return table.traversable[c]; }
+  double per_metre(std::uint8_t c) const { return table.per_metre[c]; }
+};
+
+template <class Costs>
 void add_cell(SegmentCost& out, const costmap::Costmap2D& map, int mx, int my, double len_m,
-              const CostModel& model) {
+              const Costs& model) {
   if (!map.contains(mx, my)) {
     out.blocked = true;
     out.max_cost = costmap::kNoInformation;
@@ -22,10 +43,9 @@ void add_cell(SegmentCost& out, const costmap::Costmap2D& map, int mx, int my, d
   else out.cost += len_m * model.per_metre(c);
 }
 
-}  // namespace
-
-SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
-                         const geometry::Vec2& b, const CostModel& model) {
+template <class Costs>
+SegmentCost traverse(const costmap::Costmap2D& map, const geometry::Vec2& a, const geometry::Vec2& b,
+                     const Costs& model) {
   SegmentCost out;
   const double res = map.resolution();
   // Continuous grid coordinates (cell units).
@@ -77,6 +97,18 @@ SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
     }
   }
   return out;
+}
+
+}  // namespace
+
+SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
+                         const geometry::Vec2& b, const CostModel& model) {
+  return traverse(map, a, b, ModelCosts{model});
+}
+
+SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
+                         const geometry::Vec2& b, const CostTable& table) {
+  return traverse(map, a, b, TableCosts{table});
 }
 
 SegmentCost path_cost(const costmap::Costmap2D& map, const Path& path, const CostModel& model) {

@@ -39,9 +39,9 @@ class GridMotionValidator : public ob::MotionValidator {
  public:
   GridMotionValidator(const ob::SpaceInformationPtr& si, const costmap::Costmap2D& map,
                       const CostModel& model)
-      : ob::MotionValidator(si), map_(map), model_(model) {}
+      : ob::MotionValidator(si), map_(map), table_(model) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = !segment_cost(map_, xy(s1), xy(s2), model_).blocked;
+    const bool ok = !segment_cost(map_, xy(s1), xy(s2), table_).blocked;
     if (ok) ++valid_; else ++invalid_;
     return ok;
   }
@@ -55,7 +55,7 @@ class GridMotionValidator : public ob::MotionValidator {
     double t_ok = 0.0;
     for (int k = 1; k <= n; ++k) {
       const double t = static_cast<double>(k) / n;
-      if (segment_cost(map_, a, a + t * (b - a), model_).blocked) break;
+      if (segment_cost(map_, a, a + t * (b - a), table_).blocked) break;
       t_ok = t;
     }
     if (last_valid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t_ok, last_valid.first);
@@ -65,7 +65,7 @@ class GridMotionValidator : public ob::MotionValidator {
 
  private:
   const costmap::Costmap2D& map_;
-  const CostModel& model_;
+  const CostTable table_;
 };
 
 /// Path cost = line integral of per_metre (length weighted by the graded cost).
@@ -73,7 +73,7 @@ class CostmapObjective : public ob::OptimizationObjective {
  public:
   CostmapObjective(const ob::SpaceInformationPtr& si, const costmap::Costmap2D& map,
                    const CostModel& model, const geometry::Vec2& goal)
-      : ob::OptimizationObjective(si), map_(map), model_(model), goal_(goal) {
+      : ob::OptimizationObjective(si), map_(map), model_(model), table_(model), goal_(goal) {
     description_ = "costmap line integral";
     setCostToGoHeuristic([this](const ob::State* s, const ob::Goal*) {
       return ob::Cost(model_.neutral_cost * (xy(s) - goal_).norm());
@@ -81,7 +81,7 @@ class CostmapObjective : public ob::OptimizationObjective {
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    const auto sc = segment_cost(map_, xy(s1), xy(s2), model_);
+    const auto sc = segment_cost(map_, xy(s1), xy(s2), table_);
     // Blocked motions are rejected by the validator; price them high in case a planner asks.
     return ob::Cost(sc.blocked ? 1e9 : sc.cost);
   }
@@ -98,6 +98,7 @@ class CostmapObjective : public ob::OptimizationObjective {
  private:
   const costmap::Costmap2D& map_;
   const CostModel& model_;
+  const CostTable table_;
   geometry::Vec2 goal_;
 };
 

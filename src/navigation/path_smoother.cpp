@@ -12,7 +12,7 @@ namespace {
 using geometry::Vec2;
 
 std::vector<Vec2> shortcut(const costmap::Costmap2D& map, const std::vector<Vec2>& pts,
-                           const CostModel& model) {
+                           const CostTable& model) {
   std::vector<Vec2> out;
   out.push_back(pts.front());
   // Each step's cost, computed once: the sub-path sums below add them in the same order as
@@ -58,7 +58,7 @@ std::vector<Vec2> resample(const std::vector<Vec2>& pts, double step) {
   return out;
 }
 
-void relax(const costmap::Costmap2D& map, std::vector<Vec2>& pts, const CostModel& model,
+void relax(const costmap::Costmap2D& map, std::vector<Vec2>& pts, const CostTable& model,
            const SmootherParams& p) {
   if (pts.size() < 3) return;
   const std::vector<Vec2> orig = pts;
@@ -99,10 +99,11 @@ Path smooth_path(const costmap::Costmap2D& map, const Path& path, const CostMode
   std::vector<Vec2> pts;
   pts.reserve(path.poses.size());
   for (const auto& p : path.poses) pts.push_back(p.position());
-  if (params.shortcut) pts = shortcut(map, pts, model);
+  const CostTable table(model);
+  if (params.shortcut) pts = shortcut(map, pts, table);
   const double step = params.resample_step_m > 0.0 ? params.resample_step_m : map.resolution();
   pts = resample(pts, step);
-  relax(map, pts, model, params);
+  relax(map, pts, table, params);
 
   Path out;
   out.poses.reserve(pts.size());

@@ -41,6 +41,32 @@ TEST(SegmentCost, ExactCornerSkipsSideCellsUnlessBlocked) {
   EXPECT_TRUE(segment_cost(m, {0.5, 0.3}, {1.5, 1.2}, model).blocked);
 }
 
+// The table the smoother and OMPL use gives the model's results to the bit, unknown cells
+// included both ways (allow_unknown false: blocked; true: costs like 252).
+TEST(SegmentCost, TableEqualsModelToTheBit) {
+  std::mt19937 rng(5);
+  Costmap2D m(40, 30, 0.05, -1.0, -0.75);
+  std::uniform_int_distribution<int> cost(0, 255);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) m.set_cost(x, y, static_cast<std::uint8_t>(cost(rng) < 200 ? cost(rng) % 120 : cost(rng)));
+  std::uniform_real_distribution<double> ux(-1.1, 1.1), uy(-0.85, 0.85);
+  int blocked = 0;
+  for (const bool unknown_ok : {false, true}) {
+    const CostModel model{1.0, 4.032, unknown_ok};
+    const CostTable table(model);
+    for (int k = 0; k < 2000; ++k) {
+      const geometry::Vec2 a{ux(rng), uy(rng)}, b{ux(rng), uy(rng)};
+      const SegmentCost sm = segment_cost(m, a, b, model), st = segment_cost(m, a, b, table);
+      ASSERT_EQ(sm.blocked, st.blocked) << k;
+      ASSERT_EQ(sm.max_cost, st.max_cost) << k;
+      ASSERT_EQ(sm.cost, st.cost) << k;  // exact, not near
+      blocked += sm.blocked;
+    }
+  }
+  EXPECT_GT(blocked, 100);
+  EXPECT_LT(blocked, 3900);
+}
+
 TEST(PathSmoother, StraightensAFreeSpaceGridPath) {
   Costmap2D m(10, 10, 1.0, 0.0, 0.0);
   AStarPlanner a;

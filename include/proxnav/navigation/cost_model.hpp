@@ -2,6 +2,7 @@
 // Travel cost of a motion = distance [m] * (neutral_cost + cost_factor * cost / 252) (Smac 2D style).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "proxnav/costmap/costmap_2d.hpp"
@@ -39,9 +40,21 @@ struct SegmentCost {
   double cost = 0.0;           ///< line integral of per_metre along the segment (valid if !blocked)
 };
 
+/// A CostModel evaluated once per cost value, for callers that cost many segments (the
+/// smoother, OMPL's motion checks): the same arithmetic, so the same bits, without a division
+/// per cell.
+struct CostTable {
+  explicit CostTable(const CostModel& model);
+  std::array<double, 256> per_metre{};   ///< CostModel::per_metre(c)
+  std::array<bool, 256> traversable{};   ///< CostModel::traversable(c)
+};
+
 /// Exact traversal (Amanatides-Woo) of the cells touched by the segment a-b [m].
 SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
                          const geometry::Vec2& b, const CostModel& model);
+/// The same with a precomputed table: identical results.
+SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
+                         const geometry::Vec2& b, const CostTable& table);
 
 /// Same summary for a whole polyline path (segments' costs added, max and blocked combined).
 SegmentCost path_cost(const costmap::Costmap2D& map, const Path& path, const CostModel& model);
