@@ -83,7 +83,10 @@ void LayeredCostmap::update(const UpdateInput& input) {
     master_.reset(w, master_.default_value());
     for (const auto& l : layers_) {
       if (!l->enabled()) continue;
-      if (l.get() == side) join.now();  // its drawing is done before it writes the master
+      if (l.get() == side) {  // its drawing is done before it writes the master
+        if (join.helper != nullptr) side->assist();
+        join.now();
+      }
       l->update_costs(master_, w);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "proxnav/geometry/sector.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"
@@ -151,6 +152,7 @@ void SocialLayer::mark_dirty(const CellWindow& w, costmap::UpdateRegion& region)
 }
 
 void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) {
+  bands_ready_.store(0, std::memory_order_relaxed);  // published to the owner with the bounds
   next_.clear();
   for (const auto& p : input.people) next_.push_back(make_footprint(p));
   if (redraw_all_) {
@@ -195,7 +197,6 @@ void SocialLayer::build_dirty_spans() {
   span_y0_ = y0;
   span_y1_ = y1;
   row_first_.push_back(0);
-  auto& data = grid_.data();
   for (int y = y0; y < y1; ++y) {
     row_scratch_.clear();
     for (const auto& d : dirty_) {
@@ -211,24 +212,52 @@ void SocialLayer::build_dirty_spans() {
         spans_.push_back(s);
       }
     }
-    std::uint8_t* row = data.data() + grid_.index(0, y);
-    for (std::size_t k = first; k < spans_.size(); ++k) {
-      std::fill(row + spans_[k].x0, row + spans_[k].x1, costmap::kFreeSpace);
-    }
     row_first_.push_back(static_cast<int>(spans_.size()));
   }
 }
 
 void SocialLayer::prepare() {
   // Redraw every changed region from scratch: clear the union of the dirty windows, then draw
-  // every zone touching it once (restricted to the dirty cells).
-  if (!dirty_.empty()) {
+  // every zone touching it once (restricted to the dirty cells), band by band. The bands are
+  // published first, so the owner's assist() can draw some of them meanwhile.
+  struct Publish {  // on every way out, so assist() never waits for bands that will not come
+    std::atomic<int>& ready;
+    ~Publish() { ready.store(1, std::memory_order_release); }
+  };
+  {
+    Publish publish{bands_ready_};
+    if (dirty_.empty()) {
+      bands_ = 0;
+      return;
+    }
     build_dirty_spans();
+    bands_ = (span_y1_ - span_y0_ + kBandRows - 1) / kBandRows;
+    next_band_.store(0, std::memory_order_relaxed);
+  }
+  draw_bands();
+  dirty_.clear();
+}
+
+void SocialLayer::assist() {
+  while (bands_ready_.load(std::memory_order_acquire) == 0) std::this_thread::yield();
+  draw_bands();
+}
+
+void SocialLayer::draw_bands() {
+  auto& data = grid_.data();
+  for (;;) {
+    const int b = next_band_.fetch_add(1, std::memory_order_relaxed);
+    if (b >= bands_) return;
+    const int y_begin = span_y0_ + b * kBandRows, y_end = std::min(span_y1_, y_begin + kBandRows);
+    for (int y = y_begin; y < y_end; ++y) {
+      std::uint8_t* row = data.data() + grid_.index(0, y);
+      for (int k = row_first_[y - span_y0_]; k < row_first_[y - span_y0_ + 1]; ++k)
+        std::fill(row + spans_[k].x0, row + spans_[k].x1, costmap::kFreeSpace);
+    }
     for (const auto& f : drawn_) {
-      if (f.cells.min_y < span_y1_ && f.cells.max_y > span_y0_) draw(f);
+      if (f.cells.min_y < y_end && f.cells.max_y > y_begin) draw(f, y_begin, y_end);
     }
   }
-  dirty_.clear();
 }
 
 void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& window) {
@@ -241,7 +270,7 @@ void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& win
   }
 }
 
-void SocialLayer::draw(const Footprint& f) {
+void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
   const double res = grid_.resolution();
   const double ct = std::cos(f.yaw), st = std::sin(f.yaw);
   const GaussianForm front = gaussian_form(f.yaw, f.sigma_front, f.sigma_side);
@@ -297,7 +326,8 @@ void SocialLayer::draw(const Footprint& f) {
   // Locals, not f's members: every store to the uint8 grid may alias them otherwise.
   const double fx = f.x, fy = f.y;
   const std::size_t nz = f.n_zones;
-  const int y_lo = std::max(f.cells.min_y, span_y0_), y_hi = std::min(f.cells.max_y, span_y1_);
+  const int y_lo = std::max({f.cells.min_y, span_y0_, y_begin}),
+            y_hi = std::min({f.cells.max_y, span_y1_, y_end});
   // A monotone predicate (false then true) on [lo, hi): the first index where it holds, or hi.
   // Starts at a guess and walks, so a good guess costs one or two evaluations.
   auto first_true = [](int lo, int hi, double guess, auto pred) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "proxnav/common/helper_thread.hpp"
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"
 #include "proxnav/proxemics/social_cost.hpp"
@@ -228,6 +229,40 @@ TEST(SocialLayer, WalkerWindowHugsTheZoneAndHoldsEveryCell) {
       }
     EXPECT_EQ(mismatches, 0) << "yaw " << yaw;
     EXPECT_GT(graded, 10000) << "yaw " << yaw;
+  }
+}
+
+// With a helper thread the layer's drawing runs beside the other layers and the owner draws
+// row bands too (assist): the master must be the one-thread master at every step. Eight fast
+// walkers on a 20 m x 16 m grid make the drawing long enough that the owner, which has no other
+// layer to update, takes bands while the helper is still drawing; their zones overlap, leave
+// cells behind and enter new ones, and one of them drops out now and then.
+TEST(SocialLayer, AHelperAndTheOwnerSharingTheBandsGiveTheOneThreadMaster) {
+  SocialLayer::Params params;
+  params.speed_adaptive = true;
+  common::HelperThread helper;
+  auto make = [&] {
+    auto lc = std::make_unique<LayeredCostmap>(costmap::Costmap2D(400, 320, kRes, -10.0, -8.0));
+    lc->add_layer(std::make_unique<SocialLayer>("social_layer", params));
+    return lc;
+  };
+  auto alone = make(), helped = make();
+  helped->set_helper(&helper);
+  const std::vector<std::string> activities{"standing", "cooking", "approaching", "following"};
+  for (int step = 0; step < 20; ++step) {
+    UpdateInput in;
+    for (int k = 0; k < 8; ++k) {
+      const double t = 0.2 * step, yaw = 0.8 * k + 0.1 * t;
+      TrackedPerson p = person(std::string("p").append(std::to_string(k)), -6.0 + 1.6 * k + 0.5 * std::cos(yaw) * t,
+                               -5.0 + 1.3 * k + 0.5 * std::sin(yaw) * t, yaw,
+                               activities[static_cast<std::size_t>(k + step / 5) % activities.size()]);
+      p.velocity = {1.4 * std::cos(yaw), 1.4 * std::sin(yaw)};
+      if (!(k == step % 8 && step % 3 == 2)) in.people.push_back(p);
+    }
+    alone->update(in);
+    helped->update(in);
+    ASSERT_EQ(alone->last_windows(), helped->last_windows()) << "step " << step;
+    ASSERT_EQ(alone->master().data(), helped->master().data()) << "step " << step;
   }
 }
 

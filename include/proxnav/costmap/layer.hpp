@@ -40,6 +40,10 @@ class Layer {
   /// state (they add to the region they are given): the LayeredCostmap may then run them on a
   /// helper thread beside the other layers' passes.
   virtual bool self_contained() const { return false; }
+  /// Called on the owner's thread, after update_bounds, while prepare() may still run on the
+  /// helper: a self-contained layer may take part of prepare's work here (its own state only).
+  /// The layer's state once both have returned is the same with or without this call.
+  virtual void assist() {}
   /// Pass 2: write this layer's costs into `master`, touching cells inside `window` only. Called
   /// once per disjoint window of the update, every layer in order for one window before the next.
   virtual void update_costs(Costmap2D& master, const CellWindow& window) = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ class SocialLayer : public costmap::Layer {
   void update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) override;
   /// Redraws the changed areas into the layer's own grid (update_costs does it when not done).
   void prepare() override;
+  /// Draws row bands of the current update beside the helper's prepare() (each band is cleared
+  /// and drawn by one thread; a cell's cost does not depend on which).
+  void assist() override;
   bool self_contained() const override { return true; }
   void update_costs(costmap::Costmap2D& master, const costmap::CellWindow& window) override;
   void reset() override;
@@ -75,10 +79,12 @@ class SocialLayer : public costmap::Layer {
     int x1 = 0;
   };
   Footprint make_footprint(const costmap::TrackedPerson& p) const;
-  /// Merges dirty_ into disjoint per-row spans (rows span_y0_..span_y1_), clears them.
+  /// Merges dirty_ into disjoint per-row spans (rows span_y0_..span_y1_).
   void build_dirty_spans();
-  /// Draws `f` into the cells of the dirty spans it touches.
-  void draw(const Footprint& f);
+  /// Takes row bands until none is left: clears each band's spans, draws every zone into them.
+  void draw_bands();
+  /// Draws `f` into the cells of the dirty spans it touches in rows [y_begin, y_end).
+  void draw(const Footprint& f, int y_begin, int y_end);
   void mark_dirty(const costmap::CellWindow& w, costmap::UpdateRegion& region);
 
   Params params_;
@@ -92,6 +98,12 @@ class SocialLayer : public costmap::Layer {
   std::vector<int> row_first_;             ///< spans_ of row y: [row_first_[y-y0], ..[y-y0+1])
   std::vector<Span> row_scratch_;          ///< scratch: one row's unmerged spans
   int span_y0_ = 0, span_y1_ = 0;          ///< rows that have spans_ entries [y0, y1)
+  /// Row bands of kBandRows rows of [span_y0_, span_y1_), taken in order by whoever draws.
+  static constexpr int kBandRows = 8;
+  int bands_ = 0;
+  std::atomic<int> next_band_{0};
+  /// 0 from update_bounds until prepare() has published the bands (then 1): assist() waits.
+  std::atomic<int> bands_ready_{1};
   bool redraw_all_ = true;
 };
 
