@@ -104,12 +104,11 @@ bool Navigator::path_blocked_ahead(const costmap::Costmap2D& map, const geometry
   // Segments right at the robot are skipped: the robot may sit on an inscribed cell it is
   // escaping from, and that must not trigger a replan every tick.
   const double skip = 1.5 * map.resolution();
-  const CostModel& model = params_.planner.cost;
   for (std::size_t i = from + 1; i < path_.poses.size(); ++i) {
     const auto& a = path_.poses[i - 1];
     if (geometry::distance(a, pose) < skip) continue;
     std::int8_t& known = segment_blocked_[i];
-    if (known < 0) known = segment_cost(map, a.position(), path_.poses[i].position(), model).blocked ? 1 : 0;
+    if (known < 0) known = segment_cost(map, a.position(), path_.poses[i].position(), cost_table_).blocked ? 1 : 0;
     if (known) return true;
   }
   return false;

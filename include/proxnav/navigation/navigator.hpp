@@ -12,6 +12,7 @@
 #include "proxnav/costmap/costmap_2d.hpp"
 #include "proxnav/geometry/pose.hpp"
 #include "proxnav/navigation/global_planner.hpp"
+#include "proxnav/navigation/cost_model.hpp"
 #include "proxnav/navigation/motion_guard.hpp"
 #include "proxnav/navigation/path.hpp"
 #include "proxnav/navigation/path_smoother.hpp"
@@ -109,6 +110,7 @@ class Navigator {
   void set_path(Path p);
 
   NavigatorParams params_;
+  CostTable cost_table_{params_.planner.cost};  // for the per-segment blocked checks
   std::unique_ptr<GlobalPlanner> planner_;
   RegulatedPurePursuit controller_;
   NavStatus status_ = NavStatus::kIdle;
