@@ -100,6 +100,11 @@ TEST(ExperimentOutput, SummaryJsonStatistics) {
   EXPECT_EQ(j["intimate_radius_m"], 0.4);
   EXPECT_EQ(j["personal_radius_m"], 1.2);
   EXPECT_EQ(j["psi_sample_rate_hz"], 0.0);
+  EXPECT_FALSE(j.contains("ruler_profiles"));
+  auto with_ruler = info();
+  with_ruler.ruler_profiles[proxnav::mission::Condition::kDefault] = "default";
+  EXPECT_EQ(approach_summary_json(sums, res, with_ruler)["ruler_profiles"],
+            nlohmann::json::parse(R"({"default": "default"})"));
   const auto& d = j["default"];
   EXPECT_EQ(d["runs"], 2);
   EXPECT_DOUBLE_EQ(d["tau"]["mean"].get<double>(), 11.0);
