@@ -187,6 +187,18 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
 }
 #undef PROXNAV_SELECTOR_KEYS
 
+/// The profile name at `n`, which must be in the catalog ("unknown profile 'x' (known: ...)").
+std::string known_profile(const Reader& r, const YAML::Node& n, const std::string& path,
+                          const proxemics::ProfileCatalog& profiles) {
+  std::string profile = r.text(n, path);
+  if (!profiles.contains(profile)) {
+    std::string names;
+    for (const auto& s : profiles.names()) names += (names.empty() ? "" : ", ") + s;
+    r.fail(n, path, "unknown profile '" + profile + "' (known: " + names + ")");
+  }
+  return profile;
+}
+
 void read_metrics(const Reader& r, const YAML::Node& n, const proxemics::ProfileCatalog& profiles,
                   metrics::RecorderParams& m, std::map<mi::Condition, std::string>& ruler_profiles) {
   r.only_keys(n, "metrics", {"intimate_radius", "personal_radius", "sample_rate_hz", "ruler_profiles"});
@@ -197,13 +209,7 @@ void read_metrics(const Reader& r, const YAML::Node& n, const proxemics::Profile
       const std::string path = "metrics.ruler_profiles." + key;
       const auto c = mi::condition_from_string(key);
       if (!c) r.fail(kv.first, path, "expected a condition (proposed, default or concentric), got '" + key + "'");
-      const std::string profile = r.text(kv.second, path);
-      if (!profiles.contains(profile)) {
-        std::string names;
-        for (const auto& s : profiles.names()) names += (names.empty() ? "" : ", ") + s;
-        r.fail(kv.second, path, "unknown profile '" + profile + "' (known: " + names + ")");
-      }
-      ruler_profiles[*c] = profile;
+      ruler_profiles[*c] = known_profile(r, kv.second, path, profiles);
     }
   }
   if (n["intimate_radius"]) m.intimate_radius = r.positive(n["intimate_radius"], "metrics.intimate_radius");
@@ -466,12 +472,7 @@ void read_event(const Reader& r, const YAML::Node& e, const std::string& path, c
     r.only_keys(c, cp, {"profile", "param", "value"});
     for (const char* k : {"profile", "param", "value"})
       if (!c[k]) r.fail(c, cp, std::string("missing key '") + k + "'");
-    ev.profile = r.text(c["profile"], cp + ".profile");
-    if (!profiles.contains(ev.profile)) {
-      std::string names;
-      for (const auto& s : profiles.names()) names += (names.empty() ? "" : ", ") + s;
-      r.fail(c["profile"], cp + ".profile", "unknown profile '" + ev.profile + "' (known: " + names + ")");
-    }
+    ev.profile = known_profile(r, c["profile"], cp + ".profile", profiles);
     ev.param = r.text(c["param"], cp + ".param");
     ev.value = r.number(c["value"], cp + ".value");
     proxemics::ProfileCatalog trial = profiles;  // the catalog says whether the change is valid

@@ -17,12 +17,7 @@ CostTable::CostTable(const CostModel& model) {
 
 namespace {
 
-// The cost of each touched cell: straight from the model, or looked up in its table.
-struct ModelCosts {
-  const CostModel& model;
-  bool traversable(std::uint8_t c) const { return model.traversable(c); }
-  double per_metre(std::uint8_t c) const { return model.per_metre(c); }
-};
+// The cost of each touched cell: a CostModel computes it, TableCosts looks it up (same interface).
 struct TableCosts {
   const CostTable& table;
   bool traversable(std::uint8_t c) const { return table.traversable[c]; }
@@ -103,7 +98,7 @@ SegmentCost traverse(const costmap::Costmap2D& map, const geometry::Vec2& a, con
 
 SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,
                          const geometry::Vec2& b, const CostModel& model) {
-  return traverse(map, a, b, ModelCosts{model});
+  return traverse(map, a, b, model);
 }
 
 SegmentCost segment_cost(const costmap::Costmap2D& map, const geometry::Vec2& a,

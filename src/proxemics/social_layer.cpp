@@ -65,15 +65,24 @@ void SocialLayer::set_params(const Params& p) {
   redraw_all_ = true;
 }
 
+double SocialLayer::inner_radius() const {
+  double ri = std::max(0.0, params_.intimate_radius);
+  if (params_.intimate_cost >= costmap::kLethalObstacle) ri += std::max(0.0, params_.robot_radius);
+  return ri;
+}
+
+double SocialLayer::cutoff_exponent() const {
+  const double amp = params_.amplitude;
+  return params_.cutoff > 0.0 && params_.cutoff < amp ? std::log(amp / params_.cutoff) : std::log(amp / 0.5);
+}
+
 double SocialLayer::zone_radius(const ActivityProfile& profile, double speed) const {
   double sf = profile.sigma_front;
   if (params_.speed_adaptive && profile.heading_known) sf = std::max(sf, params_.speed_gain_s * speed);
   const double smax = std::max({sf, profile.sigma_side, profile.sigma_rear});
   double r = cutoff_radius(smax, params_.cutoff, params_.amplitude);
   if (profile.max_radius) r = std::min(r, *profile.max_radius);
-  double ri = std::max(0.0, params_.intimate_radius);
-  if (params_.intimate_cost >= costmap::kLethalObstacle) ri += std::max(0.0, params_.robot_radius);
-  return std::max(r, ri);
+  return std::max(r, inner_radius());
 }
 
 SocialLayer::Footprint SocialLayer::make_footprint(const costmap::TrackedPerson& p) const {
@@ -112,9 +121,7 @@ SocialLayer::Footprint SocialLayer::make_footprint(const costmap::TrackedPerson&
   // is drawn beyond f.radius. One cell of margin covers rounding, so the window holds every
   // cell draw() can write, and the drawing is the same as with the square.
   double hx = 0.0, hy = 0.0;
-  const double amp = params_.amplitude;
-  const double e_cut = params_.cutoff > 0.0 && params_.cutoff < amp ? std::log(amp / params_.cutoff)
-                                                                     : std::log(amp / 0.5);
+  const double e_cut = cutoff_exponent();
   if (e_cut > 0.0) {
     for (const double s_h : {f.sigma_front, f.sigma_rear}) {
       const GaussianForm g = gaussian_form(f.yaw, s_h, f.sigma_side);
@@ -127,8 +134,7 @@ SocialLayer::Footprint SocialLayer::make_footprint(const costmap::TrackedPerson&
       hy = std::max(hy, std::sqrt(e_cut * g.a / det));
     }
   }
-  double inner = std::max(0.0, params_.intimate_radius);
-  if (params_.intimate_cost >= costmap::kLethalObstacle) inner += std::max(0.0, params_.robot_radius);
+  const double inner = inner_radius();
   const double margin = grid_.resolution();
   hx = std::min(std::max(hx, inner), f.radius) + margin;
   hy = std::min(std::max(hy, inner), f.radius) + margin;
@@ -276,8 +282,7 @@ void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
   const GaussianForm front = gaussian_form(f.yaw, f.sigma_front, f.sigma_side);
   const GaussianForm rear = gaussian_form(f.yaw, f.sigma_rear, f.sigma_side);
   const double amp = params_.amplitude;
-  const double e_cut = params_.cutoff > 0.0 && params_.cutoff < amp ? std::log(amp / params_.cutoff)
-                                                                     : std::log(amp / 0.5);
+  const double e_cut = cutoff_exponent();
   const double ri = std::max(0.0, params_.intimate_radius);
   const double ri2 = ri * ri;
   const bool ring = params_.intimate_cost >= costmap::kLethalObstacle && params_.robot_radius > 0.0;

@@ -79,6 +79,10 @@ class SocialLayer : public costmap::Layer {
     int x1 = 0;
   };
   Footprint make_footprint(const costmap::TrackedPerson& p) const;
+  /// Radius of the intimate disc, plus the robot's radius when the disc is lethal (the ring).
+  double inner_radius() const;
+  /// e_cut: a Gaussian cost is drawn where its exponent is below this (g above the cut-off).
+  double cutoff_exponent() const;
   /// Merges dirty_ into disjoint per-row spans (rows span_y0_..span_y1_).
   void build_dirty_spans();
   /// Takes row bands until none is left: clears each band's spans, draws every zone into them.
