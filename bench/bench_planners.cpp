@@ -64,19 +64,27 @@ const Costmap2D& house() {
   return master;
 }
 
-/// House plus a standing person's zone at (2.5, -3) drawn as graded costs (Gaussian, sigma 0.6 m).
+/// House plus a person's zone at (x, y) drawn as graded costs (Gaussian, sigma 0.6 m, peak 252).
+Costmap2D house_with_zone_at(double px, double py) {
+  Costmap2D c = house();
+  for (int y = 0; y < c.size_y(); ++y)
+    for (int x = 0; x < c.size_x(); ++x) {
+      const auto w = c.map_to_world(x, y);
+      const double r2 = std::pow(w.x() - px, 2) + std::pow(w.y() - py, 2);
+      const auto g = static_cast<std::uint8_t>(std::min(252.0, 252.0 * std::exp(-r2 / (2 * 0.36))));
+      if (c.cost(x, y) < g) c.set_cost(x, y, g);
+    }
+  return c;
+}
+/// A standing person at (2.5, -3), on the way from home to the kitchen.
 const Costmap2D& house_with_person() {
-  static const Costmap2D m = [] {
-    Costmap2D c = house();
-    for (int y = 0; y < c.size_y(); ++y)
-      for (int x = 0; x < c.size_x(); ++x) {
-        const auto w = c.map_to_world(x, y);
-        const double r2 = std::pow(w.x() - 2.5, 2) + std::pow(w.y() + 3.0, 2);
-        const auto g = static_cast<std::uint8_t>(std::min(252.0, 252.0 * std::exp(-r2 / (2 * 0.36))));
-        if (c.cost(x, y) < g) c.set_cost(x, y, g);
-      }
-    return c;
-  }();
+  static const Costmap2D m = house_with_zone_at(2.5, -3.0);
+  return m;
+}
+/// A person in the living room's doorway (5, -3): every path to the kitchen crosses her graded
+/// zone, so A* expands most of the living room first (the heavy plans of bench_mission).
+const Costmap2D& house_with_person_in_doorway() {
+  static const Costmap2D m = house_with_zone_at(5.0, -3.0);
   return m;
 }
 
@@ -90,8 +98,10 @@ struct Query {
 };
 const Costmap2D* plain() { return &house(); }
 const Costmap2D* person() { return &house_with_person(); }
-const std::array<Query, 3> kQueries = {{{plain, kKitchen}, {plain, kBedroom}, {person, kKitchen}}};
-const std::array<const char*, 3> kQueryNames = {"kitchen", "bedroom", "kitchen_person"};
+const Costmap2D* doorway() { return &house_with_person_in_doorway(); }
+const std::array<Query, 4> kQueries = {
+    {{plain, kKitchen}, {plain, kBedroom}, {person, kKitchen}, {doorway, kKitchen}}};
+const std::array<const char*, 4> kQueryNames = {"kitchen", "bedroom", "kitchen_person", "kitchen_doorway"};
 
 void BM_AStar(benchmark::State& state) {
   const auto& q = kQueries[state.range(0)];
@@ -109,7 +119,7 @@ void BM_AStar(benchmark::State& state) {
   state.counters["length_m"] = r.path.length();
   state.counters["expanded"] = static_cast<double>(planner.last_expansions());
 }
-BENCHMARK(BM_AStar)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AStar)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 void BM_AStarSmoothed(benchmark::State& state) {
   const auto& q = kQueries[state.range(0)];
@@ -125,7 +135,7 @@ void BM_AStarSmoothed(benchmark::State& state) {
   state.counters["line_cost"] = nav::path_cost(m, p, planner.params().cost).cost;
   state.counters["length_m"] = p.length();
 }
-BENCHMARK(BM_AStarSmoothed)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AStarSmoothed)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 /// OMPL with a time budget [ms] (range 2); cost_ratio = OMPL line cost / A* line cost (< 1 beats
 /// the raw grid path), ratio_smoothed against the smoothed A* path.
