@@ -87,7 +87,7 @@ function(proxnav_module name)
       target_link_libraries(test_${name} PRIVATE proxnav_${name} proxnav_testing GTest::gtest_main
                             proxnav_warnings)
       gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                           PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+                           PROPERTIES LABELS "unit" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
     endif()
   endif()
 endfunction()
@@ -131,7 +131,7 @@ if(PROXNAV_BUILD_TESTS)
     target_compile_definitions(test_cli PRIVATE PROXNAV_EXE="$<TARGET_FILE:proxnav>")
     add_dependencies(test_cli proxnav)
     gtest_discover_tests(test_cli WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                         PROPERTIES LABELS "cli" DISCOVERY_TIMEOUT 60)
+                         PROPERTIES LABELS "cli" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
   endif()
 endif()
 

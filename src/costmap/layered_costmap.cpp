@@ -18,7 +18,7 @@ Layer& LayeredCostmap::add_layer(std::unique_ptr<Layer> layer) {
 
 void LayeredCostmap::update(const UpdateInput& input) {
   region_.clear();
-  Layer* side = nullptr;  // the layer whose passes 1 and prepare run on the helper
+  Layer* side = nullptr;  // the layer whose prepare() is offered to the helper
   if (helper_ != nullptr) {
     for (const auto& l : layers_) {
       if (l->enabled() && l->self_contained()) {
@@ -27,16 +27,7 @@ void LayeredCostmap::update(const UpdateInput& input) {
       }
     }
   }
-  auto side_task = [&] {
-    try {
-      side->update_bounds(input, side_region_);
-    } catch (...) {
-      side_bounds_.store(2, std::memory_order_release);
-      throw;
-    }
-    side_bounds_.store(1, std::memory_order_release);
-    side->prepare();
-  };
+  auto side_task = [&] { side->prepare(); };
   // Joins the helper on every way out (an exception in this thread included).
   struct Join {
     common::HelperThread* helper = nullptr;
@@ -46,27 +37,26 @@ void LayeredCostmap::update(const UpdateInput& input) {
     ~Join() {  // only reached while unwinding: the normal path joins explicitly
       if (helper == nullptr) return;
       try {
-        helper->wait();
+        if (!helper->try_cancel()) helper->wait();
       } catch (...) {
       }
     }
   } join;
   if (side != nullptr) {
+    // A self-contained layer's bounds depend on the input only, so they can come first; they
+    // are cheap. Its prepare() (the drawing) then runs on the helper beside the other layers.
     side_region_.clear();
-    side_bounds_.store(0, std::memory_order_relaxed);
+    side->update_bounds(input, side_region_);
     helper_->start(side_task);
     join.helper = helper_;
   }
   for (const auto& l : layers_) {
     if (!l->enabled()) continue;
-    if (l.get() != side) {
+    if (l.get() == side) {
+      region_.append(side_region_);  // in its place in the layer order, as without a helper
+    } else {
       l->update_bounds(input, region_);
-      continue;
     }
-    int state;
-    while ((state = side_bounds_.load(std::memory_order_acquire)) == 0) std::this_thread::yield();
-    if (state == 2) join.now();  // rethrows the layer's exception
-    region_.append(side_region_);
   }
   for (const auto& l : layers_) {
     if (l->enabled() && l.get() != side) l->prepare();
@@ -83,12 +73,21 @@ void LayeredCostmap::update(const UpdateInput& input) {
     master_.reset(w, master_.default_value());
     for (const auto& l : layers_) {
       if (!l->enabled()) continue;
-      if (l.get() == side) {  // its drawing is done before it writes the master
-        if (join.helper != nullptr) side->assist();
-        join.now();
+      if (l.get() == side && join.helper != nullptr) {  // its drawing is done before it writes
+        if (join.helper->try_cancel()) {
+          join.helper = nullptr;  // the helper never began: draw here
+          side->prepare();
+        } else {
+          side->assist();
+          join.now();
+        }
       }
       l->update_costs(master_, w);
     }
+  }
+  if (join.helper != nullptr && join.helper->try_cancel()) {
+    join.helper = nullptr;
+    side->prepare();  // no window reached the layer: its own grid is still drawn
   }
   join.now();
 }

@@ -139,10 +139,10 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   struct Race {
     common::HelperThread* helper;
     std::atomic<bool>& stop;
-    ~Race() {
+    ~Race() {  // a flood the helper has not begun is withdrawn, not waited for
       if (helper == nullptr) return;
       stop.store(true, std::memory_order_relaxed);
-      helper->wait();
+      if (!helper->try_cancel()) helper->wait();
     }
   } race{!flood_first ? helper_ : nullptr, stop_flood};
   if (race.helper != nullptr) race.helper->start(flood_task);

@@ -51,12 +51,14 @@ void SocialLayer::match_size(const costmap::Costmap2D& master) {
   grid_ = costmap::Costmap2D(master.size_x(), master.size_y(), master.resolution(),
                              master.origin_x(), master.origin_y(), costmap::kFreeSpace);
   drawn_.clear();
+  bands_ = 0;  // nothing pending for a grid that no longer exists
   redraw_all_ = true;
 }
 
 void SocialLayer::reset() {
   grid_.reset(costmap::kFreeSpace);
   drawn_.clear();
+  bands_ = 0;
   redraw_all_ = true;
 }
 
@@ -158,7 +160,6 @@ void SocialLayer::mark_dirty(const CellWindow& w, costmap::UpdateRegion& region)
 }
 
 void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) {
-  bands_ready_.store(0, std::memory_order_relaxed);  // published to the owner with the bounds
   next_.clear();
   for (const auto& p : input.people) next_.push_back(make_footprint(p));
   if (redraw_all_) {
@@ -188,6 +189,11 @@ void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::Upda
     }
   }
   std::swap(drawn_, next_);
+  // The bands to redraw, ready before prepare() (or assist()) draws them on either thread.
+  build_dirty_spans();
+  bands_ = (span_y1_ - span_y0_ + kBandRows - 1) / kBandRows;
+  next_band_.store(0, std::memory_order_relaxed);
+  dirty_.clear();
 }
 
 void SocialLayer::build_dirty_spans() {
@@ -224,30 +230,12 @@ void SocialLayer::build_dirty_spans() {
 
 void SocialLayer::prepare() {
   // Redraw every changed region from scratch: clear the union of the dirty windows, then draw
-  // every zone touching it once (restricted to the dirty cells), band by band. The bands are
-  // published first, so the owner's assist() can draw some of them meanwhile.
-  struct Publish {  // on every way out, so assist() never waits for bands that will not come
-    std::atomic<int>& ready;
-    ~Publish() { ready.store(1, std::memory_order_release); }
-  };
-  {
-    Publish publish{bands_ready_};
-    if (dirty_.empty()) {
-      bands_ = 0;
-      return;
-    }
-    build_dirty_spans();
-    bands_ = (span_y1_ - span_y0_ + kBandRows - 1) / kBandRows;
-    next_band_.store(0, std::memory_order_relaxed);
-  }
+  // every zone touching it once (restricted to the dirty cells), band by band; the owner's
+  // assist() may take some of the bands meanwhile.
   draw_bands();
-  dirty_.clear();
 }
 
-void SocialLayer::assist() {
-  while (bands_ready_.load(std::memory_order_acquire) == 0) std::this_thread::yield();
-  draw_bands();
-}
+void SocialLayer::assist() { draw_bands(); }
 
 void SocialLayer::draw_bands() {
   auto& data = grid_.data();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -63,6 +64,52 @@ TEST(HelperThread, RunsEachTaskOnceAndWaitOrdersItsWrites) {
     EXPECT_EQ(seen.back(), i);
   }
   EXPECT_NE(ran_on, caller);
+}
+
+// A helper that has not begun a task (here: held, as if it had no core) lets the owner withdraw
+// it: the task never runs, and the helper takes the next one as usual.
+TEST(HelperThread, AWithdrawnTaskNeverRuns) {
+  common::HelperThread helper;
+  helper.hold();
+  int first = 0, second = 0;
+  auto a = [&] { ++first; };
+  helper.start(a);
+  EXPECT_TRUE(helper.try_cancel());
+  EXPECT_FALSE(helper.try_cancel());  // nothing left to withdraw
+  helper.wait();                      // returns at once: nothing runs
+  helper.release();
+  auto b = [&] { ++second; };
+  helper.start(b);
+  helper.wait();
+  EXPECT_EQ(first, 0);
+  EXPECT_EQ(second, 1);
+}
+
+// Once the helper has begun a task, it cannot be withdrawn: it runs to its end, once.
+TEST(HelperThread, ATaskThatHasBegunIsNotWithdrawn) {
+  common::HelperThread helper;
+  std::atomic<bool> began{false}, go{false};
+  int runs = 0;
+  auto task = [&] {
+    began.store(true);
+    while (!go.load()) std::this_thread::yield();
+    ++runs;
+  };
+  helper.start(task);
+  while (!began.load()) std::this_thread::yield();
+  EXPECT_FALSE(helper.try_cancel());
+  go.store(true);
+  helper.wait();
+  EXPECT_EQ(runs, 1);
+  // Many start / withdraw races: each task runs exactly when it was not withdrawn.
+  int ran = 0, withdrawn = 0;
+  auto count = [&] { ++ran; };
+  for (int i = 0; i < 2000; ++i) {
+    helper.start(count);
+    if (helper.try_cancel()) ++withdrawn;
+    helper.wait();
+  }
+  EXPECT_EQ(ran + withdrawn, 2000);
 }
 
 TEST(HelperThread, WaitRethrowsTheTasksException) {

@@ -131,6 +131,28 @@ TEST(LayeredCostmap, AHelperThreadGivesTheSameWindowsAndMaster) {
   EXPECT_GT(helped.lc.master().cost(7, 26), kFreeSpace);  // inflated around it
 }
 
+// A helper that never gets a core (held) does not hold the update up: this thread withdraws the
+// side layer's drawing and does it itself, with the same windows and master as one thread.
+TEST(LayeredCostmap, AHelperWithoutACoreDoesNotHoldTheUpdateUp) {
+  common::HelperThread helper;
+  helper.hold();
+  SideStack alone, helped;
+  helped.lc.set_helper(&helper);
+  for (int step = 0; step <= 6; ++step) {
+    Costmap2D q(40, 30, 1.0, 0.0, 0.0);
+    q.set_cost(3 + 5 * step, 12, kLethalObstacle);
+    for (SideStack* s : {&alone, &helped}) {
+      s->side->paint(q);
+      s->lc.update({});
+    }
+    ASSERT_EQ(alone.lc.last_windows(), helped.lc.last_windows()) << "step " << step;
+    ASSERT_EQ(alone.lc.master().data(), helped.lc.master().data()) << "step " << step;
+  }
+  EXPECT_EQ(helped.lc.master().cost(33, 12), kLethalObstacle);  // step 6, drawn on this thread
+  EXPECT_EQ(helped.lc.master().cost(28, 12), alone.lc.master().cost(28, 12));
+  helper.release();
+}
+
 TEST(LayeredCostmap, AHelperThreadsLayerExceptionReachesTheCaller) {
   common::HelperThread helper;
   SideStack s;

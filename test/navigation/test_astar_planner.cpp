@@ -295,6 +295,38 @@ TEST(AStarPlanner, AHelperThreadNeverChangesAnswers) {
   EXPECT_EQ(limited.last_expansions(), 100000);
 }
 
+// A helper that never gets a core (held): the flood it was offered is withdrawn when the search
+// ends, and every answer is the one of a planner without a helper.
+TEST(AStarPlanner, AHelperWithoutACoreLeavesTheAnswersAlone) {
+  common::HelperThread helper;
+  helper.hold();
+  Costmap2D big(200, 100, 0.05, 0.0, 0.0);
+  test::wall(big, 0, 60, 199, 60);
+  const Pose2D start{1.0, 1.0, 0}, goal{1.0, 4.5, 0};
+  AStarPlanner alone, raced;
+  raced.set_helper(&helper);
+  for (int call = 0; call < 2; ++call) {  // a full search, then the flood-first call
+    const auto a = alone.plan(big, start, goal);
+    const auto b = raced.plan(big, start, goal);
+    EXPECT_EQ(b.reason, PlanFailure::kNoPath);
+    EXPECT_EQ(a.reason, b.reason);
+    EXPECT_EQ(alone.last_expansions(), 200 * 60);
+    EXPECT_EQ(raced.last_expansions(), 200 * 60);
+  }
+  big.set_cost(150, 60, costmap::kFreeSpace);  // a door
+  const auto a = alone.plan(big, start, goal);
+  const auto b = raced.plan(big, start, goal);
+  ASSERT_TRUE(b.ok);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(alone.last_expansions(), raced.last_expansions());
+  ASSERT_EQ(a.path.poses.size(), b.path.poses.size());
+  for (std::size_t i = 0; i < a.path.poses.size(); ++i) {
+    EXPECT_EQ(a.path.poses[i].x, b.path.poses[i].x);
+    EXPECT_EQ(a.path.poses[i].y, b.path.poses[i].y);
+  }
+  helper.release();
+}
+
 TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
   // With a budget smaller than the region, a full search stops with a timeout: so must the call
   // after a no-path failure.

@@ -22,10 +22,15 @@ namespace proxnav::common {
 /// every few hundred microseconds, while waking a sleeping thread costs about as much. So both
 /// sides spin for a while (kSpin) before they block: the helper after a task, waiting for the
 /// next; the owner in wait(). An idle helper sleeps.
+///
+/// The helper may not get a core at once (another process, a busy host). So the owner never
+/// waits for a task that has not begun: try_cancel() withdraws it, and the owner does the work
+/// itself. A task runs once or not at all, never both.
 class HelperThread {
  public:
   HelperThread() : thread_([this] { loop(); }) {}
   ~HelperThread() {
+    held_.store(false);
     stop_.store(true);
     seq_.fetch_add(1);
     {
@@ -42,21 +47,34 @@ class HelperThread {
   void start(F& f) {
     fn_ = [](void* p) { (*static_cast<F*>(p))(); };
     ctx_ = &f;
-    busy_.store(true, std::memory_order_relaxed);
-    seq_.fetch_add(1);  // publishes fn_ and ctx_
+    state_.store(kPosted, std::memory_order_release);  // publishes fn_ and ctx_
+    seq_.fetch_add(1);
     if (sleeping_.load()) {
       std::lock_guard lock(mutex_);
       wake_.notify_one();
     }
   }
 
-  /// Blocks until the started task has finished; returns at once when none is running.
+  /// Withdraws the started task if the helper has not begun it: true when it will not run (the
+  /// owner does its work instead); false when it is running or done (wait() for it).
+  bool try_cancel() {
+    int posted = kPosted;
+    return state_.compare_exchange_strong(posted, kIdle, std::memory_order_acq_rel);
+  }
+
+  /// Keeps the helper from beginning tasks until release(), as if it had no core: for tests of
+  /// the owner's way around a helper that does not run (started tasks stay posted).
+  void hold() { held_.store(true, std::memory_order_release); }
+  void release() { held_.store(false, std::memory_order_release); }
+
+  /// Blocks until the started task has finished (or was withdrawn); returns at once when none
+  /// is running.
   void wait() {
     const auto t0 = std::chrono::steady_clock::now();
-    for (unsigned i = 1; busy_.load(std::memory_order_acquire); ++i) {
+    for (unsigned i = 1; state_.load(std::memory_order_acquire) != kIdle; ++i) {
       if ((i & 63) == 0 && std::chrono::steady_clock::now() - t0 > kSpin) {
         std::unique_lock lock(mutex_);
-        done_.wait(lock, [this] { return !busy_.load(std::memory_order_acquire); });
+        done_.wait(lock, [this] { return state_.load(std::memory_order_acquire) == kIdle; });
         break;
       }
       relax();
@@ -87,14 +105,20 @@ class HelperThread {
       }
       seen = seq_.load(std::memory_order_acquire);
       if (stop_.load()) return;
+      // Claim the task; it may have been withdrawn, or a later one posted meanwhile (then this
+      // claim takes that one, and the next round finds nothing to claim).
+      while (held_.load(std::memory_order_acquire) && !stop_.load()) relax();
+      if (stop_.load()) return;
+      int posted = kPosted;
+      if (!state_.compare_exchange_strong(posted, kRunning, std::memory_order_acq_rel)) continue;
       try {
         fn_(ctx_);
       } catch (...) {
-        error_ = std::current_exception();  // read by wait() after busy_ is seen false
+        error_ = std::current_exception();  // read by wait() after the state is seen idle
       }
       {
         std::lock_guard lock(mutex_);
-        busy_.store(false, std::memory_order_release);
+        state_.store(kIdle, std::memory_order_release);
       }
       done_.notify_all();
     }
@@ -105,9 +129,13 @@ class HelperThread {
   void (*fn_)(void*) = nullptr;
   void* ctx_ = nullptr;
   std::atomic<std::uint64_t> seq_{0};  // tasks started (and the stop request)
-  std::atomic<bool> busy_{false};      // a task is started and not finished
+  // kPosted: started, not yet claimed (try_cancel() may withdraw it); kRunning: the helper
+  // runs it; kIdle: none (finished, withdrawn, or never started).
+  static constexpr int kIdle = 0, kPosted = 1, kRunning = 2;
+  std::atomic<int> state_{kIdle};
   std::atomic<bool> sleeping_{false};  // the helper blocks on wake_
   std::atomic<bool> stop_{false};
+  std::atomic<bool> held_{false};  // hold(): do not claim tasks
   std::exception_ptr error_;
   std::thread thread_;  // last: starts after the members it uses
 };

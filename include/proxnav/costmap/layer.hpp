@@ -37,11 +37,11 @@ class Layer {
   /// into its own grid. Called once per update, after every layer's update_bounds.
   virtual void prepare() {}
   /// True when update_bounds and prepare read only the input and write only this layer's own
-  /// state (they add to the region they are given): the LayeredCostmap may then run them on a
-  /// helper thread beside the other layers' passes.
+  /// state (they add to the region they are given): the LayeredCostmap may then call
+  /// update_bounds before the other layers' and run prepare on a helper thread beside them.
   virtual bool self_contained() const { return false; }
-  /// Called on the owner's thread, after update_bounds, while prepare() may still run on the
-  /// helper: a self-contained layer may take part of prepare's work here (its own state only).
+  /// Called on the owner's thread once the helper has begun prepare() (it may still run): a
+  /// self-contained layer may take part of prepare's work here (its own state only).
   /// The layer's state once both have returned is the same with or without this call.
   virtual void assist() {}
   /// Pass 2: write this layer's costs into `master`, touching cells inside `window` only. Called

@@ -2,7 +2,6 @@
 // Each update collects every layer's changed areas, then resets and redraws each disjoint window.
 #pragma once
 
-#include <atomic>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -22,9 +21,12 @@ class LayeredCostmap {
   /// Runs both passes of every enabled layer. The first call (and the call after reset())
   /// covers the whole map.
   void update(const UpdateInput& input);
-  /// With a helper thread, update() runs the first self-contained layer's update_bounds and
-  /// prepare (the social layer's drawing) on it while this thread runs the other layers; its
-  /// rectangles still join the region at its place in the order, so the master is the same.
+  /// With a helper thread, update() runs the first self-contained layer's update_bounds first
+  /// (cheap, here) and offers its prepare (the social layer's drawing) to the helper while this
+  /// thread runs the other layers; its rectangles still join the region at its place in the
+  /// order, so the master is the same. When this thread reaches that layer, it shares the
+  /// drawing (assist) or, if the helper has not begun, withdraws the task and draws it all
+  /// itself: a helper without a core never holds the update up.
   /// nullptr: everything on the calling thread. The helper must outlive its use here.
   void set_helper(common::HelperThread* helper) { helper_ = helper; }
   /// Resets every layer and forces the next update to redraw the whole map.
@@ -56,8 +58,7 @@ class LayeredCostmap {
   CellWindow last_window_;
   bool full_update_pending_ = true;
   common::HelperThread* helper_ = nullptr;
-  UpdateRegion side_region_;           // the helper's layer's rectangles of this update
-  std::atomic<int> side_bounds_{0};    // 0 running, 1 its update_bounds is done, 2 it threw
+  UpdateRegion side_region_;  // the helper's layer's rectangles of this update
 };
 
 }  // namespace proxnav::costmap

@@ -104,10 +104,8 @@ class SocialLayer : public costmap::Layer {
   int span_y0_ = 0, span_y1_ = 0;          ///< rows that have spans_ entries [y0, y1)
   /// Row bands of kBandRows rows of [span_y0_, span_y1_), taken in order by whoever draws.
   static constexpr int kBandRows = 8;
-  int bands_ = 0;
-  std::atomic<int> next_band_{0};
-  /// 0 from update_bounds until prepare() has published the bands (then 1): assist() waits.
-  std::atomic<int> bands_ready_{1};
+  int bands_ = 0;                  ///< set by update_bounds with the spans
+  std::atomic<int> next_band_{0};  ///< the next band to take; >= bands_ when all are taken
   bool redraw_all_ = true;
 };
 
