@@ -17,6 +17,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -177,18 +178,19 @@ PlanResult OmplPlanner::plan(const costmap::Costmap2D& map, const geometry::Pose
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  // Time and iteration budget; once fired it stays fired (OMPL requires that).
+  // Time and iteration budget; once fired it stays fired (OMPL requires that). Atomics: PRM*
+  // evaluates the condition from its own solution-checking thread too.
   const auto t0 = std::chrono::steady_clock::now();
   const double limit = params_.time_limit_s;
   const long max_it = params_.max_iterations;
-  auto fired = std::make_shared<bool>(false);
-  auto count = std::make_shared<long>(0);
+  auto fired = std::make_shared<std::atomic<bool>>(false);
+  auto count = std::make_shared<std::atomic<long>>(0);
   ob::PlannerTerminationCondition ptc([=] {
-    if (*fired) return true;
-    ++*count;
+    if (fired->load(std::memory_order_relaxed)) return true;
+    const long n = count->fetch_add(1, std::memory_order_relaxed) + 1;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (el >= limit || (max_it > 0 && *count > max_it)) *fired = true;
-    return *fired;
+    if (el >= limit || (max_it > 0 && n > max_it)) fired->store(true, std::memory_order_relaxed);
+    return fired->load(std::memory_order_relaxed);
   });
   planner->solve(ptc);
   if (!pdef->hasExactSolution())
