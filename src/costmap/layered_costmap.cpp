@@ -1,6 +1,5 @@
 #include "proxnav/costmap/layered_costmap.hpp"
 
-#include <thread>
 #include <utility>
 
 namespace proxnav::costmap {
@@ -31,10 +30,20 @@ void LayeredCostmap::update(const UpdateInput& input) {
   // Joins the helper on every way out (an exception in this thread included).
   struct Join {
     common::HelperThread* helper = nullptr;
-    void now() {
-      if (helper != nullptr) std::exchange(helper, nullptr)->wait();
+    Layer* side = nullptr;
+    // Completes the side layer's drawing: shared with the helper when it has begun, all here
+    // when it has not (the task is withdrawn). No-op once done.
+    void finish() {
+      if (helper == nullptr) return;
+      common::HelperThread* h = std::exchange(helper, nullptr);
+      if (h->try_cancel()) {
+        side->prepare();
+      } else {
+        side->assist();
+        h->wait();
+      }
     }
-    ~Join() {  // only reached while unwinding: the normal path joins explicitly
+    ~Join() {  // only reached while unwinding: the normal path finishes explicitly
       if (helper == nullptr) return;
       try {
         if (!helper->try_cancel()) helper->wait();
@@ -49,6 +58,7 @@ void LayeredCostmap::update(const UpdateInput& input) {
     side->update_bounds(input, side_region_);
     helper_->start(side_task);
     join.helper = helper_;
+    join.side = side;
   }
   for (const auto& l : layers_) {
     if (!l->enabled()) continue;
@@ -73,23 +83,11 @@ void LayeredCostmap::update(const UpdateInput& input) {
     master_.reset(w, master_.default_value());
     for (const auto& l : layers_) {
       if (!l->enabled()) continue;
-      if (l.get() == side && join.helper != nullptr) {  // its drawing is done before it writes
-        if (join.helper->try_cancel()) {
-          join.helper = nullptr;  // the helper never began: draw here
-          side->prepare();
-        } else {
-          side->assist();
-          join.now();
-        }
-      }
+      if (l.get() == side) join.finish();  // its drawing is done before it writes the master
       l->update_costs(master_, w);
     }
   }
-  if (join.helper != nullptr && join.helper->try_cancel()) {
-    join.helper = nullptr;
-    side->prepare();  // no window reached the layer: its own grid is still drawn
-  }
-  join.now();
+  join.finish();  // when no window reached the layer, its own grid is still drawn
 }
 
 void LayeredCostmap::reset() {

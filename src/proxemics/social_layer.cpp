@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "proxnav/geometry/sector.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"

@@ -105,10 +105,10 @@ class HelperThread {
       }
       seen = seq_.load(std::memory_order_acquire);
       if (stop_.load()) return;
+      while (held_.load(std::memory_order_acquire) && !stop_.load()) relax();  // hold()
+      if (stop_.load()) return;
       // Claim the task; it may have been withdrawn, or a later one posted meanwhile (then this
       // claim takes that one, and the next round finds nothing to claim).
-      while (held_.load(std::memory_order_acquire) && !stop_.load()) relax();
-      if (stop_.load()) return;
       int posted = kPosted;
       if (!state_.compare_exchange_strong(posted, kRunning, std::memory_order_acq_rel)) continue;
       try {
