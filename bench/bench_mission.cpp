@@ -13,7 +13,7 @@ namespace {
 const std::string kSrc = PROXNAV_SOURCE_DIR;
 
 // Issue 4: one robot and two walking people on the house; the robot drives to the kitchen.
-// Arg 0: one thread; arg 1: with the helper thread (the planner's no-path race), as
+// Arg 0: one thread; arg 1: with the helper thread (the social layer's drawing), as
 // `proxnav simulate` and `proxnav run` use it.
 void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) {
   const auto scenario = io::load_scenario(kSrc + "/scenarios/house_walkers.yaml");

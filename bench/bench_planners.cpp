@@ -14,6 +14,7 @@
 #include "proxnav/costmap/static_layer.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/navigation/astar_planner.hpp"
+#include "proxnav/navigation/grid_regions.hpp"
 #include "proxnav/navigation/ompl_planner.hpp"
 #include "proxnav/navigation/path_smoother.hpp"
 
@@ -120,6 +121,59 @@ void BM_AStar(benchmark::State& state) {
   state.counters["expanded"] = static_cast<double>(planner.last_expansions());
 }
 BENCHMARK(BM_AStar)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+/// The house with a person standing in the living room's doorway (5, -3) as an obstacle: her
+/// lethal disc and its inscribed ring close the door, so the kitchen cannot be reached.
+const Costmap2D& house_with_doorway_blocked() {
+  static const Costmap2D m = [] {
+    Costmap2D c = house();
+    for (int y = 0; y < c.size_y(); ++y)
+      for (int x = 0; x < c.size_x(); ++x) {
+        const auto w = c.map_to_world(x, y);
+        if (std::hypot(w.x() - 5.0, w.y() + 3.0) < 0.75) c.set_cost(x, y, proxnav::costmap::kLethalObstacle);
+      }
+    return c;
+  }();
+  return m;
+}
+
+/// No path home -> kitchen: the search stops at the region check (after 1/64 of the map's cells)
+/// instead of exhausting the living room's region. range 0: a first call (search, then check);
+/// 1: the call after a no-path (the check alone).
+void BM_AStarNoPath(benchmark::State& state) {
+  const Costmap2D& m = house_with_doorway_blocked();
+  nav::AStarPlanner planner;
+  nav::PlanResult r;
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      state.PauseTiming();
+      planner = nav::AStarPlanner();  // forget the previous no-path
+      state.ResumeTiming();
+    }
+    r = planner.plan(m, kHome, kKitchen);
+    benchmark::DoNotOptimize(r.text.data());
+  }
+  if (r.reason != nav::PlanFailure::kNoPath) state.SkipWithError("expected no path");
+  state.counters["region"] = static_cast<double>(planner.last_expansions());
+  state.counters["expanded"] = static_cast<double>(planner.last_searched());
+}
+BENCHMARK(BM_AStarNoPath)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// Labelling the regions of the house (the region check), with a person's zone in the doorway.
+void BM_GridRegions(benchmark::State& state) {
+  const Costmap2D& m = house_with_person_in_doorway();
+  std::array<bool, 256> traversable{};
+  const nav::CostModel model;
+  for (int c = 0; c < 256; ++c) traversable[c] = model.traversable(static_cast<std::uint8_t>(c));
+  nav::GridRegions regions;
+  for (auto _ : state) {
+    regions.label(m, traversable);
+    benchmark::DoNotOptimize(regions.runs());
+  }
+  state.counters["runs"] = static_cast<double>(regions.runs());
+  state.counters["cells"] = static_cast<double>(m.size_x()) * m.size_y();
+}
+BENCHMARK(BM_GridRegions)->Unit(benchmark::kMicrosecond);
 
 void BM_AStarSmoothed(benchmark::State& state) {
   const auto& q = kQueries[state.range(0)];

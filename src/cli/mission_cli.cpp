@@ -63,8 +63,8 @@ void add_threads_option(CLI::App& command, int& threads) {
   threads = default_run_threads();
   command
       .add_option("--threads", threads,
-                  "Threads for this run: 2 lends it a helper thread (the social layer's drawing, the "
-                  "planner's no-path check; same results, faster), 1 runs on one")
+                  "Threads for this run: 2 lends it a helper thread (the social layer's drawing; "
+                  "same results, faster), 1 runs on one")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
 }

@@ -70,8 +70,6 @@ class MissionRunner::Impl final : public actions::ActionContext {
     if (!reach_planner_) {
       throw std::invalid_argument("unknown planner '" + spec_.navigation.planner.plugin + "'");
     }
-    navigator_.set_helper(helper_.get());
-    reach_planner_->set_helper(helper_.get());
     build_costmaps();
     costmap_->set_helper(helper_.get());
     for (const auto& [object, b] : spec_.bindings) check_binding(object, b);

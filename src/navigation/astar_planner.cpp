@@ -19,39 +19,6 @@ std::string_view to_string(PlanFailure f) {
   return "unknown";
 }
 
-long AStarPlanner::flood_region_without(const costmap::Costmap2D& map, std::int32_t start,
-                                        std::int32_t goal, const double* per_m,
-                                        const std::atomic<bool>* stop) {
-  const int nx = map.size_x(), ny = map.size_y();
-  const std::uint8_t* cost = map.data().data();
-  if (++flood_epoch_ == 0) {  // wrapped after 2^32 floods: clear the marks once
-    std::fill(flood_seen_.begin(), flood_seen_.end(), 0u);
-    flood_epoch_ = 1;
-  }
-  const std::uint32_t seen = flood_epoch_;
-  // Locals only in the loop: it may run on the helper, and writes to this object's members
-  // would share cache lines with the search's.
-  std::uint32_t* mark = flood_seen_.data();
-  std::int32_t* queue = flood_.data();  // sized to the map: every cell enters at most once
-  std::size_t tail = 0;
-  queue[tail++] = start;
-  mark[start] = seen;
-  for (std::size_t head = 0; head < tail; ++head) {
-    if (stop != nullptr && (head & 255) == 0 && stop->load(std::memory_order_relaxed)) return -1;
-    const std::int32_t cur = queue[head];
-    if (cur == goal) return 0;
-    const int cx = cur % nx, cy = cur / nx;
-    const std::int32_t nbs[4] = {cx + 1 < nx ? cur + 1 : -1, cx > 0 ? cur - 1 : -1,
-                                 cy + 1 < ny ? cur + nx : -1, cy > 0 ? cur - nx : -1};
-    for (const std::int32_t nb : nbs) {
-      if (nb < 0 || mark[nb] == seen || per_m[cost[nb]] < 0.0) continue;
-      mark[nb] = seen;
-      queue[tail++] = nb;
-    }
-  }
-  return static_cast<long>(tail);
-}
-
 void AStarPlanner::next_epoch() {
   if (++epoch_ >= (1u << 31)) {  // marks are 2 * epoch (+1): clear them once every 2^31 calls
     for (Node& nd : node_) nd.mark = 0;
@@ -62,8 +29,9 @@ void AStarPlanner::next_epoch() {
 PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pose2D& start,
                               const geometry::Pose2D& goal) {
   last_expansions_ = 0;
+  last_searched_ = 0;
   last_was_flood_ = false;
-  const bool flood_first = last_no_path_;
+  const bool label_first = last_no_path_;
   last_no_path_ = false;
   const auto sc = map.world_to_map(start.x, start.y);
   if (!sc) return PlanResult::failure(PlanFailure::kStartOffMap, "start is off the map");
@@ -81,15 +49,15 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   if (node_.size() != n) {
     node_.assign(n, Node{});
     epoch_ = 0;
-    flood_seen_.assign(n, 0u);
-    flood_epoch_ = 0;
-    flood_.assign(n, 0);
   }
   next_epoch();
   // Cost per metre for each cost value; negative = blocked.
   std::array<double, 256> per_m{};
-  for (int c = 0; c < 256; ++c)
-    per_m[c] = model.traversable(static_cast<std::uint8_t>(c)) ? model.per_metre(static_cast<std::uint8_t>(c)) : -1.0;
+  std::array<bool, 256> traversable{};
+  for (int c = 0; c < 256; ++c) {
+    traversable[c] = model.traversable(static_cast<std::uint8_t>(c));
+    per_m[c] = traversable[c] ? model.per_metre(static_cast<std::uint8_t>(c)) : -1.0;
+  }
 
   const double res = map.resolution();
   // Integer edge costs: kUnitsPerStep units for a straight step through free space. Sums are
@@ -115,43 +83,27 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   const auto start_idx = static_cast<std::int32_t>(map.index(sc->x, sc->y));
   const auto goal_idx = static_cast<std::int32_t>(map.index(gx, gy));
 
-  if (flood_first) {
-    // A full search that finds no path expands exactly the start's region; answer from the
-    // flood unless the expansion limit would have stopped that search first.
-    const long region = flood_region_without(map, start_idx, goal_idx, per_m.data(), nullptr);
-    if (region > 0 && (params_.max_iterations <= 0 || region <= params_.max_iterations)) {
+  // Labels the regions. Returns the size of the start's region when the goal is outside it and
+  // a search would exhaust it (answering no path); 0 when the goal is in it, or when
+  // max_iterations would stop that search first (a timeout, which the search then reaches).
+  auto unreachable_region = [&]() -> long {
+    regions_.label(map, traversable);
+    const GridRegions::Reach r = regions_.reach(sc->x, sc->y, gx, gy);
+    if (r.contains_goal || (params_.max_iterations > 0 && r.cells > params_.max_iterations)) return 0;
+    return r.cells;
+  };
+  // The search labels the regions once it has expanded this many nodes (-1: never, the
+  // labelling before it found nothing to stop).
+  long check_at = region_check_after(n);
+  if (label_first) {
+    if (const long region = unreachable_region(); region > 0) {
       last_expansions_ = region;
       last_was_flood_ = true;
       last_no_path_ = true;
       return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
     }
+    check_at = -1;
   }
-
-  // Otherwise, with a helper, race the flood against the search. `region` is written once: the
-  // region's size when the goal is not in it, 0 when it is (or after a flood just done), -1 while
-  // unknown. The guard stops the flood and waits for it on every way out of this function.
-  std::atomic<long> region{flood_first ? 0 : -1};
-  std::atomic<bool> stop_flood{false};
-  auto flood_task = [&] {
-    region.store(flood_region_without(map, start_idx, goal_idx, per_m.data(), &stop_flood),
-                 std::memory_order_release);
-  };
-  struct Race {
-    common::HelperThread* helper;
-    std::atomic<bool>& stop;
-    ~Race() {  // a flood the helper has not begun is withdrawn, not waited for
-      if (helper == nullptr) return;
-      stop.store(true, std::memory_order_relaxed);
-      if (!helper->try_cancel()) helper->wait();
-    }
-  } race{!flood_first ? helper_ : nullptr, stop_flood};
-  if (race.helper != nullptr) race.helper->start(flood_task);
-  // The search's answer when the flood shows the goal outside a region the search would have
-  // expanded completely (a search stopped by max_iterations first gives kTimeout instead).
-  auto flood_says_no_path = [&] {
-    const long r = region.load(std::memory_order_acquire);
-    return r > 0 && (params_.max_iterations <= 0 || r <= params_.max_iterations);
-  };
 
   open_.reset(static_cast<std::uint64_t>(2 * std::max<std::int64_t>(1, w_diag[costmap::kMaxNonObstacle])));
   // A node is open (or queued) this call when mark == open_mark, expanded when closed_mark.
@@ -178,15 +130,20 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       break;
     }
     if (params_.max_iterations > 0 && last_expansions_ >= params_.max_iterations) {
+      last_searched_ = last_expansions_;
       return PlanResult::failure(PlanFailure::kTimeout, "A* stopped after " +
                                                             std::to_string(last_expansions_) +
                                                             " expansions (max_iterations)");
     }
     ++last_expansions_;
-    if (race.helper != nullptr && (last_expansions_ & 1023) == 0 && flood_says_no_path()) {
-      last_expansions_ = region.load(std::memory_order_relaxed);
-      last_no_path_ = true;
-      return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
+    if (last_expansions_ == check_at) {
+      check_at = -1;
+      if (const long region = unreachable_region(); region > 0) {
+        last_searched_ = last_expansions_;
+        last_expansions_ = region;
+        last_no_path_ = true;
+        return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
+      }
     }
     const int cx = cur % nx, cy = cur / nx;
     const std::uint64_t gcur = node[cur].g;
@@ -218,6 +175,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
       open_.push(g_new + heuristic(cx + kDx[k], cy + kDy[k]), nb);
     }
   }
+  last_searched_ = last_expansions_;
   if (!found) {
     last_no_path_ = true;
     return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");

@@ -240,91 +240,63 @@ TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
   }
 }
 
-// With a helper thread every search races the region flood. Whichever side finishes first, the
-// answers are those of the planner without a helper: paths and costs on random grids, and on a
-// large blocked map the no-path answer, its expansion count and the flood-first next call.
-TEST(AStarPlanner, AHelperThreadNeverChangesAnswers) {
-  common::HelperThread helper;
-  for (unsigned seed = 1; seed <= 40; ++seed) {
-    const Costmap2D m = random_grid(seed);
-    AStarPlanner alone, raced;
-    raced.set_helper(&helper);
-    for (int call = 0; call < 2; ++call) {  // the second call follows a no-path with a flood
-      const auto a = alone.plan(m, centre(m, 0, 0), centre(m, 13, 10));
-      const auto b = raced.plan(m, centre(m, 0, 0), centre(m, 13, 10));
-      ASSERT_EQ(a.ok, b.ok) << "seed " << seed;
-      EXPECT_EQ(a.reason, b.reason) << "seed " << seed;
-      EXPECT_EQ(a.text, b.text) << "seed " << seed;
-      EXPECT_EQ(alone.last_expansions(), raced.last_expansions()) << "seed " << seed;
-      EXPECT_EQ(a.cost, b.cost) << "seed " << seed;
-      ASSERT_EQ(a.path.poses.size(), b.path.poses.size()) << "seed " << seed;
-      for (std::size_t i = 0; i < a.path.poses.size(); ++i) {
-        EXPECT_EQ(a.path.poses[i].x, b.path.poses[i].x);
-        EXPECT_EQ(a.path.poses[i].y, b.path.poses[i].y);
-      }
-    }
-  }
-  // 600 x 400 cells, a wall across row 300: the search must expand 180 000 cells to find no
-  // path, the flood visits them about ten times faster, so the race is normally cut short.
+// A search without a path stops at the region check, after 1/64 of the map's cells, with the
+// answer of the exhausted search: 600 x 400 cells, a wall across row 300, the start's region is
+// the 180 000 cells below it. The next call answers from the labelling alone; with a door the
+// search runs as usual; an expansion limit below the region still gives a timeout.
+TEST(AStarPlanner, TheRegionCheckStopsASearchWithoutAPath) {
   Costmap2D big(600, 400, 0.05, 0.0, 0.0);
   test::wall(big, 0, 300, 599, 300);
   const Pose2D start{1.0, 1.0, 0}, goal{1.0, 19.0, 0};
-  AStarPlanner raced;
-  raced.set_helper(&helper);
-  for (int round = 0; round < 3; ++round) {
-    const auto r = raced.plan(big, start, goal);
+  EXPECT_EQ(AStarPlanner::region_check_after(600 * 400), 3750);
+  AStarPlanner a;
+  for (int round = 0; round < 2; ++round) {
+    const auto r = a.plan(big, start, goal);
     EXPECT_EQ(r.reason, PlanFailure::kNoPath);
     EXPECT_EQ(r.text, "no path from start to goal");
-    EXPECT_EQ(raced.last_expansions(), 600 * 300);
-    EXPECT_FALSE(raced.last_was_flood());
-    EXPECT_EQ(raced.plan(big, start, goal).reason, PlanFailure::kNoPath);  // flood first
-    EXPECT_TRUE(raced.last_was_flood());
-    big.set_cost(10, 300, costmap::kFreeSpace);  // a door: the race is lost by the flood
-    const auto open = raced.plan(big, start, goal);
-    AStarPlanner alone;
-    const auto ref = alone.plan(big, start, goal);
+    EXPECT_EQ(a.last_expansions(), 600 * 300);
+    EXPECT_EQ(a.last_searched(), 3750);
+    EXPECT_FALSE(a.last_was_flood());
+    EXPECT_EQ(a.plan(big, start, goal).reason, PlanFailure::kNoPath);  // labelled first
+    EXPECT_TRUE(a.last_was_flood());
+    EXPECT_EQ(a.last_expansions(), 600 * 300);
+    EXPECT_EQ(a.last_searched(), 0);
+    big.set_cost(10, 300, costmap::kFreeSpace);  // a door
+    const auto open = a.plan(big, start, goal);
     ASSERT_TRUE(open.ok);
-    EXPECT_EQ(open.cost, ref.cost);
-    EXPECT_EQ(open.path.poses.size(), ref.path.poses.size());
+    EXPECT_FALSE(a.last_was_flood());
+    EXPECT_EQ(open.path.poses.size(), 361u);  // 360 steps: 20 diagonal, 340 straight
+    const auto again = a.plan(big, start, goal);  // the goal reachable: checked at 3 750, searched on
+    ASSERT_TRUE(again.ok);
+    EXPECT_EQ(again.cost, open.cost);
+    EXPECT_EQ(a.last_searched(), a.last_expansions());
+    EXPECT_GT(a.last_expansions(), 3750);
     big.set_cost(10, 300, costmap::kLethalObstacle);
   }
-  // An expansion limit below the region: the search times out, helper or not.
+  // An expansion limit below the region: the exhausted search would have timed out first, so
+  // the check lets the search run into the limit.
   AStarPlanner limited(AStarParams{CostModel{}, 100000});
-  limited.set_helper(&helper);
   EXPECT_EQ(limited.plan(big, start, goal).reason, PlanFailure::kTimeout);
   EXPECT_EQ(limited.last_expansions(), 100000);
+  EXPECT_EQ(limited.last_searched(), 100000);
 }
 
-// A helper that never gets a core (held): the flood it was offered is withdrawn when the search
-// ends, and every answer is the one of a planner without a helper.
-TEST(AStarPlanner, AHelperWithoutACoreLeavesTheAnswersAlone) {
-  common::HelperThread helper;
-  helper.hold();
-  Costmap2D big(200, 100, 0.05, 0.0, 0.0);
-  test::wall(big, 0, 60, 199, 60);
-  const Pose2D start{1.0, 1.0, 0}, goal{1.0, 4.5, 0};
-  AStarPlanner alone, raced;
-  raced.set_helper(&helper);
-  for (int call = 0; call < 2; ++call) {  // a full search, then the flood-first call
-    const auto a = alone.plan(big, start, goal);
-    const auto b = raced.plan(big, start, goal);
-    EXPECT_EQ(b.reason, PlanFailure::kNoPath);
-    EXPECT_EQ(a.reason, b.reason);
-    EXPECT_EQ(alone.last_expansions(), 200 * 60);
-    EXPECT_EQ(raced.last_expansions(), 200 * 60);
-  }
-  big.set_cost(150, 60, costmap::kFreeSpace);  // a door
-  const auto a = alone.plan(big, start, goal);
-  const auto b = raced.plan(big, start, goal);
-  ASSERT_TRUE(b.ok);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(alone.last_expansions(), raced.last_expansions());
-  ASSERT_EQ(a.path.poses.size(), b.path.poses.size());
-  for (std::size_t i = 0; i < a.path.poses.size(); ++i) {
-    EXPECT_EQ(a.path.poses[i].x, b.path.poses[i].x);
-    EXPECT_EQ(a.path.poses[i].y, b.path.poses[i].y);
-  }
-  helper.release();
+// An inscribed start (the robot escapes from it) walled in with its neighbours: the region is
+// the start and its traversable 4-neighbours' regions, as the exhausted search expands them.
+TEST(AStarPlanner, TheRegionOfAnInscribedStartIsItselfAndItsNeighbours) {
+  Costmap2D m(20, 20, 1.0, 0.0, 0.0);
+  test::wall(m, 0, 10, 19, 10);                              // the goal's side is rows 11-19
+  m.set_cost(5, 5, costmap::kInscribedInflatedObstacle);    // the start
+  test::wall(m, 5, 0, 5, 4);                                // a wall splits rows 0-9 under it ...
+  test::wall(m, 5, 6, 5, 9);                                // ... broken only by the start
+  m.set_cost(6, 5, costmap::kInscribedInflatedObstacle);    // the east side through (6, 5) is shut
+  m.set_cost(5, 4, costmap::kInscribedInflatedObstacle);
+  AStarPlanner a(AStarParams{CostModel{}, 0});
+  const auto r = a.plan(m, centre(m, 5, 5), centre(m, 5, 15));
+  EXPECT_EQ(r.reason, PlanFailure::kNoPath);
+  // The start's only open neighbour is (4, 5): the start and the west side's 5 x 10 cells.
+  EXPECT_EQ(a.last_expansions(), 51);
+  EXPECT_EQ(a.last_searched(), AStarPlanner::region_check_after(400));  // 6
 }
 
 TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {

@@ -1,5 +1,5 @@
 // HelperThread: one background thread that runs one task at a time for its owner.
-// A single run hands it work that cannot change its results (a no-path check, a layer's drawing).
+// A single run hands it work that cannot change its results (the social layer's drawing).
 #pragma once
 
 #include <atomic>

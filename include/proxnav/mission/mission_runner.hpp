@@ -56,8 +56,8 @@ struct MissionResult {
 
 /// How a run may use the machine; never changes its results.
 struct RunOptions {
-  /// A second thread (common::HelperThread) for the planner's no-path check and the social
-  /// layer's drawing: faster single runs. Leave it off when runs already occupy every core
+  /// A second thread (common::HelperThread) for the social layer's drawing: faster single
+  /// runs. Leave it off when runs already occupy every core
   /// (experiments, campaigns).
   bool helper_thread = false;
 };

@@ -2,13 +2,14 @@
 // Flat arrays and a bucket queue reused between calls; octile heuristic (admissible, consistent).
 #pragma once
 
-#include <atomic>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "proxnav/navigation/cost_model.hpp"
 #include "proxnav/navigation/global_planner.hpp"
 #include "proxnav/navigation/bucket_queue.hpp"
+#include "proxnav/navigation/grid_regions.hpp"
 
 namespace proxnav::navigation {
 
@@ -28,19 +29,19 @@ struct AStarParams {
 /// among equal f the node queued last leaves first, which runs straight down a corridor of
 /// equal-cost paths instead of widening it, and resolves every tie the same way. The path is
 /// optimal for the rounded edges (within half a unit per edge, 0.5 % of a free step, of the exact
-/// optimum); its reported cost is the exact sum of its edges. After a call that found no path, the next call first floods the start's 4-connected
-/// traversable region (diagonals add no connectivity, as they need both sides free): when the goal
-/// is not in it, the call fails at once with the same result a full search would give, which keeps
-/// the 1 Hz replans cheap while a person blocks a doorway. With a helper thread, every search
-/// races the same flood on the helper: when the flood finishes first and the goal is not in the
-/// region, the search stops and answers what it would have answered after expanding the whole
-/// region (the first no-path of a blockage then costs a flood, not a full search). The answer
-/// and last_expansions() never depend on which side finishes first.
+/// optimum); its reported cost is the exact sum of its edges.
+///
+/// A search that finds no path expands the start's whole region, which behind a person blocking
+/// a doorway is most of a house. So once a search has expanded 1/64 of the map's cells (about
+/// what labelling the map's regions costs, GridRegions), it labels them; when the goal is not
+/// in the start's region, it stops with the answer the exhausted search would have given (no
+/// path, last_expansions() the region's size; a timeout when max_iterations would have stopped
+/// it first). After a no-path the next call labels before it searches, so the 1 Hz replans
+/// while the doorway stays blocked cost a labelling each.
 class AStarPlanner : public GlobalPlanner {
  public:
   explicit AStarPlanner(AStarParams params = {}) : params_(params) {}
   std::string name() const override { return "astar"; }
-  void set_helper(common::HelperThread* helper) override { helper_ = helper; }
   PlanResult plan(const costmap::Costmap2D& map, const geometry::Pose2D& start,
                   const geometry::Pose2D& goal) override;
 
@@ -50,13 +51,16 @@ class AStarPlanner : public GlobalPlanner {
   static constexpr double kUnitsPerStep = 100.0;
   /// Largest edge in units; very heavy graded costs lower the units per step to stay below it.
   static constexpr double kMaxEdgeUnits = 65536.0;
-  /// Nodes expanded by the last call (for benchmarks); after a fast no-path answer, the size of
-  /// the flooded region (the nodes a full search would have expanded).
+  /// Nodes expanded by the last call; after a no-path answer, the size of the start's region
+  /// (the nodes the exhausted search expands), however the answer was found.
   long last_expansions() const { return last_expansions_; }
-  /// Whether the last call was answered by the region flood run before the search (after a
-  /// no-path). A search stopped by the helper's flood does not count: which side finished first
-  /// depends on timing, the answer does not.
+  /// Nodes the last call's search really expanded (0 when it was answered before searching).
+  long last_searched() const { return last_searched_; }
+  /// Whether the last call was answered by the region labelling before any search (after a
+  /// no-path).
   bool last_was_flood() const { return last_was_flood_; }
+  /// Expansions after which a search labels the regions (1/64 of the map's cells, at least 1).
+  static long region_check_after(std::size_t cells) { return std::max<long>(1, static_cast<long>(cells / 64)); }
 
  private:
   AStarParams params_;
@@ -69,21 +73,14 @@ class AStarPlanner : public GlobalPlanner {
   };
   std::vector<Node> node_;
   BucketQueue open_;  // open nodes by f; an improved node is pushed again
-  // The region flood has its own marks (it may run on the helper while the search runs).
-  std::vector<std::int32_t> flood_;       // FIFO of the region flood (one slot per cell)
-  std::vector<std::uint32_t> flood_seen_;  // == flood_epoch_: visited by the current flood
-  std::uint32_t flood_epoch_ = 0;
-  common::HelperThread* helper_ = nullptr;
+  GridRegions regions_;
   std::uint32_t epoch_ = 0;
   long last_expansions_ = 0;
-  bool last_no_path_ = false;  // the previous call found no path: flood before searching
+  long last_searched_ = 0;
+  bool last_no_path_ = false;  // the previous call found no path: label before searching
   bool last_was_flood_ = false;
 
   void next_epoch();
-  /// Size of the start's traversable 4-connected region, or 0 when it contains the goal; -1 when
-  /// `stop` became true first (checked every few hundred cells; may be null).
-  long flood_region_without(const costmap::Costmap2D& map, std::int32_t start, std::int32_t goal,
-                            const double* per_m, const std::atomic<bool>* stop);
 };
 
 }  // namespace proxnav::navigation

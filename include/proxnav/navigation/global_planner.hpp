@@ -5,7 +5,6 @@
 #include <string>
 #include <string_view>
 
-#include "proxnav/common/helper_thread.hpp"
 #include "proxnav/costmap/costmap_2d.hpp"
 #include "proxnav/geometry/pose.hpp"
 #include "proxnav/navigation/path.hpp"
@@ -47,9 +46,6 @@ class GlobalPlanner {
   /// Plans from start to goal on the costmap. Never throws for planning failures.
   virtual PlanResult plan(const costmap::Costmap2D& map, const geometry::Pose2D& start,
                           const geometry::Pose2D& goal) = 0;
-  /// Lends the planner a second thread for work that cannot change its answers (nullptr: none).
-  /// The helper must outlive the planner's use of it. Planners without such work ignore it.
-  virtual void set_helper(common::HelperThread* /*helper*/) {}
 };
 
 }  // namespace proxnav::navigation

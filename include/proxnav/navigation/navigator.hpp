@@ -100,8 +100,6 @@ class Navigator {
   int plan_count() const { return plan_count_; }
   const NavigatorParams& params() const { return params_; }
   const GlobalPlanner& planner() const { return *planner_; }
-  /// Lends the planner a helper thread (GlobalPlanner::set_helper); nullptr takes it back.
-  void set_helper(common::HelperThread* helper) { planner_->set_helper(helper); }
 
  private:
   NavCommand finish(NavStatus s, FailureReason r, std::string text);
