@@ -137,7 +137,7 @@ const Costmap2D& house_with_doorway_blocked() {
   return m;
 }
 
-/// No path home -> kitchen: the search stops at the region check (after 1/64 of the map's cells)
+/// No path home -> kitchen: the search stops at the region check (after 1/128 of the map's cells)
 /// instead of exhausting the living room's region. range 0: a first call (search, then check);
 /// 1: the call after a no-path (the check alone).
 void BM_AStarNoPath(benchmark::State& state) {
@@ -162,12 +162,10 @@ BENCHMARK(BM_AStarNoPath)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 /// Labelling the regions of the house (the region check), with a person's zone in the doorway.
 void BM_GridRegions(benchmark::State& state) {
   const Costmap2D& m = house_with_person_in_doorway();
-  std::array<bool, 256> traversable{};
   const nav::CostModel model;
-  for (int c = 0; c < 256; ++c) traversable[c] = model.traversable(static_cast<std::uint8_t>(c));
   nav::GridRegions regions;
   for (auto _ : state) {
-    regions.label(m, traversable);
+    regions.label(m, model);
     benchmark::DoNotOptimize(regions.runs());
   }
   state.counters["runs"] = static_cast<double>(regions.runs());

@@ -53,11 +53,8 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   next_epoch();
   // Cost per metre for each cost value; negative = blocked.
   std::array<double, 256> per_m{};
-  std::array<bool, 256> traversable{};
-  for (int c = 0; c < 256; ++c) {
-    traversable[c] = model.traversable(static_cast<std::uint8_t>(c));
-    per_m[c] = traversable[c] ? model.per_metre(static_cast<std::uint8_t>(c)) : -1.0;
-  }
+  for (int c = 0; c < 256; ++c)
+    per_m[c] = model.traversable(static_cast<std::uint8_t>(c)) ? model.per_metre(static_cast<std::uint8_t>(c)) : -1.0;
 
   const double res = map.resolution();
   // Integer edge costs: kUnitsPerStep units for a straight step through free space. Sums are
@@ -87,7 +84,7 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   // a search would exhaust it (answering no path); 0 when the goal is in it, or when
   // max_iterations would stop that search first (a timeout, which the search then reaches).
   auto unreachable_region = [&]() -> long {
-    regions_.label(map, traversable);
+    regions_.label(map, model);
     const GridRegions::Reach r = regions_.reach(sc->x, sc->y, gx, gy);
     if (r.contains_goal || (params_.max_iterations > 0 && r.cells > params_.max_iterations)) return 0;
     return r.cells;

@@ -1,6 +1,8 @@
 #include "proxnav/navigation/grid_regions.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <utility>
 
 namespace proxnav::navigation {
@@ -13,26 +15,64 @@ std::int32_t GridRegions::find(std::int32_t r) {
   return r;
 }
 
-void GridRegions::label(const costmap::Costmap2D& map, const std::array<bool, 256>& traversable) {
+namespace {
+
+/// Bit i set when byte i of `v` (cell x + i) is traversable: below 253 (inscribed), or 255
+/// (unknown) when allowed. Per byte, without carries between bytes: the top bit of
+/// (b & 0x7f) + 3 is set when b & 0x7f >= 125, so with b's own top bit, b >= 253.
+std::uint64_t traversable_bits(std::uint64_t v, bool allow_unknown) {
+  constexpr std::uint64_t kHigh = 0x8080808080808080ull, kLow = 0x7f7f7f7f7f7f7f7full;
+  std::uint64_t blocked = v & ((v & kLow) + 0x0303030303030303ull) & kHigh;
+  if (allow_unknown) blocked &= ~(v & ((v & kLow) + 0x0101010101010101ull));  // b == 255
+  const std::uint64_t free_high = ~blocked & kHigh;
+  return ((free_high >> 7) * 0x0102040810204080ull) >> 56;  // gather the 8 top bits
+}
+
+}  // namespace
+
+void GridRegions::label(const costmap::Costmap2D& map, const CostModel& model) {
   nx_ = map.size_x();
   ny_ = map.size_y();
   x0_.clear();
   x1_.clear();
   root_.clear();
   row_begin_.assign(static_cast<std::size_t>(ny_) + 1, 0);
+  cells_.clear();
+  if (nx_ <= 0 || ny_ <= 0) return;
+  bits_.assign((static_cast<std::size_t>(nx_) + 63) / 64, 0);
   const std::uint8_t* cost = map.data().data();
+  const bool unknown = model.allow_unknown;
   for (int y = 0; y < ny_; ++y) {
     const auto begin = static_cast<std::int32_t>(x0_.size());
     row_begin_[y] = begin;
     const std::uint8_t* row = cost + static_cast<std::size_t>(y) * nx_;
-    for (int x = 0;;) {
-      while (x < nx_ && !traversable[row[x]]) ++x;
-      if (x == nx_) break;
-      const int a = x;
-      while (x < nx_ && traversable[row[x]]) ++x;
+    // The row as a bitset, eight cells per step.
+    std::fill(bits_.begin(), bits_.end(), 0);
+    int x = 0;
+    for (; x + 8 <= nx_; x += 8) {
+      std::uint64_t v;
+      std::memcpy(&v, row + x, 8);
+      bits_[x >> 6] |= traversable_bits(v, unknown) << (x & 63);
+    }
+    for (; x < nx_; ++x)
+      if (model.traversable(row[x])) bits_[x >> 6] |= std::uint64_t{1} << (x & 63);
+    // Its runs: from each set bit to the next clear one. `cur` holds word w's set bits at or
+    // after the scan position; bits past the row's end are clear, so every run ends by nx.
+    const int words = static_cast<int>(bits_.size());
+    int w = 0;
+    std::uint64_t cur = bits_[0];
+    while (true) {
+      while (cur == 0 && ++w < words) cur = bits_[w];
+      if (w == words) break;
+      const int a = w * 64 + std::countr_zero(cur);
+      std::uint64_t rest = ~bits_[w] & (~std::uint64_t{0} << (a & 63));
+      while (rest == 0 && ++w < words) rest = ~bits_[w];
+      const int e = w == words ? nx_ : w * 64 + std::countr_zero(rest);
       root_.push_back(static_cast<std::int32_t>(x0_.size()));
       x0_.push_back(a);
-      x1_.push_back(x);
+      x1_.push_back(e);
+      if (w == words) break;
+      cur = bits_[w] & (~std::uint64_t{0} << (e & 63));  // e lies in word w
     }
     if (y == 0) continue;
     // Join each run with the runs of the row below that share a column with it; the smaller

@@ -240,7 +240,7 @@ TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
   }
 }
 
-// A search without a path stops at the region check, after 1/64 of the map's cells, with the
+// A search without a path stops at the region check, after 1/128 of the map's cells, with the
 // answer of the exhausted search: 600 x 400 cells, a wall across row 300, the start's region is
 // the 180 000 cells below it. The next call answers from the labelling alone; with a door the
 // search runs as usual; an expansion limit below the region still gives a timeout.
@@ -248,14 +248,14 @@ TEST(AStarPlanner, TheRegionCheckStopsASearchWithoutAPath) {
   Costmap2D big(600, 400, 0.05, 0.0, 0.0);
   test::wall(big, 0, 300, 599, 300);
   const Pose2D start{1.0, 1.0, 0}, goal{1.0, 19.0, 0};
-  EXPECT_EQ(AStarPlanner::region_check_after(600 * 400), 3750);
+  EXPECT_EQ(AStarPlanner::region_check_after(600 * 400), 1875);
   AStarPlanner a;
   for (int round = 0; round < 2; ++round) {
     const auto r = a.plan(big, start, goal);
     EXPECT_EQ(r.reason, PlanFailure::kNoPath);
     EXPECT_EQ(r.text, "no path from start to goal");
     EXPECT_EQ(a.last_expansions(), 600 * 300);
-    EXPECT_EQ(a.last_searched(), 3750);
+    EXPECT_EQ(a.last_searched(), 1875);
     EXPECT_FALSE(a.last_was_flood());
     EXPECT_EQ(a.plan(big, start, goal).reason, PlanFailure::kNoPath);  // labelled first
     EXPECT_TRUE(a.last_was_flood());
@@ -266,11 +266,11 @@ TEST(AStarPlanner, TheRegionCheckStopsASearchWithoutAPath) {
     ASSERT_TRUE(open.ok);
     EXPECT_FALSE(a.last_was_flood());
     EXPECT_EQ(open.path.poses.size(), 361u);  // 360 steps: 20 diagonal, 340 straight
-    const auto again = a.plan(big, start, goal);  // the goal reachable: checked at 3 750, searched on
+    const auto again = a.plan(big, start, goal);  // the goal reachable: checked at 1 875, searched on
     ASSERT_TRUE(again.ok);
     EXPECT_EQ(again.cost, open.cost);
     EXPECT_EQ(a.last_searched(), a.last_expansions());
-    EXPECT_GT(a.last_expansions(), 3750);
+    EXPECT_GT(a.last_expansions(), 1875);
     big.set_cost(10, 300, costmap::kLethalObstacle);
   }
   // An expansion limit below the region: the exhausted search would have timed out first, so
@@ -296,7 +296,7 @@ TEST(AStarPlanner, TheRegionOfAnInscribedStartIsItselfAndItsNeighbours) {
   EXPECT_EQ(r.reason, PlanFailure::kNoPath);
   // The start's only open neighbour is (4, 5): the start and the west side's 5 x 10 cells.
   EXPECT_EQ(a.last_expansions(), 51);
-  EXPECT_EQ(a.last_searched(), AStarPlanner::region_check_after(400));  // 6
+  EXPECT_EQ(a.last_searched(), AStarPlanner::region_check_after(400));  // 3
 }
 
 TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {

@@ -45,19 +45,24 @@ GridRegions::Reach flood(const Costmap2D& m, const std::array<bool, 256>& t, int
 
 TEST(GridRegions, MatchesAFloodOnRandomGrids) {
   for (const bool allow_unknown : {false, true}) {
-    const auto t = traversable_of(CostModel{1.0, 0.016 * 252, allow_unknown});
+    const CostModel model{1.0, 0.016 * 252, allow_unknown};
+    const auto t = traversable_of(model);
     GridRegions regions;  // reused across grids of different sizes
-    for (unsigned seed = 1; seed <= 60; ++seed) {
+    for (unsigned seed = 1; seed <= 120; ++seed) {
       std::mt19937_64 rng(seed);
-      const int nx = 5 + static_cast<int>(seed % 23), ny = 4 + static_cast<int>(seed % 17);
+      // Rows of one, two and three 64-bit words, ending inside a word and on its end.
+      static constexpr int kWidths[] = {1, 5, 8, 9, 63, 64, 65, 127, 128, 130, 23, 41};
+      const int nx = kWidths[seed % 12], ny = 1 + static_cast<int>(seed % 17);
       Costmap2D m(nx, ny, 0.1, 0.0, 0.0);
       std::uniform_int_distribution<int> pick(0, 99);
       for (int y = 0; y < ny; ++y)
         for (int x = 0; x < nx; ++x) {
           const int p = pick(rng);
-          m.set_cost(x, y, p < 25 ? 254 : p < 32 ? 253 : p < 38 ? 255 : p < 60 ? 120 : 0);
+          // Every value next to the thresholds: 252 | 253, 254, 255; 127 | 128 (the top bit).
+          m.set_cost(x, y, p < 20 ? 254 : p < 26 ? 253 : p < 32 ? 255 : p < 38 ? 252 : p < 42 ? 127
+                         : p < 46 ? 128 : p < 55 ? pick(rng) * 2 : 0);
         }
-      regions.label(m, t);
+      regions.label(m, model);
       std::uniform_int_distribution<int> px(0, nx - 1), py(0, ny - 1);
       for (int k = 0; k < 30; ++k) {
         const int sx = px(rng), sy = py(rng), gx = px(rng), gy = py(rng);
@@ -85,9 +90,8 @@ TEST(GridRegions, RoomsDoorsAndAUShape) {
   m.set_cost(5, 2, costmap::kFreeSpace);  // the door
   test::wall(m, 0, 6, 4, 6);        // closet: columns 0-4 of row 7
   test::wall(m, 8, 1, 8, 7);        // the U: column 8 splits the east room above row 0
-  const auto t = traversable_of(CostModel{});
   GridRegions g;
-  g.label(m, t);
+  g.label(m, CostModel{});
   const int west = g.region_of(0, 0);
   EXPECT_EQ(g.region_of(11, 7), west);   // round the U and through the door
   EXPECT_EQ(g.region_of(5, 2), west);    // the door cell

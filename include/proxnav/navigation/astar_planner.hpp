@@ -32,7 +32,7 @@ struct AStarParams {
 /// optimum); its reported cost is the exact sum of its edges.
 ///
 /// A search that finds no path expands the start's whole region, which behind a person blocking
-/// a doorway is most of a house. So once a search has expanded 1/64 of the map's cells (about
+/// a doorway is most of a house. So once a search has expanded 1/128 of the map's cells (about
 /// what labelling the map's regions costs, GridRegions), it labels them; when the goal is not
 /// in the start's region, it stops with the answer the exhausted search would have given (no
 /// path, last_expansions() the region's size; a timeout when max_iterations would have stopped
@@ -59,8 +59,8 @@ class AStarPlanner : public GlobalPlanner {
   /// Whether the last call was answered by the region labelling before any search (after a
   /// no-path).
   bool last_was_flood() const { return last_was_flood_; }
-  /// Expansions after which a search labels the regions (1/64 of the map's cells, at least 1).
-  static long region_check_after(std::size_t cells) { return std::max<long>(1, static_cast<long>(cells / 64)); }
+  /// Expansions after which a search labels the regions (1/128 of the map's cells, at least 1).
+  static long region_check_after(std::size_t cells) { return std::max<long>(1, static_cast<long>(cells / 128)); }
 
  private:
   AStarParams params_;

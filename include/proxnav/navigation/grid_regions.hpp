@@ -2,11 +2,11 @@
 // A whole house map in tens of microseconds: how A* knows early that a goal cannot be reached.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "proxnav/costmap/costmap_2d.hpp"
+#include "proxnav/navigation/cost_model.hpp"
 
 namespace proxnav::navigation {
 
@@ -16,8 +16,9 @@ namespace proxnav::navigation {
 /// traversable) the regions are the same. Buffers are kept between calls.
 class GridRegions {
  public:
-  /// Labels the cells whose cost c has traversable[c] set.
-  void label(const costmap::Costmap2D& map, const std::array<bool, 256>& traversable);
+  /// Labels the cells the model finds traversable (CostModel::traversable: below inscribed, and
+  /// unknown when allow_unknown). Rows are read eight cells per step.
+  void label(const costmap::Costmap2D& map, const CostModel& model);
 
   /// What a flood from (sx, sy) through traversable 4-neighbours reaches: its cells (the start
   /// counts itself even when it is not traversable, as a planner's inscribed start does) and
@@ -41,6 +42,7 @@ class GridRegions {
   // row_begin_[y + 1]. root_[r] is the run's region (a run index); cells_ is indexed by region.
   std::vector<std::int32_t> x0_, x1_, row_begin_, root_;
   std::vector<long> cells_;
+  std::vector<std::uint64_t> bits_;  // one row's traversable cells, bit x
 
   std::int32_t find(std::int32_t r);
   int run_at(int x, int y) const;
