@@ -46,10 +46,11 @@ void GridRegions::label(const costmap::Costmap2D& map, const CostModel& model) {
     const auto begin = static_cast<std::int32_t>(x0_.size());
     row_begin_[y] = begin;
     const std::uint8_t* row = cost + static_cast<std::size_t>(y) * nx_;
-    // The row as a bitset, eight cells per step.
+    // The row as a bitset, eight cells per step (byte i of a little-endian load is cell x + i;
+    // elsewhere, one cell per step).
     std::fill(bits_.begin(), bits_.end(), 0);
     int x = 0;
-    for (; x + 8 <= nx_; x += 8) {
+    for (; std::endian::native == std::endian::little && x + 8 <= nx_; x += 8) {
       std::uint64_t v;
       std::memcpy(&v, row + x, 8);
       bits_[x >> 6] |= traversable_bits(v, unknown) << (x & 63);
