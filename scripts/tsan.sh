@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the test binaries that exercise threads with ThreadSanitizer (GCC, RelWithDebInfo) into
 # build-tsan/ and runs them: the helper thread (test_common, test_costmap, test_proxemics),
-# OMPL's planner threads (test_navigation), the experiments' parallel iterations (test_mission) and a whole walkers run
-# with and without a helper (test_io). Any data race reported fails the test.
+# OMPL's planner threads (test_navigation), the experiments' parallel iterations (test_mission)
+# and a whole walkers run with and without a helper (test_io). Any data race reported fails the
+# test.
 # Env: BUILD_DIR (build-tsan), JOBS (2).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -30,7 +30,6 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
                               const geometry::Pose2D& goal) {
   last_expansions_ = 0;
   last_searched_ = 0;
-  last_was_flood_ = false;
   const bool label_first = last_no_path_;
   last_no_path_ = false;
   const auto sc = map.world_to_map(start.x, start.y);
@@ -95,7 +94,6 @@ PlanResult AStarPlanner::plan(const costmap::Costmap2D& map, const geometry::Pos
   if (label_first) {
     if (const long region = unreachable_region(); region > 0) {
       last_expansions_ = region;
-      last_was_flood_ = true;
       last_no_path_ = true;
       return PlanResult::failure(PlanFailure::kNoPath, "no path from start to goal");
     }

@@ -202,7 +202,7 @@ TEST(AStarPlanner, FailureReasons) {
   EXPECT_EQ(small.plan(m, {1.5, 0.5, 0}, {8.5, 4.5, 0}).reason, PlanFailure::kTimeout);
 }
 
-TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
+TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionLabelling) {
   // A wall across row 6 with a one-cell door at x = 4; start below, goal above.
   Costmap2D m(10, 10, 1.0, 0.0, 0.0);
   test::wall(m, 0, 6, 9, 6);
@@ -214,23 +214,22 @@ TEST(AStarPlanner, AfterANoPathTheNextCallAnswersFromTheRegionFlood) {
   m.set_cost(3, 6, costmap::kLethalObstacle);  // door shut
   const auto full = a.plan(m, start, goal);
   EXPECT_EQ(full.reason, PlanFailure::kNoPath);
-  EXPECT_FALSE(a.last_was_flood());
+  EXPECT_FALSE(a.last_answered_before_search());
   EXPECT_EQ(a.last_expansions(), 60);  // the whole region below the wall: rows 0-5
-  const auto flood = a.plan(m, start, goal);
-  EXPECT_TRUE(a.last_was_flood());
-  EXPECT_EQ(flood.reason, PlanFailure::kNoPath);
-  EXPECT_EQ(flood.text, full.text);
+  const auto labelled = a.plan(m, start, goal);
+  EXPECT_TRUE(a.last_answered_before_search());
+  EXPECT_EQ(labelled.reason, PlanFailure::kNoPath);
+  EXPECT_EQ(labelled.text, full.text);
   EXPECT_EQ(a.last_expansions(), 60);
-  // A cell made inscribed inside the region shrinks it; still answered by the flood.
+  // A cell made inscribed inside the region shrinks it; still answered by the labelling.
   m.set_cost(9, 0, costmap::kInscribedInflatedObstacle);
   EXPECT_EQ(a.plan(m, start, goal).reason, PlanFailure::kNoPath);
   EXPECT_EQ(a.last_expansions(), 59);
-  // Door open again: the flood reaches the goal, the search runs and gives the same path as a
-  // fresh planner.
+  // Door open again: the goal is in the region, the search runs and gives a fresh planner's path.
   m.set_cost(3, 6, costmap::kFreeSpace);
   m.set_cost(9, 0, costmap::kFreeSpace);
   const auto again = a.plan(m, start, goal);
-  EXPECT_FALSE(a.last_was_flood());
+  EXPECT_FALSE(a.last_answered_before_search());
   ASSERT_TRUE(again.ok);
   EXPECT_DOUBLE_EQ(again.cost, open.cost);
   ASSERT_EQ(again.path.poses.size(), open.path.poses.size());
@@ -256,15 +255,15 @@ TEST(AStarPlanner, TheRegionCheckStopsASearchWithoutAPath) {
     EXPECT_EQ(r.text, "no path from start to goal");
     EXPECT_EQ(a.last_expansions(), 600 * 300);
     EXPECT_EQ(a.last_searched(), 1875);
-    EXPECT_FALSE(a.last_was_flood());
+    EXPECT_FALSE(a.last_answered_before_search());
     EXPECT_EQ(a.plan(big, start, goal).reason, PlanFailure::kNoPath);  // labelled first
-    EXPECT_TRUE(a.last_was_flood());
+    EXPECT_TRUE(a.last_answered_before_search());
     EXPECT_EQ(a.last_expansions(), 600 * 300);
     EXPECT_EQ(a.last_searched(), 0);
     big.set_cost(10, 300, costmap::kFreeSpace);  // a door
     const auto open = a.plan(big, start, goal);
     ASSERT_TRUE(open.ok);
-    EXPECT_FALSE(a.last_was_flood());
+    EXPECT_FALSE(a.last_answered_before_search());
     EXPECT_EQ(open.path.poses.size(), 361u);  // 360 steps: 20 diagonal, 340 straight
     const auto again = a.plan(big, start, goal);  // the goal reachable: checked at 1 875, searched on
     ASSERT_TRUE(again.ok);
@@ -299,7 +298,7 @@ TEST(AStarPlanner, TheRegionOfAnInscribedStartIsItselfAndItsNeighbours) {
   EXPECT_EQ(a.last_searched(), AStarPlanner::region_check_after(400));  // 3
 }
 
-TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
+TEST(AStarPlanner, TheRegionCheckDefersToTheExpansionLimit) {
   // With a budget smaller than the region, a full search stops with a timeout: so must the call
   // after a no-path failure.
   Costmap2D m(10, 10, 1.0, 0.0, 0.0);
@@ -309,7 +308,7 @@ TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
   AStarPlanner b(AStarParams{CostModel{}, 60});
   EXPECT_EQ(b.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kNoPath);
   EXPECT_EQ(b.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kNoPath);
-  EXPECT_TRUE(b.last_was_flood());
+  EXPECT_TRUE(b.last_answered_before_search());
   m.set_cost(9, 0, costmap::kFreeSpace);
   AStarPlanner c(AStarParams{CostModel{}, 30});
   Costmap2D small_region = m;
@@ -317,7 +316,7 @@ TEST(AStarPlanner, TheFloodDefersToTheExpansionLimit) {
   EXPECT_EQ(c.plan(small_region, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kNoPath);
   EXPECT_EQ(c.last_expansions(), 30);
   EXPECT_EQ(c.plan(m, {1.5, 0.5, 0}, {1.5, 9.5, 0}).reason, PlanFailure::kTimeout);  // 60 > 30
-  EXPECT_FALSE(c.last_was_flood());
+  EXPECT_FALSE(c.last_answered_before_search());
 }
 
 TEST(AStarPlanner, EqualCostTiesResolveLastQueuedFirst) {

@@ -57,8 +57,7 @@ struct MissionResult {
 /// How a run may use the machine; never changes its results.
 struct RunOptions {
   /// A second thread (common::HelperThread) for the social layer's drawing: faster single
-  /// runs. Leave it off when runs already occupy every core
-  /// (experiments, campaigns).
+  /// runs. Leave it off when runs already occupy every core (experiments, campaigns).
   bool helper_thread = false;
 };
 

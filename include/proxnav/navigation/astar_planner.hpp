@@ -57,8 +57,8 @@ class AStarPlanner : public GlobalPlanner {
   /// Nodes the last call's search really expanded (0 when it was answered before searching).
   long last_searched() const { return last_searched_; }
   /// Whether the last call was answered by the region labelling before any search (after a
-  /// no-path).
-  bool last_was_flood() const { return last_was_flood_; }
+  /// no-path): a no-path that searched nothing (a search expands at least its start).
+  bool last_answered_before_search() const { return last_no_path_ && last_searched_ == 0; }
   /// Expansions after which a search labels the regions (1/128 of the map's cells, at least 1).
   static long region_check_after(std::size_t cells) { return std::max<long>(1, static_cast<long>(cells / 128)); }
 
@@ -78,7 +78,6 @@ class AStarPlanner : public GlobalPlanner {
   long last_expansions_ = 0;
   long last_searched_ = 0;
   bool last_no_path_ = false;  // the previous call found no path: label before searching
-  bool last_was_flood_ = false;
 
   void next_epoch();
 };
