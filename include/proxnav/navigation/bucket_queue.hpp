@@ -1,5 +1,8 @@
 // BucketQueue: a monotone priority queue of (integer key, cell index) for grid searches (Dial).
 // O(1) push, pop scans a bitmap of a circular bucket array; last in, first out among equal keys.
+// Each bucket is a singly linked stack of entries in one shared pool (popped entries are reused),
+// so a push or pop touches one small head array and a pool the size of the queue, not one heap
+// block per bucket.
 #pragma once
 
 #include <algorithm>
@@ -20,16 +23,18 @@ class BucketQueue {
   /// Empties the queue and makes room for keys up to `span` above the smallest queued key.
   void reset(std::uint64_t span) {
     const std::size_t want = std::bit_ceil(std::max<std::uint64_t>(64, span + 1));
-    if (buckets_.size() != want) {
-      buckets_.assign(want, {});
+    if (head_.size() != want) {
+      head_.assign(want, kNone);
       bits_.assign(want / 64, 0);
     } else if (size_ != 0) {  // empty the buckets left over, found through the bitmap
       for (std::size_t w = 0; w < bits_.size(); ++w) {
         for (std::uint64_t word = bits_[w]; word != 0; word &= word - 1)
-          buckets_[w * 64 + static_cast<std::size_t>(std::countr_zero(word))].clear();
+          head_[w * 64 + static_cast<std::size_t>(std::countr_zero(word))] = kNone;
         bits_[w] = 0;
       }
     }
+    pool_.clear();
+    free_ = kNone;
     mask_ = want - 1;
     cur_ = 0;
     size_ = 0;
@@ -47,7 +52,15 @@ class BucketQueue {
     if (key < cur_ || key - cur_ > mask_)
       throw std::logic_error("BucketQueue: key outside the window of the last popped key");
     const auto b = static_cast<std::size_t>(key & mask_);
-    buckets_[b].push_back(index);
+    std::int32_t e = free_;
+    if (e != kNone) {
+      free_ = pool_[static_cast<std::size_t>(e)].next;
+    } else {
+      e = static_cast<std::int32_t>(pool_.size());
+      pool_.emplace_back();
+    }
+    pool_[static_cast<std::size_t>(e)] = {index, head_[b]};
+    head_[b] = e;
     bits_[b >> 6] |= std::uint64_t{1} << (b & 63);
     ++size_;
   }
@@ -62,10 +75,13 @@ class BucketQueue {
   std::int32_t pop() {
     advance();
     const auto slot = static_cast<std::size_t>(cur_ & mask_);
-    auto& b = buckets_[slot];
-    const std::int32_t index = b.back();
-    b.pop_back();
-    if (b.empty()) bits_[slot >> 6] &= ~(std::uint64_t{1} << (slot & 63));
+    const std::int32_t e = head_[slot];
+    Entry& entry = pool_[static_cast<std::size_t>(e)];
+    const std::int32_t index = entry.index;
+    head_[slot] = entry.next;
+    if (entry.next == kNone) bits_[slot >> 6] &= ~(std::uint64_t{1} << (slot & 63));
+    entry.next = free_;
+    free_ = e;
     --size_;
     return index;
   }
@@ -85,7 +101,14 @@ class BucketQueue {
     cur_ += (found - pos) & mask_;
   }
 
-  std::vector<std::vector<std::int32_t>> buckets_;
+  static constexpr std::int32_t kNone = -1;
+  struct Entry {
+    std::int32_t index;
+    std::int32_t next;  // the entry pushed before it in its bucket, or the next free entry
+  };
+  std::vector<std::int32_t> head_;  // per bucket: its most recent entry in pool_, or kNone
+  std::vector<Entry> pool_;
+  std::int32_t free_ = kNone;  // popped entries, reused by the next pushes
   std::vector<std::uint64_t> bits_;  // bit b set when bucket b is non-empty
   std::uint64_t mask_ = 0;
   std::uint64_t cur_ = 0;           // the last popped key (the smallest queued after advance)
