@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/geometry/raster.hpp"
@@ -54,6 +55,33 @@ void ObstacleLayer::set_cell(int x, int y, std::uint8_t value) {
   grid_.set_cost(x, y, value);
 }
 
+void ObstacleLayer::collect_mark_boxes() {
+  mark_boxes_.clear();
+  const MarkTiles& fine = tiles_[0];
+  const MarkTiles& coarse = tiles_[1];
+  const int per = coarse.cells / fine.cells;  // fine tiles along a coarse tile's side
+  const double res = grid_.resolution(), side = fine.cells * res;
+  for (int ty = 0; ty < coarse.ny; ++ty) {
+    for (int tx = 0; tx < coarse.nx; ++tx) {
+      if (coarse.marks[static_cast<std::size_t>(ty) * coarse.nx + tx] == 0) continue;
+      int x0 = fine.nx, y0 = fine.ny, x1 = -1, y1 = -1;
+      for (int fy = ty * per; fy < std::min(fine.ny, (ty + 1) * per); ++fy) {
+        for (int fx = tx * per; fx < std::min(fine.nx, (tx + 1) * per); ++fx) {
+          if (fine.marks[static_cast<std::size_t>(fy) * fine.nx + fx] == 0) continue;
+          x0 = std::min(x0, fx);
+          y0 = std::min(y0, fy);
+          x1 = std::max(x1, fx);
+          y1 = std::max(y1, fy);
+        }
+      }
+      if (x1 < 0) continue;
+      mark_boxes_.push_back({grid_.origin_x() + x0 * side - res, grid_.origin_y() + y0 * side - res,
+                             grid_.origin_x() + (x1 + 1) * side + res,
+                             grid_.origin_y() + (y1 + 1) * side + res});
+    }
+  }
+}
+
 void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region) {
   if (grid_.size_x() == 0) return;
   if (need_full_) {
@@ -93,6 +121,33 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
     });
   };
 
+  // Clearing only lowers the marks until the returns below are added, so the boxes taken now
+  // hold every mark a beam can meet. The box is a cell wider than the tiles, far beyond the
+  // rounding of the traversal, so a skipped beam is one whose traversal would find no tile.
+  collect_mark_boxes();
+  auto meets_a_mark_box = [&](const geometry::Vec2& a, const geometry::Vec2& b) {
+    const geometry::Vec2 d = b - a;
+    for (const Box& box : mark_boxes_) {
+      // Liang-Barsky: the parameter interval of a + t d, t in [0, 1], inside the box.
+      double t0 = 0.0, t1 = 1.0;
+      bool inside = true;
+      for (int k = 0; k < 2 && inside; ++k) {
+        const double lo = k == 0 ? box.x0 : box.y0, hi = k == 0 ? box.x1 : box.y1;
+        if (d[k] == 0.0) {
+          inside = a[k] >= lo && a[k] <= hi;
+          continue;
+        }
+        double u = (lo - a[k]) / d[k], v = (hi - a[k]) / d[k];
+        if (u > v) std::swap(u, v);
+        t0 = std::max(t0, u);
+        t1 = std::min(t1, v);
+        inside = t0 <= t1;
+      }
+      if (inside) return true;
+    }
+    return false;
+  };
+
   struct Mark {
     int x, y;
   };
@@ -119,7 +174,7 @@ void ObstacleLayer::update_bounds(const UpdateInput& input, UpdateRegion& region
         // of every scan) leaves the master as it is, so the layers above need not redraw it.
         // Tiles without a mark hold only free cells, which clearing leaves as they are: step
         // over them, and walk the beam cell by cell only through marked 8x8 tiles.
-        clear_through(clear_through, 1, a, b);
+        if (meets_a_mark_box(a, b)) clear_through(clear_through, 1, a, b);
       }
       if (hit && r < params_.obstacle_max_range && r >= params_.obstacle_min_range) {
         const geometry::CellIndex m = geometry::cell_of(g, s.position() + r * dir);

@@ -135,31 +135,28 @@ TEST(ObstacleLayer, MaxCombineKeepsStaticCosts) {
 // beam (the plain Nav2 semantics: clear all beams, then mark all end points) must give the same
 // grid. Grid sides that are not multiples of 8, sensors inside and outside the grid, beams that
 // leave it, no-return beams.
-TEST(ObstacleLayer, BlockSkippingClearsExactlyLikeAFullTraversal) {
-  const int nx = 97, ny = 83;
+// Runs `updates` scans from make_scan(rng) through an obstacle layer on an nx x ny grid and
+// compares its grid after each with a model that clears every beam cell by cell, then marks.
+// Returns the marks the model held, summed over the updates.
+template <class MakeScan>
+long expect_clears_like_full_traversal(int nx, int ny, double ox, double oy, int updates,
+                                       MakeScan make_scan) {
   const double res = 0.05;
-  LayeredCostmap lc{Costmap2D(nx, ny, res, -1.0, -2.0)};
+  LayeredCostmap lc{Costmap2D(nx, ny, res, ox, oy)};
   ObstacleLayer::Params p;
   p.footprint_clearing_enabled = false;
   auto& layer = static_cast<ObstacleLayer&>(lc.add_layer(std::make_unique<ObstacleLayer>("obstacles", p)));
   std::vector<std::uint8_t> model(static_cast<std::size_t>(nx) * ny, kFreeSpace);
-  const geometry::GridGeometry g{nx, ny, res, -1.0, -2.0};
+  const geometry::GridGeometry g{nx, ny, res, ox, oy};
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> ux(-1.5, 4.4), uy(-2.5, 2.6), ua(-M_PI, M_PI), ur(0.05, 7.0);
   long marked_total = 0;
-  for (int update = 0; update < 40; ++update) {
-    LaserScan s;
-    s.sensor = {ux(rng), uy(rng), ua(rng)};
-    s.angle_min = -M_PI;
-    s.angle_increment = 2 * M_PI / 120;
-    s.range_max = 6.0;
-    for (int i = 0; i < 120; ++i) s.ranges.push_back(i % 17 == 0 ? std::numeric_limits<double>::infinity() : ur(rng));
-    // Model: clear every beam cell by cell, then mark.
+  for (int update = 0; update < updates; ++update) {
+    const LaserScan s = make_scan(rng);
     std::vector<std::pair<int, int>> marks;
-    for (int i = 0; i < 120; ++i) {
+    for (std::size_t i = 0; i < s.ranges.size(); ++i) {
       const double r = s.ranges[i];
       const bool hit = std::isfinite(r) && r < s.range_max;
-      const double a = s.sensor.yaw + s.angle_min + i * s.angle_increment;
+      const double a = s.sensor.yaw + s.angle_min + static_cast<double>(i) * s.angle_increment;
       const geometry::Vec2 dir(std::cos(a), std::sin(a));
       const double clear_to = std::min(hit ? r : s.range_max, p.raytrace_max_range);
       geometry::for_each_cell_on_ray(g, s.sensor.position(), s.sensor.position() + clear_to * dir,
@@ -179,10 +176,48 @@ TEST(ObstacleLayer, BlockSkippingClearsExactlyLikeAFullTraversal) {
         marked += model[y * nx + x] != kFreeSpace;
         differ += model[y * nx + x] != layer.own_grid()->cost(x, y);
       }
-    ASSERT_EQ(differ, 0) << "update " << update;
+    EXPECT_EQ(differ, 0) << "update " << update;
+    if (differ != 0) break;
     marked_total += marked;
   }
-  EXPECT_GT(marked_total, 40 * 30);  // the grids held marks to clear, not an empty map
+  return marked_total;
+}
+
+TEST(ObstacleLayer, BlockSkippingClearsExactlyLikeAFullTraversal) {
+  // Returns everywhere: nearly every tile holds marks.
+  std::uniform_real_distribution<double> ux(-1.5, 4.4), uy(-2.5, 2.6), ua(-M_PI, M_PI), ur(0.05, 7.0);
+  const long marked = expect_clears_like_full_traversal(97, 83, -1.0, -2.0, 40, [&](std::mt19937& rng) {
+    LaserScan s;
+    s.sensor = {ux(rng), uy(rng), ua(rng)};
+    s.angle_min = -M_PI;
+    s.angle_increment = 2 * M_PI / 120;
+    s.range_max = 6.0;
+    for (int i = 0; i < 120; ++i) s.ranges.push_back(i % 17 == 0 ? std::numeric_limits<double>::infinity() : ur(rng));
+    return s;
+  });
+  EXPECT_GT(marked, 40 * 30);  // the grids held marks to clear, not an empty map
+}
+
+TEST(ObstacleLayer, BeamsThatMissEveryMarkedTileClearExactlyLikeAFullTraversal) {
+  // Sparse marks, as people leave them: each scan returns only from a narrow sector (a body a
+  // few metres away), the other beams see nothing. Most beams then pass no marked tile and are
+  // skipped, some graze the boxes around the marks, and old marks are cleared when a later
+  // scan looks through them. The grid spans several 64x64-cell tiles.
+  std::uniform_real_distribution<double> ux(0.5, 13.5), uy(0.5, 9.5), ua(-M_PI, M_PI), ur(0.8, 5.0),
+      jitter(-0.1, 0.1);
+  const long marked = expect_clears_like_full_traversal(290, 210, 0.0, 0.0, 120, [&](std::mt19937& rng) {
+    LaserScan s;
+    s.sensor = {ux(rng), uy(rng), ua(rng)};
+    s.angle_min = -M_PI;
+    s.angle_increment = 2 * M_PI / 360;
+    s.range_max = 6.0;
+    const int first = static_cast<int>(std::uniform_int_distribution<int>(0, 340)(rng));
+    const double body = ur(rng);
+    for (int i = 0; i < 360; ++i)
+      s.ranges.push_back(i >= first && i < first + 12 ? body + jitter(rng) : std::numeric_limits<double>::infinity());
+    return s;
+  });
+  EXPECT_GT(marked, 120 * 4);  // marks survived between scans
 }
 
 }  // namespace

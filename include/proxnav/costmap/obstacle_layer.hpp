@@ -63,6 +63,13 @@ class ObstacleLayer : public Layer {
   MarkTiles tiles_[2] = {{8, 0, 0, {}}, {64, 0, 0, {}}};
   void set_cell(int x, int y, std::uint8_t value);
   void recount_tiles();
+  // Per marked 64x64 tile, the world box around its marked 8x8 tiles (one cell wider on every
+  // side): a beam that meets none of them crosses no mark, and its clearing is skipped.
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> mark_boxes_;
+  void collect_mark_boxes();
   // Beam directions relative to the sensor, (cos, sin) of angle_min + i * increment, cached for
   // the scan geometry last seen: each scan then costs one sincos (its yaw), not one per beam.
   std::vector<geometry::Vec2> beam_dirs_;
