@@ -131,10 +131,9 @@ TEST(ObstacleLayer, MaxCombineKeepsStaticCosts) {
   EXPECT_EQ(to_string(lc.find_as<ObstacleLayer>()->params().combination_method), "max");
 }
 
-// The layer skips 8x8 blocks without marks while clearing; a model that walks every cell of every
-// beam (the plain Nav2 semantics: clear all beams, then mark all end points) must give the same
-// grid. Grid sides that are not multiples of 8, sensors inside and outside the grid, beams that
-// leave it, no-return beams.
+// The layer skips tiles without marks while clearing (and beams that meet no marked tile); a
+// model that walks every cell of every beam (the plain Nav2 semantics: clear all beams, then mark
+// all end points) must give the same grid.
 // Runs `updates` scans from make_scan(rng) through an obstacle layer on an nx x ny grid and
 // compares its grid after each with a model that clears every beam cell by cell, then marks.
 // Returns the marks the model held, summed over the updates.
@@ -184,7 +183,8 @@ long expect_clears_like_full_traversal(int nx, int ny, double ox, double oy, int
 }
 
 TEST(ObstacleLayer, BlockSkippingClearsExactlyLikeAFullTraversal) {
-  // Returns everywhere: nearly every tile holds marks.
+  // Returns everywhere, so nearly every tile holds marks. Grid sides that are not multiples of 8,
+  // sensors inside and outside the grid, beams that leave it, no-return beams.
   std::uniform_real_distribution<double> ux(-1.5, 4.4), uy(-2.5, 2.6), ua(-M_PI, M_PI), ur(0.05, 7.0);
   const long marked = expect_clears_like_full_traversal(97, 83, -1.0, -2.0, 40, [&](std::mt19937& rng) {
     LaserScan s;
@@ -211,7 +211,7 @@ TEST(ObstacleLayer, BeamsThatMissEveryMarkedTileClearExactlyLikeAFullTraversal) 
     s.angle_min = -M_PI;
     s.angle_increment = 2 * M_PI / 360;
     s.range_max = 6.0;
-    const int first = static_cast<int>(std::uniform_int_distribution<int>(0, 340)(rng));
+    const int first = std::uniform_int_distribution<int>(0, 340)(rng);
     const double body = ur(rng);
     for (int i = 0; i < 360; ++i)
       s.ranges.push_back(i >= first && i < first + 12 ? body + jitter(rng) : std::numeric_limits<double>::infinity());
