@@ -22,6 +22,7 @@
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
+#include "proxnav/metrics/paper_claims.hpp"
 #include "proxnav/mission/experiment.hpp"
 
 namespace proxnav::cli {
@@ -224,7 +225,8 @@ int run_experiment_command(const ExperimentArgs& a) {
     const auto summaries = io::summarise_conditions(result, conditions);
     metrics::TableOptions opt;
     opt.extended_rows = true;
-    std::cout << metrics::approach_table_markdown(summaries, opt);
+    std::cout << metrics::approach_table_markdown(summaries, opt) << "\n"
+              << metrics::claims_markdown(metrics::approach_claims(summaries));
   } else {
     io::AccompanyConfig cfg;
     cfg.person = person;

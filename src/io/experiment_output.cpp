@@ -14,6 +14,7 @@
 #include "proxnav/io/plot.hpp"
 #include "proxnav/io/run_metrics_csv.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
+#include "proxnav/metrics/paper_claims.hpp"
 
 namespace proxnav::io {
 namespace fs = std::filesystem;
@@ -172,6 +173,14 @@ Json approach_summary_json(std::span<const metrics::ConditionSummary> summaries,
       if (!rp.empty()) j["ruler_profiles"] = rp;
     }
   }
+  Json claims = Json::array();
+  for (const auto& c : metrics::approach_claims(summaries)) {
+    claims.push_back({{"id", c.id},
+                      {"claim", c.claim},
+                      {"held", c.held ? Json(*c.held) : Json(nullptr)},
+                      {"measured", c.measured}});
+  }
+  j["claims"] = std::move(claims);
   return j;
 }
 
@@ -200,6 +209,7 @@ std::string approach_table_text(std::span<const metrics::ConditionSummary> summa
          "time (the paper's is wall-clock in Gazebo). Wall " + fmt("%.2f s", result.wall_seconds) +
          ", " + fmt("%.0f", result.sim_seconds) + " simulated s (" + fmt("%.0f", sim_per_wall(result)) +
          "× real time).\n";
+  out += "\n" + metrics::claims_markdown(metrics::approach_claims(summaries));
   return out;
 }
 
@@ -342,6 +352,35 @@ std::string series_csv(const std::vector<AccompanyRun>& runs) {
   return w.text();
 }
 
+AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition condition) {
+  AccompanyMeans m;
+  double tau = 0.0;
+  mission::RelativeSummary& s = m.summary;
+  for (const auto& a : runs) {
+    if (a.condition != condition) continue;
+    ++m.runs;
+    m.successes += a.success ? 1 : 0;
+    tau += a.tau_s;
+    s.beside_s += a.summary.beside_s;
+    s.behind_s += a.summary.behind_s;
+    s.front_s += a.summary.front_s;
+    s.region_beside_s += a.summary.region_beside_s;
+    s.region_behind_s += a.summary.region_behind_s;
+    s.region_front_s += a.summary.region_front_s;
+    s.mean_distance_m += a.summary.mean_distance_m;
+    s.beside_share_open += a.summary.beside_share_open;
+    s.behind_share_region += a.summary.behind_share_region;
+  }
+  const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : std::numeric_limits<double>::quiet_NaN();
+  m.success_rate = static_cast<double>(m.successes) * k;
+  m.tau_s = tau * k;
+  for (double* f : {&s.beside_s, &s.behind_s, &s.front_s, &s.region_beside_s, &s.region_behind_s, &s.region_front_s,
+                    &s.mean_distance_m, &s.beside_share_open, &s.behind_share_region}) {
+    *f *= k;
+  }
+  return m;
+}
+
 Json accompany_summary_json(const std::vector<AccompanyRun>& runs, const ExperimentResult& result,
                             const ExperimentInfo& info, const AccompanyConfig& config) {
   Json j;
@@ -363,36 +402,19 @@ Json accompany_summary_json(const std::vector<AccompanyRun>& runs, const Experim
   j["zones"] = "bearing of the robot in the person's frame: |b| < 45 deg front, 45..135 deg beside, > 135 deg behind; "
                "\"doorway\" = the person inside the doorway polygon; values are means over the runs";
   for (Condition c : info.conditions) {
-    std::size_t n = 0;
-    double success = 0, tau = 0, mean_d = 0, beside_share = 0, behind_share = 0;
-    mission::RelativeSummary s{};
-    for (const auto& a : runs) {
-      if (a.condition != c) continue;
-      ++n;
-      success += a.success ? 1.0 : 0.0;
-      tau += a.tau_s;
-      mean_d += a.summary.mean_distance_m;
-      beside_share += a.summary.beside_share_open;
-      behind_share += a.summary.behind_share_region;
-      s.beside_s += a.summary.beside_s;
-      s.behind_s += a.summary.behind_s;
-      s.front_s += a.summary.front_s;
-      s.region_beside_s += a.summary.region_beside_s;
-      s.region_behind_s += a.summary.region_behind_s;
-      s.region_front_s += a.summary.region_front_s;
-    }
-    const double k = n > 0 ? 1.0 / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+    const AccompanyMeans m = accompany_means(runs, c);
+    const auto& s = m.summary;
     Json o;
-    o["runs"] = n;
-    o["success_rate"] = num(success * k);
-    o["tau_s"] = num(tau * k);
-    o["open"] = {{"beside_s", num(s.beside_s * k)}, {"behind_s", num(s.behind_s * k)}, {"front_s", num(s.front_s * k)}};
-    o["doorway"] = {{"beside_s", num(s.region_beside_s * k)},
-                    {"behind_s", num(s.region_behind_s * k)},
-                    {"front_s", num(s.region_front_s * k)}};
-    o["beside_share_open"] = num(beside_share * k);
-    o["behind_share_doorway"] = num(behind_share * k);
-    o["mean_distance_m"] = num(mean_d * k);
+    o["runs"] = m.runs;
+    o["success_rate"] = num(m.success_rate);
+    o["tau_s"] = num(m.tau_s);
+    o["open"] = {{"beside_s", num(s.beside_s)}, {"behind_s", num(s.behind_s)}, {"front_s", num(s.front_s)}};
+    o["doorway"] = {{"beside_s", num(s.region_beside_s)},
+                    {"behind_s", num(s.region_behind_s)},
+                    {"front_s", num(s.region_front_s)}};
+    o["beside_share_open"] = num(s.beside_share_open);
+    o["behind_share_doorway"] = num(s.behind_share_region);
+    o["mean_distance_m"] = num(s.mean_distance_m);
     j[mission::to_string(c)] = std::move(o);
   }
   return j;
@@ -548,36 +570,22 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
 std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const ExperimentInfo& info) {
   std::string out;
   for (Condition c : info.conditions) {
-    std::size_t n = 0, ok = 0;
-    double tau = 0, md = 0, bs = 0, bh = 0, beside = 0, behind = 0, front = 0, rbeside = 0, rbehind = 0,
-           rfront = 0;
-    for (const auto& a : runs) {
-      if (a.condition != c) continue;
-      ++n;
-      ok += a.success ? 1 : 0;
-      tau += a.tau_s;
-      md += a.summary.mean_distance_m;
-      bs += a.summary.beside_share_open;
-      bh += a.summary.behind_share_region;
-      beside += a.summary.beside_s;
-      behind += a.summary.behind_s;
-      front += a.summary.front_s;
-      rbeside += a.summary.region_beside_s;
-      rbehind += a.summary.region_behind_s;
-      rfront += a.summary.region_front_s;
-    }
-    out += std::string(mission::to_string(c)) + ": " + std::to_string(n) + " run(s), success " +
-           std::to_string(ok) + "/" + std::to_string(n);
-    if (n == 0) {
+    const AccompanyMeans m = accompany_means(runs, c);
+    const auto& s = m.summary;
+    out += std::string(mission::to_string(c)) + ": " + std::to_string(m.runs) + " run(s), success " +
+           std::to_string(m.successes) + "/" + std::to_string(m.runs);
+    if (m.runs == 0) {
       out += "\n";
       continue;
     }
-    const double k = 1.0 / static_cast<double>(n);
-    out += ", " + info.name + " τ " + fmt("%.1f s", tau * k) + ", mean distance " + fmt("%.2f m", md * k) + "\n";
-    out += "  open space: beside " + fmt("%.1f s", beside * k) + ", behind " + fmt("%.1f s", behind * k) +
-           ", front " + fmt("%.1f s", front * k) + "  (beside share " + fmt("%.0f%%", 100 * bs * k) + ")\n";
-    out += "  doorway:    beside " + fmt("%.1f s", rbeside * k) + ", behind " + fmt("%.1f s", rbehind * k) +
-           ", front " + fmt("%.1f s", rfront * k) + "  (behind share " + fmt("%.0f%%", 100 * bh * k) + ")\n";
+    out += ", " + info.name + " τ " + fmt("%.1f s", m.tau_s) + ", mean distance " +
+           fmt("%.2f m", s.mean_distance_m) + "\n";
+    out += "  open space: beside " + fmt("%.1f s", s.beside_s) + ", behind " + fmt("%.1f s", s.behind_s) +
+           ", front " + fmt("%.1f s", s.front_s) + "  (beside share " +
+           fmt("%.0f%%", 100 * s.beside_share_open) + ")\n";
+    out += "  doorway:    beside " + fmt("%.1f s", s.region_beside_s) + ", behind " +
+           fmt("%.1f s", s.region_behind_s) + ", front " + fmt("%.1f s", s.region_front_s) +
+           "  (behind share " + fmt("%.0f%%", 100 * s.behind_share_region) + ")\n";
   }
   return out;
 }

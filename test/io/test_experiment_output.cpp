@@ -123,6 +123,18 @@ TEST(ExperimentOutput, SummaryJsonStatistics) {
   EXPECT_DOUBLE_EQ(p["tau"]["std"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(p["psi_personal"]["mean"].get<double>(), 10.0);
   EXPECT_DOUBLE_EQ(p["success_rate"]["mean"].get<double>(), 1.0);
+  // The paper's claims, judged on these runs (a 20-point drop, equal d_min, a failed run).
+  const auto& claims = j["claims"];
+  ASSERT_EQ(claims.size(), 8u);
+  EXPECT_EQ(claims[0]["id"], "psi_personal_drop");
+  EXPECT_EQ(claims[0]["held"], false);
+  EXPECT_EQ(claims[0]["measured"], "20.00 points (30.00 % → 10.00 %); paper 32.03 (39.86 → 7.83 %)");
+  EXPECT_EQ(claims[1]["id"], "d_min_closer");
+  EXPECT_EQ(claims[1]["held"], false);
+  EXPECT_EQ(claims[3]["id"], "psi_intimate_proposed_zero");
+  EXPECT_EQ(claims[3]["held"], true);
+  EXPECT_EQ(claims[6]["measured"], "default 50 %, proposed 100 %");
+  EXPECT_EQ(claims[6]["held"], false);
   // Every metric holds exactly {"mean", "std"}.
   for (const char* k : {"tau", "d_t", "d_min", "psi_personal", "psi_intimate", "psi_personal_geometric",
                         "psi_intimate_geometric", "success_rate", "collisions"}) {
@@ -170,6 +182,9 @@ TEST(ExperimentOutput, TableLayout) {
   EXPECT_NE(t.find("2 iterations per condition, seed 7"), std::string::npos);
   EXPECT_EQ(t.find("INCOMPLETE"), std::string::npos);
   EXPECT_EQ(t.find("The Ψ ruler under"), std::string::npos);
+  EXPECT_NE(t.find("× real time).\n\n## The paper's claims, checked\n\n- **NO** — Ψ personal (ruler) drops by at "
+                   "least 25 points from default to proposed: 20.00 points"),
+            std::string::npos);
   // A fixed ruler profile (metrics.ruler_profiles) changes the instrument: the notes say so.
   auto with_ruler = info();
   with_ruler.ruler_profiles[proxnav::mission::Condition::kDefault] = "default";
@@ -303,4 +318,49 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   ASSERT_EQ(written.size(), 4u);
   EXPECT_EQ(png_size(tmp / "distance.png"), (std::array<int, 2>{1000, 600}));
   EXPECT_GT(png_size(tmp / "paths.png")[0], 0);
+}
+
+TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
+  // Three runs: two proposed (one failed), one concentric; the means are per condition.
+  auto run = [](Condition c, bool ok, double tau, double beside, double behind, double rbehind, double dist) {
+    AccompanyRun a;
+    a.condition = c;
+    a.success = ok;
+    a.tau_s = tau;
+    a.summary.beside_s = beside;
+    a.summary.behind_s = behind;
+    a.summary.region_behind_s = rbehind;
+    a.summary.mean_distance_m = dist;
+    a.summary.beside_share_open = beside / (beside + behind);
+    a.summary.behind_share_region = 1.0;
+    return a;
+  };
+  const std::vector<AccompanyRun> runs{run(Condition::kProposed, true, 40.0, 30.0, 10.0, 6.0, 0.75),
+                                       run(Condition::kConcentric, true, 44.0, 0.0, 42.0, 7.0, 1.0),
+                                       run(Condition::kProposed, false, 50.0, 20.0, 20.0, 8.0, 0.85)};
+  const auto p = accompany_means(runs, Condition::kProposed);
+  EXPECT_EQ(p.runs, 2u);
+  EXPECT_EQ(p.successes, 1u);
+  EXPECT_DOUBLE_EQ(p.success_rate, 0.5);
+  EXPECT_DOUBLE_EQ(p.tau_s, 45.0);
+  EXPECT_DOUBLE_EQ(p.summary.beside_s, 25.0);
+  EXPECT_DOUBLE_EQ(p.summary.behind_s, 15.0);
+  EXPECT_DOUBLE_EQ(p.summary.region_behind_s, 7.0);
+  EXPECT_DOUBLE_EQ(p.summary.mean_distance_m, 0.8);
+  EXPECT_DOUBLE_EQ(p.summary.beside_share_open, (0.75 + 0.5) / 2);
+  const auto none = accompany_means(runs, Condition::kDefault);
+  EXPECT_EQ(none.runs, 0u);
+  EXPECT_TRUE(std::isnan(none.tau_s));
+
+  ExperimentInfo in;
+  in.name = "escort";
+  in.conditions = {Condition::kProposed, Condition::kConcentric, Condition::kDefault};
+  EXPECT_EQ(accompany_summary_text(runs, in),
+            "proposed: 2 run(s), success 1/2, escort τ 45.0 s, mean distance 0.80 m\n"
+            "  open space: beside 25.0 s, behind 15.0 s, front 0.0 s  (beside share 62%)\n"
+            "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
+            "concentric: 1 run(s), success 1/1, escort τ 44.0 s, mean distance 1.00 m\n"
+            "  open space: beside 0.0 s, behind 42.0 s, front 0.0 s  (beside share 0%)\n"
+            "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
+            "default: 0 run(s), success 0/0\n");
 }

@@ -53,13 +53,15 @@ std::vector<std::pair<std::string, std::vector<metrics::RunMetrics>>> read_itera
 /// "psi_personal", "psi_intimate", "psi_personal_geometric", "psi_intimate_geometric",
 /// "success_rate", "collisions"} each {"mean", "std"}; top-level iterations, seed, wall_seconds,
 /// psi_sample_rate_hz, intimate_radius_m, personal_radius_m) plus "experiment", "conditions"
-/// (names), "planned_runs", "finished_runs", "complete", "sim_seconds", "sim_per_wall".
+/// (names), "planned_runs", "finished_runs", "complete", "sim_seconds", "sim_per_wall", and
+/// "claims": metrics::approach_claims as [{"id", "claim", "held" (true | false | null), "measured"}].
 nlohmann::ordered_json approach_summary_json(std::span<const metrics::ConditionSummary> summaries,
                                              const mission::ExperimentResult& result,
                                              const ExperimentInfo& info);
 
 /// table.md: a heading, metrics::approach_table_markdown (paper columns, extended rows, footnote),
-/// then a note on the conditions, the radii and the Ψ rate (and "INCOMPLETE" when stopped).
+/// then a note on the conditions, the radii and the Ψ rate (and "INCOMPLETE" when stopped), then
+/// metrics::claims_markdown (the paper's claims, each judged on this run).
 std::string approach_table_text(std::span<const metrics::ConditionSummary> summaries,
                                 const mission::ExperimentResult& result,
                                 const ExperimentInfo& info);
@@ -107,6 +109,17 @@ struct AccompanyRun {
 /// Series and summaries of every run (the runs must have kept their samples). `dt_s` = one tick.
 std::vector<AccompanyRun> accompany_runs(const mission::ExperimentResult& result,
                                          const AccompanyConfig& config, double dt_s);
+
+/// The means over the runs of one condition (the JSON summary and the text report share them).
+struct AccompanyMeans {
+  std::size_t runs = 0;       ///< runs of the condition
+  std::size_t successes = 0;  ///< of which the mission succeeded
+  /// Means over the runs (NaN when there are none): success rate, the action's duration, and
+  /// each field of the runs' summaries.
+  double success_rate = 0.0, tau_s = 0.0;
+  mission::RelativeSummary summary;
+};
+AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, mission::Condition condition);
 
 /// series.csv: condition, iteration, time_s (since the action started), distance_m, bearing_rad,
 /// zone (front | beside | behind), in_doorway (true | false); one row per sample.

@@ -1,0 +1,40 @@
+// The approach experiment's claims (paper Table 1, SPEC §8, issue 6) checked against a run's
+// condition summaries: which directions our run reproduces, each with its measured figure.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "proxnav/metrics/statistics.hpp"
+
+namespace proxnav::metrics {
+
+/// The bars of the checks (issue 6's acceptance; change them to ask other questions).
+struct ClaimBars {
+  double psi_personal_drop_points = 25.0;  ///< Ψ personal (ruler) default − proposed, at least [points]
+  double d_min_low_m = 0.55;               ///< proposed d_min mean within [low, high]
+  double d_min_high_m = 0.65;
+  double tau_d_t_tolerance = 0.15;         ///< |proposed / default − 1| at most, for τ and d_t
+};
+
+/// One claim and what the run measured. `held` is empty when a condition the claim compares
+/// was not run (e.g. `--conditions proposed`) or its means are not finite.
+struct Claim {
+  std::string id;        ///< stable key: psi_personal_drop, d_min_closer, d_min_band, ...
+  std::string claim;     ///< the claim with its bar, e.g. "Ψ personal (ruler) drops by ≥ 25 points ..."
+  std::string measured;  ///< the figures it was judged on, and the paper's
+  std::optional<bool> held;
+};
+
+/// The checks, in this order: psi_personal_drop, d_min_closer, d_min_band,
+/// psi_intimate_proposed_zero, tau_within, d_t_within (those compare the conditions named
+/// "default" and "proposed"), success_all, no_collisions (every condition given).
+std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars = {});
+
+/// A Markdown section "## The paper's claims, checked": one line per claim,
+/// `- **yes** | **NO** | **not run** — claim: measured`.
+std::string claims_markdown(const std::vector<Claim>& claims);
+
+}  // namespace proxnav::metrics

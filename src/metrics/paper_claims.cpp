@@ -1,0 +1,122 @@
+// The paper's approach claims, judged on measured condition summaries.
+#include "proxnav/metrics/paper_claims.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace proxnav::metrics {
+namespace {
+
+std::string f(const char* format, double v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+const ConditionSummary* find(std::span<const ConditionSummary> cs, const std::string& name) {
+  for (const auto& c : cs) {
+    if (c.condition == name) return &c;
+  }
+  return nullptr;
+}
+
+bool finite(double a, double b) { return std::isfinite(a) && std::isfinite(b); }
+
+/// Relative change of `p` against `d` as a signed percentage, e.g. "+4.3 %".
+std::string relative(double p, double d) { return f("%+.1f %%", 100.0 * (p / d - 1.0)); }
+
+}  // namespace
+
+std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars) {
+  std::vector<Claim> out;
+  const ConditionSummary* d = find(conditions, "default");
+  const ConditionSummary* p = find(conditions, "proposed");
+  // A claim comparing default and proposed: judged only when both ran and `ok` has finite inputs.
+  auto pair_claim = [&](std::string id, std::string claim, auto&& judge) {
+    Claim c{std::move(id), std::move(claim), "", std::nullopt};
+    if (d == nullptr || p == nullptr) {
+      c.measured = std::string("needs the conditions default and proposed; ") +
+                   (d == nullptr ? "default" : "proposed") + " was not run";
+    } else {
+      judge(c, *d, *p);
+    }
+    out.push_back(std::move(c));
+  };
+
+  pair_claim("psi_personal_drop",
+             "Ψ personal (ruler) drops by at least " + f("%g", bars.psi_personal_drop_points) +
+                 " points from default to proposed",
+             [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
+               const double a = dd.psi_personal.mean, b = pp.psi_personal.mean;
+               c.measured = f("%.2f points", a - b) + " (" + f("%.2f %%", a) + " → " + f("%.2f %%", b) +
+                            "); paper 32.03 (39.86 → 7.83 %)";
+               if (finite(a, b)) c.held = a - b >= bars.psi_personal_drop_points;
+             });
+  pair_claim("d_min_closer", "proposed ends closer to the person than default (d_min mean lower)",
+             [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
+               const double a = dd.d_min.mean, b = pp.d_min.mean;
+               c.measured = f("%.3f m", b) + " vs " + f("%.3f m", a) + "; paper 0.57 vs 0.68 m";
+               if (finite(a, b)) c.held = b < a;
+             });
+  pair_claim("d_min_band",
+             "proposed d_min mean within " + f("%.2f", bars.d_min_low_m) + "–" + f("%.2f m", bars.d_min_high_m) +
+                 " (the body kept out of r_i)",
+             [&](Claim& c, const ConditionSummary&, const ConditionSummary& pp) {
+               const double b = pp.d_min.mean;
+               c.measured = f("%.3f m", b) + "; paper 0.57 m";
+               if (std::isfinite(b)) c.held = b >= bars.d_min_low_m && b <= bars.d_min_high_m;
+             });
+  pair_claim("psi_intimate_proposed_zero", "Ψ intimate (ruler) is 0 under proposed",
+             [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
+               const double b = pp.psi_intimate.mean;
+               c.measured = f("%.2f %%", b) + " (default " + f("%.2f %%", dd.psi_intimate.mean) + "); paper 0 / 0";
+               if (std::isfinite(b)) c.held = b == 0.0;
+             });
+  auto within = [&](const char* id, const char* name, MeanStd ConditionSummary::*field, const char* unit,
+                    const char* paper) {
+    pair_claim(id,
+               std::string(name) + " of proposed within " + f("%.0f %%", 100.0 * bars.tau_d_t_tolerance) +
+                   " of default",
+               [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
+                 const double a = (dd.*field).mean, b = (pp.*field).mean;
+                 c.measured = relative(b, a) + " (" + f(unit, b) + " vs " + f(unit, a) + "); paper " + paper;
+                 if (finite(a, b) && a != 0.0) c.held = std::abs(b / a - 1.0) <= bars.tau_d_t_tolerance;
+               });
+  };
+  within("tau_within", "τ", &ConditionSummary::tau, "%.2f s", "-0.1 % (89.28 vs 89.4 s)");
+  within("d_t_within", "d_t", &ConditionSummary::d_t, "%.2f m", "+9.2 % (7.71 vs 7.06 m)");
+
+  // Every condition given: success and collisions.
+  auto every = [&](std::string id, std::string claim, MeanStd ConditionSummary::*field, double scale,
+                   const char* unit, double expected) {
+    Claim c{std::move(id), std::move(claim), "", std::nullopt};
+    bool all = !conditions.empty();
+    for (const auto& s : conditions) {
+      const double v = (s.*field).mean;
+      c.measured += (c.measured.empty() ? "" : ", ") + s.condition + " " + f(unit, scale * v);
+      all = all && std::isfinite(v) && v == expected;
+    }
+    if (conditions.empty()) {
+      c.measured = "no condition was run";
+    } else {
+      c.held = all;
+    }
+    out.push_back(std::move(c));
+  };
+  every("success_all", "success 100 % in every condition", &ConditionSummary::success_rate, 100.0, "%.0f %%",
+        1.0);
+  every("no_collisions", "no collisions in any condition", &ConditionSummary::collisions, 1.0, "%.2f per run",
+        0.0);
+  return out;
+}
+
+std::string claims_markdown(const std::vector<Claim>& claims) {
+  std::string out = "## The paper's claims, checked\n\n";
+  for (const auto& c : claims) {
+    const char* verdict = !c.held.has_value() ? "not run" : (*c.held ? "yes" : "NO");
+    out += std::string("- **") + verdict + "** — " + c.claim + ": " + c.measured + "\n";
+  }
+  return out;
+}
+
+}  // namespace proxnav::metrics

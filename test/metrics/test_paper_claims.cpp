@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "proxnav/metrics/paper_claims.hpp"
+
+using namespace proxnav::metrics;
+
+namespace {
+
+ConditionSummary cond(std::string name, double tau, double d_t, double d_min, double psi_p, double psi_i,
+                      double success = 1.0, double collisions = 0.0) {
+  ConditionSummary c;
+  c.condition = std::move(name);
+  c.runs = 100;
+  c.tau.mean = tau;
+  c.d_t.mean = d_t;
+  c.d_min.mean = d_min;
+  c.psi_personal.mean = psi_p;
+  c.psi_intimate.mean = psi_i;
+  c.success_rate.mean = success;
+  c.collisions.mean = collisions;
+  return c;
+}
+
+std::string verdicts(const std::vector<Claim>& claims) {
+  std::string s;
+  for (const auto& c : claims) s += !c.held ? '-' : (*c.held ? 'y' : 'n');
+  return s;
+}
+
+}  // namespace
+
+TEST(PaperClaims, TheSpecRunHoldsEveryClaimButTheDrop) {
+  // The means of the README's 100-iteration run (seed 1).
+  const std::vector<ConditionSummary> s{cond("default", 29.87, 7.0203, 0.7245, 13.4101, 2.0596),
+                                        cond("concentric", 31.119, 7.3765, 0.8379, 1.6083, 0.0),
+                                        cond("proposed", 31.167, 7.3717, 0.6491, 9.5562, 0.0)};
+  const auto claims = approach_claims(s);
+  ASSERT_EQ(claims.size(), 8u);
+  EXPECT_EQ(claims[0].id, "psi_personal_drop");
+  EXPECT_EQ(claims[7].id, "no_collisions");
+  EXPECT_EQ(verdicts(claims), "nyyyyyyy");
+  EXPECT_EQ(claims[0].measured, "3.85 points (13.41 % → 9.56 %); paper 32.03 (39.86 → 7.83 %)");
+  EXPECT_EQ(claims[4].measured, "+4.3 % (31.17 s vs 29.87 s); paper -0.1 % (89.28 vs 89.4 s)");
+  EXPECT_EQ(claims[6].measured, "default 100 %, concentric 100 %, proposed 100 %");
+  const std::string md = claims_markdown(claims);
+  EXPECT_EQ(md.substr(0, md.find("- **yes**")),
+            "## The paper's claims, checked\n\n"
+            "- **NO** — Ψ personal (ruler) drops by at least 25 points from default to proposed: 3.85 points "
+            "(13.41 % → 9.56 %); paper 32.03 (39.86 → 7.83 %)\n");
+  EXPECT_NE(md.find("- **yes** — proposed d_min mean within 0.55–0.65 m (the body kept out of r_i): 0.649 m; "
+                    "paper 0.57 m\n"),
+            std::string::npos);
+}
+
+TEST(PaperClaims, EachBarCanFail) {
+  // The paper's own drop passes; a d_min above the band, an intimate sample, a slower proposed
+  // robot, a failed run and a collision each fail their claim.
+  std::vector<ConditionSummary> s{cond("default", 30.0, 7.0, 0.80, 39.86, 0.0),
+                                  cond("proposed", 34.6, 5.9, 0.70, 7.83, 0.5, 0.99, 0.01)};
+  auto claims = approach_claims(s);
+  EXPECT_EQ(verdicts(claims), "yynnnnnn");
+  EXPECT_EQ(claims[5].measured, "-15.7 % (5.90 m vs 7.00 m); paper +9.2 % (7.71 vs 7.06 m)");
+  // Exactly at the bars: a 25-point drop, d_min 0.65, τ +15 % (34.5 / 30) hold.
+  s = {cond("default", 30.0, 7.0, 0.80, 30.0, 0.0), cond("proposed", 34.5, 7.0, 0.65, 5.0, 0.0)};
+  EXPECT_EQ(verdicts(approach_claims(s)), "yyyyyyyy");
+  // Stricter bars turn them.
+  ClaimBars strict;
+  strict.psi_personal_drop_points = 30.0;
+  strict.d_min_high_m = 0.60;
+  strict.tau_d_t_tolerance = 0.10;
+  EXPECT_EQ(verdicts(approach_claims(s, strict)), "nynynyyy");
+}
+
+TEST(PaperClaims, ConditionsNotRunAreNotJudged) {
+  const std::vector<ConditionSummary> only{cond("proposed", 31.0, 7.3, 0.65, 9.5, 0.0)};
+  const auto claims = approach_claims(only);
+  EXPECT_EQ(verdicts(claims), "------yy");
+  EXPECT_EQ(claims[0].measured, "needs the conditions default and proposed; default was not run");
+  EXPECT_EQ(verdicts(approach_claims({})), "--------");
+  // A non-finite mean (no run finished) is not judged either.
+  std::vector<ConditionSummary> s{cond("default", 30.0, 7.0, 0.7, 13.0, 0.0),
+                                  cond("proposed", 30.0, 7.0, std::numeric_limits<double>::quiet_NaN(), 9.0, 0.0)};
+  EXPECT_EQ(verdicts(approach_claims(s)), "n--yyyyy");
+}
