@@ -197,6 +197,7 @@ int run_experiment_command(const ExperimentArgs& a) {
   info.seed = a.seed;
   info.parameter_name = approach ? plan.parameter_name : "parameter";
   info.mission_file = mission_file.string();
+  info.person = person;
   info.ruler_profiles = base.ruler_profiles;
   const fs::path out = a.out.empty() ? fs::path("out") / ("experiment_" + a.name) : fs::path(a.out);
 

@@ -11,6 +11,7 @@
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/io/csv.hpp"
 #include "proxnav/io/metrics_json.hpp"
+#include "proxnav/geometry/angles.hpp"
 #include "proxnav/io/plot.hpp"
 #include "proxnav/io/run_metrics_csv.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -232,6 +233,47 @@ const std::vector<MetricPlot>& approach_metric_plots() {
   return kPlots;
 }
 
+std::optional<RgbImage> psi_by_heading_plot(const ExperimentResult& result, const mission::MissionSpec& base,
+                                            const ExperimentInfo& info) {
+  if (info.parameter_name != "heading_rad") return std::nullopt;
+  const auto person = std::find_if(base.world.people.begin(), base.world.people.end(),
+                                   [&](const auto& p) { return p.id == info.person; });
+  if (person == base.world.people.end()) return std::nullopt;
+  const geometry::Vec2 to_robot = base.world.robot.start.position() - person->pose.position();
+  const double bearing = std::atan2(to_robot.y(), to_robot.x());
+  std::vector<LineSeries> series;
+  double radius = 6.0;  // earlier conditions drawn larger, so dots at the same place stay visible
+  for (Condition c : info.conditions) {
+    LineSeries s;
+    s.label = mission::to_string(c);
+    s.colour = condition_colour(c);
+    s.connect = false;
+    s.marker_radius_px = radius;
+    radius = std::max(2.5, radius - 1.5);
+    for (const auto& r : result.runs) {
+      if (r.condition != c) continue;
+      s.x.push_back(geometry::angle_diff(r.parameter, bearing) * 180.0 / geometry::kPi);
+      s.y.push_back(r.result.metrics.psi_personal_percent);
+    }
+    series.push_back(std::move(s));
+  }
+  PlotFrame f;
+  f.title = info.name + ": Ψ personal (ruler) by " + info.person + "'s heading" +
+            (result.complete ? "" : " (incomplete)");
+  f.x_label =
+      info.person + "'s heading relative to the robot's start [deg]: 0 = facing it, ±180 = facing away";
+  f.y_label = "Ψ personal, ruler [%]";
+  f.x_min = -180.0;
+  f.x_max = 180.0;
+  f.y_min = 0.0;
+  double top = 0.0;  // headroom above the dots for the legend
+  for (const auto& s : series)
+    for (double v : s.y)
+      if (std::isfinite(v)) top = std::max(top, v);
+  f.y_max = std::max(1.0, 1.3 * top);
+  return line_plot(f, series);
+}
+
 std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
                                              const mission::MissionSpec& base,
                                              const ExperimentInfo& info, const fs::path& dir) {
@@ -264,6 +306,9 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
     f.y_label = mp.label;
     f.legend = false;
     write_image(written, dir / ("dist_" + mp.key + ".png"), group_plot(f, groups));
+  }
+  if (const auto img = psi_by_heading_plot(result, base, info)) {
+    write_image(written, dir / "psi_by_heading.png", *img);
   }
 
   // Path overlays: one picture per condition, all in the same view.

@@ -384,19 +384,31 @@ RgbImage line_plot(const PlotFrame& frame, const std::vector<LineSeries>& series
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const auto& s : series) {
-    set_colour(cr, s.colour);
-    cairo_set_line_width(cr, s.width_px);
-    bool pen = false;
-    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-        pen = false;
-        continue;
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    if (s.connect) {
+      set_colour(cr, s.colour);
+      cairo_set_line_width(cr, s.width_px);
+      bool pen = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+          pen = false;
+          continue;
+        }
+        if (pen) cairo_line_to(cr, a.px(s.x[i]), a.py(s.y[i]));
+        else cairo_move_to(cr, a.px(s.x[i]), a.py(s.y[i]));
+        pen = true;
       }
-      if (pen) cairo_line_to(cr, a.px(s.x[i]), a.py(s.y[i]));
-      else cairo_move_to(cr, a.px(s.x[i]), a.py(s.y[i]));
-      pen = true;
+      cairo_stroke(cr);
     }
-    cairo_stroke(cr);
+    if (s.marker_radius_px > 0.0) {
+      set_colour(cr, s.colour, 0.7);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, a.px(s.x[i]), a.py(s.y[i]), s.marker_radius_px, 0.0, 2.0 * M_PI);
+      }
+      cairo_fill(cr);
+    }
   }
   cairo_restore(cr);
   draw_box_outline(cr, a);

@@ -6,6 +6,7 @@
 
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/image.hpp"
+#include "proxnav/io/plot.hpp"
 #include "proxnav_test/helpers.hpp"
 
 using namespace proxnav;
@@ -225,8 +226,9 @@ TEST(ExperimentOutput, IterationsCsvHeaderRowAndRoundTrip) {
 TEST(ExperimentOutput, ApproachFilesWritten) {
   pt::TempDir tmp;
   const auto written = write_approach_outputs(synthetic(), small_base(), info(), tmp.path() / "out");
-  // 3 text files, 8 distributions, 2 path pictures.
-  ASSERT_EQ(written.size(), 3u + approach_metric_plots().size() + 2u);
+  // 3 text files, 8 distributions, Ψ by heading, 2 path pictures.
+  ASSERT_EQ(written.size(), 3u + approach_metric_plots().size() + 1u + 2u);
+  EXPECT_EQ(written[3 + approach_metric_plots().size()].filename(), "psi_by_heading.png");
   EXPECT_EQ(written[0].filename(), "iterations.csv");
   EXPECT_EQ(written[1].filename(), "summary.json");
   EXPECT_EQ(written[2].filename(), "table.md");
@@ -363,4 +365,41 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
             "  open space: beside 0.0 s, behind 42.0 s, front 0.0 s  (beside share 0%)\n"
             "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
             "default: 0 run(s), success 0/0\n");
+}
+
+TEST(ExperimentOutput, PsiByHeadingDotsAtTheRelativeHeading) {
+  // p1 at (2.5, -3), the robot's start at (-1, -3): her bearing to it is 180 deg. Headings 0.5 and
+  // -1.25 rad are -151.35 and +108.38 deg relative to it. y from 0 to 1.3 x the largest Ψ (40 %).
+  const auto img = psi_by_heading_plot(synthetic(), small_base(), info());
+  ASSERT_TRUE(img.has_value());
+  EXPECT_EQ(img->width, 1000);
+  EXPECT_EQ(img->height, 600);
+  // Plot area x 86..976 for -180..180 deg, y 536..52 for 0..52 %.
+  auto px = [](double deg) { return static_cast<int>(std::lround(86 + (deg + 180.0) / 360.0 * 890.0)); };
+  auto py = [](double psi) { return static_cast<int>(std::lround(536 - psi / 52.0 * 484.0)); };
+  auto near = [](Rgb a, Rgb b) {
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(int(a[k]) - int(b[k])) > 2) return false;
+    return true;
+  };
+  auto over_white = [](Rgb c) {
+    Rgb o;
+    for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(std::lround(0.7 * c[k] + 0.3 * 255));
+    return o;
+  };
+  const Rgb proposed = over_white(palette_colour(0)), default_colour = over_white(palette_colour(1));
+  // proposed (Ψ 15 % at +108.38 deg, 5 % at -151.35 deg), default (20 % at +108.38, 40 % at -151.35).
+  EXPECT_TRUE(near(img->at(px(108.38), py(15.0)), proposed));
+  EXPECT_TRUE(near(img->at(px(-151.35), py(5.0)), proposed));
+  // (20 % and 40 % lie on grid lines: look 3 px below the centre, inside the 6 px dot.)
+  EXPECT_TRUE(near(img->at(px(108.38), py(20.0) + 3), default_colour));
+  EXPECT_TRUE(near(img->at(px(-151.35), py(40.0) + 3), default_colour));
+  EXPECT_EQ(img->at(px(60.0), py(15.0)), (Rgb{255, 255, 255}));
+  // Not a heading experiment, or the person is not in the mission: no picture.
+  auto other = info();
+  other.parameter_name = "parameter";
+  EXPECT_FALSE(psi_by_heading_plot(synthetic(), small_base(), other).has_value());
+  other = info();
+  other.person = "p9";
+  EXPECT_FALSE(psi_by_heading_plot(synthetic(), small_base(), other).has_value());
 }

@@ -76,6 +76,36 @@ TEST(PlotLine, SizeShadeAndLinePixels) {
   EXPECT_EQ(img.at(709, 233), (Rgb{255, 255, 255}));
 }
 
+TEST(PlotLine, PointsOnlySeriesDrawsDotsWithoutALine) {
+  PlotFrame f;
+  f.title = "scatter";
+  f.x_min = 0.0;
+  f.x_max = 10.0;
+  f.y_min = 0.0;
+  f.y_max = 2.0;
+  f.legend = false;
+  LineSeries s;
+  s.x = {3.0, 7.0};
+  s.y = {1.2, 1.2};
+  s.colour = {255, 0, 0};
+  s.connect = false;
+  s.marker_radius_px = 5.0;
+  const RgbImage img = line_plot(f, {s});
+  // x = 3 s -> 86 + 0.3 * 890 = 353, y = 1.2 -> row 536 - 0.6 * 484 = 245.6 (off the grid lines):
+  // a dot, red at 70 % over white.
+  const Rgb dot = img.at(353, 245);
+  EXPECT_EQ(dot[0], 255);
+  EXPECT_NEAR(dot[1], 77, 2);
+  EXPECT_NEAR(dot[2], 77, 2);
+  EXPECT_EQ(img.at(353 + 3, 245), dot);  // inside the 5 px radius
+  EXPECT_EQ(img.at(353 + 8, 245), (Rgb{255, 255, 255}));
+  // Halfway between the two dots (x = 5 s -> 531): no line.
+  EXPECT_EQ(img.at(531, 245), (Rgb{255, 255, 255}));
+  // The same series connected draws the line there too.
+  s.connect = true;
+  EXPECT_EQ(line_plot(f, {s}).at(531, 245), (Rgb{255, 0, 0}));
+}
+
 TEST(PlotGroups, BoxesDrawnInGroupColours) {
   PlotFrame f;
   f.width = 600;

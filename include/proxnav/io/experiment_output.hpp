@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "proxnav/io/image.hpp"
 #include "proxnav/metrics/statistics.hpp"
 #include "proxnav/mission/experiment.hpp"
 
@@ -24,6 +26,7 @@ struct ExperimentInfo {
   int iterations = 0;                            ///< per condition, as requested
   std::uint64_t seed = 0;
   std::string parameter_name = "heading_rad";    ///< iterations.csv column of RunRecord::parameter
+  std::string person = "p1";                     ///< whose heading the parameter is (approach)
   std::string mission_file;                      ///< for the notes ("" = not shown)
   /// Conditions whose Ψ ruler draws every person with a fixed profile (MissionSpec::ruler_profiles),
   /// stated in the table's notes: the instrument differs from the effective-profile ruler.
@@ -74,10 +77,17 @@ struct MetricPlot {
 };
 const std::vector<MetricPlot>& approach_metric_plots();
 
+/// The approach runs' Ψ personal (ruler) against the person's heading, relative to her bearing
+/// to the robot's start (0° = she faces the robot's home, ±180° = she faces away): one dot per
+/// run, a colour per condition. Shows which headings make the robot walk through her zone.
+/// Returns no picture (nullopt) unless the parameter is a heading and `info.person` is in `base`.
+std::optional<RgbImage> psi_by_heading_plot(const mission::ExperimentResult& result,
+                                            const mission::MissionSpec& base, const ExperimentInfo& info);
+
 /// Writes iterations.csv, summary.json, table.md, dist_<metric>.png for every approach_metric_plots()
-/// entry and paths_<condition>.png (every robot path of the condition over `base`'s static map,
-/// the people at their start marked) into `dir` (created), every file atomically. Returns the
-/// paths written, in that order.
+/// entry, psi_by_heading.png (when psi_by_heading_plot draws one) and paths_<condition>.png
+/// (every robot path of the condition over `base`'s static map, the people at their start
+/// marked) into `dir` (created), every file atomically. Returns the paths written, in that order.
 std::vector<std::filesystem::path> write_approach_outputs(const mission::ExperimentResult& result,
                                                           const mission::MissionSpec& base,
                                                           const ExperimentInfo& info,

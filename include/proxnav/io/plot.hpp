@@ -33,6 +33,8 @@ struct LineSeries {
   std::vector<double> x, y;
   Rgb colour{31, 119, 180};
   double width_px = 2.0;
+  bool connect = true;            ///< draw the polyline (false: points only, a scatter plot)
+  double marker_radius_px = 0.0;  ///< > 0: a translucent dot at every finite point
 };
 
 /// Shaded vertical bands [x0, x1] (e.g. "person in the doorway"); one legend entry per shade.
@@ -63,7 +65,8 @@ struct BoxStats {
 };
 BoxStats box_stats(std::vector<double> values);
 
-/// Line plot: shades first, then the series, axes with ticks, labels, title, legend.
+/// Line plot: shades first, then the series (lines, then their dots), axes with ticks, labels,
+/// title, legend.
 RgbImage line_plot(const PlotFrame& frame, const std::vector<LineSeries>& series,
                    const std::vector<XShade>& shades = {});
 /// One box (quartiles, median, whiskers) per group with every value drawn as a point beside it
