@@ -199,7 +199,20 @@ int run_experiment_command(const ExperimentArgs& a) {
   info.mission_file = mission_file.string();
   info.person = person;
   info.ruler_profiles = base.ruler_profiles;
+  // Escort / follow: who and which action the series covers, and where the doorway is.
+  io::AccompanyConfig cfg;
+  cfg.person = person;
+  cfg.action = a.name;
+  if (!a.doorway.empty()) {
+    if (a.doorway.size() != 4 || !(a.doorway[2] > a.doorway[0]) || !(a.doorway[3] > a.doorway[1])) {
+      std::cerr << "error: --doorway: expected xmin,ymin,xmax,ymax with xmin < xmax, ymin < ymax\n";
+      return kExitInputError;
+    }
+    cfg.doorway = {{a.doorway[0], a.doorway[1]}, {a.doorway[2], a.doorway[1]},
+                   {a.doorway[2], a.doorway[3]}, {a.doorway[0], a.doorway[3]}};
+  }
   const fs::path out = a.out.empty() ? fs::path("out") / ("experiment_" + a.name) : fs::path(a.out);
+  if (!prepare_output_dir(out)) return kExitInputError;
 
   if (!a.quiet) {
     std::cerr << a.name << ": " << conditions.size() << " condition(s) x " << iterations << " iteration(s) on "
@@ -229,17 +242,6 @@ int run_experiment_command(const ExperimentArgs& a) {
     std::cout << metrics::approach_table_markdown(summaries, opt) << "\n"
               << metrics::claims_markdown(metrics::approach_claims(summaries));
   } else {
-    io::AccompanyConfig cfg;
-    cfg.person = person;
-    cfg.action = a.name;
-    if (!a.doorway.empty()) {
-      if (a.doorway.size() != 4 || !(a.doorway[2] > a.doorway[0]) || !(a.doorway[3] > a.doorway[1])) {
-        std::cerr << "error: --doorway: expected xmin,ymin,xmax,ymax with xmin < xmax, ymin < ymax\n";
-        return kExitInputError;
-      }
-      cfg.doorway = {{a.doorway[0], a.doorway[1]}, {a.doorway[2], a.doorway[1]},
-                     {a.doorway[2], a.doorway[3]}, {a.doorway[0], a.doorway[3]}};
-    }
     io::write_accompany_outputs(result, base, info, cfg, out);
     const double dt = 1.0 / std::max(1e-9, base.world.rates.sim_hz);
     std::cout << io::accompany_summary_text(io::accompany_runs(result, cfg, dt), info);

@@ -44,6 +44,7 @@ int run_mission(const RunArgs& a) {
     std::cerr << "error: " << a.mission << ": " << e.what() << "\n";
     return kExitInputError;
   }
+  if (!prepare_output_dir(out)) return kExitInputError;
   ignore_sigint_until_exit();  // outside the run loop (writing outputs, exiting) Ctrl-C is ignored
   const mission::MissionResult result = run_with_status(*runner, a.quiet);
   io::MissionOutputOptions options;

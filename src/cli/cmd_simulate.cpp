@@ -54,6 +54,7 @@ int simulate(const SimulateArgs& a) {
     std::cerr << "error: " << a.scenario << ": " << e.what() << "\n";
     return kExitInputError;
   }
+  if (!prepare_output_dir(out)) return kExitInputError;
   const mission::MissionResult result = run_with_status(*runner, a.quiet);
   io::MissionOutputOptions options;
   options.seed = a.seed;

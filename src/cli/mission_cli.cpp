@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <ostream>
 #include <thread>
@@ -155,6 +156,17 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
     }
   }
   if (!out_dir.empty()) out << "\noutputs in " << out_dir << "\n";
+}
+
+bool prepare_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec && !std::filesystem::is_directory(dir, ec)) ec = std::make_error_code(std::errc::not_a_directory);
+  if (ec) {
+    std::cerr << "error: " << dir.string() << ": cannot create the output directory: " << ec.message() << "\n";
+    return false;
+  }
+  return true;
 }
 
 int mission_exit_code(const mission::MissionResult& result) {

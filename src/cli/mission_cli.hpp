@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <iosfwd>
 #include <string>
 
@@ -38,6 +39,11 @@ int default_run_threads();
 inline mission::RunOptions run_options(int threads) { return mission::RunOptions{threads >= 2}; }
 /// The `--threads 1|2` option of `run` and `simulate`, into `threads` (default_run_threads()).
 void add_threads_option(CLI::App& command, int& threads);
+
+/// Creates the output directory `dir` before any run starts, so an unusable `--out` fails at
+/// once and not after the runs. On failure prints "error: DIR: cannot create the output
+/// directory: REASON" on stderr and returns false (the command then exits 2, an input error).
+bool prepare_output_dir(const std::filesystem::path& dir);
 
 /// 130 when cancelled (SIGINT), 0 on success, 1 otherwise.
 int mission_exit_code(const mission::MissionResult& result);

@@ -76,7 +76,20 @@ TEST(ExperimentCli, InputErrorsExitTwo) {
   EXPECT_NE(r.err.find("--person: no person 'nobody'"), std::string::npos);
   r = pt::run_command(exe() + " experiment");
   EXPECT_EQ(r.exit_code, 2);
+  // A bad --doorway is found before the runs, and leaves no output directory behind.
+  r = pt::run_command(exe() + " experiment escort --doorway 6,0,5,1 --quiet --out " + (tmp / "x").string() +
+                      " --mission " + mission("escort"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--doorway: expected xmin,ymin,xmax,ymax"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "x"));
+  // An --out that cannot be a directory fails before the runs too.
+  pt::write_text(tmp / "file", "keep\n");
+  r = approach((tmp / "file").string(), 1, 1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((tmp / "file").string() + ": cannot create the output directory: Not a directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(pt::read_text(tmp / "file"), "keep\n");
 }
 
 TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {

@@ -99,6 +99,18 @@ TEST(RunCommand, BadMissionIsAnInputErrorWithItsLine) {
   EXPECT_NE(r.err.find(bad.string() + ":4:12:"), std::string::npos) << r.err;
 }
 
+TEST(RunCommand, UnusableOutputDirectoryIsAnInputError) {
+  TempDir dir;
+  write_text(dir / "out", "a file\n");
+  const fs::path mission = source_dir() / "scenarios" / "missions" / "approach_and_return.yaml";
+  const auto r = run_command(exe() + " run " + mission.string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find((dir / "out").string() + ": cannot create the output directory: Not a directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_text(dir / "out"), "a file\n");
+}
+
 TEST(RunCommand, FailedMissionStillWritesOutputs) {
   TempDir dir;
   // p1 is bound, but the time limit is too short for the approach: the mission fails (exit 1).

@@ -14,6 +14,7 @@ using proxnav::testing::read_text;
 using proxnav::testing::run_command;
 using proxnav::testing::source_dir;
 using proxnav::testing::TempDir;
+using proxnav::testing::write_text;
 
 std::string simulate(const std::string& args) {
   return std::string(PROXNAV_EXE) + " simulate " + (source_dir() / "scenarios/house.yaml").string() +
@@ -71,6 +72,17 @@ TEST(SimulateCommand, ThreadsChangeNothingButTheWallTime) {
   const auto bad = run_command(walkers + "--threads 3 --out " + one.path().string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--threads"), std::string::npos) << bad.err;
+}
+
+TEST(SimulateCommand, UnusableOutputDirectoryIsAnInputErrorBeforeTheRun) {
+  TempDir dir;
+  write_text(dir / "file", "not a directory\n");
+  const auto r = run_command(simulate("--goal 1 -3 --out " + (dir / "file" / "out").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find((dir / "file" / "out").string() + ": cannot create the output directory: Not a directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_text(dir / "file"), "not a directory\n");
 }
 
 TEST(SimulateCommand, MissingGoalIsAUsageError) {
