@@ -46,9 +46,12 @@ TEST(PlotBox, QuartilesAndWhiskers) {
   EXPECT_TRUE(std::isnan(box_stats({}).median));
 }
 
-TEST(PlotLine, SizeShadeAndLinePixels) {
+namespace {
+
+/// x 0..10, y 0..2, no legend: the plot area is x in [86, 976], y in [52, 536] (with a title).
+PlotFrame fixed_frame(const char* title) {
   PlotFrame f;
-  f.title = "distance";
+  f.title = title;
   f.x_label = "t [s]";
   f.y_label = "d [m]";
   f.x_min = 0.0;
@@ -56,6 +59,13 @@ TEST(PlotLine, SizeShadeAndLinePixels) {
   f.y_min = 0.0;
   f.y_max = 2.0;
   f.legend = false;
+  return f;
+}
+
+}  // namespace
+
+TEST(PlotLine, SizeShadeAndLinePixels) {
+  const PlotFrame f = fixed_frame("distance");
   LineSeries s;
   s.x = {0.0, 10.0};
   s.y = {1.0, 1.0};
@@ -77,13 +87,7 @@ TEST(PlotLine, SizeShadeAndLinePixels) {
 }
 
 TEST(PlotLine, PointsOnlySeriesDrawsDotsWithoutALine) {
-  PlotFrame f;
-  f.title = "scatter";
-  f.x_min = 0.0;
-  f.x_max = 10.0;
-  f.y_min = 0.0;
-  f.y_max = 2.0;
-  f.legend = false;
+  const PlotFrame f = fixed_frame("scatter");
   LineSeries s;
   s.x = {3.0, 7.0};
   s.y = {1.2, 1.2};
