@@ -98,6 +98,18 @@ void write_image(std::vector<fs::path>& written, const fs::path& path, const Rgb
   written.push_back(path);
 }
 
+/// [{"id", "claim", "held" (true | false | null), "measured"}, ...]
+Json claims_json(const std::vector<metrics::Claim>& claims) {
+  Json out = Json::array();
+  for (const auto& c : claims) {
+    out.push_back({{"id", c.id},
+                   {"claim", c.claim},
+                   {"held", c.held ? Json(*c.held) : Json(nullptr)},
+                   {"measured", c.measured}});
+  }
+  return out;
+}
+
 std::string incomplete_note(const ExperimentResult& r) {
   if (r.complete) return "";
   return "INCOMPLETE: stopped after " + std::to_string(r.runs.size()) + " of " +
@@ -174,14 +186,7 @@ Json approach_summary_json(std::span<const metrics::ConditionSummary> summaries,
       if (!rp.empty()) j["ruler_profiles"] = rp;
     }
   }
-  Json claims = Json::array();
-  for (const auto& c : metrics::approach_claims(summaries)) {
-    claims.push_back({{"id", c.id},
-                      {"claim", c.claim},
-                      {"held", c.held ? Json(*c.held) : Json(nullptr)},
-                      {"measured", c.measured}});
-  }
-  j["claims"] = std::move(claims);
+  j["claims"] = claims_json(metrics::approach_claims(summaries));
   return j;
 }
 
@@ -414,16 +419,28 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
     s.region_front_s += a.summary.region_front_s;
     s.mean_distance_m += a.summary.mean_distance_m;
     s.beside_share_open += a.summary.beside_share_open;
+    s.behind_share_open += a.summary.behind_share_open;
     s.behind_share_region += a.summary.behind_share_region;
   }
   const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : std::numeric_limits<double>::quiet_NaN();
   m.success_rate = static_cast<double>(m.successes) * k;
   m.tau_s = tau * k;
   for (double* f : {&s.beside_s, &s.behind_s, &s.front_s, &s.region_beside_s, &s.region_behind_s, &s.region_front_s,
-                    &s.mean_distance_m, &s.beside_share_open, &s.behind_share_region}) {
+                    &s.mean_distance_m, &s.beside_share_open, &s.behind_share_open, &s.behind_share_region}) {
     *f *= k;
   }
   return m;
+}
+
+std::vector<metrics::Claim> accompany_claims(const std::vector<AccompanyRun>& runs, const ExperimentInfo& info) {
+  if (info.name != "escort") return {};
+  std::vector<metrics::EscortFigures> figures;
+  for (Condition c : info.conditions) {
+    const AccompanyMeans m = accompany_means(runs, c);
+    figures.push_back({mission::to_string(c), m.runs, m.summary.beside_share_open, m.summary.behind_share_open,
+                       m.summary.behind_share_region, m.summary.mean_distance_m});
+  }
+  return metrics::escort_claims(figures);
 }
 
 Json accompany_summary_json(const std::vector<AccompanyRun>& runs, const ExperimentResult& result,
@@ -458,10 +475,12 @@ Json accompany_summary_json(const std::vector<AccompanyRun>& runs, const Experim
                     {"behind_s", num(s.region_behind_s)},
                     {"front_s", num(s.region_front_s)}};
     o["beside_share_open"] = num(s.beside_share_open);
+    o["behind_share_open"] = num(s.behind_share_open);
     o["behind_share_doorway"] = num(s.behind_share_region);
     o["mean_distance_m"] = num(s.mean_distance_m);
     j[mission::to_string(c)] = std::move(o);
   }
+  if (const auto claims = accompany_claims(runs, info); !claims.empty()) j["claims"] = claims_json(claims);
   return j;
 }
 
@@ -631,6 +650,9 @@ std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const 
     out += "  doorway:    beside " + fmt("%.1f s", s.region_beside_s) + ", behind " +
            fmt("%.1f s", s.region_behind_s) + ", front " + fmt("%.1f s", s.region_front_s) +
            "  (behind share " + fmt("%.0f%%", 100 * s.behind_share_region) + ")\n";
+  }
+  if (const auto claims = accompany_claims(runs, info); !claims.empty()) {
+    out += "\n" + metrics::claims_markdown(claims);
   }
   return out;
 }

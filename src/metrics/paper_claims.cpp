@@ -110,6 +110,51 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
   return out;
 }
 
+std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
+  auto find_run = [&](const char* name) -> const EscortFigures* {
+    for (const auto& c : conditions) {
+      if (c.condition == name && c.runs > 0) return &c;
+    }
+    return nullptr;
+  };
+  const EscortFigures* p = find_run("proposed");
+  const EscortFigures* k = find_run("concentric");
+  std::vector<Claim> out;
+  // `needs` lists the conditions a claim compares; `judge` fills it when they all ran.
+  auto claim = [&](std::string id, std::string text, bool need_p, bool need_k, auto&& judge) {
+    Claim c{std::move(id), std::move(text), "", std::nullopt};
+    if ((need_p && p == nullptr) || (need_k && k == nullptr)) {
+      c.measured = std::string("needs the condition ") + (need_p && p == nullptr ? "proposed" : "concentric") +
+                   ", which was not run";
+    } else {
+      judge(c);
+    }
+    out.push_back(std::move(c));
+  };
+  auto share = [](double v) { return f("%.0f %%", 100.0 * v); };
+  claim("escort_beside_in_open", "proposed walks beside the person most of the open-space time", true, false,
+        [&](Claim& c) {
+          c.measured = share(p->beside_share_open) + " beside";
+          if (std::isfinite(p->beside_share_open)) c.held = p->beside_share_open > 0.5;
+        });
+  claim("escort_behind_in_doorway", "proposed drops behind in the doorway (most of the doorway time)", true, false,
+        [&](Claim& c) {
+          c.measured = share(p->behind_share_doorway) + " behind";
+          if (std::isfinite(p->behind_share_doorway)) c.held = p->behind_share_doorway > 0.5;
+        });
+  claim("escort_concentric_behind", "concentric stays behind (most of the open-space time)", false, true,
+        [&](Claim& c) {
+          c.measured = share(k->behind_share_open) + " behind";
+          if (std::isfinite(k->behind_share_open)) c.held = k->behind_share_open > 0.5;
+        });
+  claim("escort_concentric_farther", "concentric stays farther away than proposed (mean distance)", true, true,
+        [&](Claim& c) {
+          c.measured = f("%.2f m", k->mean_distance_m) + " vs " + f("%.2f m", p->mean_distance_m);
+          if (finite(k->mean_distance_m, p->mean_distance_m)) c.held = k->mean_distance_m > p->mean_distance_m;
+        });
+  return out;
+}
+
 std::string claims_markdown(const std::vector<Claim>& claims) {
   std::string out = "## The paper's claims, checked\n\n";
   for (const auto& c : claims) {

@@ -293,6 +293,7 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   EXPECT_DOUBLE_EQ(s.region_behind_s, 1.5);
   EXPECT_DOUBLE_EQ(s.beside_share_open, 0.75);
   EXPECT_DOUBLE_EQ(s.behind_share_region, 1.0);
+  EXPECT_DOUBLE_EQ(s.behind_share_open, 0.25);
 
   ExperimentInfo in;
   in.name = "escort";
@@ -310,8 +311,15 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   EXPECT_EQ(j["proposed"]["beside_share_open"], 0.75);
   EXPECT_EQ(j["proposed"]["behind_share_doorway"], 1.0);
   EXPECT_DOUBLE_EQ(j["proposed"]["mean_distance_m"].get<double>(), (3 * 0.7 + 4 * 0.8) / 7.0);
+  EXPECT_EQ(j["proposed"]["behind_share_open"], 0.25);
   EXPECT_EQ(j["concentric"]["runs"], 0);
   EXPECT_TRUE(j["concentric"]["tau_s"].is_null());
+  // The escort claims: proposed's two judged, concentric's not (it has no run).
+  ASSERT_EQ(j["claims"].size(), 4u);
+  EXPECT_EQ(j["claims"][0]["held"], true);
+  EXPECT_EQ(j["claims"][1]["held"], true);
+  EXPECT_TRUE(j["claims"][2]["held"].is_null());
+  EXPECT_TRUE(j["claims"][3]["held"].is_null());
 
   pt::TempDir tmp;
   auto base = small_base();
@@ -334,6 +342,7 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
     a.summary.region_behind_s = rbehind;
     a.summary.mean_distance_m = dist;
     a.summary.beside_share_open = beside / (beside + behind);
+    a.summary.behind_share_open = behind / (beside + behind);
     a.summary.behind_share_region = 1.0;
     return a;
   };
@@ -364,7 +373,17 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
             "concentric: 1 run(s), success 1/1, escort τ 44.0 s, mean distance 1.00 m\n"
             "  open space: beside 0.0 s, behind 42.0 s, front 0.0 s  (beside share 0%)\n"
             "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
-            "default: 0 run(s), success 0/0\n");
+            "default: 0 run(s), success 0/0\n"
+            "\n"
+            "## The paper's claims, checked\n\n"
+            "- **yes** — proposed walks beside the person most of the open-space time: 62 % beside\n"
+            "- **yes** — proposed drops behind in the doorway (most of the doorway time): 100 % behind\n"
+            "- **yes** — concentric stays behind (most of the open-space time): 100 % behind\n"
+            "- **yes** — concentric stays farther away than proposed (mean distance): 1.00 m vs 0.80 m\n");
+  // Follow: the paper claims nothing, so no claims.
+  in.name = "follow";
+  EXPECT_TRUE(accompany_claims(runs, in).empty());
+  EXPECT_EQ(accompany_summary_text(runs, in).find("claims"), std::string::npos);
 }
 
 TEST(ExperimentOutput, PsiByHeadingDotsAtTheRelativeHeading) {

@@ -86,3 +86,25 @@ TEST(PaperClaims, ConditionsNotRunAreNotJudged) {
                                   cond("proposed", 30.0, 7.0, std::numeric_limits<double>::quiet_NaN(), 9.0, 0.0)};
   EXPECT_EQ(verdicts(approach_claims(s)), "n--yyyyy");
 }
+
+TEST(PaperClaims, EscortClaimsOnBothSidesOfTheirBars) {
+  // The README's escort run: proposed 74 % beside in the open, 86 % behind in the doorway;
+  // concentric 100 % behind, farther away.
+  std::vector<EscortFigures> s{{"proposed", 1, 0.7356, 0.2644, 0.857, 0.78},
+                               {"concentric", 1, 0.0, 1.0, 1.0, 1.00}};
+  auto claims = escort_claims(s);
+  ASSERT_EQ(claims.size(), 4u);
+  EXPECT_EQ(claims[0].id, "escort_beside_in_open");
+  EXPECT_EQ(claims[3].id, "escort_concentric_farther");
+  EXPECT_EQ(verdicts(claims), "yyyy");
+  EXPECT_EQ(claims[0].measured, "74 % beside");
+  EXPECT_EQ(claims[3].measured, "1.00 m vs 0.78 m");
+  // Exactly half is not "most"; a concentric robot as close as the proposed one is not farther.
+  s = {{"proposed", 1, 0.5, 0.5, 0.5, 0.8}, {"concentric", 1, 0.6, 0.4, 1.0, 0.8}};
+  EXPECT_EQ(verdicts(escort_claims(s)), "nnnn");
+  // A condition without runs is not judged.
+  s = {{"proposed", 1, 0.75, 0.25, 1.0, 0.7}, {"concentric", 0, 0.0, 0.0, 0.0, 0.0}};
+  claims = escort_claims(s);
+  EXPECT_EQ(verdicts(claims), "yy--");
+  EXPECT_EQ(claims[2].measured, "needs the condition concentric, which was not run");
+}

@@ -71,6 +71,18 @@ TEST(Experiment, RelativeSeriesAndSummaryOnAHandMadeRun) {
   EXPECT_NEAR(sum.beside_share_open, 2.0 / 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(sum.behind_share_region, 1.0);
   EXPECT_NEAR(sum.mean_distance_m, (std::hypot(0.2, 0.6) + 0.7 + 0.8 + 0.9) / 4.0, 1e-12);
+  EXPECT_DOUBLE_EQ(sum.behind_share_open, 0.0);  // no open-space sample is behind
+  // Open space: behind, behind, beside; one doorway sample: shares of each part's own time.
+  std::vector<RelativeSample> q(4);
+  q[0].zone = q[1].zone = RelativeSample::Zone::kBehind;
+  q[2].zone = RelativeSample::Zone::kBeside;
+  q[3].zone = RelativeSample::Zone::kBeside;
+  q[3].in_region = true;
+  const auto mixed = summarise_relative(q, 0.5);
+  EXPECT_NEAR(mixed.behind_share_open, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(mixed.beside_share_open, 1.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(mixed.behind_share_region, 0.0);
+  EXPECT_DOUBLE_EQ(mixed.region_beside_s, 0.5);
 }
 
 TEST(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {

@@ -14,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "proxnav/io/image.hpp"
+#include "proxnav/metrics/paper_claims.hpp"
 #include "proxnav/metrics/statistics.hpp"
 #include "proxnav/mission/experiment.hpp"
 
@@ -131,6 +132,10 @@ struct AccompanyMeans {
 };
 AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, mission::Condition condition);
 
+/// The paper's escort claims (metrics::escort_claims) judged on these runs when the experiment
+/// is "escort"; none for other experiments (follow: the paper claims nothing).
+std::vector<metrics::Claim> accompany_claims(const std::vector<AccompanyRun>& runs, const ExperimentInfo& info);
+
 /// series.csv: condition, iteration, time_s (since the action started), distance_m, bearing_rad,
 /// zone (front | beside | behind), in_doorway (true | false); one row per sample.
 std::string series_csv(const std::vector<AccompanyRun>& runs);
@@ -139,7 +144,8 @@ std::string series_csv(const std::vector<AccompanyRun>& runs);
 /// wall_seconds, sim_seconds, sim_per_wall, complete, person, action, doorway polygon, zones
 /// (the bearing rule), then per condition the mean over its runs of: runs, success_rate, tau_s,
 /// open {beside_s, behind_s, front_s}, doorway {beside_s, behind_s, front_s}, beside_share_open,
-/// behind_share_doorway, mean_distance_m.
+/// behind_share_open, behind_share_doorway, mean_distance_m; for escort also "claims"
+/// (accompany_claims, as in the approach summary).
 nlohmann::ordered_json accompany_summary_json(const std::vector<AccompanyRun>& runs,
                                               const mission::ExperimentResult& result,
                                               const ExperimentInfo& info,
@@ -154,7 +160,8 @@ std::vector<std::filesystem::path> write_accompany_outputs(const mission::Experi
                                                            const AccompanyConfig& config,
                                                            const std::filesystem::path& dir);
 
-/// The human summary of an escort/follow experiment (one block per condition).
+/// The human summary of an escort/follow experiment (one block per condition), then for escort
+/// the claims (metrics::claims_markdown).
 std::string accompany_summary_text(const std::vector<AccompanyRun>& runs,
                                    const ExperimentInfo& info);
 

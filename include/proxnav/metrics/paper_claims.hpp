@@ -33,6 +33,23 @@ struct Claim {
 /// "default" and "proposed"), success_all, no_collisions (every condition given).
 std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars = {});
 
+/// The escort experiment's figures of one condition (means over its runs; shares 0..1).
+struct EscortFigures {
+  std::string condition;
+  std::size_t runs = 0;
+  double beside_share_open = 0.0;     ///< beside / time outside the doorway
+  double behind_share_open = 0.0;     ///< behind / time outside the doorway
+  double behind_share_doorway = 0.0;  ///< behind / time in the doorway
+  double mean_distance_m = 0.0;
+};
+
+/// The paper's escort claims (SPEC §8): escort_beside_in_open (proposed beside more than half
+/// of the open-space time), escort_behind_in_doorway (proposed behind more than half of the
+/// doorway time), escort_concentric_behind (concentric behind more than half of the open-space
+/// time), escort_concentric_farther (concentric's mean distance above proposed's). A claim
+/// whose condition was not run (or has no runs, or non-finite figures) is not judged.
+std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions);
+
 /// A Markdown section "## The paper's claims, checked": one line per claim,
 /// `- **yes** | **NO** | **not run** — claim: measured`.
 std::string claims_markdown(const std::vector<Claim>& claims);

@@ -88,6 +88,7 @@ struct RelativeSummary {
   double region_beside_s = 0.0, region_behind_s = 0.0, region_front_s = 0.0;
   double mean_distance_m = 0.0;
   double beside_share_open = 0.0;    ///< beside_s / (time outside the region)
+  double behind_share_open = 0.0;    ///< behind_s / (time outside the region)
   double behind_share_region = 0.0;  ///< region_behind_s / (time inside the region)
 };
 RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, double dt_s);
