@@ -288,10 +288,12 @@ void register_experiment(CLI::App& app, Context& ctx) {
     }
     s->add_flag("--quiet", args->quiet, "No progress on stderr");
     s->footer(std::string(d.name) == "approach"
-                  ? "Writes DIR/iterations.csv, summary.json, table.md, dist_<metric>.png, paths_<condition>.png.\n"
+                  ? "Writes DIR/iterations.csv, summary.json, table.md, dist_<metric>.png, psi_by_heading.png,\n"
+                    "paths_<condition>.png; prints the table and the paper's claims judged on this run.\n"
                     "Exit: 0 every run completed (failed missions count as completed: see success_rate), "
                     "2 input error, 130 stopped by Ctrl-C (partial results written, \"complete\": false)."
-                  : "Writes DIR/series.csv, summary.json, distance.png, paths.png.\n"
+                  : "Writes DIR/series.csv, summary.json, distance.png, paths.png; escort also judges the\n"
+                    "paper's escort claims.\n"
                     "Exit: 0 every run completed, 2 input error, 130 stopped by Ctrl-C (partial results written).");
     s->callback([&ctx, args] { ctx.exit_code = run_experiment_command(*args); });
   }
