@@ -240,7 +240,7 @@ int run_experiment_command(const ExperimentArgs& a) {
     metrics::TableOptions opt;
     opt.extended_rows = true;
     std::cout << metrics::approach_table_markdown(summaries, opt) << "\n"
-              << metrics::claims_markdown(metrics::approach_claims(summaries));
+              << metrics::claims_markdown(io::approach_claims(result, summaries));
   } else {
     io::write_accompany_outputs(result, base, info, cfg, out);
     const double dt = 1.0 / std::max(1e-9, base.world.rates.sim_hz);

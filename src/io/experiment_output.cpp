@@ -132,6 +132,24 @@ std::vector<metrics::ConditionSummary> summarise_conditions(const ExperimentResu
   return out;
 }
 
+std::vector<metrics::Claim> approach_claims(const ExperimentResult& result,
+                                            std::span<const metrics::ConditionSummary> summaries) {
+  // Ψ personal by iteration, NaN where a condition has no run of that iteration.
+  auto by_iteration = [&](Condition c) {
+    std::vector<double> v;
+    for (const auto& r : result.runs) {
+      if (r.condition != c || r.iteration < 0) continue;
+      const auto i = static_cast<std::size_t>(r.iteration);
+      if (v.size() <= i) v.resize(i + 1, std::numeric_limits<double>::quiet_NaN());
+      v[i] = r.result.metrics.psi_personal_percent;
+    }
+    return v;
+  };
+  const metrics::PairedDifference drop =
+      metrics::paired_difference(by_iteration(Condition::kDefault), by_iteration(Condition::kProposed));
+  return metrics::approach_claims(summaries, {}, &drop);
+}
+
 std::string iterations_csv(const ExperimentResult& result, const std::string& parameter_name) {
   std::vector<std::string> header{"condition", "iteration", parameter_name, "seed"};
   for (const auto& c : run_metrics_csv_columns()) header.push_back(c);
@@ -186,7 +204,7 @@ Json approach_summary_json(std::span<const metrics::ConditionSummary> summaries,
       if (!rp.empty()) j["ruler_profiles"] = rp;
     }
   }
-  j["claims"] = claims_json(metrics::approach_claims(summaries));
+  j["claims"] = claims_json(approach_claims(result, summaries));
   return j;
 }
 
@@ -215,7 +233,7 @@ std::string approach_table_text(std::span<const metrics::ConditionSummary> summa
          "time (the paper's is wall-clock in Gazebo). Wall " + fmt("%.2f s", result.wall_seconds) +
          ", " + fmt("%.0f", result.sim_seconds) + " simulated s (" + fmt("%.0f", sim_per_wall(result)) +
          "× real time).\n";
-  out += "\n" + metrics::claims_markdown(metrics::approach_claims(summaries));
+  out += "\n" + metrics::claims_markdown(approach_claims(result, summaries));
   return out;
 }
 

@@ -27,7 +27,8 @@ std::string relative(double p, double d) { return f("%+.1f %%", 100.0 * (p / d -
 
 }  // namespace
 
-std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars) {
+std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars,
+                                   const PairedDifference* psi_drop_paired) {
   std::vector<Claim> out;
   const ConditionSummary* d = find(conditions, "default");
   const ConditionSummary* p = find(conditions, "proposed");
@@ -48,8 +49,13 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                  " points from default to proposed",
              [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
                const double a = dd.psi_personal.mean, b = pp.psi_personal.mean;
-               c.measured = f("%.2f points", a - b) + " (" + f("%.2f %%", a) + " → " + f("%.2f %%", b) +
-                            "); paper 32.03 (39.86 → 7.83 %)";
+               c.measured = f("%.2f points", a - b) + " (" + f("%.2f %%", a) + " → " + f("%.2f %%", b) + ")";
+               if (psi_drop_paired != nullptr && std::isfinite(psi_drop_paired->ci95_low)) {
+                 c.measured += "; paired by iteration: 95 % CI " + f("%.2f", psi_drop_paired->ci95_low) + " to " +
+                               f("%.2f", psi_drop_paired->ci95_high) + " points (n = " +
+                               std::to_string(psi_drop_paired->diff.n) + ")";
+               }
+               c.measured += "; paper 32.03 (39.86 → 7.83 %)";
                if (finite(a, b)) c.held = a - b >= bars.psi_personal_drop_points;
              });
   pair_claim("d_min_closer", "proposed ends closer to the person than default (d_min mean lower)",

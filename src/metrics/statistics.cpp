@@ -1,6 +1,7 @@
 // Mean / sample-std summaries of runs (issue 6).
 #include "proxnav/metrics/statistics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -31,6 +32,34 @@ MeanStd mean_std(std::span<const double> values) {
     ss += (v - r.mean) * (v - r.mean);
   }
   r.std = std::sqrt(ss / static_cast<double>(r.n - 1));
+  return r;
+}
+
+double t_975(std::size_t df) {
+  static constexpr double kTable[30] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                        2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                        2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) return std::numeric_limits<double>::quiet_NaN();
+  if (df <= 30) return kTable[df - 1];
+  const double z = 1.959963984540054, n = static_cast<double>(df);
+  const double z3 = z * z * z, z5 = z3 * z * z;
+  return z + (z3 + z) / (4.0 * n) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * n * n);
+}
+
+PairedDifference paired_difference(std::span<const double> a, std::span<const double> b) {
+  std::vector<double> d;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (std::isfinite(a[i]) && std::isfinite(b[i])) d.push_back(a[i] - b[i]);
+  }
+  PairedDifference r;
+  r.diff = mean_std(d);
+  if (r.diff.n < 2) {
+    r.ci95_low = r.ci95_high = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  const double half = t_975(r.diff.n - 1) * r.diff.std / std::sqrt(static_cast<double>(r.diff.n));
+  r.ci95_low = r.diff.mean - half;
+  r.ci95_high = r.diff.mean + half;
   return r;
 }
 

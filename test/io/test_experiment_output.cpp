@@ -129,7 +129,11 @@ TEST(ExperimentOutput, SummaryJsonStatistics) {
   ASSERT_EQ(claims.size(), 8u);
   EXPECT_EQ(claims[0]["id"], "psi_personal_drop");
   EXPECT_EQ(claims[0]["held"], false);
-  EXPECT_EQ(claims[0]["measured"], "20.00 points (30.00 % → 10.00 %); paper 32.03 (39.86 → 7.83 %)");
+  // Paired by iteration: differences 40 - 5 = 35 and 20 - 15 = 5, mean 20, std 21.21, n 2, so
+  // the interval is 20 ± 12.706 · 21.21 / √2.
+  EXPECT_EQ(claims[0]["measured"],
+            "20.00 points (30.00 % → 10.00 %); paired by iteration: 95 % CI -170.59 to 210.59 points (n = 2); "
+            "paper 32.03 (39.86 → 7.83 %)");
   EXPECT_EQ(claims[1]["id"], "d_min_closer");
   EXPECT_EQ(claims[1]["held"], false);
   EXPECT_EQ(claims[3]["id"], "psi_intimate_proposed_zero");

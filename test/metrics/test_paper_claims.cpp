@@ -45,6 +45,14 @@ TEST(PaperClaims, TheSpecRunHoldsEveryClaimButTheDrop) {
   EXPECT_EQ(verdicts(claims), "nyyyyyyy");
   EXPECT_EQ(claims[0].measured, "3.85 points (13.41 % → 9.56 %); paper 32.03 (39.86 → 7.83 %)");
   EXPECT_EQ(claims[4].measured, "+4.3 % (31.17 s vs 29.87 s); paper -0.1 % (89.28 vs 89.4 s)");
+  // With the paired interval of the README's run.
+  PairedDifference paired;
+  paired.diff.n = 100;
+  paired.ci95_low = 2.8512;
+  paired.ci95_high = 4.8566;
+  EXPECT_EQ(approach_claims(s, {}, &paired)[0].measured,
+            "3.85 points (13.41 % → 9.56 %); paired by iteration: 95 % CI 2.85 to 4.86 points (n = 100); "
+            "paper 32.03 (39.86 → 7.83 %)");
   EXPECT_EQ(claims[6].measured, "default 100 %, concentric 100 %, proposed 100 %");
   const std::string md = claims_markdown(claims);
   EXPECT_EQ(md.substr(0, md.find("- **yes**")),

@@ -17,6 +17,31 @@ TEST(MeanStd, SampleStdWithNMinusOne) {
   EXPECT_EQ(r.n, 8u);
 }
 
+TEST(PairedDifference, StudentIntervalOfTheMeanDifference) {
+  // t quantiles: the table's ends and the expansion beyond it (exact: 2.0423, 1.9842, 1.9623).
+  EXPECT_DOUBLE_EQ(t_975(1), 12.706);
+  EXPECT_DOUBLE_EQ(t_975(30), 2.042);
+  EXPECT_NEAR(t_975(30), 2.0423, 1e-3);
+  EXPECT_NEAR(t_975(99), 1.9842, 1e-3);
+  EXPECT_NEAR(t_975(999), 1.9623, 1e-3);
+  EXPECT_TRUE(std::isnan(t_975(0)));
+  // Differences 3, 5, 4, 8 (the NaN pair is skipped): mean 5, std sqrt(14 / 3), t_975(3) 3.182.
+  const std::vector<double> a = {10, 12, 9, NAN, 11};
+  const std::vector<double> b = {7, 7, 5, 1, 3};
+  const PairedDifference d = paired_difference(a, b);
+  EXPECT_EQ(d.diff.n, 4u);
+  EXPECT_DOUBLE_EQ(d.diff.mean, 5.0);
+  EXPECT_DOUBLE_EQ(d.diff.std, std::sqrt(14.0 / 3.0));
+  const double half = 3.182 * std::sqrt(14.0 / 3.0) / 2.0;
+  EXPECT_DOUBLE_EQ(d.ci95_low, 5.0 - half);
+  EXPECT_DOUBLE_EQ(d.ci95_high, 5.0 + half);
+  // Unequal lengths pair the common prefix; one pair has no interval.
+  const PairedDifference one = paired_difference(std::vector<double>{2.0}, std::vector<double>{1.0, 9.0});
+  EXPECT_EQ(one.diff.n, 1u);
+  EXPECT_DOUBLE_EQ(one.diff.mean, 1.0);
+  EXPECT_TRUE(std::isnan(one.ci95_low));
+}
+
 TEST(MeanStd, SingleValueHasZeroStd) {
   const std::vector<double> v = {0.57};
   const MeanStd r = mean_std(v);

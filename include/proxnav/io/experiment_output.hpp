@@ -41,6 +41,12 @@ struct ExperimentInfo {
 std::vector<metrics::ConditionSummary> summarise_conditions(
     const mission::ExperimentResult& result, const std::vector<mission::Condition>& conditions);
 
+/// The paper's approach claims (metrics::approach_claims) judged on `summaries`, with the Ψ
+/// personal drop also paired by iteration (default's and proposed's runs of the same iteration
+/// saw the same heading) for its 95 % confidence interval.
+std::vector<metrics::Claim> approach_claims(const mission::ExperimentResult& result,
+                                            std::span<const metrics::ConditionSummary> summaries);
+
 /// iterations.csv: header `condition, iteration, <parameter_name>, seed` followed by
 /// io::run_metrics_csv_columns() (tau_s, d_t_m, d_min_m, clearance_min_m, ..., success,
 /// failure_reason, wall_collisions, people_collisions, ...); one row per run in result order

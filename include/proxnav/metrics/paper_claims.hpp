@@ -31,7 +31,11 @@ struct Claim {
 /// The checks, in this order: psi_personal_drop, d_min_closer, d_min_band,
 /// psi_intimate_proposed_zero, tau_within, d_t_within (those compare the conditions named
 /// "default" and "proposed"), success_all, no_collisions (every condition given).
-std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars = {});
+/// `psi_drop_paired`, when given (the runs of default and proposed paired by iteration: the same
+/// heading), adds its 95 % confidence interval to the drop's measured figures; the claim is
+/// judged on the means either way.
+std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars = {},
+                                   const PairedDifference* psi_drop_paired = nullptr);
 
 /// The escort experiment's figures of one condition (means over its runs; shares 0..1).
 struct EscortFigures {

@@ -46,6 +46,19 @@ struct ConditionSummary {
   bool radii_consistent = true;  ///< false if runs disagree on radii or rate
 };
 
+/// Student's t quantile t_{0.975, df} (two-sided 95 %): a table for df 1..30, beyond it the
+/// Cornish-Fisher expansion around the normal 1.959964 (within 1e-3 of the exact value). NaN
+/// for df < 1.
+double t_975(std::size_t df);
+
+/// A paired difference a[i] − b[i] (pairs where both are finite): mean, sample std, n, and the
+/// 95 % confidence interval of the mean, mean ± t_975(n − 1) · std / √n (NaN when n < 2).
+struct PairedDifference {
+  MeanStd diff;
+  double ci95_low = 0.0, ci95_high = 0.0;
+};
+PairedDifference paired_difference(std::span<const double> a, std::span<const double> b);
+
 /// Summarises the runs of one condition.
 ConditionSummary summarise(std::string condition, std::span<const RunMetrics> runs);
 
