@@ -137,22 +137,21 @@ std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
     }
     out.push_back(std::move(c));
   };
-  auto share = [](double v) { return f("%.0f %%", 100.0 * v); };
-  claim("escort_beside_in_open", "proposed walks beside the person most of the open-space time", true, false,
-        [&](Claim& c) {
-          c.measured = share(p->beside_share_open) + " beside";
-          if (std::isfinite(p->beside_share_open)) c.held = p->beside_share_open > 0.5;
-        });
-  claim("escort_behind_in_doorway", "proposed drops behind in the doorway (most of the doorway time)", true, false,
-        [&](Claim& c) {
-          c.measured = share(p->behind_share_doorway) + " behind";
-          if (std::isfinite(p->behind_share_doorway)) c.held = p->behind_share_doorway > 0.5;
-        });
-  claim("escort_concentric_behind", "concentric stays behind (most of the open-space time)", false, true,
-        [&](Claim& c) {
-          c.measured = share(k->behind_share_open) + " behind";
-          if (std::isfinite(k->behind_share_open)) c.held = k->behind_share_open > 0.5;
-        });
+  // "Most of the time": the condition's share (0..1) of `field` is above one half.
+  auto most = [&](const char* id, const char* text, const EscortFigures* const& who, bool is_p,
+                  double EscortFigures::*field, const char* word) {
+    claim(id, text, is_p, !is_p, [&](Claim& c) {
+      const double v = who->*field;
+      c.measured = f("%.0f %%", 100.0 * v) + " " + word;
+      if (std::isfinite(v)) c.held = v > 0.5;
+    });
+  };
+  most("escort_beside_in_open", "proposed walks beside the person most of the open-space time", p, true,
+       &EscortFigures::beside_share_open, "beside");
+  most("escort_behind_in_doorway", "proposed drops behind in the doorway (most of the doorway time)", p, true,
+       &EscortFigures::behind_share_doorway, "behind");
+  most("escort_concentric_behind", "concentric stays behind (most of the open-space time)", k, false,
+       &EscortFigures::behind_share_open, "behind");
   claim("escort_concentric_farther", "concentric stays farther away than proposed (mean distance)", true, true,
         [&](Claim& c) {
           c.measured = f("%.2f m", k->mean_distance_m) + " vs " + f("%.2f m", p->mean_distance_m);
