@@ -10,8 +10,8 @@
 
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/io/csv.hpp"
-#include "proxnav/io/metrics_json.hpp"
 #include "proxnav/geometry/angles.hpp"
+#include "proxnav/io/metrics_json.hpp"
 #include "proxnav/io/plot.hpp"
 #include "proxnav/io/run_metrics_csv.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -421,32 +421,26 @@ std::string series_csv(const std::vector<AccompanyRun>& runs) {
 }
 
 AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition condition) {
+  // Every field of RelativeSummary is averaged over the runs.
+  static constexpr double mission::RelativeSummary::* kFields[] = {
+      &mission::RelativeSummary::beside_s,          &mission::RelativeSummary::behind_s,
+      &mission::RelativeSummary::front_s,           &mission::RelativeSummary::region_beside_s,
+      &mission::RelativeSummary::region_behind_s,   &mission::RelativeSummary::region_front_s,
+      &mission::RelativeSummary::mean_distance_m,   &mission::RelativeSummary::beside_share_open,
+      &mission::RelativeSummary::behind_share_open, &mission::RelativeSummary::behind_share_region};
   AccompanyMeans m;
   double tau = 0.0;
-  mission::RelativeSummary& s = m.summary;
   for (const auto& a : runs) {
     if (a.condition != condition) continue;
     ++m.runs;
     m.successes += a.success ? 1 : 0;
     tau += a.tau_s;
-    s.beside_s += a.summary.beside_s;
-    s.behind_s += a.summary.behind_s;
-    s.front_s += a.summary.front_s;
-    s.region_beside_s += a.summary.region_beside_s;
-    s.region_behind_s += a.summary.region_behind_s;
-    s.region_front_s += a.summary.region_front_s;
-    s.mean_distance_m += a.summary.mean_distance_m;
-    s.beside_share_open += a.summary.beside_share_open;
-    s.behind_share_open += a.summary.behind_share_open;
-    s.behind_share_region += a.summary.behind_share_region;
+    for (auto f : kFields) m.summary.*f += a.summary.*f;
   }
   const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : std::numeric_limits<double>::quiet_NaN();
   m.success_rate = static_cast<double>(m.successes) * k;
   m.tau_s = tau * k;
-  for (double* f : {&s.beside_s, &s.behind_s, &s.front_s, &s.region_beside_s, &s.region_behind_s, &s.region_front_s,
-                    &s.mean_distance_m, &s.beside_share_open, &s.behind_share_open, &s.behind_share_region}) {
-    *f *= k;
-  }
+  for (auto f : kFields) m.summary.*f *= k;
   return m;
 }
 

@@ -1,4 +1,4 @@
-// The paper's approach claims, judged on measured condition summaries.
+// The paper's approach and escort claims, judged on measured condition figures.
 #include "proxnav/metrics/paper_claims.hpp"
 
 #include <cmath>
@@ -13,7 +13,9 @@ std::string f(const char* format, double v) {
   return buf;
 }
 
-const ConditionSummary* find(std::span<const ConditionSummary> cs, const std::string& name) {
+/// The condition named `name` (a ConditionSummary or EscortFigures), or nullptr.
+template <class T>
+const T* find(std::span<const T> cs, const std::string& name) {
   for (const auto& c : cs) {
     if (c.condition == name) return &c;
   }
@@ -32,7 +34,7 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
   std::vector<Claim> out;
   const ConditionSummary* d = find(conditions, "default");
   const ConditionSummary* p = find(conditions, "proposed");
-  // A claim comparing default and proposed: judged only when both ran and `ok` has finite inputs.
+  // A claim comparing default and proposed: judged only when both ran and its inputs are finite.
   auto pair_claim = [&](std::string id, std::string claim, auto&& judge) {
     Claim c{std::move(id), std::move(claim), "", std::nullopt};
     if (d == nullptr || p == nullptr) {
@@ -117,16 +119,12 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
 }
 
 std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
-  auto find_run = [&](const char* name) -> const EscortFigures* {
-    for (const auto& c : conditions) {
-      if (c.condition == name && c.runs > 0) return &c;
-    }
-    return nullptr;
-  };
-  const EscortFigures* p = find_run("proposed");
-  const EscortFigures* k = find_run("concentric");
+  // A condition without runs has no figures to judge.
+  auto with_runs = [](const EscortFigures* e) { return e != nullptr && e->runs > 0 ? e : nullptr; };
+  const EscortFigures* p = with_runs(find(conditions, "proposed"));
+  const EscortFigures* k = with_runs(find(conditions, "concentric"));
   std::vector<Claim> out;
-  // `needs` lists the conditions a claim compares; `judge` fills it when they all ran.
+  // `need_p` / `need_k`: the claim compares proposed / concentric; `judge` fills it when they ran.
   auto claim = [&](std::string id, std::string text, bool need_p, bool need_k, auto&& judge) {
     Claim c{std::move(id), std::move(text), "", std::nullopt};
     if ((need_p && p == nullptr) || (need_k && k == nullptr)) {
