@@ -202,7 +202,8 @@ void PlanExecutor::start_ready(double now_s) {
     }
 
     // At-start effects take place before the executor starts; a failed start reverts them so
-    // that a step which never ran leaves the knowledge base as it found it.
+    // that a step which never ran leaves the knowledge base as it found it (a step that ran and
+    // then failed, see undo_start_effects).
     start_changes_[i] = kb_.apply(st.step.start_effects);
     StartResult res;
     try {
@@ -211,7 +212,7 @@ void PlanExecutor::start_ready(double now_s) {
       res = StartResult::failure(std::string("exception: ") + e.what());
     }
     if (!res.ok) {
-      kb_.revert(start_changes_[i]);
+      kb_.revert(start_changes_[i]);  // a step that never ran: reverted whatever the setting
       start_changes_[i] = {};
       fail_step(i, now_s, res.reason.empty() ? std::string("could not start") : res.reason);
       return;
@@ -224,8 +225,14 @@ void PlanExecutor::start_ready(double now_s) {
   }
 }
 
+void PlanExecutor::undo_start_effects(std::size_t i) {
+  if (params_.revert_unfinished_steps) kb_.revert(start_changes_[i]);
+  start_changes_[i] = {};
+}
+
 void PlanExecutor::fail_step(std::size_t i, double now_s, const std::string& reason) {
   StepState& st = steps_[i];
+  undo_start_effects(i);
   st.phase = StepPhase::Failed;
   st.ended_s = now_s;
   st.reason = reason;
@@ -245,6 +252,7 @@ void PlanExecutor::cancel_active(double now_s, const std::string& why) {
         // Cancellation always ends the step with a result.
       }
     }
+    undo_start_effects(i);
     st.phase = StepPhase::Cancelled;
     st.ended_s = now_s;
     st.reason = why;

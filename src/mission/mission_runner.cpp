@@ -94,6 +94,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     ep.at_start_timeout_s = spec_.limits.at_start_timeout_s;
     ep.max_replans = spec_.limits.max_replans;
     ep.replan_delay_s = spec_.limits.replan_delay_s;
+    ep.revert_unfinished_steps = spec_.limits.revert_unfinished_steps;
     executor_ = std::make_unique<execution::PlanExecutor>(registry_, kb_, replanner, ep);
     fired_.assign(spec_.events.size(), false);
     due_at_.assign(spec_.events.size(), -1.0);

@@ -125,12 +125,18 @@ TEST(FaultMissions, EscortedPersonStopsInTheDoorwayEscortWaitsBehindThenTimesOut
   TempDir dir;
   const auto f = run_fault("escort_stops_in_doorway", dir);
   ASSERT_EQ(f.exit_code, 1) << f.out << f.err;
+  // The failed escort's at-start effects (robot and person no longer at living_room) are undone,
+  // so each replan escorts her again: max_replans 2 gives three escorts, each timing out.
   EXPECT_EQ(f.metrics["reason"],
-            "escort r1 p1 living_room kitchen: timeout after 40.0 s; replan 1: no plan: unsolvable: goal can never "
-            "be reached (no reachable fact satisfies it)");
-  ASSERT_EQ(f.metrics["actions"].size(), 1u);
-  EXPECT_EQ(f.metrics["actions"][0]["outcome"], "failed");
-  EXPECT_EQ(f.metrics["actions"][0]["reason"], "timeout after 40.0 s");
+            "escort r1 p1 living_room kitchen: timeout after 40.0 s; "
+            "replan 1: escort r1 p1 living_room kitchen: timeout after 40.0 s; "
+            "replan 2: escort r1 p1 living_room kitchen: timeout after 40.0 s");
+  EXPECT_EQ(f.metrics["plans"], 3);
+  ASSERT_EQ(f.metrics["actions"].size(), 3u);
+  for (const auto& a : f.metrics["actions"]) {
+    EXPECT_EQ(a["outcome"], "failed");
+    EXPECT_EQ(a["reason"], "timeout after 40.0 s");
+  }
   EXPECT_TRUE(f.logged("event", "set_behaviour p1 standing"));
   // While she stands in the doorway the robot keeps the fall-back place behind her.
   std::string last_feedback;

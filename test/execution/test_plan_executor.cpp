@@ -665,4 +665,85 @@ TEST(PlanExecutor, ReplanDelayWaitsBeforeReplanning) {
             fx.described.end());
 }
 
+/// A move that gets stuck half-way: the replanner is handed the knowledge base it is given.
+/// Returns the facts it saw at its first call (the replanned plan is the same move again).
+std::vector<std::string> facts_seen_after_stuck_move(bool revert) {
+  Fixture fx;
+  fx.world.behaviours["move r1 home kitchen"] = {{Behaviour::FailAfter, 3, "navigation failed: stuck"},
+                                                 {Behaviour::SucceedAfter, 1}};
+  fx.kb.set_goal(C("robot_at", {"r1", "kitchen"}));
+  std::vector<std::string> seen;
+  Replanner replanner = [&seen](const KnowledgeBase& kb, std::string* why) -> std::optional<TimedPlan> {
+    if (!seen.empty()) return std::nullopt;
+    for (const auto& f : kb.facts()) seen.push_back(f.to_string());
+    if (!kb.contains(F("robot_at", {"r1", "home"}))) {
+      *why = "unsolvable: the robot is at no waypoint";
+      return std::nullopt;
+    }
+    return TimedPlan{{move(0, "home", "kitchen", 0.0)}};
+  };
+  ExecutorParams params;
+  params.revert_unfinished_steps = revert;
+  PlanExecutor ex(fx.reg, fx.kb, replanner, params);
+  ex.start(TimedPlan{{move(0, "home", "kitchen", 0.0)}}, T(0));
+  fx.run(ex, 0, 100);
+  EXPECT_EQ(ex.status(), revert ? ExecutionStatus::Succeeded : ExecutionStatus::Failed);
+  if (revert) {
+    EXPECT_TRUE(fx.kb.contains(F("robot_at", {"r1", "kitchen"})));
+    EXPECT_FALSE(fx.kb.contains(F("robot_at", {"r1", "home"})));
+  } else {
+    EXPECT_EQ(ex.failure_reason(),
+              "move r1 home kitchen: navigation failed: stuck; "
+              "replan 1: no plan: unsolvable: the robot is at no waypoint");
+  }
+  return seen;
+}
+
+TEST(PlanExecutor, FailedRunningStepRevertsItsAtStartEffectsSoTheReplanCanStartFromThere) {
+  // The move's at-start deleted (robot_at r1 home); it failed, so the deletion is undone and the
+  // second plan (the same move) runs and succeeds.
+  EXPECT_EQ(facts_seen_after_stuck_move(true),
+            (std::vector<std::string>{"(connected home kitchen)", "(connected kitchen home)",
+                                      "(robot_at r1 home)"}));
+}
+
+TEST(PlanExecutor, KeepingTheEffectsOfFailedStepsIsPlanSys2sBehaviour) {
+  EXPECT_EQ(facts_seen_after_stuck_move(false),
+            (std::vector<std::string>{"(connected home kitchen)", "(connected kitchen home)"}));
+}
+
+TEST(PlanExecutor, CancelledStepsRevertTheirAtStartEffectsOnlyThoseThatStillStand) {
+  Fixture fx;
+  fx.world.behaviours["move r1 home kitchen"] = {{Behaviour::Never}};
+  PlanStep m = move(0, "home", "kitchen", 0.0);
+  m.start_effects.add = {F("busy", {"r1"})};
+  PlanExecutor ex(fx.reg, fx.kb, nullptr);
+  ex.start(TimedPlan{{m}}, T(0));
+  fx.run(ex, 0, 3);
+  EXPECT_FALSE(fx.kb.contains(F("robot_at", {"r1", "home"})));
+  EXPECT_TRUE(fx.kb.contains(F("busy", {"r1"})));
+  fx.kb.remove(F("busy", {"r1"}));  // the world took it back meanwhile: nothing to undo there
+  fx.kb.add(F("door_open", {"d1"}));
+  ex.cancel(T(3), "user");
+  EXPECT_EQ(ex.status(), ExecutionStatus::Cancelled);
+  std::vector<std::string> facts;
+  for (const auto& f : fx.kb.facts()) facts.push_back(f.to_string());
+  EXPECT_EQ(facts, (std::vector<std::string>{"(connected home kitchen)", "(connected kitchen home)",
+                                             "(door_open d1)", "(robot_at r1 home)"}));
+}
+
+TEST(PlanExecutor, SucceededStepsKeepTheirAtStartEffectsWhenALaterStepFails) {
+  Fixture fx;
+  fx.world.behaviours["move r1 home kitchen"] = {{Behaviour::SucceedAfter, 1}};
+  fx.world.behaviours["approach r1 p1"] = {{Behaviour::FailAfter, 1, "no free candidate"}};
+  ExecutorParams params;
+  params.max_replans = 0;
+  PlanExecutor ex(fx.reg, fx.kb, nullptr, params);
+  ex.start(TimedPlan{{move(0, "home", "kitchen", 0.0), approach(1, "p1", 10.001)}}, T(0));
+  fx.run(ex, 0, 100);
+  EXPECT_EQ(ex.status(), ExecutionStatus::Failed);
+  EXPECT_TRUE(fx.kb.contains(F("robot_at", {"r1", "kitchen"})));
+  EXPECT_FALSE(fx.kb.contains(F("robot_at", {"r1", "home"})));
+}
+
 }  // namespace proxnav::execution

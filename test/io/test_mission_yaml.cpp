@@ -72,6 +72,10 @@ TEST(MissionYaml, ApproachAndReturnBindingsAndDefaults) {
   EXPECT_DOUBLE_EQ(spec.metrics.intimate_radius, 0.45);
   EXPECT_DOUBLE_EQ(spec.limits.max_time_s, 300.0);
   EXPECT_EQ(spec.limits.max_replans, 2);
+  EXPECT_TRUE(spec.limits.revert_unfinished_steps);
+  EXPECT_FALSE(parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
+                     "limits: {revert_unfinished_steps: false}\n")
+                   .limits.revert_unfinished_steps);
 }
 
 TEST(MissionYaml, EventsOfTheCombinedMission) {
@@ -167,6 +171,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"RulerProfile", "metrics:\n  ruler_profiles: {default: juggling}\n", 5,
                 "metrics.ruler_profiles.default: unknown profile 'juggling'"},
         BadCase{"LimitsType", "limits:\n  max_replans: many\n", 5, "expected a number"},
+        BadCase{"LimitsRevertType", "limits:\n  revert_unfinished_steps: maybe\n", 5,
+                "limits.revert_unfinished_steps: expected true or false"},
         BadCase{"EventNoTrigger", "events:\n  - set_active: {person: p1, active: false}\n", 5,
                 "give exactly one trigger"},
         BadCase{"EventUnknownAction", "events:\n  - on: {end: dance}\n    set_active: {person: p1, active: false}\n",

@@ -29,6 +29,12 @@ struct ExecutorParams {
   /// [s] wait after a failure before replanning, so the world can change (a blocker walks away).
   /// 0 = replan in the same tick, as PlanSys2 does.
   double replan_delay_s = 0.0;
+  /// A step that started but did not succeed (it failed, or was cancelled) has its at-start
+  /// effects undone, so the replanner sees the state before the step: a `move` that got stuck
+  /// half-way leaves `(robot_at r from)` in place and the next plan can start from it (the
+  /// robot's real pose is where navigation starts anyway). false keeps them, as PlanSys2 does;
+  /// a domain whose at-start deletes `robot_at` then has no plan after a failed move.
+  bool revert_unfinished_steps = true;
 };
 
 enum class ExecutionStatus { Idle, Running, Succeeded, Failed, Cancelled };
@@ -64,7 +70,8 @@ struct StepState {
 /// predecessor is an earlier step scheduled to end at or before its start, within ε) and gets
 /// an executor from the registry (no executor → the step fails at once). Once its at-start holds
 /// its at-start effects are applied and the executor is started (a start failure reverts those
-/// effects); until then it waits, and fails after `at_start_timeout_s`. (4) When every step succeeded, the knowledge base's goal is checked;
+/// effects, and so does a later failure or cancellation unless `revert_unfinished_steps` is
+/// false); until then it waits, and fails after `at_start_timeout_s`. (4) When every step succeeded, the knowledge base's goal is checked;
 /// if it does not hold, that is a failure like a step failure (replanning).
 class PlanExecutor {
  public:
@@ -104,6 +111,8 @@ class PlanExecutor {
   void tick_running(double now_s);
   void start_ready(double now_s);
   void fail_step(std::size_t i, double now_s, const std::string& reason);
+  /// Undoes step i's at-start effects (when `revert_unfinished_steps`) and forgets them.
+  void undo_start_effects(std::size_t i);
   void cancel_active(double now_s, const std::string& why);
   void handle_failure(double now_s);
   void do_replan(double now_s, const std::string& why);

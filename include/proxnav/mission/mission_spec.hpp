@@ -77,6 +77,8 @@ struct MissionLimits {
   double at_start_timeout_s = 5.0;
   double planner_timeout_s = 5.0;    ///< per planning call [s]
   double replan_delay_s = 0.0;       ///< wait after a failure before replanning [s] (0: at once)
+  /// Undo the at-start effects of a step that failed or was cancelled (false: keep, PlanSys2).
+  bool revert_unfinished_steps = true;
 };
 
 struct MissionSpec {
