@@ -194,6 +194,14 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
       {"evade_speed", num(g.evade_speed_mps, 0.0)},
       {"braking_margin", num(g.braking_margin_m, 0.0)},
   };
+  const std::map<std::string, Reader::Handler> recovery = {
+      {"after", num(p.recovery_after_s, 0.0)},
+      {"margin_cells", [&](const YAML::Node& n, const std::string& k) {
+         p.recovery_margin_cells = static_cast<int>(r.integer(n, k, 0, 20));
+       }},
+      {"backup_distance", num(p.recovery_backup_m, 0.0)},
+      {"backup_speed", num(p.recovery_backup_speed, 0.0)},
+  };
   double replan_hz = 1.0 / p.replan_period_s;
   const std::map<std::string, Reader::Handler> top = {
       {"planner", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, planner); }},
@@ -201,6 +209,7 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
       {"goal_checker", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, goal_checker); }},
       {"progress_checker", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, progress_checker); }},
       {"motion_guard", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, motion_guard); }},
+      {"recovery", [&](const YAML::Node& n, const std::string& k) { r.mapping(n, k, recovery); }},
       {"replan_frequency", num(replan_hz, 0.0)},
       {"goal_timeout", num(p.goal_timeout_s, 0.0)},
       {"max_planning_failures", [&](const YAML::Node& n, const std::string& k) {

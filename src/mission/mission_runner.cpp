@@ -157,9 +157,18 @@ class MissionRunner::Impl final : public actions::ActionContext {
     // costmap_version_ counts updates from 0; the navigator takes 0 as "unknown".
     last_nav_ = navigator_.tick(now, world_.robot().pose, world_.robot().velocity,
                                 costmap_->master(), costmap_version_ + 1);
+    if (navigator_.recoveries() != recoveries_logged_) {
+      recoveries_logged_ = navigator_.recoveries();
+      const auto& np = navigator_.params();
+      log(now, "navigation", "recovery", "", 0.0,
+          "the guard held the robot for " + fmt("%.1f s", np.recovery_after_s) +
+              ": replanning with " + std::to_string(np.recovery_margin_cells) +
+              (np.recovery_margin_cells == 1 ? " cell" : " cells") + " more clearance");
+    }
     geometry::Twist2D cmd = last_nav_.twist;
     if (navigator_.status() != navigation::NavStatus::kRunning) cmd = {};
     cmd = guard(now, cmd);
+    navigator_.report_guard(last_guard_ == navigation::GuardAction::kStop);
 
     record_sample(now);
 
@@ -687,6 +696,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
   static constexpr int kMaxBrakingTicks = 40;  // the chain checked per command (2 s at 20 Hz)
   std::vector<navigation::KeepOut> keep_out_, last_keep_out_, braking_keep_out_;
   navigation::GuardAction last_guard_ = navigation::GuardAction::kPass;
+  int recoveries_logged_ = 0;  ///< navigator recoveries already written to the event log
   std::unique_ptr<navigation::GlobalPlanner> reach_planner_;
   execution::ExecutorRegistry registry_;
   execution::KnowledgeBase kb_;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "proxnav/geometry/angles.hpp"
+#include "proxnav/navigation/clearance_margin.hpp"
 
 namespace proxnav::navigation {
 
@@ -60,6 +61,9 @@ void Navigator::set_goal(const geometry::Pose2D& goal, const GoalTolerance& tole
   xy_reached_ = false;
   planning_failures_ = 0;
   plan_count_ = 0;
+  held_since_s_ = -1.0;
+  recovering_ = false;
+  backing_up_ = false;
   last_ = {};
 }
 
@@ -81,6 +85,14 @@ void Navigator::cancel() {
 }
 
 void Navigator::report_collision() { collision_ = true; }
+
+void Navigator::report_guard(bool held) {
+  if (!held || status_ != NavStatus::kRunning) {
+    held_since_s_ = -1.0;
+  } else if (held_since_s_ < 0.0) {
+    held_since_s_ = last_tick_s_;
+  }
+}
 
 NavCommand Navigator::finish(NavStatus s, FailureReason r, std::string text) {
   status_ = s;
@@ -155,16 +167,50 @@ NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
     return {controller_.rotate(yaw_err, velocity, dt), NavStatus::kRunning, FailureReason::kNone, {}};
   }
 
+  // Recovery: the guard has held the robot too long; back up, then plan with a margin.
+  if (params_.recovery_after_s > 0.0 && held_since_s_ >= 0.0 &&
+      time_s - held_since_s_ >= params_.recovery_after_s - 1e-9) {
+    held_since_s_ = -1.0;  // a hold that goes on after this recovery starts the next one
+    recovering_ = params_.recovery_margin_cells > 0;
+    ++recoveries_;
+    need_plan_ = true;
+    if (params_.recovery_backup_m > 0.0 && params_.recovery_backup_speed > 0.0) {
+      backing_up_ = true;
+      backup_from_ = pose;
+      backup_until_s_ = time_s + 2.0 * params_.recovery_backup_m / params_.recovery_backup_speed;
+    }
+  }
+  if (backing_up_) {
+    if (geometry::distance(pose, backup_from_) < params_.recovery_backup_m && time_s < backup_until_s_)
+      return {{-params_.recovery_backup_speed, 0.0}, NavStatus::kRunning, FailureReason::kNone, "backing up"};
+    backing_up_ = false;
+  }
+
   // Planning: on a new goal, at the replan rate, or when the path ahead became blocked.
   const bool blocked = path_blocked_ahead(costmap, pose, costmap_revision);
   if (need_plan_ || blocked || time_s - last_plan_s_ >= params_.replan_period_s) {
     need_plan_ = false;
     last_plan_s_ = time_s;
     ++plan_count_;
-    PlanResult r = planner_->plan(costmap, pose, goal_);
+    // In recovery: the widest margin (recovery_margin_cells down to 1) that leaves a way, else
+    // none. The start's and the goal's neighbourhoods keep their costs: the robot beside the
+    // jamb steps out, an approach point on a keep-out ring stays reachable.
+    const costmap::Costmap2D* plan_map = &costmap;
+    PlanResult r;
+    const geometry::Vec2 ends[] = {pose.position(), goal_.position()};
+    for (int m = recovering_ ? params_.recovery_margin_cells : 0; m >= 1; --m) {
+      grow_blocked(costmap, m, params_.planner.cost.allow_unknown, ends,
+                   (m + 1) * costmap.resolution(), margin_map_);
+      r = planner_->plan(margin_map_, pose, goal_);
+      if (r.ok) {
+        plan_map = &margin_map_;
+        break;
+      }
+    }
+    if (plan_map == &costmap) r = planner_->plan(costmap, pose, goal_);
     if (r.ok) {
       planning_failures_ = 0;
-      set_path(params_.smooth_path ? smooth_path(costmap, r.path, params_.planner.cost, params_.smoother)
+      set_path(params_.smooth_path ? smooth_path(*plan_map, r.path, params_.planner.cost, params_.smoother)
                                    : std::move(r.path));
     } else {
       ++planning_failures_;

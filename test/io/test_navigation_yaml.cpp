@@ -44,6 +44,7 @@ const char* kFull = R"(navigation:
   goal_checker: {xy_goal_tolerance: 0.15, yaw_goal_tolerance: 0.25, check_yaw: false}
   progress_checker: {required_movement_radius: 0.3, movement_time_allowance: 8.0}
   motion_guard: {enabled: false, horizon: 0.2, evade_margin: 0.1, evade_speed: 0.2, braking_margin: 0.02}
+  recovery: {after: 3.0, margin_cells: 1, backup_distance: 0.15, backup_speed: 0.05}
   replan_frequency: 2.0
   goal_timeout: 60
   max_planning_failures: 2
@@ -79,6 +80,10 @@ TEST(NavigationYaml, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(p.guard.evade_margin_m, 0.1);
   EXPECT_DOUBLE_EQ(p.guard.evade_speed_mps, 0.2);
   EXPECT_DOUBLE_EQ(p.guard.braking_margin_m, 0.02);
+  EXPECT_DOUBLE_EQ(p.recovery_after_s, 3.0);
+  EXPECT_EQ(p.recovery_margin_cells, 1);
+  EXPECT_DOUBLE_EQ(p.recovery_backup_m, 0.15);
+  EXPECT_DOUBLE_EQ(p.recovery_backup_speed, 0.05);
 }
 
 TEST(NavigationYaml, EmptyBlockGivesDefaults) {
@@ -90,6 +95,10 @@ TEST(NavigationYaml, EmptyBlockGivesDefaults) {
   EXPECT_TRUE(p.guard.enabled);
   EXPECT_DOUBLE_EQ(p.guard.horizon_s, 0.1);
   EXPECT_DOUBLE_EQ(p.guard.braking_margin_m, 0.01);
+  EXPECT_DOUBLE_EQ(p.recovery_after_s, 2.0);
+  EXPECT_EQ(p.recovery_margin_cells, 2);
+  EXPECT_DOUBLE_EQ(p.recovery_backup_m, 0.25);
+  EXPECT_DOUBLE_EQ(p.recovery_backup_speed, 0.1);
   const auto q = parse_navigator_params(YAML::Node(), "x.yaml", "nav");
   EXPECT_EQ(q.max_planning_failures, 3);
   EXPECT_TRUE(std::isinf(parse_navigator_params_text("replan_frequency: 0\n", "n", "").replan_period_s));
@@ -143,6 +152,8 @@ TEST(NavigationYaml, BadValues) {
             "nav.yaml:2:27: navigation.motion_guard.horizon: expected a number > 0, got 0");
   EXPECT_EQ(error_of("navigation:\n  motion_guard: {enable: false}\n").substr(0, 62),
             "nav.yaml:2:18: navigation.motion_guard.enable: unknown key (ex");
+  EXPECT_EQ(error_of("navigation:\n  recovery: {margin_cells: 50}\n"),
+            "nav.yaml:2:28: navigation.recovery.margin_cells: expected an integer in [0, 20], got 50");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "nav_test_maps.hpp"
+#include "proxnav/navigation/clearance_margin.hpp"
 #include "proxnav/navigation/navigator.hpp"
 
 namespace proxnav::navigation {
@@ -260,6 +261,110 @@ TEST(Navigator, BlockedChecksAreReusedWhileTheCostmapRevisionStays) {
   test::inflate(clear);
   fresh.tick(0.05, {1.0, 1.5, 0.0}, {}, clear, 0);
   EXPECT_EQ(fresh.plan_count(), 2);
+}
+
+/// A robot whose every forward command the guard holds back (it turns in place only), ticked at
+/// 20 Hz from t = 0 until `until_s`; returns the last command.
+NavCommand held(Navigator& nav, const Costmap2D& m, const Pose2D& pose, double until_s, double t0 = 0.0) {
+  NavCommand c;
+  for (int k = 0; t0 + k * 0.05 <= until_s + 1e-9; ++k) {
+    c = nav.tick(t0 + k * 0.05, pose, {}, m);
+    nav.report_guard(c.twist.v != 0.0);
+  }
+  return c;
+}
+
+TEST(NavigatorRecovery, AHoldOfTwoSecondsBacksUpThenPlansWithTwoCellsMoreClearance) {
+  // Drawn by hand: a wall (row 0), its inscribed band (rows 1-4, y < 0.25 m), two free rows
+  // (5-6, y 0.275 and 0.325) and a costly rest (200): the cheapest path runs along the band.
+  Costmap2D m(100, 60, 0.05, 0.0, 0.0);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 100; ++x)
+      m.set_cost(x, y, y == 0 ? costmap::kLethalObstacle : y <= 4 ? costmap::kInscribedInflatedObstacle
+                                                       : y <= 6 ? 0 : 200);
+  Navigator nav;
+  const Pose2D start{1.0, 0.3, 0.0};  // 0.275 m from the bottom wall's cell centres: graded cost
+  nav.set_goal({4.0, 0.3, 0.0});
+  // Held from the first tick (t = 0): nothing happens before t = 2.0 s.
+  EXPECT_GT(held(nav, m, start, 1.95).twist.v, 0.0);
+  EXPECT_EQ(nav.recoveries(), 0);
+  EXPECT_FALSE(nav.recovering());
+  const NavCommand c = nav.tick(2.0, start, {}, m);
+  EXPECT_EQ(nav.recoveries(), 1);
+  EXPECT_TRUE(nav.recovering());
+  EXPECT_DOUBLE_EQ(c.twist.v, -0.1);
+  EXPECT_DOUBLE_EQ(c.twist.w, 0.0);
+  EXPECT_EQ(c.text, "backing up");
+  // Backing up ends once the robot is 0.25 m back; then the path keeps the margin.
+  const Pose2D back{0.75, 0.3, 0.0};
+  const NavCommand after = nav.tick(2.05, back, {}, m);
+  EXPECT_GT(after.twist.v, 0.0);
+  Costmap2D grown;
+  const geometry::Vec2 ends[] = {back.position(), nav.goal().position()};
+  grow_blocked(m, 2, false, ends, 0.15, grown);
+  ASSERT_GE(nav.path().poses.size(), 2u);
+  double lowest = 1e9;
+  for (const auto& p : nav.path().poses) {
+    if (p.x < 1.0 || p.x > 3.75) continue;  // away from the kept start and goal discs
+    lowest = std::min(lowest, p.y);
+    EXPECT_LT(*grown.cost_at(p.x, p.y), costmap::kInscribedInflatedObstacle) << p.x << ", " << p.y;
+  }
+  // Two cells more than the band: rows 5 and 6 blocked, the path in row 7's cells (y >= 0.35;
+  // the smoother may move it off the cell centres within the cells).
+  EXPECT_GE(lowest, 0.35);
+  // Without the hold, the same goal's path runs lower (the margin is what moved it).
+  Navigator plain;
+  plain.set_goal({4.0, 0.3, 0.0});
+  plain.tick(0.0, back, {}, m);
+  double plain_lowest = 1e9;
+  for (const auto& p : plain.path().poses)
+    if (p.x >= 1.0 && p.x <= 3.75) plain_lowest = std::min(plain_lowest, p.y);
+  EXPECT_LT(plain_lowest, 0.33);
+  // A new goal ends the recovery.
+  nav.set_goal({4.0, 1.5, 0.0});
+  EXPECT_FALSE(nav.recovering());
+  EXPECT_EQ(nav.recoveries(), 1);
+}
+
+TEST(NavigatorRecovery, ABreakInTheHoldRestartsTheClockAndZeroDisablesIt) {
+  const auto m = open_room();
+  Navigator nav;
+  const Pose2D start{1.0, 1.5, 0.0};
+  nav.set_goal({4.0, 1.5, 0.0});
+  held(nav, m, start, 1.5);
+  nav.tick(1.55, start, {}, m);
+  nav.report_guard(false);            // one tick passes
+  held(nav, m, start, 3.5, 1.6);      // held again from 1.6 s: 1.9 s by 3.5 s
+  EXPECT_EQ(nav.recoveries(), 0);
+  nav.tick(3.6, start, {}, m);        // 2.0 s since 1.6 s
+  EXPECT_EQ(nav.recoveries(), 1);
+
+  NavigatorParams p;
+  p.recovery_after_s = 0.0;
+  Navigator never(p);
+  never.set_goal({4.0, 1.5, 0.0});
+  held(never, m, start, 10.0);
+  EXPECT_EQ(never.recoveries(), 0);
+}
+
+TEST(NavigatorRecovery, WhereTheMarginClosesTheWayThePlanIsMadeWithoutIt) {
+  // A 0.55 m gap in a wall across the room (free rows 22-32): after inflation only rows 26-28
+  // (y 1.325-1.425 m) admit a centre; two cells of margin close it, one leaves row 27.
+  Costmap2D m(100, 60, 0.05, 0.0, 0.0);
+  test::wall(m, 0, 0, 99, 0);
+  test::wall(m, 0, 59, 99, 59);
+  test::wall(m, 0, 0, 0, 59);
+  test::wall(m, 99, 0, 99, 59);
+  test::wall(m, 50, 0, 50, 21);
+  test::wall(m, 50, 33, 50, 59);  // free rows 22..32 at x = 50: 0.55 m
+  test::inflate(m);
+  Navigator nav;
+  const Pose2D start{1.0, 1.4, 0.0};
+  nav.set_goal({4.0, 1.4, 0.0});
+  held(nav, m, start, 2.0);
+  EXPECT_EQ(nav.recoveries(), 1);
+  const auto r = drive(nav, m, {0.75, 1.4, 0.0}, 60.0, true, 2.05);
+  EXPECT_EQ(r.last.status, NavStatus::kSucceeded) << r.last.text;
 }
 
 }  // namespace

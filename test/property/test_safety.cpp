@@ -655,6 +655,23 @@ TEST(SafetyReproducer, Seed1572NoCollision) {
   EXPECT_TRUE(r.violations[kCollision].empty()) << violations_of(r, kCollision);
 }
 
+// Found (session 12, seeds 1000..1999): five approach runs failed "stuck" (moved less than 0.5 m
+// in 10 s). The guard, checking exact wall squares and keep-out discs, held the robot on a path
+// that cell-centre costs allowed but that passed within millimetres of a jamb (1572: the
+// bathroom door on the way home, beside p1's keep-out) or of p1's keep-out (1952); every 1 Hz
+// replan gave the same path. Fixed by the navigator's recovery (back up 0.25 m, then plan with
+// up to two cells more clearance); the executor undoing a failed return_home's at-start effects
+// lets a replan retry it (before, 1572's replan was "unsolvable").
+TEST(SafetyReproducer, Seed1572HeldAtTheBathroomJambRecoversAndSucceeds) {
+  const RunReport r = run_seed(1572);
+  EXPECT_TRUE(r.success) << r.reason;
+}
+
+TEST(SafetyReproducer, Seed1952HeldAtAKeepOutRecoversAndSucceeds) {
+  const RunReport r = run_seed(1952);
+  EXPECT_TRUE(r.success) << r.reason;
+}
+
 // Found: a standing person; the approach ended at r_i + r_robot and the return home started
 // with an arc (0.25 m/s while turning at 1.8 rad/s) 7.6 mm into the ring, robot-driven; the cell
 // under the robot centre was not inscribed (cell-centre rounding).

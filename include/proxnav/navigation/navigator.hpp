@@ -44,6 +44,19 @@ struct NavigatorParams {
   /// Consecutive failed plans (at the replan rate) tolerated before the goal fails; while
   /// waiting the robot keeps following a still-clear old path, or stops.
   int max_planning_failures = 3;
+  /// Recovery (Nav2 runs recoveries from its behaviour tree; this is the one proxnav needs): when
+  /// the motion guard has held the robot for this long without a break (`report_guard`; a hold
+  /// that goes on starts another recovery after as long again), the robot backs up `recovery_backup_m` straight back at `recovery_backup_speed` (the guard
+  /// still checks it; given up after twice the time it needs) and the rest of the goal is
+  /// planned on a costmap whose blocked region is grown by `recovery_margin_cells`
+  /// (grow_blocked; where the margin closes the way, without it). Why: cell-centre inflation admits paths whose body comes within half a cell
+  /// of a wall square, where the guard, checking the exact squares, stops the robot; replanning
+  /// on the same costmap gives the same path, and a robot touching the jamb cannot drive onto a
+  /// path one cell aside without backing off first. recovery_after_s 0 = never.
+  double recovery_after_s = 2.0;
+  int recovery_margin_cells = 2;
+  double recovery_backup_m = 0.25;
+  double recovery_backup_speed = 0.1;
   /// The collision monitor the mission runner applies to every command (walls from the static
   /// map, people's keep-out discs); see MotionGuard.
   MotionGuardParams guard;
@@ -80,6 +93,9 @@ class Navigator {
   void cancel();
   /// The caller (simulation) reports a collision; the goal fails with kCollision.
   void report_collision();
+  /// The caller reports, after each tick, whether the motion guard held back that tick's command
+  /// (stopped its forward motion). Held for `recovery_after_s` in a row starts the recovery.
+  void report_guard(bool held);
 
   /// One control step at time_s [s] with the robot's pose and measured twist.
   NavCommand tick(double time_s, const geometry::Pose2D& pose, const geometry::Twist2D& velocity,
@@ -98,6 +114,10 @@ class Navigator {
   const Path& path() const { return path_; }
   /// Number of plans computed for the current goal (successful or not).
   int plan_count() const { return plan_count_; }
+  /// True while the current goal is planned with the recovery margin.
+  bool recovering() const { return recovering_; }
+  /// Recoveries started since construction (each hold of recovery_after_s starts one).
+  int recoveries() const { return recoveries_; }
   const NavigatorParams& params() const { return params_; }
   const GlobalPlanner& planner() const { return *planner_; }
 
@@ -130,6 +150,13 @@ class Navigator {
   double progress_time_s_ = 0.0;
   int planning_failures_ = 0;
   int plan_count_ = 0;
+  double held_since_s_ = -1.0;    ///< first tick of the guard's current hold (-1: not held)
+  bool recovering_ = false;
+  int recoveries_ = 0;
+  bool backing_up_ = false;
+  geometry::Pose2D backup_from_;
+  double backup_until_s_ = 0.0;
+  costmap::Costmap2D margin_map_;  ///< the costmap with the recovery margin (rebuilt per plan)
   NavCommand last_;
 };
 
