@@ -3,6 +3,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <unordered_map>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/geometry/angles.hpp"
@@ -16,13 +17,27 @@ using geometry::kPi;
 namespace {
 
 /// Mappings the search may visit. A real parameter file has a few hundred; YAML aliases can make
-/// a file of a few hundred bytes name 10^9 of them (each alias use is visited again).
+/// a file of a few hundred bytes name 10^9 of them. The search visits each aliased mapping once
+/// (find_block), so only nodes built in code, which have no source position, can use it up.
 constexpr long kMaxMappingsVisited = 20000;
 
 /// Depth-first search for a mapping with `action_names`; fills `path`. `budget` counts down the
 /// mappings still allowed; false when none has the key or the budget ran out (budget < 0).
-bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int depth, long& budget) {
-  if (depth > 64 || !n.IsMap() || --budget < 0) return false;
+/// `searched` maps the source position of each mapping searched to the shallowest depth it was
+/// searched at: an alias names the same node, whose subtree is not searched again (so a file of
+/// nested aliases costs one visit per distinct mapping). Nodes without a position (built in code)
+/// are searched every time, within the budget.
+bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int depth, long& budget,
+                std::unordered_map<int, int>& searched) {
+  if (depth > 64 || !n.IsMap()) return false;
+  if (const int pos = n.Mark().pos; pos >= 0) {
+    const auto [it, fresh] = searched.emplace(pos, depth);
+    if (!fresh) {
+      if (it->second <= depth) return false;
+      it->second = depth;
+    }
+  }
+  if (--budget < 0) return false;
   if (n["action_names"]) {
     out = n;
     return true;
@@ -31,7 +46,7 @@ bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int dep
     if (!kv.second.IsMap()) continue;
     const std::string saved = path;
     path += (path.empty() ? "" : ".") + kv.first.Scalar();
-    if (find_block(kv.second, path, out, depth + 1, budget)) return true;
+    if (find_block(kv.second, path, out, depth + 1, budget, searched)) return true;
     if (budget < 0) return false;
     path = saved;
   }
@@ -60,7 +75,8 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
   } else {
     std::string path;
     long budget = kMaxMappingsVisited;
-    if (!find_block(root, path, block, 0, budget)) {
+    std::unordered_map<int, int> searched;
+    if (!find_block(root, path, block, 0, budget, searched)) {
       if (budget < 0)
         throw LoadError(file, 0, 0, "no social layer block found in the first " +
                                         std::to_string(kMaxMappingsVisited) +

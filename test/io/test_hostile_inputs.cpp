@@ -268,7 +268,8 @@ TEST(HostileInputs, EveryYamlLoaderReportsDeepNestingAndSyntaxAlike) {
 }
 
 // Nine levels of mappings, each naming the one below ten times through an alias: 862 bytes that
-// name 10^9 mappings. The Nav2 search for the social block gives up after 20 000.
+// name 10^9 mappings. The Nav2 search for the social block visits each aliased mapping once, so
+// it answers at once; a block after the bomb is found.
 TEST(HostileInputs, Nav2ParamsMappingAliasBomb) {
   std::ostringstream bomb;
   bomb << "l0: &l0 {a: 1, b: 2, c: 3, d: 4, e: 5, f: 6, g: 7, h: 8, i: 9, j: 10}\n";
@@ -280,6 +281,22 @@ TEST(HostileInputs, Nav2ParamsMappingAliasBomb) {
   const std::string text = bomb.str();
   EXPECT_EQ(text.size(), 862u);
   EXPECT_EQ(what_of([&] { parse_nav2_social_text(text, "p.yaml"); }),
+            "p.yaml: no social layer block found (no mapping has 'action_names')");
+  const auto found = parse_nav2_social_text(text + "social: {action_names: [approaching]}\n", "p.yaml");
+  EXPECT_EQ(found.key_path, "social");
+}
+
+// Nodes built in code have no source position, so repeats of one node cannot be told apart: the
+// search gives up after 20 000 mappings. Six levels, each naming the one below ten times: 10^6.
+TEST(HostileInputs, Nav2ParamsSearchBudgetForNodesBuiltInCode) {
+  YAML::Node level(YAML::NodeType::Map);
+  level["a"] = 1;
+  for (int i = 1; i <= 6; ++i) {
+    YAML::Node up(YAML::NodeType::Map);
+    for (char k = '0'; k <= '9'; ++k) up[std::string{'k', k}] = level;
+    level = up;
+  }
+  EXPECT_EQ(what_of([&] { parse_nav2_social(level, "p.yaml", ""); }),
             "p.yaml: no social layer block found in the first 20000 mappings (aliases repeating parts of "
             "the file?); name it with --key");
 }
