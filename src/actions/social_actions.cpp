@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "proxnav/actions/heading_filter.hpp"
 #include "proxnav/costmap/cost_values.hpp"
 
 namespace proxnav::actions {
@@ -178,21 +179,27 @@ class ApproachAction final : public PersonAction {
 class AccompanyAction : public PersonAction {
  public:
   AccompanyAction(ActionContext& ctx, std::string profile, double timeout_s, double period_s,
-                  navigation::GoalTolerance tol, double stop_time_s, double still_speed)
+                  navigation::GoalTolerance tol, double stop_time_s, double still_speed,
+                  double heading_filter_s)
       : PersonAction(ctx, std::move(profile), timeout_s),
-        period_s_(period_s), tol_(tol), stop_time_s_(stop_time_s), still_speed_(still_speed) {}
+        period_s_(period_s), tol_(tol), stop_time_s_(stop_time_s), still_speed_(still_speed),
+        heading_(heading_filter_s) {}
 
  protected:
   virtual Selection select(const PersonView& p) = 0;
   /// Done for an action-specific reason (destination reached, duration), or nullopt.
   virtual std::optional<std::string> done(const PersonView& p, double now_s) = 0;
 
-  ActionFeedback on_tick(const PersonView& p, double now_s) override {
-    const double speed = p.velocity.norm();
+  ActionFeedback on_tick(const PersonView& seen, double now_s) override {
+    const double speed = seen.velocity.norm();
     if (speed > still_speed_) {
       walked_ = true;
       still_since_ = now_s;
     }
+    // Goals are placed by the filtered heading (fed every tick, so its lag does not depend on
+    // the reselection period); everything else uses the person as seen.
+    PersonView p = seen;
+    p.pose.yaw = heading_.update(now_s, seen.pose.yaw);
     if (auto why = done(p, now_s)) return ActionFeedback::succeeded(*why);
     if (first_tick_) {  // the grace for "no free candidate" also runs from the start
       first_tick_ = false;
@@ -250,6 +257,7 @@ class AccompanyAction : public PersonAction {
   double last_ok_s_ = 0.0;
   bool first_tick_ = true;
   double nav_failed_since_ = -1.0;
+  HeadingFilter heading_;
   bool walked_ = false;
   double still_since_ = 0.0;
 };
@@ -258,7 +266,7 @@ class EscortAction final : public AccompanyAction {
  public:
   EscortAction(ActionContext& ctx, const EscortActionParams& p)
       : AccompanyAction(ctx, p.profile, p.timeout_s, p.reselect_period_s, p.tolerance,
-                        p.stop_time_s, p.still_speed_mps),
+                        p.stop_time_s, p.still_speed_mps, p.heading_filter_s),
         p_(p) {}
 
  private:
@@ -302,7 +310,7 @@ class FollowAction final : public AccompanyAction {
  public:
   FollowAction(ActionContext& ctx, const FollowActionParams& p)
       : AccompanyAction(ctx, p.profile, p.timeout_s, p.reselect_period_s, p.tolerance,
-                        p.stop_time_s, p.still_speed_mps),
+                        p.stop_time_s, p.still_speed_mps, p.heading_filter_s),
         p_(p) {}
 
  private:

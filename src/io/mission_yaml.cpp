@@ -138,7 +138,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
   if (const YAML::Node q = n["escort"]) {
     const std::string p = "actions.escort";
     r.only_keys(q, p, {PROXNAV_SELECTOR_KEYS, "side_points", "fallback_points", "fallback_cost_threshold",
-                       "reselect_period_s", "stop_time_s", "still_speed"});
+                       "reselect_period_s", "stop_time_s", "still_speed", "heading_filter_s"});
     read_selector(r, q, p, a.escort.selector);
     if (q["profile"]) a.escort.profile = r.text(q["profile"], p + ".profile");
     if (q["timeout_s"]) a.escort.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
@@ -156,11 +156,12 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
     if (q["reselect_period_s"]) a.escort.reselect_period_s = r.positive(q["reselect_period_s"], p + ".reselect_period_s");
     if (q["stop_time_s"]) a.escort.stop_time_s = r.non_negative(q["stop_time_s"], p + ".stop_time_s");
     if (q["still_speed"]) a.escort.still_speed_mps = r.positive(q["still_speed"], p + ".still_speed");
+    if (q["heading_filter_s"]) a.escort.heading_filter_s = r.non_negative(q["heading_filter_s"], p + ".heading_filter_s");
   }
   if (const YAML::Node q = n["follow"]) {
     const std::string p = "actions.follow";
     r.only_keys(q, p, {PROXNAV_SELECTOR_KEYS, "behind_distances", "reselect_period_s", "stop_time_s",
-                       "still_speed", "max_duration_s"});
+                       "still_speed", "max_duration_s", "heading_filter_s"});
     read_selector(r, q, p, a.follow.selector);
     if (q["profile"]) a.follow.profile = r.text(q["profile"], p + ".profile");
     if (q["timeout_s"]) a.follow.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
@@ -176,6 +177,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
     if (q["stop_time_s"]) a.follow.stop_time_s = r.non_negative(q["stop_time_s"], p + ".stop_time_s");
     if (q["still_speed"]) a.follow.still_speed_mps = r.positive(q["still_speed"], p + ".still_speed");
     if (q["max_duration_s"]) a.follow.max_duration_s = r.non_negative(q["max_duration_s"], p + ".max_duration_s");
+    if (q["heading_filter_s"]) a.follow.heading_filter_s = r.non_negative(q["heading_filter_s"], p + ".heading_filter_s");
   }
   if (const YAML::Node q = n["move"]) {
     const std::string p = "actions.move";

@@ -73,6 +73,12 @@ TEST(MissionYaml, ApproachAndReturnBindingsAndDefaults) {
   EXPECT_DOUBLE_EQ(spec.limits.max_time_s, 300.0);
   EXPECT_EQ(spec.limits.max_replans, 2);
   EXPECT_TRUE(spec.limits.revert_unfinished_steps);
+  EXPECT_DOUBLE_EQ(spec.actions.escort.heading_filter_s, 1.0);
+  EXPECT_DOUBLE_EQ(spec.actions.follow.heading_filter_s, 0.0);
+  const auto filtered = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
+                              "actions: {escort: {heading_filter_s: 0}, follow: {heading_filter_s: 0.5}}\n");
+  EXPECT_DOUBLE_EQ(filtered.actions.escort.heading_filter_s, 0.0);
+  EXPECT_DOUBLE_EQ(filtered.actions.follow.heading_filter_s, 0.5);
   EXPECT_FALSE(parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
                      "limits: {revert_unfinished_steps: false}\n")
                    .limits.revert_unfinished_steps);
@@ -171,6 +177,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"RulerProfile", "metrics:\n  ruler_profiles: {default: juggling}\n", 5,
                 "metrics.ruler_profiles.default: unknown profile 'juggling'"},
         BadCase{"LimitsType", "limits:\n  max_replans: many\n", 5, "expected a number"},
+        BadCase{"HeadingFilterNegative", "actions:\n  escort: {heading_filter_s: -1}\n", 5,
+                "actions.escort.heading_filter_s: expected a number >= 0"},
         BadCase{"LimitsRevertType", "limits:\n  revert_unfinished_steps: maybe\n", 5,
                 "limits.revert_unfinished_steps: expected true or false"},
         BadCase{"EventNoTrigger", "events:\n  - set_active: {person: p1, active: false}\n", 5,

@@ -672,6 +672,16 @@ TEST(SafetyReproducer, Seed1952HeldAtAKeepOutRecoversAndSucceeds) {
   EXPECT_TRUE(r.success) << r.reason;
 }
 
+// Found (session 12): 33 escorts of 300 reached the time limit at a doorway, the robot and the
+// social-force walker giving way to each other. Seed 1026: the walker hovers at her waypoint by
+// the study door, her heading (her velocity's direction) swings, the side point swings round her
+// and the robot crosses her path, which pushes her off it again. Fixed by placing the escort's
+// points by a low-passed heading (actions.escort.heading_filter_s, 1 s): 4 of 300 remain.
+TEST(SafetyReproducer, Seed1026EscortAtTheStudyDoorWithTheFilteredHeadingSucceeds) {
+  const RunReport r = run_seed(1026);
+  EXPECT_TRUE(r.success) << r.reason;
+}
+
 // Found: a standing person; the approach ended at r_i + r_robot and the return home started
 // with an arc (0.25 m/s while turning at 1.8 rad/s) 7.6 mm into the ring, robot-driven; the cell
 // under the robot centre was not inscribed (cell-centre rounding).

@@ -34,6 +34,12 @@ struct EscortActionParams {
   /// after walking (or finished a route).
   double stop_time_s = 2.0;
   double still_speed_mps = 0.05;
+  /// [s] time constant of the heading the side and fall-back points are placed by (HeadingFilter;
+  /// 0 = the raw heading). A walker's heading is her velocity's direction: where she hovers or is
+  /// pushed, it swings, and a side point swings through 180 degrees around her with it, so the
+  /// robot cuts across her path and pushes her off it. In the 1000-run safety campaign 1 s took
+  /// the escort's doorway stand-offs from 33 to 4 (README section 9).
+  double heading_filter_s = 1.0;
 };
 
 struct FollowActionParams {
@@ -45,6 +51,10 @@ struct FollowActionParams {
   double stop_time_s = 3.0;            ///< done when the person stood still this long after walking
   double still_speed_mps = 0.05;
   double max_duration_s = 0.0;         ///< > 0: done after this long regardless
+  /// [s] as for the escort, but off by default: in the safety campaign a filtered heading made
+  /// follow's doorway stand-offs more frequent (16 of 300 runs with the raw heading; 40 with
+  /// 0.25 s, 64 with 1 s).
+  double heading_filter_s = 0.0;
 };
 
 struct MoveActionParams {
