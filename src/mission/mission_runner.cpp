@@ -161,8 +161,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
       recoveries_logged_ = navigator_.recoveries();
       const auto& np = navigator_.params();
       log(now, "navigation", "recovery", "", 0.0,
-          "the guard held the robot for " + fmt("%.1f s", np.recovery_after_s) +
-              ": replanning with " + std::to_string(np.recovery_margin_cells) +
+          "the guard held the robot for " + fmt("%.1f s", np.recovery_after_s) + ": backing up " +
+              fmt("%.2f m", np.recovery_backup_m) + ", then planning with up to " +
+              std::to_string(np.recovery_margin_cells) +
               (np.recovery_margin_cells == 1 ? " cell" : " cells") + " more clearance");
     }
     geometry::Twist2D cmd = last_nav_.twist;

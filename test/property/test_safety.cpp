@@ -76,6 +76,7 @@ struct RunReport {
   double robot_closing_inside_m = 0.0;    ///< robot's own approach while its body was inside
   bool entered_by_robot = false;          ///< the deepest intrusion: the robot closed more of it
   int collisions = 0;
+  int recoveries = 0;  ///< navigator recoveries logged ("recovery" events)
   bool outputs_checked = false;
   std::vector<std::string> violations[kInvariants];
   bool any_violation() const {
@@ -298,6 +299,7 @@ RunReport run_one(const mission::MissionSpec& base, const sf::Setup& setup, bool
   }
   const mission::MissionResult r = runner.result();
   rep.success = r.success;
+  for (const auto& e : r.events) rep.recoveries += e.kind == "recovery" ? 1 : 0;
   rep.reason = r.reason;
   rep.ticks = r.ticks;
   rep.sim_time_s = r.sim_time_s;
@@ -510,8 +512,9 @@ TEST(SafetyProperty, Summary) {
   const Campaign& c = campaign();
   std::map<std::string, int> per_kind, ok_kind, failures;
   std::size_t samples = 0, outputs = 0, violating = 0, intimate_samples = 0, intimate_runs = 0,
-              robot_into_runs = 0, max_ticks_seen = 0, robot_entries = 0, routes = 0, door_routes = 0;
-  int collisions = 0;
+              robot_into_runs = 0, max_ticks_seen = 0, robot_entries = 0, routes = 0, door_routes = 0,
+              recovered_runs = 0;
+  int collisions = 0, recoveries = 0;
   double min_clear = std::numeric_limits<double>::infinity(), sim_s = 0.0, overshoot = 0.0;
   const RunReport* min_run = nullptr;
   for (const auto& r : c.reports) {
@@ -534,6 +537,8 @@ TEST(SafetyProperty, Summary) {
     max_ticks_seen = std::max(max_ticks_seen, r.ticks);
     if (r.outputs_checked) ++outputs;
     if (r.any_violation()) ++violating;
+    recoveries += r.recoveries;
+    if (r.recoveries > 0) ++recovered_runs;
     if (r.min_clearance_m < min_clear) {
       min_clear = r.min_clearance_m;
       min_run = &r;
@@ -564,6 +569,7 @@ TEST(SafetyProperty, Summary) {
                       : "");
   std::printf("  longest run %zu ticks; most simulated time past the limit %.2f s (grace %.1f s)\n",
               max_ticks_seen, overshoot, kCancelGrace_s);
+  std::printf("  navigator recoveries %d in %zu runs\n", recoveries, recovered_runs);
   std::printf("  outputs written and parsed for %zu runs; runs breaking any invariant: %zu\n",
               outputs, violating);
   for (const auto& r : c.reports) {
@@ -665,11 +671,13 @@ TEST(SafetyReproducer, Seed1572NoCollision) {
 TEST(SafetyReproducer, Seed1572HeldAtTheBathroomJambRecoversAndSucceeds) {
   const RunReport r = run_seed(1572);
   EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_GE(r.recoveries, 1);
 }
 
 TEST(SafetyReproducer, Seed1952HeldAtAKeepOutRecoversAndSucceeds) {
   const RunReport r = run_seed(1952);
   EXPECT_TRUE(r.success) << r.reason;
+  EXPECT_GE(r.recoveries, 1);
 }
 
 // Found (session 12): 33 escorts of 300 reached the time limit at a doorway, the robot and the
