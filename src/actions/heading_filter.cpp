@@ -6,8 +6,9 @@
 namespace proxnav::actions {
 
 double HeadingFilter::update(double time_s, double heading_rad) {
+  if (tau_s_ <= 0.0) return heading_rad;
   const geometry::Vec2 measured{std::cos(heading_rad), std::sin(heading_rad)};
-  if (!started_ || tau_s_ <= 0.0) {
+  if (!started_) {
     estimate_ = measured;
   } else {
     const double a = std::clamp((time_s - last_s_) / tau_s_, 0.0, 1.0);
@@ -16,7 +17,6 @@ double HeadingFilter::update(double time_s, double heading_rad) {
   }
   started_ = true;
   last_s_ = time_s;
-  if (tau_s_ <= 0.0) return heading_rad;
   return std::atan2(estimate_.y(), estimate_.x());
 }
 

@@ -199,7 +199,7 @@ NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
     PlanResult r;
     const geometry::Vec2 ends[] = {pose.position(), goal_.position()};
     for (int m = recovering_ ? params_.recovery_margin_cells : 0; m >= 1; --m) {
-      grow_blocked(costmap, m, params_.planner.cost.allow_unknown, ends,
+      grow_blocked(costmap, m, params_.planner.cost, ends,
                    (m + 1) * costmap.resolution(), margin_map_);
       r = planner_->plan(margin_map_, pose, goal_);
       if (r.ok) {

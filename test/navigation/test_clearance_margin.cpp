@@ -27,6 +27,12 @@ std::vector<std::string> rows(const Costmap2D& m) {
   return out;
 }
 
+CostModel unknown_allowed() {
+  CostModel m;
+  m.allow_unknown = true;
+  return m;
+}
+
 Costmap2D seven_by_five() {
   Costmap2D m(7, 5, 0.1, 0.0, 0.0);
   m.set_cost(1, 2, costmap::kLethalObstacle);
@@ -37,7 +43,7 @@ Costmap2D seven_by_five() {
 
 TEST(ClearanceMargin, OneCellGrowsTheBlockedRegionByItsEightNeighbours) {
   Costmap2D out;
-  grow_blocked(seven_by_five(), 1, false, {}, 0.0, out);
+  grow_blocked(seven_by_five(), 1, CostModel{}, {}, 0.0, out);
   EXPECT_EQ(rows(out), (std::vector<std::string>{
                            ".....6.",
                            "IIII...",
@@ -49,7 +55,7 @@ TEST(ClearanceMargin, OneCellGrowsTheBlockedRegionByItsEightNeighbours) {
 
 TEST(ClearanceMargin, TwoCellsAndTheOriginalBlockedCostsStay) {
   Costmap2D out;
-  grow_blocked(seven_by_five(), 2, false, {}, 0.0, out);
+  grow_blocked(seven_by_five(), 2, CostModel{}, {}, 0.0, out);
   EXPECT_EQ(rows(out), (std::vector<std::string>{
                            "IIIII6.",
                            "IIIII..",
@@ -62,11 +68,11 @@ TEST(ClearanceMargin, TwoCellsAndTheOriginalBlockedCostsStay) {
 TEST(ClearanceMargin, KeepDiscsAndZeroCells) {
   Costmap2D out;
   const Vec2 keep[] = {{0.05, 0.05}};  // the centre of cell (0, 0)
-  grow_blocked(seven_by_five(), 1, false, keep, 0.15, out);
+  grow_blocked(seven_by_five(), 1, CostModel{}, keep, 0.15, out);
   // (0, 1) and (1, 1) lie within 0.15 m of the keep point (0.1 and 0.141 m): unchanged.
   EXPECT_EQ(rows(out)[0], ".....6.");
   EXPECT_EQ(rows(out)[1], "..II...");
-  grow_blocked(seven_by_five(), 0, false, {}, 0.0, out);
+  grow_blocked(seven_by_five(), 0, CostModel{}, {}, 0.0, out);
   EXPECT_EQ(rows(out), rows(seven_by_five()));
 }
 
@@ -74,9 +80,9 @@ TEST(ClearanceMargin, UnknownCellsBlockUnlessAllowed) {
   Costmap2D m(4, 1, 0.1, 0.0, 0.0);
   m.set_cost(0, 0, costmap::kNoInformation);
   Costmap2D out;
-  grow_blocked(m, 1, false, {}, 0.0, out);
+  grow_blocked(m, 1, CostModel{}, {}, 0.0, out);
   EXPECT_EQ(rows(out)[0], "?I..");
-  grow_blocked(m, 1, true, {}, 0.0, out);
+  grow_blocked(m, 1, unknown_allowed(), {}, 0.0, out);
   EXPECT_EQ(rows(out)[0], "?...");
 }
 

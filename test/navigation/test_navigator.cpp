@@ -301,7 +301,7 @@ TEST(NavigatorRecovery, AHoldOfTwoSecondsBacksUpThenPlansWithTwoCellsMoreClearan
   EXPECT_GT(after.twist.v, 0.0);
   Costmap2D grown;
   const geometry::Vec2 ends[] = {back.position(), nav.goal().position()};
-  grow_blocked(m, 2, false, ends, 0.15, grown);
+  grow_blocked(m, 2, CostModel{}, ends, 0.15, grown);
   ASSERT_GE(nav.path().poses.size(), 2u);
   double lowest = 1e9;
   for (const auto& p : nav.path().poses) {

@@ -17,7 +17,6 @@ class HeadingFilter {
   explicit HeadingFilter(double time_constant_s = 0.0) : tau_s_(time_constant_s) {}
   /// Feeds the heading measured at time_s [s] (non-decreasing); returns the estimate [rad].
   double update(double time_s, double heading_rad);
-  double time_constant_s() const { return tau_s_; }
 
  private:
   double tau_s_;

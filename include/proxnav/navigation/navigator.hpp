@@ -44,15 +44,17 @@ struct NavigatorParams {
   /// Consecutive failed plans (at the replan rate) tolerated before the goal fails; while
   /// waiting the robot keeps following a still-clear old path, or stops.
   int max_planning_failures = 3;
-  /// Recovery (Nav2 runs recoveries from its behaviour tree; this is the one proxnav needs): when
-  /// the motion guard has held the robot for this long without a break (`report_guard`; a hold
-  /// that goes on starts another recovery after as long again), the robot backs up `recovery_backup_m` straight back at `recovery_backup_speed` (the guard
-  /// still checks it; given up after twice the time it needs) and the rest of the goal is
-  /// planned on a costmap whose blocked region is grown by `recovery_margin_cells`
-  /// (grow_blocked; where the margin closes the way, without it). Why: cell-centre inflation admits paths whose body comes within half a cell
-  /// of a wall square, where the guard, checking the exact squares, stops the robot; replanning
-  /// on the same costmap gives the same path, and a robot touching the jamb cannot drive onto a
-  /// path one cell aside without backing off first. recovery_after_s 0 = never.
+  /// Recovery (Nav2 runs recoveries from its behaviour tree; this is the one proxnav needs):
+  /// when the motion guard has held the robot this long without a break (`report_guard`; a hold
+  /// that goes on starts another recovery after as long again), the robot backs up
+  /// `recovery_backup_m` straight back at `recovery_backup_speed` (the guard still checks it;
+  /// given up after twice the time it needs), and the rest of the goal is planned on a costmap
+  /// whose blocked region is grown by `recovery_margin_cells` (grow_blocked; fewer cells, down
+  /// to none, where that closes the way). Why: cell-centre inflation admits paths whose body
+  /// comes within half a cell of a wall square, where the guard, checking the exact squares,
+  /// stops the robot; replanning on the same costmap gives the same path, and a robot touching
+  /// the jamb cannot drive onto a path one cell aside without backing off first.
+  /// recovery_after_s 0 = never.
   double recovery_after_s = 2.0;
   int recovery_margin_cells = 2;
   double recovery_backup_m = 0.25;
