@@ -142,6 +142,7 @@ proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const st
     else if (k == "cutoff") nonneg(p.cutoff);
     else if (k == "speed_gain_s") nonneg(p.speed_gain_s);
     else if (k == "speed_adaptive") p.speed_adaptive = to_bool(v, file, key);
+    else if (k == "line_of_sight") p.line_of_sight = to_bool(v, file, key);
     else if (k == "combine" || k == "combination_method") p.combine = to_combine(v, file, key);
     else if (k == "intimate_cost") {
       p.intimate_cost = to_int(v, file, key);
@@ -149,7 +150,7 @@ proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const st
     } else {
       unknown(kn, file, "social", k,
               "intimate_radius|personal_radius|robot_radius|intimate_cost|amplitude|cutoff|"
-              "speed_adaptive|speed_gain_s|combine");
+              "speed_adaptive|speed_gain_s|combine|line_of_sight");
     }
   });
   if (p.amplitude > 254.0) fail(b, file, "social.amplitude: at most 254");

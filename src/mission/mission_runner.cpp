@@ -390,6 +390,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
     ruler_social_ = static_cast<proxemics::SocialLayer*>(&ruler_->add_layer(
         std::make_unique<proxemics::SocialLayer>("ruler", social_params(spec_.costmap),
                                                  spec_.profiles)));
+    // The ruler sees the walls the navigation layer sees (used under line_of_sight only).
+    ruler_social_->set_occluders(nav_social_ ? nav_social_->occluders()
+                                             : std::make_shared<const costmap::Costmap2D>(m));
   }
 
   /// People as the navigation costmap sees them under the mission's condition.
@@ -444,7 +447,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
     // Reference-style Ψ: the proposed-profile social cost at the robot centre, exactly (no grid
     // rounding), for the people as they are at this tick.
     s.ruler_cost = proxemics::social_cost_at(s.robot.x, s.robot.y, tracked_people(true),
-                                             ruler_social_->catalog(), ruler_social_->params());
+                                             ruler_social_->catalog(), ruler_social_->params(),
+                                             ruler_social_->occluders().get());
     s.master_cost = costmap_->master().cost_at(s.robot.x, s.robot.y).value_or(0);
     s.collision = world_.robot().in_contact;
     if (s.collision && !world_.collisions().empty()) {

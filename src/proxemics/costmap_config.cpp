@@ -1,5 +1,7 @@
 #include "proxnav/proxemics/costmap_config.hpp"
 
+#include <memory>
+
 namespace proxnav::proxemics {
 
 namespace {
@@ -50,6 +52,8 @@ std::unique_ptr<costmap::LayeredCostmap> build_costmap(const CostmapConfig& conf
   auto lc = std::make_unique<costmap::LayeredCostmap>(
       costmap::Costmap2D(static_map.size_x(), static_map.size_y(), static_map.resolution(),
                          static_map.origin_x(), static_map.origin_y(), costmap::kFreeSpace));
+  // What the social layers' line_of_sight option treats as walls (shared, read only).
+  const auto occluders = std::make_shared<const costmap::Costmap2D>(static_map);
   for (const auto& lcfg : config.layers) {
     std::unique_ptr<costmap::Layer> layer = std::visit(
         Overloaded{
@@ -66,7 +70,9 @@ std::unique_ptr<costmap::LayeredCostmap> build_costmap(const CostmapConfig& conf
               return std::make_unique<costmap::InflationLayer>(lcfg.name, p);
             },
             [&](const SocialLayer::Params& p) -> std::unique_ptr<costmap::Layer> {
-              return std::make_unique<SocialLayer>(lcfg.name, p, catalog);
+              auto social = std::make_unique<SocialLayer>(lcfg.name, p, catalog);
+              social->set_occluders(occluders);
+              return social;
             }},
         lcfg.params);
     layer->set_enabled(lcfg.enabled);

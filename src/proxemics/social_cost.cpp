@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "proxnav/costmap/line_of_sight.hpp"
 #include "proxnav/geometry/sector.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"
 
@@ -50,9 +51,16 @@ std::uint8_t person_cost(double x, double y, const costmap::TrackedPerson& p,
 }  // namespace
 
 std::uint8_t social_cost_at(double x, double y, const std::vector<costmap::TrackedPerson>& people,
-                            const ProfileCatalog& catalog, const SocialLayer::Params& params) {
+                            const ProfileCatalog& catalog, const SocialLayer::Params& params,
+                            const costmap::Costmap2D* occluders) {
+  const bool occlude = params.line_of_sight && occluders != nullptr;
   std::uint8_t best = 0;
-  for (const auto& p : people) best = std::max(best, person_cost(x, y, p, catalog, params));
+  for (const auto& p : people) {
+    const std::uint8_t c = person_cost(x, y, p, catalog, params);
+    if (c <= best) continue;
+    if (occlude && !costmap::line_of_sight(*occluders, p.pose.position(), geometry::Vec2(x, y))) continue;
+    best = c;
+  }
   return best;
 }
 

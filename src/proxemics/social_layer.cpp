@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "proxnav/costmap/line_of_sight.hpp"
 #include "proxnav/geometry/sector.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"
 
@@ -64,6 +65,61 @@ void SocialLayer::reset() {
 void SocialLayer::set_params(const Params& p) {
   params_ = p;
   redraw_all_ = true;
+}
+
+void SocialLayer::set_occluders(std::shared_ptr<const costmap::Costmap2D> occluders) {
+  occluders_ = std::move(occluders);
+  redraw_all_ = true;
+}
+
+bool SocialLayer::occluding() const {
+  return params_.line_of_sight && occluders_ && occluders_->same_geometry(grid_);
+}
+
+void SocialLayer::compute_visibility(Footprint& f) {
+  f.visible.clear();
+  const costmap::CellWindow& w = f.cells;
+  if (w.empty()) return;
+  const int nx = w.max_x - w.min_x, ny = w.max_y - w.min_y;
+  // Summed-area table of the occluder cells in the window: sat[(y)(nx+1) + x] counts those in
+  // [min_x, min_x + x) x [min_y, min_y + y).
+  const costmap::Costmap2D& occ = *occluders_;
+  sat_.assign(static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ny + 1), 0);
+  const auto at = [&](int x, int y) -> int& {
+    return sat_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx + 1) + static_cast<std::size_t>(x)];
+  };
+  for (int y = 0; y < ny; ++y) {
+    int row = 0;
+    for (int x = 0; x < nx; ++x) {
+      row += occ.cost(w.min_x + x, w.min_y + y) == costmap::kLethalObstacle;
+      at(x + 1, y + 1) = at(x + 1, y) + row;
+    }
+  }
+  if (at(nx, ny) == 0) return;  // nothing to hide behind: every cell is seen
+  f.visible.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 1);
+  const geometry::Vec2 person(f.x, f.y);
+  // The person's cell, relative to the window (it may lie outside it, or off the grid).
+  const auto pc = grid_.world_to_map(f.x, f.y);
+  const bool inside = pc && pc->x >= w.min_x && pc->x < w.max_x && pc->y >= w.min_y && pc->y < w.max_y;
+  const int px = inside ? pc->x - w.min_x : 0, py = inside ? pc->y - w.min_y : 0;
+  const auto occluder = [&](int x, int y) {
+    return occ.cost(w.min_x + x, w.min_y + y) == costmap::kLethalObstacle ? 1 : 0;
+  };
+  const int p_occ = inside ? occluder(px, py) : 0;
+  std::size_t i = 0;
+  for (int y = 0; y < ny; ++y) {
+    for (int x = 0; x < nx; ++x, ++i) {
+      if (inside) {
+        // The walk from the person's cell to this one stays in the box of the two cells: with no
+        // occluder there but the two end cells (which never count), the cell is seen.
+        const int x0 = std::min(x, px), x1 = std::max(x, px) + 1, y0 = std::min(y, py), y1 = std::max(y, py) + 1;
+        int n = at(x1, y1) - at(x0, y1) - at(x1, y0) + at(x0, y0) - p_occ;
+        if (x != px || y != py) n -= occluder(x, y);
+        if (n == 0) continue;
+      }
+      f.visible[i] = costmap::line_of_sight(occ, person, grid_.map_to_world(w.min_x + x, w.min_y + y)) ? 1 : 0;
+    }
+  }
 }
 
 double SocialLayer::inner_radius() const {
@@ -161,6 +217,7 @@ void SocialLayer::mark_dirty(const CellWindow& w, costmap::UpdateRegion& region)
 void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) {
   next_.clear();
   for (const auto& p : input.people) next_.push_back(make_footprint(p));
+  match_of_.assign(next_.size(), -1);
   if (redraw_all_) {
     for (const auto& f : drawn_) mark_dirty(f.cells, region);
     for (const auto& f : next_) mark_dirty(f.cells, region);
@@ -169,22 +226,34 @@ void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::Upda
     matched_.assign(drawn_.size(), 0);
     for (std::size_t i = 0; i < next_.size(); ++i) {
       const Footprint& f = next_[i];
-      bool found = false;
       if (i < drawn_.size() && !matched_[i] && drawn_[i].same_shape(f)) {
-        matched_[i] = 1;
-        found = true;
+        match_of_[i] = static_cast<int>(i);
       } else {
-        for (std::size_t j = 0; j < drawn_.size() && !found; ++j) {
-          if (!matched_[j] && drawn_[j].same_shape(f)) {
-            matched_[j] = 1;
-            found = true;
-          }
+        for (std::size_t j = 0; j < drawn_.size() && match_of_[i] < 0; ++j) {
+          if (!matched_[j] && drawn_[j].same_shape(f)) match_of_[i] = static_cast<int>(j);
         }
       }
-      if (!found) mark_dirty(f.cells, region);
+      if (match_of_[i] >= 0) {
+        matched_[static_cast<std::size_t>(match_of_[i])] = 1;
+      } else {
+        mark_dirty(f.cells, region);
+      }
     }
     for (std::size_t j = 0; j < drawn_.size(); ++j) {
       if (!matched_[j]) mark_dirty(drawn_[j].cells, region);
+    }
+  }
+  // What each person sees: an unchanged zone keeps its mask (empty: it saw every cell). A match
+  // means redraw_all_ was not set, so the option, the occluders and the grid are those the mask
+  // was made with. A new or changed zone gets its own.
+  if (occluding()) {
+    for (std::size_t i = 0; i < next_.size(); ++i) {
+      const int j = match_of_[i];
+      if (j >= 0) {
+        next_[i].visible = std::move(drawn_[static_cast<std::size_t>(j)].visible);
+      } else {
+        compute_visibility(next_[i]);
+      }
     }
   }
   std::swap(drawn_, next_);
@@ -264,6 +333,15 @@ void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& win
 }
 
 void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
+  if (f.visible.empty()) {
+    draw_zone<false>(f, y_begin, y_end);
+  } else {
+    draw_zone<true>(f, y_begin, y_end);
+  }
+}
+
+template <bool kMasked>
+void SocialLayer::draw_zone(const Footprint& f, int y_begin, int y_end) {
   const double res = grid_.resolution();
   const double ct = std::cos(f.yaw), st = std::sin(f.yaw);
   const GaussianForm front = gaussian_form(f.yaw, f.sigma_front, f.sigma_side);
@@ -340,6 +418,11 @@ void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
     if (dy2 > rad2 || x_lo >= x_hi) continue;
     const double side_y = st * dy;
     std::uint8_t* row = data.data() + grid_.index(0, my);
+    // Under line_of_sight: seen[mx - x_lo] is 0 where the person does not see the cell.
+    const std::uint8_t* seen =
+        kMasked ? f.visible.data() + static_cast<std::size_t>(my - f.cells.min_y) *
+                                         static_cast<std::size_t>(x_hi - x_lo)
+                : nullptr;
     auto dx_of = [&](int m) { return ox + (m + 0.5) * res - fx; };
     auto r2_of = [&](int m) {
       const double dx = dx_of(m);
@@ -371,6 +454,9 @@ void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
           const double g = amp * std::exp(-e);
           c = static_cast<std::uint8_t>(std::min(g, double{costmap::kMaxNonObstacle}));
           if (c == 0) continue;
+        }
+        if constexpr (kMasked) {
+          if (!seen[mx - x_lo]) continue;
         }
         std::uint8_t& cell = row[mx];
         if (cell < c) cell = c;
@@ -413,6 +499,9 @@ void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
           c = static_cast<std::uint8_t>(std::min(t, int{costmap::kMaxNonObstacle}));
         }
         if (c == 0) continue;
+        if constexpr (kMasked) {
+          if (!seen[mx - x_lo]) continue;
+        }
         std::uint8_t& cell = row[mx];
         if (cell < c) cell = c;
       }
@@ -465,18 +554,25 @@ void SocialLayer::draw(const Footprint& f, int y_begin, int y_end) {
     run_of(std::min(rad2, maxr2), a_lo, a_hi);  // may carry a Gaussian cost
     run_of(std::min(inner2, rad2), b_lo, b_hi);  // intimate disc or ring
     run_of(std::min(ri2, rad2), i_lo, i_hi);     // intimate disc (inside [b_lo, b_hi))
-    auto raise = [row](int from, int to, std::uint8_t c) {
-      for (int mx = from; mx < to; ++mx) row[mx] = std::max(row[mx], c);
+    // (The mask comes as arguments, not captures: the unmasked closure stays {row}.)
+    auto raise = [row](int from, int to, std::uint8_t c, [[maybe_unused]] const std::uint8_t* mask,
+                       [[maybe_unused]] int mask_x0) {
+      for (int mx = from; mx < to; ++mx) {
+        if constexpr (kMasked) {
+          if (!mask[mx - mask_x0]) continue;
+        }
+        row[mx] = std::max(row[mx], c);
+      }
     };
     for (int s = s_first; s < s_last; ++s) {
       const int a = std::max(spans_[s].x0, x_lo), b = std::min(spans_[s].x1, x_hi);
       if (a >= b) continue;
       if (i_lo < i_hi) {
-        raise(std::max(a, b_lo), std::min(b, i_lo), costmap::kInscribedInflatedObstacle);
-        raise(std::max(a, i_lo), std::min(b, i_hi), intimate_cost);
-        raise(std::max(a, i_hi), std::min(b, b_hi), costmap::kInscribedInflatedObstacle);
+        raise(std::max(a, b_lo), std::min(b, i_lo), costmap::kInscribedInflatedObstacle, seen, x_lo);
+        raise(std::max(a, i_lo), std::min(b, i_hi), intimate_cost, seen, x_lo);
+        raise(std::max(a, i_hi), std::min(b, b_hi), costmap::kInscribedInflatedObstacle, seen, x_lo);
       } else {
-        raise(std::max(a, b_lo), std::min(b, b_hi), costmap::kInscribedInflatedObstacle);
+        raise(std::max(a, b_lo), std::min(b, b_hi), costmap::kInscribedInflatedObstacle, seen, x_lo);
       }
       draw_gaussian(std::max(a, a_lo), std::min({b, a_hi, b_lo}));
       draw_gaussian(std::max({a, a_lo, b_hi}), std::min(b, a_hi));

@@ -37,6 +37,7 @@ social:
   intimate_radius: 0.4
   intimate_cost: 252
   speed_adaptive: true
+  line_of_sight: true
   combine: max_without_unknown_overwrite
   enabled: false
 )");
@@ -52,6 +53,8 @@ social:
   EXPECT_DOUBLE_EQ(s.intimate_radius, 0.4);
   EXPECT_EQ(s.intimate_cost, 252);
   EXPECT_TRUE(s.speed_adaptive);
+  EXPECT_TRUE(s.line_of_sight);
+  EXPECT_FALSE(proxemics::SocialLayer::Params{}.line_of_sight);  // off unless asked for
   EXPECT_EQ(s.combine, costmap::CombineMode::kMaxWithoutUnknownOverwrite);
 }
 
@@ -105,4 +108,6 @@ TEST(CostmapConfigYaml, FromTextWithLocatedErrors) {
   };
   EXPECT_EQ(what_of("plugins: [a\n"), "c.yaml:2:1: YAML syntax error: end of sequence flow not found");
   EXPECT_EQ(what_of("inflation_layer: {inflation_radius: 500}\n").rfind("c.yaml:1:", 0), 0u);
+  EXPECT_EQ(what_of("social_layer:\n  line_of_sight: walls\n"),
+            "c.yaml:2:18: social.line_of_sight: expected true or false, got 'walls'");
 }

@@ -99,6 +99,41 @@ TEST(MissionRunner, RulerProfilesReplaceTheDrawnProfileUnderTheirCondition) {
   EXPECT_EQ(validate(bad), "ruler profile 'juggling' for condition default is not in the catalog");
 }
 
+// Under social_layer.line_of_sight the ruler is occluded by the same static map as the
+// navigation layer. A wall piece at x in [2.0, 2.1), y in [-5, -2.5] stands between p1
+// (standing at (2.5, -3), facing -x) and the robot at (1.5, -3.5): seen through it the ruler
+// reads the front Gaussian, 254 exp(-(1/(2*0.64) + 0.25/2)) = 102.6 -> 102; with line of sight, 0.
+TEST(MissionRunner, LineOfSightHidesThePersonFromTheRulerBehindAWall) {
+  auto ruler_at_start = [](bool los) {
+    auto spec = room_mission(kPi);
+    for (int y = 0; y < spec.static_map.size_y(); ++y)
+      for (int x = 0; x < spec.static_map.size_x(); ++x) {
+        const Vec2 q = spec.static_map.map_to_world(x, y);
+        if (q.x() >= 2.0 && q.x() < 2.1 && q.y() <= -2.5) spec.static_map.set_cost(x, y, 254);
+      }
+    for (auto& l : spec.costmap.layers) {
+      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = los;
+    }
+    spec.world.robot.start = {1.5, -3.5, 0};
+    spec.domain = nullptr;
+    spec.problem = nullptr;
+    spec.goto_goal = spec.world.robot.start;
+    MissionRunner runner(std::move(spec), 1);
+    const MissionResult r = runner.run();
+    EXPECT_FALSE(r.samples.empty());
+    // The navigation layer agrees: the robot's cell is hidden there too.
+    const auto* social = runner.costmap().find_as<proxemics::SocialLayer>();
+    EXPECT_NE(social, nullptr);
+    const int nav = social ? social->own_grid()->cost_at(1.5, -3.5).value_or(-1) : -1;
+    return std::make_pair(r.samples.empty() ? -1 : static_cast<int>(r.samples.front().ruler_cost), nav);
+  };
+  const auto through = ruler_at_start(false), hidden = ruler_at_start(true);
+  EXPECT_EQ(through.first, 102);
+  EXPECT_GT(through.second, 90);
+  EXPECT_EQ(hidden.first, 0);
+  EXPECT_EQ(hidden.second, 0);
+}
+
 TEST(MissionRunner, SameSeedSameTrajectory) {
   const auto a = MissionRunner(room_mission(1.0), 3).run();
   const auto b = MissionRunner(room_mission(1.0), 3).run();

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "proxnav/common/helper_thread.hpp"
 #include "proxnav/costmap/layered_costmap.hpp"
 #include "proxnav/proxemics/asymmetric_gaussian.hpp"
+#include "proxnav/proxemics/costmap_config.hpp"
 #include "proxnav/proxemics/social_cost.hpp"
 #include "proxnav_test/helpers.hpp"
 
@@ -26,9 +28,11 @@ constexpr double kC = 0.025;
 struct Fixture {
   LayeredCostmap lc{costmap::Costmap2D(100, 100, kRes, -2.5, -2.5)};
   SocialLayer* social = nullptr;
-  explicit Fixture(SocialLayer::Params p = {}) {
+  explicit Fixture(SocialLayer::Params p = {},
+                   std::shared_ptr<const costmap::Costmap2D> occluders = nullptr) {
     social = static_cast<SocialLayer*>(
         &lc.add_layer(std::make_unique<SocialLayer>("social_layer", p)));
+    if (occluders) social->set_occluders(std::move(occluders));
   }
   const costmap::Costmap2D& update(std::vector<TrackedPerson> people) {
     UpdateInput in;
@@ -387,4 +391,118 @@ TEST(SocialLayer, OwnGridHoldsTheZonesAndResetRedraws) {
   f.update({p});
   EXPECT_EQ(f.at(16, 0), 154);
   EXPECT_EQ(f.social->type(), "social");
+}
+
+namespace {
+/// The Fixture's geometry with a wall: cell column 60 (x in [0.5, 0.55)), rows 40..59
+/// (y in [-0.5, 0.5)); that is 0.475 m ahead of a person at (kC, kC).
+std::shared_ptr<const costmap::Costmap2D> wall_grid() {
+  auto g = std::make_shared<costmap::Costmap2D>(100, 100, kRes, -2.5, -2.5, costmap::kFreeSpace);
+  for (int y = 40; y < 60; ++y) g->set_cost(60, y, costmap::kLethalObstacle);
+  return g;
+}
+SocialLayer::Params sight(bool line_of_sight) {
+  SocialLayer::Params prm;
+  prm.line_of_sight = line_of_sight;
+  return prm;
+}
+}  // namespace
+
+TEST(SocialLayer, LineOfSightEndsTheZoneAtAWall) {
+  const ProfileCatalog catalog = ProfileCatalog::builtin();
+  const ActivityProfile& standing = catalog.get("standing");
+  Fixture f(sight(true), wall_grid());
+  f.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(f.at(9, 0), 253);   // 0.45 m ahead, before the wall: the ring
+  EXPECT_EQ(f.at(10, 0), 253);  // the wall cell itself is seen (its own cost comes from the map)
+  EXPECT_EQ(f.at(11, 0), 0);    // behind it: the ring is hidden too
+  EXPECT_EQ(f.at(16, 0), 0);    // 0.8 m ahead, 154 without the wall
+  EXPECT_EQ(f.at(16, 8), 0);    // the line crosses the wall at y = 0.26 m
+  // Past the wall's end the line is free: the formula's value, 254 exp(-(0.64/1.28 + 1/2)) = 93.
+  EXPECT_EQ(f.at(16, 20), 93);
+  EXPECT_EQ(f.at(16, 20), expected_graded(0.8, 1.0, 0.0, standing));
+  EXPECT_EQ(f.at(-16, 0), 184);  // behind the person, nothing in the way
+  // The option off, or no occluders: zones pass through walls as the formula says (the reference).
+  Fixture off(sight(false), wall_grid());
+  off.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(off.at(11, 0), 253);
+  EXPECT_EQ(off.at(16, 0), 154);
+  Fixture blind(sight(true), nullptr);
+  blind.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(blind.lc.master().data(), off.lc.master().data());
+  // Occluders of another geometry are not used.
+  Fixture other(sight(true), std::make_shared<costmap::Costmap2D>(50, 50, 0.1, -2.5, -2.5));
+  other.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(other.lc.master().data(), off.lc.master().data());
+}
+
+// Every cell equals the point rule (social_cost_at with the same occluders) while people move
+// past the wall's end, and an incremental update equals a fresh layer's (no mask left stale).
+TEST(SocialLayer, LineOfSightMasksFollowMovingPeopleAndMatchThePointRule) {
+  const auto catalog = ProfileCatalog::builtin();
+  const auto walls = wall_grid();
+  SocialLayer::Params prm;
+  prm.line_of_sight = true;
+  Fixture f(sight(true), walls);
+  std::vector<std::vector<TrackedPerson>> steps = {
+      {person("a", kC, kC, 0.0, "standing"), person("b", 1.2, -1.0, 2.5, "cooking")},
+      {person("a", kC, kC, 0.0, "standing"), person("b", 1.2, -0.8, 2.5, "cooking")},  // a unchanged
+      {person("a", kC, 0.4, 0.3, "standing"), person("b", 1.2, -0.8, 2.5, "cooking")},
+      {person("a", kC, 0.9, 0.3, "approaching"), person("b", 0.9, -0.8, 2.0, "cooking")},
+      {person("b", 0.9, -0.8, 2.0, "bathroom")},
+  };
+  int hidden_total = 0;
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    f.update(steps[s]);
+    Fixture fresh(sight(true), walls);
+    fresh.update(steps[s]);
+    ASSERT_EQ(f.lc.master().data(), fresh.lc.master().data()) << "step " << s;
+    Fixture through(sight(false), walls);
+    through.update(steps[s]);
+    const auto& m = f.lc.master();
+    int mismatches = 0;
+    for (int y = 0; y < m.size_y(); ++y)
+      for (int x = 0; x < m.size_x(); ++x) {
+        const auto c = m.map_to_world(x, y);
+        mismatches += social_cost_at(c.x(), c.y(), steps[s], catalog, prm, walls.get()) != m.cost(x, y);
+        hidden_total += m.cost(x, y) < through.lc.master().cost(x, y);
+        ASSERT_LE(m.cost(x, y), through.lc.master().cost(x, y));  // a wall only ever hides
+      }
+    EXPECT_EQ(mismatches, 0) << "step " << s;
+  }
+  EXPECT_GT(hidden_total, 1000);
+}
+
+TEST(SocialLayer, NewOccludersRedrawTheZones) {
+  Fixture f(sight(true), nullptr);
+  const auto p = person("p", kC, kC, 0.0, "standing");
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 154);
+  f.social->set_occluders(wall_grid());
+  f.update({p});  // same person, same pose
+  EXPECT_EQ(f.at(16, 0), 0);
+  f.social->set_occluders(nullptr);
+  f.update({p});
+  EXPECT_EQ(f.at(16, 0), 154);
+}
+
+// build_costmap hands the social layer the static map as its occluders: under line_of_sight
+// the zone of a person beside a map wall stays on her side of it.
+TEST(SocialLayer, BuildCostmapOccludesWithTheStaticMap) {
+  costmap::Costmap2D map(100, 100, kRes, -2.5, -2.5, costmap::kFreeSpace);
+  for (int y = 0; y < 100; ++y) map.set_cost(60, y, costmap::kLethalObstacle);
+  for (const bool los : {false, true}) {
+    auto cfg = CostmapConfig::defaults();
+    std::get<SocialLayer::Params>(cfg.find("social_layer")->params).line_of_sight = los;
+    auto lc = build_costmap(cfg, map, ProfileCatalog::builtin());
+    const auto* social = lc->find_as<SocialLayer>();
+    ASSERT_NE(social, nullptr);
+    ASSERT_NE(social->occluders(), nullptr);
+    EXPECT_EQ(social->occluders()->data(), map.data());
+    UpdateInput in;
+    in.people = {person("p", kC, kC, 0.0, "standing")};
+    lc->update(in);
+    EXPECT_EQ(social->own_grid()->cost(50 + 16, 50), los ? 0 : 154) << los;
+    EXPECT_EQ(social->own_grid()->cost(50 - 16, 50), 184) << los;
+  }
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ class SocialLayer : public costmap::Layer {
     bool speed_adaptive = false;
     double speed_gain_s = 2.0;  ///< [s]
     costmap::CombineMode combine = costmap::CombineMode::kMax;
+    /// Zones stop at walls: a cell gets no cost from a person when the straight line from the
+    /// person to the cell's centre crosses a lethal cell of the occluder grid (set_occluders;
+    /// costmap::line_of_sight). Off by default: the reference's zones ignore walls.
+    bool line_of_sight = false;
   };
 
   SocialLayer(std::string name, Params params, ProfileCatalog catalog = ProfileCatalog::builtin());
@@ -55,6 +60,12 @@ class SocialLayer : public costmap::Layer {
   /// Replaces the parameters; every zone is redrawn at the next update.
   void set_params(const Params& p);
 
+  /// The grid whose lethal cells (kLethalObstacle) hide cells from a person under
+  /// `line_of_sight` (build_costmap gives the static map). Used only when it has the layer's
+  /// geometry; every zone is redrawn at the next update.
+  void set_occluders(std::shared_ptr<const costmap::Costmap2D> occluders);
+  const std::shared_ptr<const costmap::Costmap2D>& occluders() const { return occluders_; }
+
   /// Radius [m] beyond which the zone of `profile` has no cost (cut-off, max_radius, intimate
   /// zone and ring all considered), for a person moving at `speed` [m/s].
   double zone_radius(const ActivityProfile& profile, double speed = 0.0) const;
@@ -69,6 +80,10 @@ class SocialLayer : public costmap::Layer {
     std::size_t n_zones = 0;
     double radius = 0.0;       ///< drawing extent [m]
     costmap::CellWindow cells;  ///< cells it may touch
+    /// Under line_of_sight: 1 for each cell of `cells` (row-major) the person sees, else
+    /// empty (every cell seen). Follows from the position and the occluders, so same_shape
+    /// does not compare it.
+    std::vector<std::uint8_t> visible;
     bool same_shape(const Footprint& o) const;
   };
 
@@ -87,17 +102,27 @@ class SocialLayer : public costmap::Layer {
   void build_dirty_spans();
   /// Takes row bands until none is left: clears each band's spans, draws every zone into them.
   void draw_bands();
+  /// True when zones are clipped to what each person sees (the option and usable occluders).
+  bool occluding() const;
+  /// Fills f.visible (costmap::line_of_sight from the person to each cell centre of f.cells).
+  void compute_visibility(Footprint& f);
   /// Draws `f` into the cells of the dirty spans it touches in rows [y_begin, y_end).
   void draw(const Footprint& f, int y_begin, int y_end);
+  /// draw() for kMasked: false (no mask) or true (cells f.visible marks 0 stay untouched).
+  template <bool kMasked>
+  void draw_zone(const Footprint& f, int y_begin, int y_end);
   void mark_dirty(const costmap::CellWindow& w, costmap::UpdateRegion& region);
 
   Params params_;
   ProfileCatalog catalog_;
   costmap::Costmap2D grid_;
+  std::shared_ptr<const costmap::Costmap2D> occluders_;
   std::vector<Footprint> drawn_;    ///< zones currently in grid_
   std::vector<Footprint> next_;     ///< scratch for the next set (reused, no allocation)
   std::vector<costmap::CellWindow> dirty_;  ///< windows of grid_ to clear and redraw
   std::vector<unsigned char> matched_;     ///< scratch: drawn_[i] is still present
+  std::vector<int> match_of_;              ///< scratch: the drawn_ index next_[i] matched, or -1
+  std::vector<int> sat_;                   ///< scratch: compute_visibility's occluder counts
   std::vector<Span> spans_;                ///< dirty cells, merged, row by row
   std::vector<int> row_first_;             ///< spans_ of row y: [row_first_[y-y0], ..[y-y0+1])
   std::vector<Span> row_scratch_;          ///< scratch: one row's unmerged spans
