@@ -15,10 +15,13 @@ const std::string kSrc = PROXNAV_SOURCE_DIR;
 // Issue 4: one robot and two walking people on the house; the robot drives to the kitchen.
 // Arg 0: one thread; arg 1: with the helper thread (the social layer's drawing), as
 // `proxnav simulate` and `proxnav run` use it.
-void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) {
+void walkers_drive_to_kitchen(benchmark::State& state, bool line_of_sight) {
   const auto scenario = io::load_scenario(kSrc + "/scenarios/house_walkers.yaml");
   mission::MissionSpec spec = io::mission_from_scenario(scenario);
   spec.goto_goal = geometry::Pose2D{9.0, -3.0, 0.0};
+  for (auto& l : spec.costmap.layers) {
+    if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = line_of_sight;
+  }
   double sim = 0.0;
   std::size_t ticks = 0;
   bool ok = true;
@@ -33,7 +36,13 @@ void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) {
   state.counters["ticks_per_s"] = benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
   if (!ok) state.SkipWithError("mission failed");
 }
+void BM_HouseTwoWalkersDriveToKitchen(benchmark::State& state) { walkers_drive_to_kitchen(state, false); }
 BENCHMARK(BM_HouseTwoWalkersDriveToKitchen)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same run with social_layer.line_of_sight: each walker's zone is masked by the map's walls
+// whenever she moves (the walkers pass the doorways, so their zones meet walls all the time).
+void BM_HouseTwoWalkersLineOfSight(benchmark::State& state) { walkers_drive_to_kitchen(state, true); }
+BENCHMARK(BM_HouseTwoWalkersLineOfSight)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Issue 6: one iteration of the approach protocol (approach p1, return home), per condition.
 void BM_ApproachIteration(benchmark::State& state) {

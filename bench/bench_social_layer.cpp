@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -49,11 +50,23 @@ void move(std::vector<costmap::TrackedPerson>& ps, int tick) {
   }
 }
 
+/// The house grid with an outer wall and one inner wall with a doorway (x = 5 m).
+costmap::Costmap2D walled_grid() {
+  costmap::Costmap2D map = house_grid();
+  for (int x = 0; x < 400; ++x) { map.set_cost(x, 20, 254); map.set_cost(x, 280, 254); }
+  for (int y = 20; y < 280; ++y) { map.set_cost(20, y, 254); map.set_cost(380, y, 254); map.set_cost(220, y, y < 150 || y > 175 ? 254 : 0); }
+  return map;
+}
+
+/// Social layer alone; range(1) = 1 turns on line_of_sight with walled_grid()'s walls.
 void BM_SocialLayer(benchmark::State& st) {
   std::mt19937_64 rng(42);
   auto ps = people(static_cast<int>(st.range(0)), rng);
   costmap::Costmap2D master = house_grid();
-  proxemics::SocialLayer layer("social", {}, catalog12());
+  proxemics::SocialLayer::Params prm;
+  prm.line_of_sight = st.range(1) != 0;
+  proxemics::SocialLayer layer("social", prm, catalog12());
+  layer.set_occluders(std::make_shared<const costmap::Costmap2D>(walled_grid()));
   layer.match_size(master);
   int tick = 0;
   for (auto _ : st) {
@@ -123,10 +136,9 @@ void BM_ReferenceBaseline(benchmark::State& st) {
 /// Full layered update per tick (static, obstacle, people filter, inflation, social) with one
 /// person moving and no scans (the laser's cost is not the costmap's).
 void BM_FullLayeredOneMovingPerson(benchmark::State& st) {
-  costmap::Costmap2D map = house_grid();
-  for (int x = 0; x < 400; ++x) { map.set_cost(x, 20, 254); map.set_cost(x, 280, 254); }
-  for (int y = 20; y < 280; ++y) { map.set_cost(20, y, 254); map.set_cost(380, y, 254); map.set_cost(220, y, y < 150 || y > 175 ? 254 : 0); }
-  auto lc = proxemics::build_costmap(proxemics::CostmapConfig::defaults(), map, catalog12());
+  auto cfg = proxemics::CostmapConfig::defaults();
+  std::get<proxemics::SocialLayer::Params>(cfg.find("social_layer")->params).line_of_sight = st.range(0) != 0;
+  auto lc = proxemics::build_costmap(cfg, walled_grid(), catalog12());
   costmap::UpdateInput in;
   in.robot = {-1, -3, 0};
   costmap::TrackedPerson p;
@@ -144,6 +156,8 @@ void BM_FullLayeredOneMovingPerson(benchmark::State& st) {
 }
 }  // namespace
 
-BENCHMARK(BM_SocialLayer)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+// Args: people, line_of_sight (0 off, the default; 1 on).
+BENCHMARK(BM_SocialLayer)->Args({1, 0})->Args({10, 0})->Args({100, 0})->Args({1, 1})->Args({10, 1})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReferenceBaseline)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FullLayeredOneMovingPerson)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullLayeredOneMovingPerson)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

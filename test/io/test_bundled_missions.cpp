@@ -82,3 +82,38 @@ TEST(BundledScenario, HouseWalkersRunIsTheSameWithAHelperThread) {
     ASSERT_EQ(helped.samples[i].master_cost, alone.samples[i].master_cost) << "sample " << i;
   }
 }
+
+// scenarios/house_cook_behind_wall.yaml: p1 cooks 1 m behind the living room's wall and her side
+// lobe reaches through it. Under line_of_sight (the file's setting) the robot drives straight to
+// the doorway and the ruler counts nothing; with zones through walls (the reference) it detours
+// round the lobe and Ψ counts the samples beside the wall as personal. The helper thread, which
+// draws the masked zones beside the other layers, gives the same run.
+TEST(BundledScenario, CookBehindAWallIsHiddenUnderLineOfSight) {
+  const auto scenario = io::load_scenario(pt::source_dir() / "scenarios/house_cook_behind_wall.yaml");
+  mission::MissionSpec spec = io::mission_from_scenario(scenario);
+  spec.goto_goal = geometry::Pose2D{4.3, -3.0, 0.0};
+  auto with_los = [&](bool los) {
+    mission::MissionSpec s = spec;
+    for (auto& l : s.costmap.layers) {
+      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = los;
+    }
+    return s;
+  };
+  ASSERT_TRUE(std::get<proxemics::SocialLayer::Params>(spec.costmap.find("social_layer")->params).line_of_sight);
+  const auto hidden = mission::MissionRunner(with_los(true), 1).run();
+  const auto through = mission::MissionRunner(with_los(false), 1).run();
+  ASSERT_TRUE(hidden.success) << hidden.reason;
+  ASSERT_TRUE(through.success) << through.reason;
+  EXPECT_DOUBLE_EQ(hidden.metrics.psi_personal_percent, 0.0);
+  EXPECT_NEAR(through.metrics.psi_personal_percent, 17.33, 0.01);  // 52 of 300 samples
+  EXPECT_NEAR(hidden.metrics.path_length_m, 3.518, 0.002);
+  EXPECT_NEAR(through.metrics.path_length_m, 3.795, 0.002);
+  EXPECT_NEAR(hidden.metrics.tau_s, 13.55, 1e-9);
+  EXPECT_NEAR(through.metrics.tau_s, 14.95, 1e-9);
+  const auto helped = mission::MissionRunner(with_los(true), 1, mission::RunOptions{true}).run();
+  ASSERT_EQ(helped.samples.size(), hidden.samples.size());
+  for (std::size_t i = 0; i < hidden.samples.size(); ++i) {
+    ASSERT_EQ(helped.samples[i].robot.x, hidden.samples[i].robot.x) << "sample " << i;
+    ASSERT_EQ(helped.samples[i].master_cost, hidden.samples[i].master_cost) << "sample " << i;
+  }
+}
