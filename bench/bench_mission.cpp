@@ -19,9 +19,7 @@ void walkers_drive_to_kitchen(benchmark::State& state, bool line_of_sight) {
   const auto scenario = io::load_scenario(kSrc + "/scenarios/house_walkers.yaml");
   mission::MissionSpec spec = io::mission_from_scenario(scenario);
   spec.goto_goal = geometry::Pose2D{9.0, -3.0, 0.0};
-  for (auto& l : spec.costmap.layers) {
-    if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = line_of_sight;
-  }
+  for (auto* sp : spec.costmap.social_params()) sp->line_of_sight = line_of_sight;
   double sim = 0.0;
   std::size_t ticks = 0;
   bool ok = true;

@@ -137,7 +137,7 @@ void BM_ReferenceBaseline(benchmark::State& st) {
 /// person moving and no scans (the laser's cost is not the costmap's).
 void BM_FullLayeredOneMovingPerson(benchmark::State& st) {
   auto cfg = proxemics::CostmapConfig::defaults();
-  std::get<proxemics::SocialLayer::Params>(cfg.find("social_layer")->params).line_of_sight = st.range(0) != 0;
+  for (auto* sp : cfg.social_params()) sp->line_of_sight = st.range(0) != 0;
   auto lc = proxemics::build_costmap(cfg, walled_grid(), catalog12());
   costmap::UpdateInput in;
   in.robot = {-1, -3, 0};

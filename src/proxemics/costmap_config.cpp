@@ -46,6 +46,14 @@ const LayerConfig* CostmapConfig::find(const std::string& name) const {
   return nullptr;
 }
 
+std::vector<SocialLayer::Params*> CostmapConfig::social_params() {
+  std::vector<SocialLayer::Params*> out;
+  for (auto& l : layers) {
+    if (auto* p = std::get_if<SocialLayer::Params>(&l.params)) out.push_back(p);
+  }
+  return out;
+}
+
 std::unique_ptr<costmap::LayeredCostmap> build_costmap(const CostmapConfig& config,
                                                        const costmap::Costmap2D& static_map,
                                                        const ProfileCatalog& catalog) {

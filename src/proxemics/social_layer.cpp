@@ -84,6 +84,9 @@ void SocialLayer::compute_visibility(Footprint& f) {
   // Summed-area table of the occluder cells in the window: sat[(y)(nx+1) + x] counts those in
   // [min_x, min_x + x) x [min_y, min_y + y).
   const costmap::Costmap2D& occ = *occluders_;
+  const auto occluder = [&](int x, int y) {  // window coordinates
+    return occ.cost(w.min_x + x, w.min_y + y) == costmap::kLethalObstacle ? 1 : 0;
+  };
   sat_.assign(static_cast<std::size_t>(nx + 1) * static_cast<std::size_t>(ny + 1), 0);
   const auto at = [&](int x, int y) -> int& {
     return sat_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx + 1) + static_cast<std::size_t>(x)];
@@ -91,7 +94,7 @@ void SocialLayer::compute_visibility(Footprint& f) {
   for (int y = 0; y < ny; ++y) {
     int row = 0;
     for (int x = 0; x < nx; ++x) {
-      row += occ.cost(w.min_x + x, w.min_y + y) == costmap::kLethalObstacle;
+      row += occluder(x, y);
       at(x + 1, y + 1) = at(x + 1, y) + row;
     }
   }
@@ -102,9 +105,6 @@ void SocialLayer::compute_visibility(Footprint& f) {
   const auto pc = grid_.world_to_map(f.x, f.y);
   const bool inside = pc && pc->x >= w.min_x && pc->x < w.max_x && pc->y >= w.min_y && pc->y < w.max_y;
   const int px = inside ? pc->x - w.min_x : 0, py = inside ? pc->y - w.min_y : 0;
-  const auto occluder = [&](int x, int y) {
-    return occ.cost(w.min_x + x, w.min_y + y) == costmap::kLethalObstacle ? 1 : 0;
-  };
   const int p_occ = inside ? occluder(px, py) : 0;
   std::size_t i = 0;
   for (int y = 0; y < ny; ++y) {

@@ -94,9 +94,7 @@ TEST(BundledScenario, CookBehindAWallIsHiddenUnderLineOfSight) {
   spec.goto_goal = geometry::Pose2D{4.3, -3.0, 0.0};
   auto with_los = [&](bool los) {
     mission::MissionSpec s = spec;
-    for (auto& l : s.costmap.layers) {
-      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = los;
-    }
+    for (auto* sp : s.costmap.social_params()) sp->line_of_sight = los;
     return s;
   };
   ASSERT_TRUE(std::get<proxemics::SocialLayer::Params>(spec.costmap.find("social_layer")->params).line_of_sight);

@@ -111,9 +111,7 @@ TEST(MissionRunner, LineOfSightHidesThePersonFromTheRulerBehindAWall) {
         const Vec2 q = spec.static_map.map_to_world(x, y);
         if (q.x() >= 2.0 && q.x() < 2.1 && q.y() <= -2.5) spec.static_map.set_cost(x, y, 254);
       }
-    for (auto& l : spec.costmap.layers) {
-      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = los;
-    }
+    for (auto* sp : spec.costmap.social_params()) sp->line_of_sight = los;
     spec.world.robot.start = {1.5, -3.5, 0};
     spec.domain = nullptr;
     spec.problem = nullptr;

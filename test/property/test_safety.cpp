@@ -278,9 +278,7 @@ RunReport run_one(const mission::MissionSpec& base, const sf::Setup& setup, bool
   mission::MissionSpec spec = sf::build_spec(base, setup);
   // PROXNAV_PROPERTY_LINE_OF_SIGHT=1: the same campaign with social_layer.line_of_sight on.
   if (env_u64("PROXNAV_PROPERTY_LINE_OF_SIGHT", 0) != 0) {
-    for (auto& l : spec.costmap.layers) {
-      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->line_of_sight = true;
-    }
+    for (auto* sp : spec.costmap.social_params()) sp->line_of_sight = true;
   }
   const double ri = social_intimate_radius(spec);
   auto& bad = rep.violations;

@@ -493,7 +493,10 @@ TEST(SocialLayer, BuildCostmapOccludesWithTheStaticMap) {
   for (int y = 0; y < 100; ++y) map.set_cost(60, y, costmap::kLethalObstacle);
   for (const bool los : {false, true}) {
     auto cfg = CostmapConfig::defaults();
-    std::get<SocialLayer::Params>(cfg.find("social_layer")->params).line_of_sight = los;
+    const auto social_params = cfg.social_params();
+    ASSERT_EQ(social_params.size(), 1u);  // the defaults have one social layer
+    EXPECT_EQ(social_params[0], &std::get<SocialLayer::Params>(cfg.find("social_layer")->params));
+    social_params[0]->line_of_sight = los;
     auto lc = build_costmap(cfg, map, ProfileCatalog::builtin());
     const auto* social = lc->find_as<SocialLayer>();
     ASSERT_NE(social, nullptr);

@@ -40,6 +40,8 @@ struct CostmapConfig {
   /// First layer with this name, or nullptr.
   LayerConfig* find(const std::string& name);
   const LayerConfig* find(const std::string& name) const;
+  /// The parameters of every social layer, in order (to change a setting on all of them).
+  std::vector<SocialLayer::Params*> social_params();
 };
 
 /// Builds the layered costmap: the master takes static_map's geometry (size, resolution, origin;
