@@ -19,6 +19,7 @@
 
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
+#include "seed_option.hpp"
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -274,7 +275,7 @@ void register_experiment(CLI::App& app, Context& ctx) {
     s->add_option("--iterations", args->iterations, "Iterations per condition (default: 100 approach, 1 otherwise)")
         ->check(CLI::Range(1, 1000000));
     s->add_option("--conditions", args->conditions, "Comma-separated: default,concentric,proposed");
-    s->add_option("--seed", args->seed, "Seed of the headings and of every iteration's world")->capture_default_str();
+    add_seed_option(*s, args->seed, "Seed of the headings and of every iteration's world");
     s->add_option("--jobs,-j", args->jobs, "Worker threads (default: hardware concurrency); results do not depend on it")
         ->check(CLI::Range(1, 1024));
     s->add_option("--out", args->out, std::string("Output directory (default: out/experiment_") + d.name + ")");

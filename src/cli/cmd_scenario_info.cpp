@@ -5,6 +5,7 @@
 #include <string>
 
 #include "command_registry.hpp"
+#include "seed_option.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 
 namespace proxnav::cli {
@@ -16,7 +17,7 @@ void register_scenario_info(CLI::App& app, Context& ctx) {
   auto file = std::make_shared<std::string>();
   auto seed = std::make_shared<std::uint64_t>(0);
   sub->add_option("FILE", *file, "scenario YAML or PedSim XML")->required();
-  sub->add_option("--seed", *seed, "seed for spreading PedSim agents over dx/dy")->capture_default_str();
+  add_seed_option(*sub, *seed, "seed for spreading PedSim agents over dx/dy");
   sub->callback([&ctx, file, seed] {
     const io::Scenario s = io::load_scenario(*file, *seed);
     nlohmann::ordered_json by_type = {{"adult", 0}, {"child", 0}, {"elder", 0}};

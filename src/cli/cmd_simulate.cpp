@@ -11,6 +11,7 @@
 
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
+#include "seed_option.hpp"
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
@@ -78,7 +79,7 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("SCENARIO", args->scenario, "Scenario file (YAML or PedSim XML)")->required()->check(CLI::ExistingFile);
   s->add_option("--goal", args->goal, "Goal X Y [YAW] [m, m, rad]")->required()->expected(2, 3);
   s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
-  s->add_option("--seed", args->seed, "Random seed")->capture_default_str();
+  add_seed_option(*s, args->seed, "Random seed");
   add_threads_option(*s, args->threads);
   s->add_option("--condition", args->condition, "proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}))
