@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/nav2_params.hpp"
@@ -219,11 +220,7 @@ double req_double(const YAML::Node& m, const char* key, const std::string& file,
 
 RenderJob load_render_config(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(file, 0, 0, "cannot open render config");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const YAML::Node root = parse_text(ss.str(), file);
+  const YAML::Node root = parse_text(read_file_limited(path, kMaxTextFileBytes, "render config"), file);
   if (!root.IsMap()) fail(root, file, "expected a mapping (map or area, people, costmap, render)");
   const auto base = path.parent_path();
   RenderJob job;

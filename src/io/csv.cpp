@@ -11,6 +11,7 @@
 
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 
 namespace proxnav::io {
 
@@ -236,20 +237,7 @@ CsvDocument parse_csv(std::string_view text, std::string file) {
 }
 
 CsvDocument read_csv(const std::filesystem::path& path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw LoadError(path.string(), 0, 0, "cannot read file: " + ec.message());
-  if (size > kMaxCsvBytes) {
-    throw LoadError(path.string(), 0, 0,
-                    "file is " + std::to_string(size) + " bytes, more than the limit of " +
-                        std::to_string(kMaxCsvBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path.string(), 0, 0, "cannot open file");
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  return parse_csv(text, path.string());
+  return parse_csv(read_file_limited(path, kMaxCsvBytes), path.string());
 }
 
 }  // namespace proxnav::io

@@ -15,6 +15,7 @@
 
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 
 #include "yaml_text.hpp"
 
@@ -43,18 +44,7 @@ struct GreyImage {
 
 constexpr std::uintmax_t kMaxImageFileBytes = 1ull << 30;
 
-std::string read_file_bytes(const fs::path& p, const std::string& shown) {
-  std::error_code ec;
-  const auto size = fs::file_size(p, ec);
-  if (ec) throw LoadError(shown, 0, 0, "cannot read image file");
-  if (size > kMaxImageFileBytes) throw LoadError(shown, 0, 0, "image file larger than 1 GiB");
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw LoadError(shown, 0, 0, "cannot open image file");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::uintmax_t>(in.gcount()) != size) throw LoadError(shown, 0, 0, "cannot read image file");
-  return bytes;
-}
+
 
 void check_size(const std::string& shown, long long w, long long h, int line = 0, int col = 0) {
   if (w < 1 || h < 1) throw LoadError(shown, line, col, "image has no pixels (width and height must be >= 1)");
@@ -396,24 +386,17 @@ LoadedMap build_map(const MapMetadata& meta, const GreyImage& img) {
 
 LoadedMap load_map_server_file(const fs::path& yaml_path) {
   const std::string file = yaml_path.string();
-  std::error_code ec;
-  if (!fs::is_regular_file(yaml_path, ec)) throw LoadError(file, 0, 0, "cannot open map YAML file");
-  const auto size = fs::file_size(yaml_path, ec);
-  if (ec) throw LoadError(file, 0, 0, "cannot open map YAML file");
-  if (size > kMaxMapYamlBytes) throw LoadError(file, 0, 0, "map YAML file larger than 1 MiB");
-  std::ifstream in(yaml_path, std::ios::binary);
-  if (!in) throw LoadError(file, 0, 0, "cannot open map YAML file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_file_limited(yaml_path, kMaxMapYamlBytes, "map YAML file");
   MapMetadata meta;
-  const YAML::Node image_node = parse_metadata(text.str(), file, meta);
+  const YAML::Node image_node = parse_metadata(text, file, meta);
   fs::path image = meta.image;
   if (image.is_relative()) image = yaml_path.parent_path() / image;
   meta.image = image;
+  std::error_code ec;
   if (!fs::is_regular_file(image, ec)) {
     throw error_at(file, image_node, "'image': file '" + image.string() + "' not found");
   }
-  return build_map(meta, read_image_bytes(read_file_bytes(image, image.string()), image.string()));
+  return build_map(meta, read_image_bytes(read_file_limited(image, kMaxImageFileBytes, "image file"), image.string()));
 }
 
 LoadedMap parse_map_server(const std::string& yaml_text, const std::string& file,

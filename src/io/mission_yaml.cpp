@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/costmap/cost_values.hpp"
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/geometry/raster.hpp"
@@ -46,17 +47,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string read_file_text(const fs::path& path) {
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw LoadError(path.string(), 0, 0, "cannot open file");
-  if (size > kMaxMissionBytes) throw LoadError(path.string(), 0, 0, "file too large");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path.string(), 0, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_file_text(const fs::path& path) { return read_file_limited(path, kMaxMissionBytes); }
 
 /// The text of an inline scenario block with every other character of the mission blanked, so
 /// the scenario loader's line:column messages point into the mission file.

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/angles.hpp"
 #include "social_yaml_util.hpp"
 
@@ -163,11 +164,7 @@ Nav2SocialParams parse_nav2_social_text(const std::string& text, const std::stri
 }
 
 Nav2SocialParams load_nav2_social(const std::filesystem::path& path, const std::string& key_path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path.string(), 0, 0, "cannot open params file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_nav2_social_text(ss.str(), path.string(), key_path);
+  return parse_nav2_social_text(read_file_limited(path, kMaxTextFileBytes, "params file"), path.string(), key_path);
 }
 
 proxemics::SocialLayer::Params apply_to(const Nav2SocialParams& nav2, proxemics::SocialLayer::Params base) {

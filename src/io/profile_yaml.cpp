@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "social_yaml_util.hpp"
 
 namespace proxnav::io {
@@ -84,11 +85,7 @@ ProfileCatalog parse_profiles_text(const std::string& text, const std::string& f
 }
 
 ProfileCatalog load_profiles(const std::filesystem::path& path, ProfileCatalog base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path.string(), 0, 0, "cannot open profile file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_profiles_text(ss.str(), path.string(), std::move(base));
+  return parse_profiles_text(read_file_limited(path, kMaxTextFileBytes, "profile file"), path.string(), std::move(base));
 }
 
 std::string profiles_to_yaml(const ProfileCatalog& catalog) {

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/pedsim_xml.hpp"
@@ -317,13 +318,7 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
   }
 }
 
-std::string read_text_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path.string(), 0, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text_file(const fs::path& path) { return read_file_limited(path, kMaxTextFileBytes); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/raster.hpp"
 #include "proxnav/io/map_server.hpp"
 
@@ -99,11 +100,7 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
 }
 
 WallsFile load_walls(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path.string(), 0, 0, "cannot open walls file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_walls(ss.str(), path.string());
+  return parse_walls(read_file_limited(path, kMaxTextFileBytes, "walls file"), path.string());
 }
 
 std::vector<geometry::Segment> box_edges(const Box& b) {

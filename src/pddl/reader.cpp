@@ -1,5 +1,6 @@
 // PDDL reader: s-expressions (sexpr.hpp) to the lifted model, with a location on every error.
 #include "proxnav/pddl/reader.hpp"
+#include "proxnav/common/read_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -695,18 +696,7 @@ class Reader {
 }  // namespace
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path, 0, 0, "cannot open file");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw LoadError(path, 0, 0, "cannot read file");
-  if (static_cast<std::size_t>(size) > max_bytes)
-    throw LoadError(path, 0, 0, "file too large (" + std::to_string(static_cast<long long>(size)) +
-                                    " bytes; limit " + std::to_string(max_bytes) + ")");
-  in.seekg(0);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), size);
-  return text;
+  return read_file_limited(path, max_bytes);
 }
 
 Domain parse_domain(std::string_view text, const std::string& file, const ParseLimits& limits) {

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/io/costmap_render.hpp"
+#include "proxnav/io/csv.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/io/nav2_params.hpp"
@@ -299,6 +301,27 @@ TEST(HostileInputs, Nav2ParamsSearchBudgetForNodesBuiltInCode) {
   EXPECT_EQ(what_of([&] { parse_nav2_social(level, "p.yaml", ""); }),
             "p.yaml: no social layer block found in the first 20000 mappings (aliases repeating parts of "
             "the file?); name it with --key");
+}
+
+// Every loader reads its file through read_file_limited: a device that never ends (/dev/zero, or
+// a pipe that keeps writing) stops at the loader's limit with a message, and a directory is named
+// as one. Before, the scenario, walls, profile, params and render loaders read until memory ran out.
+TEST(HostileInputs, EveryLoaderStopsAtItsLimitOnAnEndlessFile) {
+  if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
+  const fs::path z = "/dev/zero";
+  EXPECT_EQ(what_of([&] { load_scenario(z); }), "/dev/zero: file larger than 16 MiB");
+  EXPECT_EQ(what_of([&] { load_mission(z); }), "/dev/zero: file larger than 16 MiB");
+  EXPECT_EQ(what_of([&] { load_walls(z); }), "/dev/zero: walls file larger than 16 MiB");
+  EXPECT_EQ(what_of([&] { load_profiles(z); }), "/dev/zero: profile file larger than 16 MiB");
+  EXPECT_EQ(what_of([&] { load_nav2_social(z); }), "/dev/zero: params file larger than 16 MiB");
+  EXPECT_EQ(what_of([&] { load_render_config(z); }), "/dev/zero: render config larger than 16 MiB");
+  EXPECT_EQ(what_of([&] { load_map_server_file(z); }), "/dev/zero: map YAML file larger than 1 MiB");
+  EXPECT_EQ(what_of([&] { pddl::read_domain_file("/dev/zero"); }), "/dev/zero: file larger than 16 MiB");
+  const fs::path dir = source_dir() / "scenarios";
+  EXPECT_EQ(what_of([&] { load_scenario(dir); }), dir.string() + ": cannot open file: it is a directory");
+  EXPECT_EQ(what_of([&] { pddl::read_domain_file(dir.string()); }),
+            dir.string() + ": cannot open file: it is a directory");
+  EXPECT_EQ(what_of([&] { read_csv(dir); }), dir.string() + ": cannot open file: it is a directory");
 }
 
 }  // namespace
