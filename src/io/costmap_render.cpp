@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"

@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -43,8 +42,6 @@ struct GreyImage {
 };
 
 constexpr std::uintmax_t kMaxImageFileBytes = 1ull << 30;
-
-
 
 void check_size(const std::string& shown, long long w, long long h, int line = 0, int col = 0) {
   if (w < 1 || h < 1) throw LoadError(shown, line, col, "image has no pixels (width and height must be >= 1)");

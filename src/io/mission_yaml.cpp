@@ -8,11 +8,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -46,8 +44,6 @@ std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
 }
-
-std::string read_file_text(const fs::path& path) { return read_file_limited(path, kMaxMissionBytes); }
 
 /// The text of an inline scenario block with every other character of the mission blanked, so
 /// the scenario loader's line:column messages point into the mission file.
@@ -631,7 +627,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
 }
 
 mi::MissionSpec load_mission(const fs::path& path) {
-  const std::string text = read_file_text(path);
+  const std::string text = read_file_limited(path, kMaxMissionBytes);
   return parse_mission_yaml(text, path.string(), path.parent_path());
 }
 

@@ -1,6 +1,5 @@
 #include "proxnav/io/nav2_params.hpp"
 
-#include <fstream>
 #include <functional>
 #include <sstream>
 #include <unordered_map>

@@ -1,6 +1,5 @@
 #include "proxnav/io/profile_yaml.hpp"
 
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 

@@ -7,9 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string_view>
 
 #include "proxnav/common/load_error.hpp"
@@ -318,8 +316,6 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
   }
 }
 
-std::string read_text_file(const fs::path& path) { return read_file_limited(path, kMaxTextFileBytes); }
-
 }  // namespace
 
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
@@ -355,7 +351,7 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
 }
 
 Scenario load_scenario(const fs::path& path, std::uint64_t seed) {
-  const std::string text = read_text_file(path);
+  const std::string text = read_file_limited(path, kMaxTextFileBytes);
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".xml") return parse_pedsim_xml(text, path.string(), seed);

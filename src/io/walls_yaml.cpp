@@ -3,8 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
