@@ -606,10 +606,12 @@ class MissionRunner::Impl final : public actions::ActionContext {
     const double ri = social_params(spec_.costmap).intimate_radius;
     last_keep_out_.swap(keep_out_);
     keep_out_.clear();
+    keep_out_velocity_.clear();
     for (const auto& p : world_.people()) {
       if (!p.active) continue;
       const double r = spec_.condition == Condition::kDefault ? p.radius_m + rr : std::max(ri, p.radius_m) + rr;
       keep_out_.push_back({p.id, p.pose.position(), r});
+      keep_out_velocity_.push_back(p.velocity);
     }
     auto g = guard_.filter(world_.robot().pose, cmd, &spec_.static_map, keep_out_);
     if (g.action == navigation::GuardAction::kPass && g.twist.v != 0.0) {
@@ -617,8 +619,12 @@ class MissionRunner::Impl final : public actions::ActionContext {
       // differs from the command's while it speeds up or turns. Check what it really drives this
       // tick and, from there, the ticks of braking to a stop after it: the command passes only
       // when stopping next tick still keeps the body out. A person who came closer since the
-      // last tick gets the braking margin on top.
+      // last tick gets the braking margin on top. A walking person is checked both where she
+      // is and where her velocity takes her by the end of each of those ticks: walking past the
+      // robot, she comes closer to where it will stop even while she moves away from where it
+      // is now.
       const geometry::Vec2 at = world_.robot().pose.position();
+      const std::size_t n_people = keep_out_.size();
       braking_keep_out_ = keep_out_;
       for (auto& k : braking_keep_out_) {
         const auto prev = std::find_if(last_keep_out_.begin(), last_keep_out_.end(),
@@ -626,22 +632,27 @@ class MissionRunner::Impl final : public actions::ActionContext {
         if (prev != last_keep_out_.end() && (at - k.centre).norm() < (at - prev->centre).norm())
           k.radius += guard_.params().braking_margin_m;
       }
+      for (std::size_t j = 0; j < n_people; ++j)
+        if (keep_out_velocity_[j].squaredNorm() > 0.0) braking_keep_out_.push_back(braking_keep_out_[j]);
+      const double dt = clock_.dt_s();
       geometry::Pose2D p = world_.robot().pose;
       geometry::Twist2D current = world_.robot().velocity;
       geometry::Twist2D want = g.twist;
       for (int i = 0; i < kMaxBrakingTicks; ++i) {
-        const geometry::Twist2D reach =
-            simulation::limit_command(want, current, spec_.world.robot, clock_.dt_s());
+        const geometry::Twist2D reach = simulation::limit_command(want, current, spec_.world.robot, dt);
         if (reach.v == 0.0) break;
-        std::string why =
-            guard_.arc_conflict(p, reach, clock_.dt_s(), &spec_.static_map, braking_keep_out_);
+        for (std::size_t j = 0, m = n_people; j < n_people; ++j) {
+          if (keep_out_velocity_[j].squaredNorm() == 0.0) continue;
+          braking_keep_out_[m++].centre = keep_out_[j].centre + keep_out_velocity_[j] * ((i + 1) * dt);
+        }
+        std::string why = guard_.arc_conflict(p, reach, dt, &spec_.static_map, braking_keep_out_);
         if (!why.empty()) {
           g.twist.v = 0.0;
           g.action = navigation::GuardAction::kStop;
           g.why = std::move(why) + (i == 0 ? " this tick" : " while braking after this tick");
           break;
         }
-        p = simulation::integrate_arc(p, reach, clock_.dt_s());
+        p = simulation::integrate_arc(p, reach, dt);
         current = reach;
         want = {0.0, g.twist.w};
       }
@@ -700,6 +711,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
   navigation::MotionGuard guard_{guard_params(spec_)};
   static constexpr int kMaxBrakingTicks = 40;  // the chain checked per command (2 s at 20 Hz)
   std::vector<navigation::KeepOut> keep_out_, last_keep_out_, braking_keep_out_;
+  std::vector<geometry::Vec2> keep_out_velocity_;  ///< each keep-out's person's velocity [m/s]
   navigation::GuardAction last_guard_ = navigation::GuardAction::kPass;
   int recoveries_logged_ = 0;  ///< navigator recoveries already written to the event log
   std::unique_ptr<navigation::GlobalPlanner> reach_planner_;

@@ -76,6 +76,8 @@ struct Setup {
   bool through_door = false;
   double walk_speed_mps = 0.0;     ///< escort/follow: the walker's desired speed
   double walk_delay_s = 0.0;       ///< escort/follow: the walk starts this long after the action
+  /// The walker's PedSim desired-force factor (social_force.desired_factor of the run).
+  double walker_drive = 1.0;
   geometry::Pose2D robot;          ///< robot start (also home) [m, rad]
   double max_time_s = 0.0;         ///< the mission's simulated time limit [s]
 
@@ -92,7 +94,7 @@ struct Setup {
       for (std::size_t i = 0; i < route.size(); ++i)
         s << (i ? ", " : "") << "(" << route[i].x() << ", " << route[i].y() << ")";
       s << "]" << (through_door ? " (through a door)" : "") << " speed=" << walk_speed_mps
-        << " m/s delay=" << walk_delay_s << " s";
+        << " m/s drive=" << walker_drive << " delay=" << walk_delay_s << " s";
     }
     s << "  [rerun: PROXNAV_PROPERTY_ONLY_SEED=" << seed << " test_property]";
     return s.str();
@@ -303,6 +305,7 @@ inline mission::MissionSpec build_spec(const mission::MissionSpec& base, const S
   person.heading_known = true;
   person.behaviour = simulation::Behaviour{};  // standing until the route starts
   // The bathroom region of the bundled house (scenarios/house.yaml).
+  w.social_force.desired_factor = s.walker_drive;
   w.regions = {{"bathroom", simulation::box_polygon(4.0, 0.0, 8.0, 6.0), "bathroom", false}};
   w.waypoints.clear();
   spec.events.clear();

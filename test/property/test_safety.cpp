@@ -439,9 +439,13 @@ const sf::SetupGenerator& generator() {
   return g;
 }
 
-/// One seed's run with its outputs written and parsed (a reproducer).
-RunReport run_seed(std::uint64_t seed) {
-  const sf::Setup s = generator().draw(seed);
+/// One seed's run with its outputs written and parsed (a reproducer). `walker_drive`, when given,
+/// replaces the campaign's drive of the walker (Setup::walker_drive): the reproducers found
+/// before session 15 ran with PedSim's factor 1 (kPedSimDrive), and keep it.
+constexpr double kPedSimDrive = 1.0;
+RunReport run_seed(std::uint64_t seed, std::optional<double> walker_drive = std::nullopt) {
+  sf::Setup s = generator().draw(seed);
+  if (walker_drive) s.walker_drive = *walker_drive;
   pt::TempDir tmp;
   return run_one(bases().at(s.kind), s, true, tmp.path(), false);
 }
@@ -690,7 +694,7 @@ TEST(SafetyReproducer, Seed1952HeldAtAKeepOutRecoversAndSucceeds) {
 // and the robot crosses her path, which pushes her off it again. Fixed by placing the escort's
 // points by a low-passed heading (actions.escort.heading_filter_s, 1 s): 4 of 300 remain.
 TEST(SafetyReproducer, Seed1026EscortAtTheStudyDoorWithTheFilteredHeadingSucceeds) {
-  const RunReport r = run_seed(1026);
+  const RunReport r = run_seed(1026, kPedSimDrive);
   EXPECT_TRUE(r.success) << r.reason;
 }
 
@@ -707,7 +711,7 @@ TEST(SafetyReproducer, Seed1952BodyOutsideIntimateZones) {
 // direction) flipped, the side goal swung round, and the robot drove on at 0.25 m/s while its
 // centre was on an inscribed (253) cell, ending 6.6 cm inside.
 TEST(SafetyReproducer, Seed1744RobotNeverMovesFurtherIntoAnIntimateZone) {
-  const RunReport r = run_seed(1744);
+  const RunReport r = run_seed(1744, kPedSimDrive);
   EXPECT_TRUE(r.violations[kRobotIntoIntimate].empty()) << violations_of(r, kRobotIntoIntimate);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
@@ -715,7 +719,7 @@ TEST(SafetyReproducer, Seed1744RobotNeverMovesFurtherIntoAnIntimateZone) {
 // Found: escort; the walker turned into the robot standing at its right side and the robot did
 // not give way (the deepest intrusion of the 1000 runs, 14 cm, all of it the person's motion).
 TEST(SafetyReproducer, Seed1354BodyOutsideIntimateZones) {
-  const RunReport r = run_seed(1354);
+  const RunReport r = run_seed(1354, kPedSimDrive);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
 
@@ -724,7 +728,7 @@ TEST(SafetyReproducer, Seed1354BodyOutsideIntimateZones) {
 // acceleration-limited twist did not, and its centre ended 0.05 mm inside (the ruler counts it).
 // Fixed by checking the arc the robot can really drive this tick.
 TEST(SafetyReproducer, Seed1936ReachableArcStaysOutside) {
-  const RunReport r = run_seed(1936);
+  const RunReport r = run_seed(1936, kPedSimDrive);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
 
@@ -733,6 +737,16 @@ TEST(SafetyReproducer, Seed1936ReachableArcStaysOutside) {
 // closer took its centre 0.2 mm inside. Fixed by checking the ticks of braking after each
 // command, with a 1 cm buffer around a person who is coming closer.
 TEST(SafetyReproducer, Seed1196BrakingStaysOutside) {
-  const RunReport r = run_seed(1196);
+  const RunReport r = run_seed(1196, kPedSimDrive);
+  EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
+}
+
+// Found (session 15, a trial campaign with the walker's drive 4): escort in the bedroom; the
+// robot, 1 mm outside the ring of p1, who was walking past it at 0.16 m/s, drove one tick at
+// 0.14 m/s. The braking check after that tick held p1 where she stood; she walked on, and the
+// 0.9 mm the robot coasted while braking took its centre 15 µm inside (the ruler counts it). Fixed
+// by checking a walking person also where her velocity takes her in each braking tick.
+TEST(SafetyReproducer, Seed1606BrakingBesideAPassingWalkerStaysOutside) {
+  const RunReport r = run_seed(1606, 4.0);
   EXPECT_TRUE(r.violations[kIntimate].empty()) << violations_of(r, kIntimate);
 }
