@@ -76,7 +76,12 @@ struct Setup {
   bool through_door = false;
   double walk_speed_mps = 0.0;     ///< escort/follow: the walker's desired speed
   double walk_delay_s = 0.0;       ///< escort/follow: the walk starts this long after the action
-  /// The walker's PedSim desired-force factor (social_force.desired_factor of the run).
+  /// The walker's PedSim desired-force factor. The campaign sets kNominalSpeed / walk_speed_mps:
+  /// she accelerates towards her route like PedSim's mean walker (1.34 m/s: 2.68 m/s² from a
+  /// standstill at τ 0.5 s), capped at her own slow speed. With PedSim's factor 1 a walker below
+  /// 0.487 m/s stops in front of the house's 1.0 m doors (below 0.274 m/s in front of the
+  /// 1.2 m doorway), where the jambs' obstacle force outweighs her drive (test_world.cpp,
+  /// SocialForce.SlowWalkerStops...); she then got through only when the robot's push helped.
   double walker_drive = 1.0;
   geometry::Pose2D robot;          ///< robot start (also home) [m, rad]
   double max_time_s = 0.0;         ///< the mission's simulated time limit [s]
@@ -172,6 +177,7 @@ class SetupGenerator {
     static const char* kActs[] = {"standing", "standing", "default", "running"};
     s.activity = kActs[rng() % 4];
     s.walk_speed_mps = uniform(rng, 0.15, 0.25);
+    s.walker_drive = kNominalSpeed / s.walk_speed_mps;
     s.walk_delay_s = uniform(rng, 1.0, 3.0);
     draw_route(rng, s, room);
     // Robot: 0.9..1.4 m behind the person's first leg (within ±57°), in free space, with a free
@@ -192,6 +198,7 @@ class SetupGenerator {
     return s;
   }
 
+  static constexpr double kNominalSpeed = 1.34;    ///< PedSim's mean desired speed [m/s]
   static constexpr double kPersonClearance = 0.6;  ///< person centre to walls/furniture [m]
   static constexpr double kRobotClearance = 0.45;  ///< robot centre to walls/furniture [m]
   static constexpr double kWalkClearance = 0.35;   ///< route legs: person radius + 0.1 m [m]
@@ -304,8 +311,8 @@ inline mission::MissionSpec build_spec(const mission::MissionSpec& base, const S
   person.activity = s.activity;
   person.heading_known = true;
   person.behaviour = simulation::Behaviour{};  // standing until the route starts
-  // The bathroom region of the bundled house (scenarios/house.yaml).
   w.social_force.desired_factor = s.walker_drive;
+  // The bathroom region of the bundled house (scenarios/house.yaml).
   w.regions = {{"bathroom", simulation::box_polygon(4.0, 0.0, 8.0, 6.0), "bathroom", false}};
   w.waypoints.clear();
   spec.events.clear();

@@ -84,6 +84,40 @@ TEST(SocialForce, WalkerStaysOffWalls) {
   }
 }
 
+// PedSim's forces at a 1.0 m door (walls along y = 0, gap x in [5.5, 6.5]), walker radius 0.25 m:
+// walking straight down its centre line, only the closest wall point counts, a jamb end, and its
+// push back up is 10·exp(−(√(0.25 + y²) − 0.25)/0.2)·y/√(0.25 + y²), at most 0.973 m/s² (at
+// y = 0.294 m). From a standstill the drive is k·v0/τ = 2·k·v0. So with PedSim's factor k = 1 a
+// walker slower than 0.487 m/s stops in front of the door, at the y where the two balance
+// (0.689 m for 0.2 m/s); a stronger drive (the safety campaign's k = 1.34/v0) takes her through.
+TEST(SocialForce, SlowWalkerStopsInFrontOfADoorUnlessHerDriveOutweighsTheJambs) {
+  auto door_world = [](double speed, double drive) {
+    WorldSpec spec = open_field();
+    spec.walls.push_back({{0.0, 0.0}, {5.5, 0.0}});
+    spec.walls.push_back({{6.5, 0.0}, {12.0, 0.0}});
+    spec.waypoints.push_back({"south", 6.0, -2.0, 0.3});
+    spec.people.push_back(walker("a", {6.0, 2.0, -geometry::kPi / 2}, {"south"}, false, speed));
+    spec.social_force.desired_factor = drive;
+    return spec;
+  };
+  {
+    World w(door_world(0.2, 1.0), 1);
+    run(w, 40.0);
+    const auto& a = w.people()[0];
+    EXPECT_NEAR(a.pose.y, 0.689, 0.01);
+    EXPECT_NEAR(a.pose.x, 6.0, 0.01);
+    EXPECT_LT(a.velocity.norm(), 0.01);
+    EXPECT_FALSE(a.route_finished);
+  }
+  for (const auto& [speed, drive] : {std::pair{0.2, 1.34 / 0.2}, std::pair{0.15, 1.34 / 0.15},
+                                     std::pair{0.55, 1.0}}) {
+    World w(door_world(speed, drive), 1);
+    run(w, 40.0);
+    EXPECT_TRUE(w.people()[0].route_finished) << speed << " m/s, drive " << drive;
+    EXPECT_LT(w.people()[0].pose.y, -1.6) << speed << " m/s, drive " << drive;
+  }
+}
+
 TEST(World, RegionsSetAndRestoreActivity) {
   WorldSpec spec = open_field();
   spec.regions.push_back({"bath", box_polygon(3.0, -1.0, 5.0, 1.0), "bathroom", false});
