@@ -632,8 +632,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
         if (prev != last_keep_out_.end() && (at - k.centre).norm() < (at - prev->centre).norm())
           k.radius += guard_.params().braking_margin_m;
       }
-      for (std::size_t j = 0; j < n_people; ++j)
-        if (keep_out_velocity_[j].squaredNorm() > 0.0) braking_keep_out_.push_back(braking_keep_out_[j]);
+      braking_keep_out_.reserve(2 * n_people);
+      for (std::size_t j = 0; j < n_people; ++j) braking_keep_out_.push_back(braking_keep_out_[j]);
       const double dt = clock_.dt_s();
       geometry::Pose2D p = world_.robot().pose;
       geometry::Twist2D current = world_.robot().velocity;
@@ -641,10 +641,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
       for (int i = 0; i < kMaxBrakingTicks; ++i) {
         const geometry::Twist2D reach = simulation::limit_command(want, current, spec_.world.robot, dt);
         if (reach.v == 0.0) break;
-        for (std::size_t j = 0, m = n_people; j < n_people; ++j) {
-          if (keep_out_velocity_[j].squaredNorm() == 0.0) continue;
-          braking_keep_out_[m++].centre = keep_out_[j].centre + keep_out_velocity_[j] * ((i + 1) * dt);
-        }
+        for (std::size_t j = 0; j < n_people; ++j)  // the second copy: where she will be
+          braking_keep_out_[n_people + j].centre = keep_out_[j].centre + keep_out_velocity_[j] * ((i + 1) * dt);
         std::string why = guard_.arc_conflict(p, reach, dt, &spec_.static_map, braking_keep_out_);
         if (!why.empty()) {
           g.twist.v = 0.0;

@@ -81,7 +81,7 @@ struct Setup {
   /// standstill at τ 0.5 s), capped at her own slow speed. With PedSim's factor 1 a walker below
   /// 0.487 m/s stops in front of the house's 1.0 m doors (below 0.274 m/s in front of the
   /// 1.2 m doorway), where the jambs' obstacle force outweighs her drive (test_world.cpp,
-  /// SocialForce.SlowWalkerStops...); she then got through only when the robot's push helped.
+  /// SocialForce.SlowWalkerStops...); she then mostly got through only with the robot's push.
   double walker_drive = 1.0;
   geometry::Pose2D robot;          ///< robot start (also home) [m, rad]
   double max_time_s = 0.0;         ///< the mission's simulated time limit [s]
