@@ -45,8 +45,9 @@ int simulate(const SimulateArgs& a) {
   spec.condition = *mission::condition_from_string(a.condition);
   spec.limits.max_time_s = a.max_time_s;
   spec.goto_goal = geometry::Pose2D{a.goal[0], a.goal[1], a.goal.size() > 2 ? geometry::normalize_angle(a.goal[2]) : 0.0};
-  // Without a yaw the goal is a position.
-  if (a.goal.size() < 3) spec.actions.move.tolerance.check_yaw = false;
+  // With a yaw the robot turns in place at the goal until it is within the move action's yaw
+  // tolerance; without one the goal is a position.
+  spec.actions.move.tolerance.check_yaw = a.goal.size() > 2;
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(a.out);
   std::unique_ptr<mission::MissionRunner> runner;
   try {
@@ -77,7 +78,10 @@ void register_simulate(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<SimulateArgs>();
   auto* s = app.add_subcommand("simulate", "Drive the scenario's robot to a goal pose and measure the run");
   s->add_option("SCENARIO", args->scenario, "Scenario file (YAML or PedSim XML)")->required()->check(CLI::ExistingFile);
-  s->add_option("--goal", args->goal, "Goal X Y [YAW] [m, m, rad]")->required()->expected(2, 3);
+  s->add_option("--goal", args->goal,
+                "Goal X Y, or X Y YAW (2 or 3 values) [m, m, rad]; with YAW the robot turns to it at the goal")
+      ->required()
+      ->expected(2, 3);
   s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
   add_seed_option(*s, args->seed, "Random seed");
   add_threads_option(*s, args->threads);

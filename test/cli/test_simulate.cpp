@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "proxnav_test/helpers.hpp"
@@ -34,6 +35,38 @@ TEST(SimulateCommand, ReachesAGoal) {
   const double d_t = j["metrics"]["d_t_m"].get<double>();
   EXPECT_GT(d_t, 2.2);  // at least the straight 2.5 m minus the goal tolerance
   EXPECT_LT(d_t, 4.0);
+}
+
+/// The last row's robot yaw [rad] of a trajectory.csv.
+double final_yaw(const fs::path& csv) {
+  std::istringstream in(read_text(csv));
+  std::string line, last;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("time_s,robot_x_m,robot_y_m,robot_yaw_rad,", 0), 0u) << line;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::istringstream row(last);
+  std::string cell;
+  for (int i = 0; i < 4; ++i) std::getline(row, cell, ',');
+  return std::stod(cell);
+}
+
+// A third --goal value is the yaw the robot turns to at the goal (within the move action's
+// 0.4 rad); without it the goal is a position and the robot stops facing where it drove.
+TEST(SimulateCommand, AGivenYawIsReachedAtTheGoal) {
+  TempDir with, without;
+  // From home (-1, -3) south to (-1, -5.5): it arrives facing about -pi/2.
+  const auto a = run_command(simulate("--goal -1 -5.5 --out " + without.path().string()));
+  const auto b = run_command(simulate("--goal -1 -5.5 1.5708 --out " + with.path().string()));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NEAR(final_yaw(without / "trajectory.csv"), -1.5708, 0.4);
+  EXPECT_NEAR(final_yaw(with / "trajectory.csv"), 1.5708, 0.4);
+  const auto ja = nlohmann::json::parse(read_text(without / "metrics.json"));
+  const auto jb = nlohmann::json::parse(read_text(with / "metrics.json"));
+  // Turning about pi in place takes time and no distance.
+  EXPECT_GT(jb["metrics"]["tau_s"].get<double>(), ja["metrics"]["tau_s"].get<double>() + 1.0);
+  EXPECT_NEAR(jb["metrics"]["d_t_m"].get<double>(), ja["metrics"]["d_t_m"].get<double>(), 0.05);
 }
 
 TEST(SimulateCommand, UnreachableGoalFailsWithTheReason) {
