@@ -143,7 +143,7 @@ int run_experiment_command(const ExperimentArgs& a) {
               << " not found (run from the source tree or give --mission FILE)\n";
     return kExitInputError;
   }
-  mission::MissionSpec base = io::load_mission(mission_file);
+  mission::MissionSpec base = io::load_mission(mission_file, a.seed);
 
   std::string err;
   const std::string cond_text =

@@ -28,7 +28,7 @@ struct RunArgs {
 };
 
 int run_mission(const RunArgs& a) {
-  mission::MissionSpec spec = io::load_mission(a.mission);
+  mission::MissionSpec spec = io::load_mission(a.mission, a.seed);
   if (!a.condition.empty()) {
     const auto c = mission::condition_from_string(a.condition);
     if (!c) {

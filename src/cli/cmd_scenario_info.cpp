@@ -1,5 +1,6 @@
 // `proxnav scenario-info FILE`: loads a scenario (YAML or PedSim XML) and prints what was loaded
-// as JSON: wall, waypoint and people counts, people by type, the robot's start, unsupported items.
+// as JSON: wall, waypoint and people counts, people by type, each person's start (PedSim agents
+// spread by --seed, as `run` and `simulate` spread them), the robot's start, unsupported items.
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,9 +16,9 @@ void register_scenario_info(CLI::App& app, Context& ctx) {
   auto* sub = app.add_subcommand("scenario-info",
                                  "Print what a scenario file (YAML or PedSim .xml) contains, as JSON");
   auto file = std::make_shared<std::string>();
-  auto seed = std::make_shared<std::uint64_t>(0);
+  auto seed = std::make_shared<std::uint64_t>(1);
   sub->add_option("FILE", *file, "scenario YAML or PedSim XML")->required();
-  add_seed_option(*sub, *seed, "seed for spreading PedSim agents over dx/dy");
+  add_seed_option(*sub, *seed, "seed for spreading PedSim agents over dx/dy (as run and simulate use it)");
   sub->callback([&ctx, file, seed] {
     const io::Scenario s = io::load_scenario(*file, *seed);
     nlohmann::ordered_json by_type = {{"adult", 0}, {"child", 0}, {"elder", 0}};
@@ -27,6 +28,22 @@ void register_scenario_info(CLI::App& app, Context& ctx) {
     out["waypoints"] = s.world.waypoints.size();
     out["people"] = s.world.people.size();
     out["people_by_type"] = by_type;
+    nlohmann::ordered_json people = nlohmann::ordered_json::array();
+    for (const auto& p : s.world.people) {
+      nlohmann::ordered_json e;
+      e["id"] = p.id;
+      e["type"] = simulation::to_string(p.type);
+      e["pose"] = {p.pose.x, p.pose.y, p.pose.yaw};
+      e["activity"] = p.activity;
+      e["behaviour"] = simulation::to_string(p.behaviour.kind);
+      if (p.behaviour.kind == simulation::BehaviourKind::kWalking) {
+        e["route"] = p.behaviour.route.waypoints;
+        e["cycle"] = p.behaviour.route.cycle;
+        if (p.behaviour.speed_mps) e["speed_mps"] = *p.behaviour.speed_mps;
+      }
+      people.push_back(std::move(e));
+    }
+    out["people_detail"] = std::move(people);
     if (s.world.robot.start_given)
       out["robot_start"] = {s.world.robot.start.x, s.world.robot.start.y};
     else

@@ -557,7 +557,7 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
 }
 
 mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
-                                   const fs::path& base_dir) {
+                                   const fs::path& base_dir, std::uint64_t seed) {
   Reader r{file, base_dir};
   r.set_budget(text.size());
   const YAML::Node root = load_yaml_text(text, file);
@@ -573,7 +573,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   Scenario scenario;
   const YAML::Node sc = root["scenario"];
   if (sc.IsScalar()) {
-    scenario = load_scenario(r.existing_file(sc, "scenario"));
+    scenario = load_scenario(r.existing_file(sc, "scenario"), seed);
   } else if (sc.IsMap()) {
     scenario = parse_scenario_yaml(isolate_block(text, root, sc), file, base_dir);
     if (scenario.map_yaml && scenario.world.walls.empty())
@@ -626,9 +626,9 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   return spec;
 }
 
-mi::MissionSpec load_mission(const fs::path& path) {
+mi::MissionSpec load_mission(const fs::path& path, std::uint64_t seed) {
   const std::string text = read_file_limited(path, kMaxMissionBytes);
-  return parse_mission_yaml(text, path.string(), path.parent_path());
+  return parse_mission_yaml(text, path.string(), path.parent_path(), seed);
 }
 
 }  // namespace proxnav::io

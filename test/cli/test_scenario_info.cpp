@@ -51,3 +51,42 @@ TEST(ScenarioInfo, BadFileExitsTwoWithLocation) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("s.yaml:3:3: robot.colour: unknown key"), std::string::npos) << r.err;
 }
+
+// Each person is listed with the start the run would use: the four adults are spread over
+// x -3 ± 1, y 2 ± 0.5 by the seed (the default is 1, as for run and simulate), the children
+// stand where they were put, and walkers carry their route.
+TEST(ScenarioInfo, ListsEveryPersonWithTheStartTheSeedGives) {
+  const std::string file = (pt::source_dir() / "test/data/scenarios/small.xml").string();
+  const auto d = info(file);
+  const auto one = info(file + " --seed 1");
+  const auto two = info(file + " --seed 2");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(d.out, one.out);
+  const auto a = nlohmann::json::parse(one.out)["people_detail"];
+  const auto b = nlohmann::json::parse(two.out)["people_detail"];
+  ASSERT_EQ(a.size(), 7u);
+  ASSERT_EQ(b.size(), 7u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(a[i]["type"], "adult");
+    EXPECT_EQ(a[i]["behaviour"], "walking");
+    EXPECT_EQ(a[i]["route"], nlohmann::json::parse(R"(["east", "west"])"));
+    EXPECT_EQ(a[i]["cycle"], true);
+    const double x = a[i]["pose"][0].get<double>(), y = a[i]["pose"][1].get<double>();
+    EXPECT_GE(x, -4.0);
+    EXPECT_LE(x, -2.0);
+    EXPECT_GE(y, 1.5);
+    EXPECT_LE(y, 2.5);
+    EXPECT_NE(a[i]["pose"], b[i]["pose"]) << i;  // another seed spreads them elsewhere
+  }
+  for (int i = 4; i < 6; ++i) {
+    EXPECT_EQ(a[i]["type"], "child");
+    EXPECT_EQ(a[i]["behaviour"], "standing");
+    EXPECT_FALSE(a[i].contains("route"));
+    EXPECT_EQ(a[i]["pose"][0], 1.0);
+    EXPECT_EQ(a[i]["pose"][1], -2.0);
+    EXPECT_EQ(a[i]["pose"], b[i]["pose"]);
+  }
+  EXPECT_EQ(a[6]["type"], "elder");
+  EXPECT_EQ(a[6]["route"], nlohmann::json::parse(R"(["west"])"));
+}

@@ -133,6 +133,41 @@ TEST(MissionYaml, WallsOnlyScenarioIsRasterised) {
   EXPECT_EQ(spec.bindings.at("home").entity, "home");
 }
 
+// A mission on a PedSim XML scenario: the seed (run's --seed) spreads its agents over dx/dy,
+// the same seed the same way.
+TEST(MissionYaml, TheSeedSpreadsThePedsimAgentsOfItsScenario) {
+  proxnav::testing::TempDir dir;
+  proxnav::testing::write_text(dir / "s.xml",
+                               "<scenario>\n"
+                               "  <obstacle x1=\"-5\" y1=\"-5\" x2=\"5\" y2=\"-5\"/>\n"
+                               "  <waypoint id=\"home\" x=\"-3\" y=\"0\" r=\"0.5\"/>\n"
+                               "  <agent x=\"-3\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"2\"/>\n"
+                               "  <agent x=\"2\" y=\"1\" n=\"2\" dx=\"2\" dy=\"2\" type=\"0\"/>\n"
+                               "</scenario>\n");
+  const fs::path domains = proxnav::testing::source_dir() / "domains";
+  proxnav::testing::write_text(dir / "m.yaml",
+                               "scenario: s.xml\n"
+                               "domain: " + (domains / "social_nav.pddl").string() + "\n"
+                               "problem: " + (domains / "problems/mission_approach_and_return.pddl").string() + "\n"
+                               "bindings: {living_room: {waypoint: home}}\n");
+  const auto a = load_mission(dir / "m.yaml", 1);
+  const auto b = load_mission(dir / "m.yaml", 2);
+  const auto a2 = load_mission(dir / "m.yaml", 1);
+  ASSERT_EQ(a.world.people.size(), 2u);
+  ASSERT_EQ(b.world.people.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& p = a.world.people[i].pose;
+    EXPECT_GE(p.x, 1.0);
+    EXPECT_LE(p.x, 3.0);
+    EXPECT_GE(p.y, 0.0);
+    EXPECT_LE(p.y, 2.0);
+    EXPECT_EQ(p.x, a2.world.people[i].pose.x);
+    EXPECT_EQ(p.y, a2.world.people[i].pose.y);
+    EXPECT_NE(p.x, b.world.people[i].pose.x) << i;
+  }
+  EXPECT_DOUBLE_EQ(a.world.robot.start.x, -3.0);
+}
+
 TEST(MissionYaml, GoalsReplaceTheProblemGoal) {
   const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
                           "goals: [\"(approached p1)\"]\n");

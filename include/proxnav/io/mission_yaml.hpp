@@ -2,6 +2,7 @@
 // loaded into a mission::MissionSpec for the MissionRunner (`proxnav run MISSION`).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -46,11 +47,12 @@ namespace proxnav::io {
 ///   limits: {max_time_s, max_replans, at_start_timeout_s, planner_timeout_s}
 /// Unknown keys, bad values, unknown entities, PDDL objects or actions: LoadError with the
 /// mission file's line:column of the offending node and what was expected.
-mission::MissionSpec load_mission(const std::filesystem::path& path);
+/// `seed` spreads the agents of a PedSim XML scenario over their dx/dy (`run --seed`).
+mission::MissionSpec load_mission(const std::filesystem::path& path, std::uint64_t seed = 0);
 
 /// Same from text: `file` labels errors, relative paths resolve against `base_dir`.
 mission::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
-                                        const std::filesystem::path& base_dir);
+                                        const std::filesystem::path& base_dir, std::uint64_t seed = 0);
 
 /// A mission spec with the scenario's world, static map (its map_server map, else its walls
 /// rasterised) and costmap configuration, and the defaults that follow from them (selector robot
