@@ -47,6 +47,30 @@ TEST(AtomicFile, FailureLeavesTheOldFileIntact) {
   EXPECT_EQ(proxnav::testing::read_text(target), "old");
 }
 
+// The error names the file the user asked for (not the temporary one) and the reason; a failed
+// rename leaves no temporary file behind.
+TEST(AtomicFile, ErrorsNameTheTargetAndTheReason) {
+  proxnav::testing::TempDir dir;
+  const auto missing = dir / "missing_dir" / "x.png";
+  try {
+    write_file_atomic(missing, "new");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot write: No such file or directory");
+  }
+  const auto busy = dir / "busy";  // a non-empty directory: the rename over it fails
+  std::filesystem::create_directories(busy / "inside");
+  try {
+    write_file_atomic(busy, "new");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(busy.string() + ": cannot write: ", 0), 0u) << e.what();
+  }
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 1);  // only busy/
+}
+
 TEST(HelperThread, RunsEachTaskOnceAndWaitOrdersItsWrites) {
   common::HelperThread helper;
   helper.wait();  // nothing started: returns at once

@@ -2,7 +2,9 @@
 // Every result proxnav writes to disk goes through this, so a crash never leaves half a file.
 #pragma once
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -25,23 +27,29 @@ inline void commit_temp_file(const std::filesystem::path& tmp, const std::filesy
   std::filesystem::rename(tmp, target, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + target.string() + ": rename failed");
+    throw std::runtime_error(target.string() + ": cannot write: " + ec.message());
   }
 }
 
-/// Writes `content` to `target` atomically. Throws std::runtime_error on I/O failure.
+/// Writes `content` to `target` atomically. Throws std::runtime_error on I/O failure, naming the
+/// target and the reason ("out/x.png: cannot write: No such file or directory").
 inline void write_file_atomic(const std::filesystem::path& target, std::string_view content) {
   const auto tmp = temp_path_for(target);
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + tmp.string() + " for writing");
+    if (!out)
+      throw std::runtime_error(target.string() + ": cannot write: " +
+                               (errno != 0 ? std::strerror(errno) : "cannot create the file"));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
+      const int err = errno;
       out.close();
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
+      throw std::runtime_error(target.string() + ": cannot write: " +
+                               (err != 0 ? std::strerror(err) : "write failed"));
     }
   }
   commit_temp_file(tmp, target);
