@@ -43,7 +43,10 @@ void register_profiles(CLI::App& app, Context& ctx) {
       personal = n2.personal_radius;
       source = opts->params + " (" + n2.key_path + ", sigma = var / 2)";
     }
-    if (!opts->profiles.empty()) catalog = io::load_profiles(opts->profiles, catalog);
+    if (!opts->profiles.empty()) {
+      catalog = io::load_profiles(opts->profiles, catalog);
+      source += ", with " + opts->profiles + " on top";
+    }
     if (opts->json) {
       nlohmann::ordered_json j;
       j["profiles"] = nlohmann::ordered_json::array();
@@ -58,6 +61,7 @@ void register_profiles(CLI::App& app, Context& ctx) {
           q["cooperation_zones"].push_back({{"direction", z.direction}, {"width", z.width}});
         }
         q["max_radius"] = p.max_radius ? nlohmann::ordered_json(*p.max_radius) : nlohmann::ordered_json();
+        q["heading_known"] = p.heading_known;
         j["profiles"].push_back(q);
       }
       j["intimate_radius"] = intimate;

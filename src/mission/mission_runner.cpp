@@ -147,7 +147,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
       executor_->cancel(now, cancel_reason_);
     } else if (now > spec_.limits.max_time_s) {
       timed_out_ = true;
-      executor_->cancel(now, "time limit of " + fmt("%.0f s", spec_.limits.max_time_s) +
+      executor_->cancel(now, "time limit of " + fmt("%g s", spec_.limits.max_time_s) +
                                  " reached");
     } else {
       executor_->tick(now);
@@ -180,7 +180,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
       finish(false, executor_->failure_reason());
     } else if (st == ExecutionStatus::Cancelled) {
       if (timed_out_) {
-        finish(false, "time limit of " + fmt("%.0f s", spec_.limits.max_time_s) + " reached");
+        finish(false, "time limit of " + fmt("%g s", spec_.limits.max_time_s) + " reached");
       } else {
         cancelled_ = true;
         finish(false, cancel_reason_.empty() ? "cancelled" : cancel_reason_);

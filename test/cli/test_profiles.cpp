@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <string>
+
 #include "proxnav_test/helpers.hpp"
 
 using proxnav::testing::run_command;
@@ -35,4 +38,24 @@ TEST(CliProfiles, BadParamsExitTwoWithLocation) {
                              (source_dir() / "test/data/params/nav2_bad_var.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nav2_bad_var.yaml:7:"), std::string::npos) << r.err;
+}
+
+// A profile file on top: the header names both sources, a new profile starts from "default", and
+// the JSON says which profiles have no known heading (bathroom: circular).
+TEST(CliProfiles, ProfileFileOnTopIsNamedAndHeadingKnownIsListed) {
+  proxnav::testing::TempDir dir;
+  proxnav::testing::write_text(dir / "p.yaml", "profiles:\n  reading: {sigma_front: 0.9}\n");
+  const auto r = run_command(std::string(PROXNAV_EXE) + " profiles --profiles " + (dir / "p.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("profiles from built-in, with " + (dir / "p.yaml").string() + " on top;", 0), 0u) << r.out;
+  const auto j = nlohmann::json::parse(
+      run_command(std::string(PROXNAV_EXE) + " profiles --json --profiles " + (dir / "p.yaml").string()).out);
+  ASSERT_EQ(j["profiles"].size(), 10u);
+  std::map<std::string, nlohmann::json> by_name;
+  for (const auto& p : j["profiles"]) by_name[p["name"].get<std::string>()] = p;
+  ASSERT_EQ(by_name.count("reading"), 1u);
+  EXPECT_DOUBLE_EQ(by_name["reading"]["sigma_front"].get<double>(), 0.9);
+  EXPECT_DOUBLE_EQ(by_name["reading"]["sigma_rear"].get<double>(), 0.6);  // from "default"
+  EXPECT_EQ(by_name["bathroom"]["heading_known"], false);
+  EXPECT_EQ(by_name["cooking"]["heading_known"], true);
 }

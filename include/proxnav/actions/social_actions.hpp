@@ -51,9 +51,10 @@ struct FollowActionParams {
   double stop_time_s = 3.0;            ///< done when the person stood still this long after walking
   double still_speed_mps = 0.05;
   double max_duration_s = 0.0;         ///< > 0: done after this long regardless
-  /// [s] as for the escort, but off by default: in the safety campaign a filtered heading made
-  /// follow's doorway stand-offs more frequent (16 of 300 runs with the raw heading; 40 with
-  /// 0.25 s, 64 with 1 s).
+  /// [s] as for the escort, but off by default. (It was chosen when the safety campaign counted
+  /// more follow time-outs with a filter, 40 of 300 with 0.25 s and 64 with 1 s against 16; those
+  /// were slow walkers stuck at a door, README section 9, and with them fixed every setting gives
+  /// 300 of 300.)
   double heading_filter_s = 0.0;
 };
 
