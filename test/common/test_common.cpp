@@ -6,6 +6,8 @@
 #include <thread>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/common/helper_thread.hpp"
 #include "proxnav/common/load_error.hpp"
@@ -47,8 +49,8 @@ TEST(AtomicFile, FailureLeavesTheOldFileIntact) {
   EXPECT_EQ(proxnav::testing::read_text(target), "old");
 }
 
-// The error names the file the user asked for (not the temporary one) and the reason; a failed
-// rename leaves no temporary file behind.
+// The error names the file the user asked for (not the temporary one) and the reason; a target
+// that is not a regular file is refused before anything is written, so nothing is left behind.
 TEST(AtomicFile, ErrorsNameTheTargetAndTheReason) {
   proxnav::testing::TempDir dir;
   const auto missing = dir / "missing_dir" / "x.png";
@@ -58,17 +60,28 @@ TEST(AtomicFile, ErrorsNameTheTargetAndTheReason) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot write: No such file or directory");
   }
-  const auto busy = dir / "busy";  // a non-empty directory: the rename over it fails
+  const auto busy = dir / "busy";  // a directory is never replaced
   std::filesystem::create_directories(busy / "inside");
   try {
     write_file_atomic(busy, "new");
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(busy.string() + ": cannot write: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()), busy.string() + ": cannot write: it exists and is not a regular file");
   }
+  EXPECT_TRUE(std::filesystem::is_directory(busy / "inside"));
+  // Nor a FIFO (or a device: as root the rename replaced /dev/full with a regular file).
+  const auto fifo = dir / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    write_file_atomic(fifo, "new");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), fifo.string() + ": cannot write: it exists and is not a regular file");
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
   int entries = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries;
-  EXPECT_EQ(entries, 1);  // only busy/
+  EXPECT_EQ(entries, 2);  // busy/ and fifo, no temporary file
 }
 
 TEST(HelperThread, RunsEachTaskOnceAndWaitOrdersItsWrites) {
