@@ -1,6 +1,7 @@
 // `proxnav map-from-walls WALLS.yaml --out MAP.yaml [--mode trinary|scale|raw]`: rasterises a
 // wall-segment file and saves it in Nav2 map_server format.
 #include <iostream>
+#include <stdexcept>
 
 #include "command_registry.hpp"
 #include "proxnav/io/map_server.hpp"
@@ -27,7 +28,13 @@ void register_map_from_walls(CLI::App& app, Context& ctx) {
     const costmap::Costmap2D map = io::rasterise_walls(w);
     io::SaveOptions so;
     so.mode = o->mode == "scale" ? io::MapMode::kScale : o->mode == "raw" ? io::MapMode::kRaw : io::MapMode::kTrinary;
-    io::save_map_server(map, o->out, so);
+    try {
+      io::save_map_server(map, o->out, so);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "error: --out " << e.what() << "\n";
+      ctx.exit_code = kExitInputError;
+      return;
+    }
     std::cout << "wrote " << o->out << " (" << map.size_x() << "x" << map.size_y() << " cells)\n";
     ctx.exit_code = kExitOk;
   });

@@ -1,0 +1,62 @@
+// End-to-end tests of `proxnav map-from-walls WALLS --out MAP.yaml [--mode M]`: the bundled
+// house walls give back the bundled map, and an --out that would overwrite its own image or is
+// not a file is an input error before anything is written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "proxnav_test/helpers.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace pt = proxnav::testing;
+
+pt::CommandResult map_from_walls(const std::string& args) {
+  return pt::run_command(std::string(PROXNAV_EXE) + " map-from-walls " +
+                         (pt::source_dir() / "scenarios/maps/house_walls.yaml").string() + " " + args);
+}
+
+int entries(const fs::path& dir) {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(MapFromWalls, TheHouseWallsGiveTheBundledMap) {
+  pt::TempDir dir;
+  const auto r = map_from_walls("--out " + (dir / "m.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + (dir / "m.yaml").string() + " (400x300 cells)\n");
+  EXPECT_EQ(pt::read_text(dir / "m.pgm"), pt::read_text(pt::source_dir() / "scenarios/maps/house.pgm"));
+  EXPECT_EQ(pt::read_text(dir / "m.yaml").rfind("image: m.pgm\nmode: trinary\nresolution: 0.05\n", 0), 0u)
+      << pt::read_text(dir / "m.yaml");
+}
+
+TEST(MapFromWalls, AnOutThatIsItsOwnImageIsRefused) {
+  pt::TempDir dir;
+  const auto r = map_from_walls("--out " + (dir / "m.pgm").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("error: --out " + (dir / "m.pgm").string() +
+                       ": the map YAML needs another extension than its image's (.pgm), e.g. .yaml"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(entries(dir.path()), 0);
+  const auto s = map_from_walls("--mode scale --out " + (dir / "m.png").string());
+  EXPECT_EQ(s.exit_code, 2) << s.out;
+  EXPECT_EQ(entries(dir.path()), 0);
+}
+
+TEST(MapFromWalls, AnOutThatIsADirectoryLeavesNoImageBehind) {
+  pt::TempDir dir;
+  fs::create_directories(dir / "m.yaml");
+  const auto r = map_from_walls("--out " + (dir / "m.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find((dir / "m.yaml").string() + ": cannot write: it exists and is not a regular file"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(entries(dir.path()), 1);  // only the directory
+}
+
+}  // namespace
