@@ -37,7 +37,7 @@ int run_mission(const RunArgs& a) {
     }
     spec.condition = *c;
   }
-  const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(a.out);
+  const std::filesystem::path out = a.out.empty() ? default_output_dir(spec.name) : std::filesystem::path(a.out);
   std::unique_ptr<mission::MissionRunner> runner;
   try {
     runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed, run_options(a.threads));

@@ -48,7 +48,7 @@ int simulate(const SimulateArgs& a) {
   // With a yaw the robot turns in place at the goal until it is within the move action's yaw
   // tolerance; without one the goal is a position.
   spec.actions.move.tolerance.check_yaw = a.goal.size() > 2;
-  const std::filesystem::path out = a.out.empty() ? std::filesystem::path("out") / spec.name : std::filesystem::path(a.out);
+  const std::filesystem::path out = a.out.empty() ? default_output_dir(spec.name) : std::filesystem::path(a.out);
   std::unique_ptr<mission::MissionRunner> runner;
   try {
     runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed, run_options(a.threads));

@@ -7,10 +7,13 @@
 
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <ostream>
 #include <thread>
@@ -166,7 +169,26 @@ bool prepare_output_dir(const std::filesystem::path& dir) {
     std::cerr << "error: " << dir.string() << ": cannot create the output directory: " << ec.message() << "\n";
     return false;
   }
+  // A directory that exists but takes no files (read-only, /proc) fails here, not after the runs.
+  const std::filesystem::path probe = dir / (".proxnav-probe." + std::to_string(static_cast<long>(::getpid())));
+  errno = 0;
+  const bool ok = static_cast<bool>(std::ofstream(probe, std::ios::binary | std::ios::trunc));
+  const int err = errno;
+  std::filesystem::remove(probe, ec);
+  if (!ok) {
+    std::cerr << "error: " << dir.string() << ": cannot write into the output directory: "
+              << (err != 0 ? std::strerror(err) : "cannot create a file") << "\n";
+    return false;
+  }
   return true;
+}
+
+std::filesystem::path default_output_dir(const std::string& name) {
+  std::string safe;
+  for (const char c : name)
+    safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
+  if (safe.empty() || safe.front() == '.') safe.insert(safe.begin(), '_');
+  return std::filesystem::path("out") / safe;
 }
 
 int mission_exit_code(const mission::MissionResult& result) {

@@ -43,7 +43,14 @@ void add_threads_option(CLI::App& command, int& threads);
 /// Creates the output directory `dir` before any run starts, so an unusable `--out` fails at
 /// once and not after the runs. On failure prints "error: DIR: cannot create the output
 /// directory: REASON" on stderr and returns false (the command then exits 2, an input error).
+/// A directory that exists but takes no files is refused the same way ("cannot write into the
+/// output directory: REASON").
 bool prepare_output_dir(const std::filesystem::path& dir);
+
+/// out/NAME for a mission's or scenario's name, as one plain directory: characters other than
+/// letters, digits, '_', '-' and '.' become '_', and a leading '.' gets a '_' before it, so a name
+/// like "../../x" or "/tmp/x" stays inside out/.
+std::filesystem::path default_output_dir(const std::string& name);
 
 /// 130 when cancelled (SIGINT), 0 on success, 1 otherwise.
 int mission_exit_code(const mission::MissionResult& result);

@@ -304,7 +304,6 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
   std::vector<fs::path> written;
   const auto summaries = summarise_conditions(result, info.conditions);
   write_text_file(written, dir / "iterations.csv", iterations_csv(result, info.parameter_name));
-  write_text_file(written, dir / "summary.json", approach_summary_json(summaries, result, info).dump(2) + "\n");
   write_text_file(written, dir / "table.md", approach_table_text(summaries, result, info));
 
   const std::string suffix = result.complete ? "" : " (incomplete)";
@@ -375,6 +374,8 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
     write_image(written, dir / (std::string("paths_") + mission::to_string(c) + ".png"),
                 map_overlay(base.static_map, o));
   }
+  // Last: a summary.json on disk means every other output of the run was written.
+  write_text_file(written, dir / "summary.json", approach_summary_json(summaries, result, info).dump(2) + "\n");
   return written;
 }
 
@@ -527,7 +528,6 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   const double dt = 1.0 / std::max(1e-9, base.world.rates.sim_hz);
   const auto runs = accompany_runs(result, config, dt);
   write_text_file(written, dir / "series.csv", series_csv(runs));
-  write_text_file(written, dir / "summary.json", accompany_summary_json(runs, result, info, config).dump(2) + "\n");
   const std::string suffix = result.complete ? "" : " (incomplete)";
 
   // distance.png: one line per run; the doorway intervals of each condition shaded (conditions
@@ -640,6 +640,8 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   o.scale = scale_for(base.static_map, *o.view, 1000.0);
   o.title = info.name + ": robot paths per condition, " + config.person + "'s path dashed, doorway box" + suffix;
   write_image(written, dir / "paths.png", map_overlay(base.static_map, o));
+  // Last: a summary.json on disk means every other output of the run was written.
+  write_text_file(written, dir / "summary.json", accompany_summary_json(runs, result, info, config).dump(2) + "\n");
   return written;
 }
 

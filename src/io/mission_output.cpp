@@ -341,24 +341,31 @@ std::vector<fs::path> write_mission_outputs(const mission::MissionResult& result
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
-  std::vector<fs::path> written;
-  auto put = [&](const char* name, const std::string& bytes) {
-    const fs::path p = dir / name;
-    write_file_atomic(p, bytes);
-    written.push_back(p);
-  };
-  if (options.plan) put("plan.txt", mission_plan_text(result));
-  if (options.events) put("events.jsonl", mission_events_jsonl(result));
-  if (options.metrics) {
-    put("metrics.json",
-        mission_metrics_json(result, runner.spec(), options.seed)
-                .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  }
+  // Every file is made in memory and every target checked before the first is written, and
+  // metrics.json comes last: a metrics.json on disk means the other outputs were written too.
+  std::vector<std::pair<fs::path, std::string>> files;
+  if (options.plan) files.emplace_back(dir / "plan.txt", mission_plan_text(result));
+  if (options.events) files.emplace_back(dir / "events.jsonl", mission_events_jsonl(result));
   if (options.trajectory) {
     const auto marks = marks_from_segments(result);
-    put("trajectory.csv", trajectory_csv(result.samples, marks));
+    files.emplace_back(dir / "trajectory.csv", trajectory_csv(result.samples, marks));
   }
-  if (options.picture) put("mission.png", render_mission_png(result, runner));
+  if (options.picture) files.emplace_back(dir / "mission.png", render_mission_png(result, runner));
+  if (options.metrics) {
+    files.emplace_back(dir / "metrics.json",
+                       mission_metrics_json(result, runner.spec(), options.seed)
+                               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  }
+  for (const auto& [path, bytes] : files) {
+    const auto st = fs::symlink_status(path, ec);
+    if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+      throw std::runtime_error(path.string() + ": cannot write: it exists and is not a regular file");
+  }
+  std::vector<fs::path> written;
+  for (const auto& [path, bytes] : files) {
+    write_file_atomic(path, bytes);
+    written.push_back(path);
+  }
   return written;
 }
 

@@ -90,6 +90,11 @@ TEST(ExperimentCli, InputErrorsExitTwo) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(pt::read_text(tmp / "file"), "keep\n");
+  // So does one that exists but takes no files (the runs would be lost).
+  r = approach("/proc/self", 1, 1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: /proc/self: cannot write into the output directory: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
 }
 
 TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {

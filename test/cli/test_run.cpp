@@ -111,6 +111,43 @@ TEST(RunCommand, UnusableOutputDirectoryIsAnInputError) {
   EXPECT_EQ(read_text(dir / "out"), "a file\n");
 }
 
+// A directory that exists but takes no files fails before the run, like one that cannot be made.
+TEST(RunCommand, AnOutputDirectoryThatTakesNoFilesIsAnInputErrorBeforeTheRun) {
+  const fs::path mission = source_dir() / "scenarios" / "missions" / "approach_and_return.yaml";
+  const auto r = run_command(exe() + " run " + mission.string() + " --quiet --out /proc/self");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("error: /proc/self: cannot write into the output directory: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");  // nothing ran
+}
+
+// An output name taken by a directory fails the writing before any file is written: no
+// metrics.json vouches for a set that is not there.
+TEST(RunCommand, AnOutputNameTakenByADirectoryWritesNoFile) {
+  TempDir dir;
+  fs::create_directories(dir / "out" / "trajectory.csv");
+  const fs::path mission = source_dir() / "scenarios" / "missions" / "approach_and_return.yaml";
+  const auto r = run_command(exe() + " run " + mission.string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find((dir / "out" / "trajectory.csv").string() + ": cannot write: it exists and is not a regular file"),
+            std::string::npos)
+      << r.err;
+  for (const char* f : kRunOutputs) EXPECT_FALSE(fs::is_regular_file(dir / "out" / f)) << f;
+}
+
+// The default output directory is out/NAME with NAME made one plain directory name: a mission
+// named "../../escaped" writes inside out/, not two levels up.
+TEST(RunCommand, TheDefaultOutputDirectoryStaysInsideOut) {
+  TempDir dir;
+  fs::create_directories(dir / "a" / "b");
+  write_text(dir / "m.yaml", house_mission("mission_approach_and_return", "name: ../../escaped\nlimits: {max_time_s: 2}\n"));
+  const auto r = run_command("cd " + (dir / "a" / "b").string() + " && " + exe() + " run " + (dir / "m.yaml").string() +
+                             " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // the 2 s limit: failed, but written
+  EXPECT_TRUE(fs::is_regular_file(dir / "a" / "b" / "out" / "_.._.._escaped" / "metrics.json"));
+  EXPECT_FALSE(fs::exists(dir / "a" / "escaped"));
+  EXPECT_FALSE(fs::exists(dir / "escaped"));
+}
+
 TEST(RunCommand, FailedMissionStillWritesOutputs) {
   TempDir dir;
   // p1 is bound, but the time limit is too short for the approach: the mission fails (exit 1).

@@ -232,10 +232,10 @@ TEST(ExperimentOutput, ApproachFilesWritten) {
   const auto written = write_approach_outputs(synthetic(), small_base(), info(), tmp.path() / "out");
   // 3 text files, 8 distributions, Ψ by heading, 2 path pictures.
   ASSERT_EQ(written.size(), 3u + approach_metric_plots().size() + 1u + 2u);
-  EXPECT_EQ(written[3 + approach_metric_plots().size()].filename(), "psi_by_heading.png");
+  EXPECT_EQ(written[2 + approach_metric_plots().size()].filename(), "psi_by_heading.png");
   EXPECT_EQ(written[0].filename(), "iterations.csv");
-  EXPECT_EQ(written[1].filename(), "summary.json");
-  EXPECT_EQ(written[2].filename(), "table.md");
+  EXPECT_EQ(written[1].filename(), "table.md");
+  EXPECT_EQ(written.back().filename(), "summary.json");  // last: it vouches for the others
   EXPECT_EQ(png_size(tmp.path() / "out" / "dist_d_min.png"), (std::array<int, 2>{1000, 600}));
   EXPECT_GT(png_size(tmp.path() / "out" / "paths_proposed.png")[0], 0);
   EXPECT_GT(png_size(tmp.path() / "out" / "paths_default.png")[0], 0);
@@ -330,6 +330,7 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   base.static_map = costmap::Costmap2D(120, 60, 0.05, -1.0, -1.5, 0);
   const auto written = write_accompany_outputs(res, base, in, cfg, tmp.path());
   ASSERT_EQ(written.size(), 4u);
+  EXPECT_EQ(written.back().filename(), "summary.json");
   EXPECT_EQ(png_size(tmp / "distance.png"), (std::array<int, 2>{1000, 600}));
   EXPECT_GT(png_size(tmp / "paths.png")[0], 0);
 }

@@ -23,8 +23,9 @@ struct MissionOutputOptions {
   bool picture = true;     ///< DIR/mission.png
 };
 
-/// Writes the selected files into `dir` (created if missing), each atomically. Returns the paths
-/// written. Throws std::runtime_error on I/O failure.
+/// Writes the selected files into `dir` (created if missing), each atomically, metrics.json last;
+/// a target that exists and is not a regular file fails the call before any file is written.
+/// Returns the paths written. Throws std::runtime_error on I/O failure.
 std::vector<std::filesystem::path> write_mission_outputs(const mission::MissionResult& result,
                                                          const mission::MissionRunner& runner,
                                                          const std::filesystem::path& dir,
