@@ -4,15 +4,45 @@
 
 #include "proxnav/common/load_error.hpp"
 
+#include <string>
+#include <unordered_map>
+
 namespace proxnav::io {
 
 namespace {
 int one_based(int v) { return v >= 0 ? v + 1 : 0; }
+
+/// Throws at the second of two equal keys in one mapping: yaml-cpp keeps both, and a lookup finds
+/// the first, so the later value would be dropped without a word. `budget` bounds the walk (a
+/// tree of aliases can be exponentially larger than its text; the loaders' own budgets refuse
+/// those), so the check costs at most about one visit per byte.
+void reject_duplicate_keys(const YAML::Node& n, const std::string& file, std::size_t& budget) {
+  if (budget == 0) return;
+  --budget;
+  if (n.IsMap()) {
+    std::unordered_map<std::string, int> first_line;
+    for (const auto& kv : n) {
+      if (kv.first.IsScalar()) {
+        const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), one_based(kv.first.Mark().line));
+        if (!fresh)
+          throw LoadError(file, one_based(kv.first.Mark().line), one_based(kv.first.Mark().column),
+                          "duplicate key '" + kv.first.Scalar() + "' (first at line " + std::to_string(it->second) +
+                              "; a key may appear once in a mapping)");
+      }
+      reject_duplicate_keys(kv.second, file, budget);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) reject_duplicate_keys(item, file, budget);
+  }
+}
 }  // namespace
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    std::size_t budget = text.size() + 64;
+    reject_duplicate_keys(root, file, budget);
+    return root;
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own message is "bad file"
     throw LoadError(file, one_based(e.mark.line), one_based(e.mark.column),
                     "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");

@@ -8,7 +8,8 @@
 
 namespace proxnav::io {
 
-/// Messages: "YAML nested too deeply (N levels)", "YAML syntax error: …", "YAML: …".
+/// Messages: "YAML nested too deeply (N levels)", "YAML syntax error: …", "YAML: …", and
+/// "duplicate key 'K' (first at line L; …)" at the second of two equal keys in one mapping.
 YAML::Node load_yaml_text(const std::string& text, const std::string& file);
 
 }  // namespace proxnav::io

@@ -269,6 +269,28 @@ TEST(HostileInputs, EveryYamlLoaderReportsDeepNestingAndSyntaxAlike) {
   EXPECT_EQ(what_of([&] { parse_nav2_social_text(open_map, "f.yaml", ""); }), syntax);
 }
 
+// yaml-cpp keeps both of two equal keys and a lookup finds the first (the map loader took the
+// last): every YAML loader now refuses the second, at its line and column.
+TEST(HostileInputs, EveryYamlLoaderRefusesADuplicateKey) {
+  EXPECT_EQ(what_of([&] { parse_walls("resolution: 0.05\nsize: [4, 4]\nsize: [40, 40]\n", "f.yaml"); }),
+            "f.yaml:3:1: duplicate key 'size' (first at line 2; a key may appear once in a mapping)");
+  EXPECT_EQ(what_of([&] {
+              parse_profiles_text("profiles:\n  cooking: {sigma_side: 1}\n  cooking: {sigma_side: 2}\n", "f.yaml");
+            }),
+            "f.yaml:3:3: duplicate key 'cooking' (first at line 2; a key may appear once in a mapping)");
+  EXPECT_EQ(what_of([&] {
+              (void)parse_map_server("image: a.pgm\nresolution: 0.05\nresolution: 5\norigin: [0, 0, 0]\n", "m.yaml", "");
+            }),
+            "m.yaml:3:1: duplicate key 'resolution' (first at line 2; a key may appear once in a mapping)");
+  const std::string mission = "scenario: ../house.yaml\ncondition: proposed\nlimits: {max_time_s: 5, max_time_s: 9}\n";
+  EXPECT_EQ(what_of([&] { (void)parse_mission_yaml(mission, "m.yaml", source_dir() / "scenarios" / "missions"); }),
+            "m.yaml:3:25: duplicate key 'max_time_s' (first at line 3; a key may appear once in a mapping)");
+  // Keys inside a list's mappings too; equal keys in different mappings are fine.
+  const std::string people = "people:\n  - {id: a, pose: [0, 0, 0]}\n  - {id: b, pose: [1, 0, 0], id: c}\n";
+  EXPECT_EQ(what_of([&] { (void)parse_scenario_yaml(people, "s.yaml", source_dir()); }),
+            "s.yaml:3:30: duplicate key 'id' (first at line 3; a key may appear once in a mapping)");
+}
+
 // Nine levels of mappings, each naming the one below ten times through an alias: 862 bytes that
 // name 10^9 mappings. The Nav2 search for the social block visits each aliased mapping once, so
 // it answers at once; a block after the bomb is found.
