@@ -41,6 +41,7 @@ int simulate(const SimulateArgs& a) {
     std::cerr << "error: " << a.scenario << ": " << e.what() << "\n";
     return kExitInputError;
   }
+  io::check_activities(scenario, spec.profiles);
   spec.name = "simulate_" + scenario.name;
   spec.condition = *mission::condition_from_string(a.condition);
   spec.limits.max_time_s = a.max_time_s;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
@@ -285,6 +287,7 @@ RenderJob load_render_config(const std::filesystem::path& path) {
     if (!ps.IsSequence()) fail(ps, file, "people: expected a list");
     if (ps.size() > 10000) fail(ps, file, "people: at most 10000");
     int i = 0;
+    std::set<std::string> ids;
     for (const auto& pn : ps) {
       const std::string ctx = "people[" + std::to_string(i++) + "]";
       if (!pn.IsMap()) fail(pn, file, ctx + ": expected {id, x, y, yaw, activity}");
@@ -301,6 +304,13 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       p.pose.y = req_double(pn, "y", file, ctx);
       if (pn["yaw"]) p.pose.yaw = geometry::normalize_angle(to_double(pn["yaw"], file, ctx + ".yaw"));
       p.activity = pn["activity"] ? to_string(pn["activity"], file, ctx + ".activity") : "default";
+      if (!job.catalog.contains(p.activity)) {
+        std::string names;
+        for (const auto& n : job.catalog.names()) names += (names.empty() ? "" : ", ") + n;
+        fail(pn["activity"], file, ctx + ".activity: unknown activity '" + p.activity + "' (profiles: " + names + ")");
+      }
+      if (!ids.insert(p.id).second)
+        fail(pn["id"] ? pn["id"] : pn, file, ctx + ".id: duplicate person id '" + p.id + "'");
       if (pn["heading_known"]) p.heading_known = to_bool(pn["heading_known"], file, ctx + ".heading_known");
       if (pn["radius"]) p.radius = to_double(pn["radius"], file, ctx + ".radius");
       if (pn["speed"]) {

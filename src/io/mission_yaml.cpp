@@ -410,7 +410,7 @@ void read_event(const Reader& r, const YAML::Node& e, const std::string& path, c
     r.only_keys(c, cp, {"person", "activity"});
     ev.person = person(c);
     if (!c["activity"]) r.fail(c, cp, "missing key 'activity'");
-    ev.activity = r.text(c["activity"], cp + ".activity");
+    ev.activity = known_profile(r, c["activity"], cp + ".activity", profiles);
   } else if (change == "start_route") {
     ev.kind = K::kStartRoute;
     r.only_keys(c, cp, {"person", "waypoints", "cycle", "speed"});
@@ -591,6 +591,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
 
   if (root["condition"]) spec.condition = read_condition(r, root["condition"]);
   if (root["profiles"]) spec.profiles = read_profiles(r, root["profiles"]);
+  check_activities(scenario, spec.profiles);
   if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation");
 
   if (root["actions"]) read_actions(r, root["actions"], spec.actions);

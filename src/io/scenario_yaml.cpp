@@ -201,7 +201,8 @@ void read_waypoints(const Reader& r, const YAML::Node& n, std::vector<sim::Waypo
   }
 }
 
-void read_regions(const Reader& r, const YAML::Node& n, std::vector<sim::Region>& out) {
+void read_regions(const Reader& r, const YAML::Node& n, std::vector<sim::Region>& out,
+                  std::vector<Scenario::ActivityMention>& mentions) {
   r.sequence(n, "regions", kMaxScenarioWaypoints);
   std::set<std::string> ids;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -228,7 +229,11 @@ void read_regions(const Reader& r, const YAML::Node& n, std::vector<sim::Region>
         reg.polygon.emplace_back(v[0], v[1]);
       }
     }
-    if (g["activity"]) reg.activity = r.text(g["activity"], path + ".activity");
+    if (g["activity"]) {
+      reg.activity = r.text(g["activity"], path + ".activity");
+      const auto [line, col] = Reader::where(g["activity"]);
+      mentions.push_back({reg.activity, line, col, path + ".activity"});
+    }
     if (g["heading_known"]) reg.heading_known = r.boolean(g["heading_known"], path + ".heading_known");
     out.push_back(std::move(reg));
   }
@@ -243,7 +248,7 @@ sim::PersonType person_type(const Reader& r, const YAML::Node& n, const std::str
 }
 
 void read_people(const Reader& r, const YAML::Node& n, const std::set<std::string>& waypoint_ids,
-                 std::vector<sim::PersonSpec>& out) {
+                 std::vector<sim::PersonSpec>& out, std::vector<Scenario::ActivityMention>& mentions) {
   r.sequence(n, "people", kMaxScenarioPeople);
   std::set<std::string> ids;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -259,7 +264,11 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
     s.pose = r.pose(p["pose"], path + ".pose");
     if (p["radius"]) s.radius_m = r.positive(p["radius"], path + ".radius");
     if (p["type"]) s.type = person_type(r, p["type"], path + ".type");
-    if (p["activity"]) s.activity = r.text(p["activity"], path + ".activity");
+    if (p["activity"]) {
+      s.activity = r.text(p["activity"], path + ".activity");
+      const auto [line, col] = Reader::where(p["activity"]);
+      mentions.push_back({s.activity, line, col, path + ".activity"});
+    }
     if (p["heading_known"]) s.heading_known = r.boolean(p["heading_known"], path + ".heading_known");
     if (p["active"]) s.active = r.boolean(p["active"], path + ".active");
 
@@ -318,6 +327,16 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
 
 }  // namespace
 
+void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog& catalog) {
+  for (const auto& m : scenario.activity_mentions) {
+    if (catalog.contains(m.activity)) continue;
+    std::string names;
+    for (const auto& n : catalog.names()) names += (names.empty() ? "" : ", ") + n;
+    throw LoadError(scenario.source.string(), m.line, m.column,
+                    m.key_path + ": unknown activity '" + m.activity + "' (profiles: " + names + ")");
+  }
+}
+
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir) {
   Reader r{file, base_dir};
@@ -340,10 +359,10 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
   if (root["rates"]) read_rates(r, root["rates"], s.world.rates);
   if (root["social_force"]) read_social_force(r, root["social_force"], s.world.social_force);
   if (root["waypoints"]) read_waypoints(r, root["waypoints"], s.world.waypoints);
-  if (root["regions"]) read_regions(r, root["regions"], s.world.regions);
+  if (root["regions"]) read_regions(r, root["regions"], s.world.regions, s.activity_mentions);
   std::set<std::string> waypoint_ids;
   for (const auto& w : s.world.waypoints) waypoint_ids.insert(w.id);
-  if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people);
+  if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people, s.activity_mentions);
   if (root["costmap"]) s.costmap = parse_costmap_config(root["costmap"], file, "costmap");
   if (const std::string err = simulation::validate(s.world); !err.empty())
     throw LoadError(file, 0, 0, "invalid scenario: " + err);

@@ -32,3 +32,21 @@ TEST(CliRender, UnknownLayerAndBadConfigFail) {
   EXPECT_NE(r.err.find("bad.yaml:3:"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "y.png"));
 }
+
+// A person's activity must name a profile (a typo drew the "default" zone without a word), and
+// person ids are unique, as in scenarios.
+TEST(CliRender, UnknownActivityAndDuplicateIdAreLocated) {
+  TempDir tmp;
+  proxnav::testing::write_text(tmp / "a.yaml", "area: {size: [2, 2]}\npeople:\n  - {id: a, x: 0, y: 0, activity: cookin}\n");
+  auto r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "a.yaml").string() + " --out " + (tmp / "a.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a.yaml:3:35: people[0].activity: unknown activity 'cookin' (profiles: cooking, running,"),
+            std::string::npos)
+      << r.err;
+  proxnav::testing::write_text(tmp / "d.yaml", "area: {size: [2, 2]}\npeople:\n  - {id: a, x: 0, y: 0}\n  - {id: a, x: 1, y: 1}\n");
+  r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "d.yaml").string() + " --out " + (tmp / "d.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("d.yaml:4:10: people[1].id: duplicate person id 'a'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "a.png"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "d.png"));
+}

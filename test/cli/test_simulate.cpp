@@ -118,6 +118,20 @@ TEST(SimulateCommand, UnusableOutputDirectoryIsAnInputErrorBeforeTheRun) {
   EXPECT_EQ(read_text(dir / "file"), "not a directory\n");
 }
 
+// An activity with no profile is an input error at its place in the scenario, before the run.
+TEST(SimulateCommand, AnUnknownActivityIsAnInputError) {
+  TempDir dir;
+  write_text(dir / "s.yaml",
+             "walls: [[0, 0, 4, 0]]\nrobot: {start: [1, 1, 0]}\npeople:\n  - {id: p1, pose: [3, 1, 0], activity: juggling}\n");
+  const auto r = run_command(std::string(PROXNAV_EXE) + " simulate " + (dir / "s.yaml").string() +
+                             " --quiet --goal 2 1 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find((dir / "s.yaml").string() + ":4:41: people[0].activity: unknown activity 'juggling'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(SimulateCommand, MissingGoalIsAUsageError) {
   const auto r = run_command(simulate(""));
   EXPECT_EQ(r.exit_code, 2) << r.err;

@@ -168,6 +168,36 @@ TEST(MissionYaml, TheSeedSpreadsThePedsimAgentsOfItsScenario) {
   EXPECT_DOUBLE_EQ(a.world.robot.start.x, -3.0);
 }
 
+// Every activity a mission names must have a profile in the catalog it runs with: a person's or
+// a region's in the scenario, a set_activity event's. A profile the mission adds counts.
+TEST(MissionYaml, UnknownActivitiesAreLocatedInTheFileThatNamesThem) {
+  const std::string task =
+      "domain: ../../domains/social_nav.pddl\n"
+      "problem: ../../domains/problems/mission_approach_and_return.pddl\n"
+      "bindings: {living_room: {waypoint: home}}\n";
+  const std::string scenario =
+      "scenario:\n"
+      "  walls: [[0, 0, 4, 0]]\n"
+      "  robot: {start: [1, 1, 0]}\n"
+      "  waypoints: [{id: home, x: 1, y: 1}]\n";
+  auto [line, what] = error_of(task + scenario + "  people: [{id: p1, pose: [3, 1, 3.14], activity: juggling}]\n");
+  EXPECT_EQ(line, 8);
+  EXPECT_NE(what.find("m.yaml:8:51: people[0].activity: unknown activity 'juggling' (profiles: cooking,"),
+            std::string::npos)
+      << what;
+  std::tie(line, what) = error_of(task + scenario + "  people: [{id: p1, pose: [3, 1, 3.14]}]\n" +
+                                  "  regions: [{id: r, box: [0, 0, 1, 1], activity: nope}]\n");
+  EXPECT_NE(what.find("m.yaml:9:50: regions[0].activity: unknown activity 'nope'"), std::string::npos) << what;
+  std::tie(line, what) = error_of(task + scenario + "  people: [{id: p1, pose: [3, 1, 3.14]}]\n" +
+                                  "events:\n  - {at: 1, set_activity: {person: p1, activity: cokking}}\n");
+  EXPECT_NE(what.find("m.yaml:10:50: events[0].set_activity.activity: unknown profile 'cokking'"), std::string::npos)
+      << what;
+  // A profile the mission defines is known.
+  const auto spec = parse(task + scenario + "  people: [{id: p1, pose: [3, 1, 3.14], activity: juggling}]\n" +
+                          "profiles: {juggling: {sigma_front: 1.0}}\n");
+  EXPECT_EQ(spec.world.people.at(0).activity, "juggling");
+}
+
 TEST(MissionYaml, GoalsReplaceTheProblemGoal) {
   const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
                           "goals: [\"(approached p1)\"]\n");

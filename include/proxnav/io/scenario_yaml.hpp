@@ -10,6 +10,7 @@
 
 #include "proxnav/costmap/costmap_2d.hpp"
 #include "proxnav/proxemics/costmap_config.hpp"
+#include "proxnav/proxemics/profile_catalog.hpp"
 #include "proxnav/simulation/world_spec.hpp"
 
 namespace proxnav::io {
@@ -23,7 +24,19 @@ struct Scenario {
   std::optional<proxemics::CostmapConfig> costmap;   ///< `costmap:` section (absent: defaults)
   /// Things the file asked for that proxnav does not simulate, e.g. "queue info_desk".
   std::vector<std::string> unsupported;
+  /// Where the file names an activity (people, regions): checked by check_activities once the
+  /// run's profile catalog is known (a mission may add profiles).
+  struct ActivityMention {
+    std::string activity;
+    int line = 0, column = 0;  ///< 1-based, in `file`
+    std::string key_path;      ///< e.g. "people[0].activity"
+  };
+  std::vector<ActivityMention> activity_mentions;  ///< located in `source`
 };
+
+/// Throws LoadError at the first activity the scenario names that `catalog` has no profile for
+/// ("unknown activity 'x' (profiles: ...)"): the social layer would silently draw "default".
+void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog& catalog);
 
 /// Loads a scenario by extension: ".xml" is PedSim XML (agents spread with `seed`), anything
 /// else scenario YAML. Throws LoadError (file:line:col, key path) on any problem. When the
