@@ -1,6 +1,7 @@
 #include "proxnav/io/costmap_config_yaml.hpp"
 
 #include <set>
+#include <sstream>
 
 #include "proxnav/common/load_error.hpp"
 #include "social_yaml_util.hpp"
@@ -155,6 +156,13 @@ proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const st
   });
   if (p.amplitude > 254.0) fail(b, file, "social.amplitude: at most 254");
   if (p.intimate_radius > 50.0 || p.personal_radius > 50.0) fail(b, file, "social: radii at most 50 m");
+  // Both drew nothing without a word: a cutoff at or above the amplitude leaves every cell out,
+  // and a personal zone inside the intimate disc has no personal band.
+  if (p.cutoff >= p.amplitude)
+    fail(b, file, "social.cutoff: must be below amplitude (" + (std::ostringstream() << p.cutoff).str() +
+                      " >= " + (std::ostringstream() << p.amplitude).str() + ": no zone would be drawn)");
+  if (p.personal_radius <= p.intimate_radius)
+    fail(b, file, "social: personal_radius must be greater than intimate_radius");
   return p;
 }
 

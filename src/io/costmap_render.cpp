@@ -254,6 +254,8 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       oy = to_double(o[1], file, "area.origin[1]");
     }
     if (res <= 0.0 || sw <= 0.0 || sh <= 0.0) fail(a, file, "area: size and resolution must be > 0");
+    if (!(res >= kMinResolution && res <= kMaxResolution))
+      fail(a["resolution"], file, "area.resolution: expected a number from 0.001 to 100 [m/cell]");
     const double nx = std::ceil(sw / res - 1e-9), ny = std::ceil(sh / res - 1e-9);
     if (nx > 8000 || ny > 8000) fail(a, file, "area: at most 8000 x 8000 cells");
     job.map = costmap::Costmap2D(static_cast<int>(nx), static_cast<int>(ny), res, ox, oy);

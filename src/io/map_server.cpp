@@ -317,7 +317,8 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
       have_image = true;
     } else if (key == "resolution") {
       meta.resolution = as_number(file, v, key);
-      if (meta.resolution <= 0.0) throw error_at(file, v, "'resolution': expected a number > 0 [m/cell]");
+      if (!(meta.resolution >= kMinResolution && meta.resolution <= kMaxResolution))
+        throw error_at(file, v, "'resolution': expected a number from 0.001 to 100 [m/cell]");
       have_res = true;
     } else if (key == "origin") {
       if (!v.IsSequence() || v.size() != 3) {

@@ -426,7 +426,7 @@ void read_event(const Reader& r, const YAML::Node& e, const std::string& path, c
     }
     ev.route.cycle = false;
     if (c["cycle"]) ev.route.cycle = r.boolean(c["cycle"], cp + ".cycle");
-    if (c["speed"]) ev.speed_mps = r.positive(c["speed"], cp + ".speed");
+    if (c["speed"]) ev.speed_mps = r.person_speed(c["speed"], cp + ".speed");
   } else if (change == "set_behaviour") {
     ev.kind = K::kSetBehaviour;
     r.only_keys(c, cp, {"person", "behaviour", "heading", "rate"});

@@ -121,9 +121,9 @@ void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot) {
     robot.start_given = true;
   }
   if (n["radius"]) robot.radius_m = r.positive(n["radius"], "robot.radius");
-  if (n["max_v"]) robot.max_v_mps = r.non_negative(n["max_v"], "robot.max_v");
+  if (n["max_v"]) robot.max_v_mps = r.positive(n["max_v"], "robot.max_v");
   if (n["max_reverse"]) robot.max_reverse_mps = r.non_negative(n["max_reverse"], "robot.max_reverse");
-  if (n["max_w"]) robot.max_w_radps = r.non_negative(n["max_w"], "robot.max_w");
+  if (n["max_w"]) robot.max_w_radps = r.positive(n["max_w"], "robot.max_w");
   if (n["acc_v"]) robot.max_acc_v_mps2 = r.positive(n["acc_v"], "robot.acc_v");
   if (n["acc_w"]) robot.max_acc_w_radps2 = r.positive(n["acc_w"], "robot.acc_w");
 }
@@ -164,10 +164,13 @@ void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForcePar
     if (n[key]) out = r.non_negative(n[key], std::string("social_force.") + key);
   };
   pos("relaxation_time", p.relaxation_time_s);
-  pos("speed_mean", p.speed_mean_mps);
+  auto speed = [&](const char* key, double& out) {
+    if (n[key]) out = r.person_speed(n[key], std::string("social_force.") + key);
+  };
+  speed("speed_mean", p.speed_mean_mps);
   nonneg("speed_std", p.speed_std_mps);
-  pos("speed_min", p.speed_min_mps);
-  pos("speed_max", p.speed_max_mps);
+  speed("speed_min", p.speed_min_mps);
+  speed("speed_max", p.speed_max_mps);
   nonneg("lambda", p.lambda);
   pos("gamma", p.gamma);
   nonneg("n", p.n);
@@ -299,7 +302,7 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
         b.route.waypoints.push_back(id);
       }
       if (p["cycle"]) b.route.cycle = r.boolean(p["cycle"], path + ".cycle");
-      if (p["speed"]) b.speed_mps = r.positive(p["speed"], path + ".speed");
+      if (p["speed"]) b.speed_mps = r.person_speed(p["speed"], path + ".speed");
     } else if (kind == "scripted") {
       b.kind = sim::BehaviourKind::kScripted;
       own = {"script"};

@@ -51,7 +51,8 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
     const YAML::Node& v = kv.second;
     if (key == "resolution") {
       w.resolution = number(file, v, "'resolution'");
-      if (w.resolution <= 0.0) throw error_at(file, v, "'resolution': expected a number > 0 [m/cell]");
+      if (!(w.resolution >= kMinResolution && w.resolution <= kMaxResolution))
+        throw error_at(file, v, "'resolution': expected a number from 0.001 to 100 [m/cell]");
       have_res = true;
     } else if (key == "origin") {
       const auto o = numbers(file, v, 2, "'origin'", "[x, y] in metres");

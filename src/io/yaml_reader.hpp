@@ -101,6 +101,13 @@ struct YamlReader {
     if (v <= 0.0) fail(n, path, "expected a number > 0");
     return v;
   }
+  /// A person's walking speed [m/s]: > 0 and at most 10 (a sprinter's). Faster walkers step
+  /// through walls in one Euler step, and the world then stops them dead every tick.
+  double person_speed(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (!(v > 0.0 && v <= 10.0)) fail(n, path, "expected a speed > 0 and <= 10 [m/s]");
+    return v;
+  }
   double non_negative(const YAML::Node& n, const std::string& path) const {
     const double v = number(n, path);
     if (v < 0.0) fail(n, path, "expected a number >= 0");

@@ -150,7 +150,12 @@ TEST(MapServer, MalformedYaml) {
   };
   const std::string f = (d / "m.yaml").string();
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n"),
-            f + ":2:13: 'resolution': expected a number > 0 [m/cell]");
+            f + ":2:13: 'resolution': expected a number from 0.001 to 100 [m/cell]");
+  // Cells of 1 µm made the layers' kernels ask for terabytes (std::bad_alloc); 1e300 m is no map.
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.000001\norigin: [0, 0, 0]\n"),
+            f + ":2:13: 'resolution': expected a number from 0.001 to 100 [m/cell]");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 1e300\norigin: [0, 0, 0]\n"),
+            f + ":2:13: 'resolution': expected a number from 0.001 to 100 [m/cell]");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: .nan\norigin: [0, 0, 0]\n"),
             f + ":2:13: 'resolution': expected a finite number");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0]\n"),

@@ -198,6 +198,17 @@ TEST(MissionYaml, UnknownActivitiesAreLocatedInTheFileThatNamesThem) {
   EXPECT_EQ(spec.world.people.at(0).activity, "juggling");
 }
 
+// A walker sent at 1e5 m/s stepped through the walls and stood frozen until the time limit.
+TEST(MissionYaml, AStartRouteSpeedIsAPersonsSpeed) {
+  const auto [line, what] =
+      error_of(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
+               "events:\n  - {at: 1, start_route: {person: p1, waypoints: [home], speed: 1e5}}\n");
+  EXPECT_EQ(line, 6);
+  EXPECT_NE(what.find("m.yaml:6:65: events[0].start_route.speed: expected a speed > 0 and <= 10 [m/s]"),
+            std::string::npos)
+      << what;
+}
+
 TEST(MissionYaml, GoalsReplaceTheProblemGoal) {
   const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
                           "goals: [\"(approached p1)\"]\n");

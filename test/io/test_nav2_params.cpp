@@ -80,6 +80,15 @@ TEST(Nav2Params, ErrorsCarryLineOrKey) {
   } catch (const LoadError& e) {
     EXPECT_EQ(e.line(), 4);
   }
+  // A personal zone inside the intimate disc has no personal band: refused at the personal radius.
+  try {
+    io::parse_nav2_social_text(
+        "s:\n  intimate_z_radius: 2.0\n  personal_z_radius: 1.2\n  action_names: [a]\n  a: {var_h: 1, var_s: 1, var_r: 1}\n",
+        "x.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.yaml:3:22: personal_z_radius must be greater than intimate_z_radius");
+  }
   try {
     io::parse_nav2_social_text("s:\n  action_names: [a\n", "x.yaml");
     FAIL();

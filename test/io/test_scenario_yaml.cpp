@@ -86,6 +86,24 @@ TEST(ScenarioYaml, ErrorsAreLocated) {
             "s.yaml:2:5: regions[0]: give exactly one of 'box' or 'polygon'");
 }
 
+// Values that loaded and then broke the run without a word (a hostile-input audit): a robot that
+// cannot move or turn, a walker fast enough to step through walls (the world stopped her dead
+// every tick), a social layer that draws nothing.
+TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
+  EXPECT_EQ(error_of("robot: {max_v: 0}\n"), "s.yaml:1:16: robot.max_v: expected a number > 0");
+  EXPECT_EQ(error_of("robot: {max_w: 0}\n"), "s.yaml:1:16: robot.max_w: expected a number > 0");
+  EXPECT_EQ(error_of("waypoints: [{id: a, x: 0, y: 0}]\n"
+                     "people:\n  - {id: w, pose: [0, 0], behaviour: walking, route: [a], speed: 1e6}\n"),
+            "s.yaml:3:66: people[0].speed: expected a speed > 0 and <= 10 [m/s]");
+  EXPECT_EQ(error_of("social_force: {speed_max: 20}\n"),
+            "s.yaml:1:27: social_force.speed_max: expected a speed > 0 and <= 10 [m/s]");
+  EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n  social_layer: {plugin: social, cutoff: 300}\n"),
+            "s.yaml:3:17: social.cutoff: must be below amplitude (300 >= 254: no zone would be drawn)");
+  EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n"
+                     "  social_layer: {plugin: social, intimate_radius: 2, personal_radius: 1}\n"),
+            "s.yaml:3:17: social: personal_radius must be greater than intimate_radius");
+}
+
 TEST(ScenarioYaml, OccupiedCellsBecomeBoxes) {
   costmap::Costmap2D m(6, 4, 1.0, -1.0, -2.0);
   // Two rows of the same run (one box 2x2) and one separate cell.

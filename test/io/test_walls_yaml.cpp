@@ -62,7 +62,9 @@ TEST(WallsYaml, Errors) {
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\nwalls:\n  - [0, 0, a, 1]\n"),
             "w.yaml:5:12: wall: expected a number, found 'a'");
   EXPECT_EQ(error_of("resolution: 0\norigin: [0, 0]\nsize: [1, 1]\n"),
-            "w.yaml:1:13: 'resolution': expected a number > 0 [m/cell]");
+            "w.yaml:1:13: 'resolution': expected a number from 0.001 to 100 [m/cell]");
+  EXPECT_EQ(error_of("resolution: 1e300\norigin: [0, 0]\nsize: [1, 1]\n"),
+            "w.yaml:1:13: 'resolution': expected a number from 0.001 to 100 [m/cell]");
   EXPECT_EQ(error_of("resolution: 0.001\norigin: [0, 0]\nsize: [100, 100]\n"),
             "w.yaml: size: map of 100000x100000 cells is outside the limits (1..20000 per side, "
             "100000000 cells)");

@@ -36,6 +36,10 @@ struct LoadedMap {
 /// Size limits checked before any allocation.
 inline constexpr int kMaxMapSide = 20000;             ///< [cells]
 inline constexpr long long kMaxMapCells = 100000000;  ///< [cells]
+/// Cell sizes every map (map_server, walls file, render area) must lie in [m/cell]: the layers'
+/// kernels are sized in cells (a 1.2 m personal zone at 1 µm per cell asked for terabytes).
+inline constexpr double kMinResolution = 0.001;
+inline constexpr double kMaxResolution = 100.0;
 
 /// Loads a map_server YAML and its image. First image row = top of the map.
 ///   p = (255 - v) / 255 (p = v / 255 if negate); alpha < 255 in scale mode -> 255 (unknown)
