@@ -13,13 +13,14 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
-#include "seed_option.hpp"
+#include "number_options.hpp"
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -39,7 +40,7 @@ constexpr int kExitCancelled = 130;
 struct ExperimentArgs {
   std::string name;  // approach | escort | follow
   int iterations = 0;  // 0 = the experiment's default
-  std::string conditions;
+  std::optional<std::string> conditions;  // unset: the experiment's conditions
   std::uint64_t seed = 1;
   int jobs = 0;  // 0 = hardware concurrency
   std::string out;
@@ -68,12 +69,20 @@ fs::path default_mission(const std::string& name) {
 
 std::vector<mission::Condition> parse_conditions(const std::string& text, std::string& error) {
   std::vector<mission::Condition> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  if (text.empty()) {
+    error = "--conditions: expected at least one condition";
+    return {};
+  }
+  for (std::size_t start = 0; start <= text.size();) {  // every item, the one after a last ',' too
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    std::string item = text.substr(start, comma - start);
+    start = comma + 1;
     item.erase(0, item.find_first_not_of(' '));
     item.erase(item.find_last_not_of(' ') + 1);
-    if (item.empty()) continue;
+    if (item.empty()) {
+      error = "--conditions: empty name in '" + text + "' (expected names separated by commas)";
+      return {};
+    }
     const auto c = mission::condition_from_string(item);
     if (!c) {
       error = "--conditions: expected default, concentric or proposed, got '" + item + "'";
@@ -147,7 +156,7 @@ int run_experiment_command(const ExperimentArgs& a) {
 
   std::string err;
   const std::string cond_text =
-      !a.conditions.empty() ? a.conditions : (approach ? "default,concentric,proposed" : "proposed,concentric");
+      a.conditions ? *a.conditions : (approach ? "default,concentric,proposed" : "proposed,concentric");
   const auto conditions = parse_conditions(cond_text, err);
   if (!err.empty()) {
     std::cerr << "error: " << err << "\n";
@@ -273,11 +282,11 @@ void register_experiment(CLI::App& app, Context& ctx) {
     args->name = d.name;
     auto* s = e->add_subcommand(d.name, d.help);
     s->add_option("--iterations", args->iterations, "Iterations per condition (default: 100 approach, 1 otherwise)")
-        ->check(CLI::Range(1, 1000000));
+        ->check(whole_number(1, 1000000));
     s->add_option("--conditions", args->conditions, "Comma-separated: default,concentric,proposed");
     add_seed_option(*s, args->seed, "Seed of the headings and of every iteration's world");
     s->add_option("--jobs,-j", args->jobs, "Worker threads (default: hardware concurrency); results do not depend on it")
-        ->check(CLI::Range(1, 1024));
+        ->check(whole_number(1, 1024));
     s->add_option("--out", args->out, std::string("Output directory (default: out/experiment_") + d.name + ")");
     s->add_option("--mission", args->mission,
                   std::string("Mission file (default: scenarios/experiments/") + d.name + ".yaml)");
@@ -285,7 +294,8 @@ void register_experiment(CLI::App& app, Context& ctx) {
     if (std::string(d.name) != "approach") {
       s->add_option("--doorway", args->doorway, "Doorway box xmin,ymin,xmax,ymax [m] (default 4.3,-3.6,5.7,-2.4)")
           ->delimiter(',')
-          ->expected(4);
+          ->expected(4)
+          ->check(kFiniteNumber);
     }
     s->add_flag("--quiet", args->quiet, "No progress on stderr");
     s->footer(std::string(d.name) == "approach"

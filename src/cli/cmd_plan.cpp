@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "number_options.hpp"
 #include "proxnav/pddl/reader.hpp"
 #include "proxnav/pddl/solve.hpp"
 #include "proxnav/pddl/validator.hpp"
@@ -115,6 +116,7 @@ void register_plan(CLI::App& app, Context& ctx) {
   plan->add_option("domain", args->domain, "PDDL domain file")->required();
   plan->add_option("problem", args->problem, "PDDL problem file")->required();
   plan->add_option("--timeout", args->timeout_s, "Time limit for grounding + search [s] (0 = none)")
+      ->check(kFiniteNumber)
       ->check(CLI::NonNegativeNumber);
   plan->add_flag("--optimal", args->optimal, "A* with h_max: fewest actions (or least total-cost)");
   plan->add_option("--format", args->format, "popf (timed, default) or classical")

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
+#include "number_options.hpp"
 #include "proxnav/io/costmap_render.hpp"
 
 namespace proxnav::cli {
@@ -22,7 +23,7 @@ void register_render(CLI::App& app, Context& ctx) {
   sub->add_option("config", o->config, "render config YAML")->required();
   sub->add_option("--out", o->out, "PNG file to write")->required();
   sub->add_option("--layer", o->layer, "master (default) or a layer name, e.g. social_layer");
-  sub->add_option("--scale", o->scale, "pixels per cell (overrides the config)")->check(CLI::Range(1, 16));
+  sub->add_option("--scale", o->scale, "pixels per cell (overrides the config)")->check(whole_number(1, 16));
   sub->add_flag("--no-legend", o->no_legend, "omit the legend strip");
   sub->callback([o, &ctx] {
     io::RenderJob job = io::load_render_config(o->config);

@@ -10,7 +10,7 @@
 
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
-#include "seed_option.hpp"
+#include "number_options.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 

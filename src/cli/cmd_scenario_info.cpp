@@ -6,7 +6,7 @@
 #include <string>
 
 #include "command_registry.hpp"
-#include "seed_option.hpp"
+#include "number_options.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 
 namespace proxnav::cli {

@@ -11,7 +11,7 @@
 
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
-#include "seed_option.hpp"
+#include "number_options.hpp"
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
@@ -82,14 +82,18 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("--goal", args->goal,
                 "Goal X Y, or X Y YAW (2 or 3 values) [m, m, rad]; with YAW the robot turns to it at the goal")
       ->required()
-      ->expected(2, 3);
+      ->expected(2, 3)
+      ->check(kFiniteNumber);
   s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
   add_seed_option(*s, args->seed, "Random seed");
   add_threads_option(*s, args->threads);
   s->add_option("--condition", args->condition, "proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}))
       ->capture_default_str();
-  s->add_option("--max-time", args->max_time_s, "Simulated time limit [s]")->check(CLI::PositiveNumber)->capture_default_str();
+  s->add_option("--max-time", args->max_time_s, "Simulated time limit [s]")
+      ->check(kFiniteNumber)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   s->add_flag("--quiet", args->quiet, "No live status on stderr");
   s->add_flag("--json", args->json, "Print metrics.json on stdout instead of the summary");
   s->footer("Writes DIR/metrics.json, DIR/trajectory.csv and DIR/mission.png.\n"

@@ -18,6 +18,8 @@
 #include <ostream>
 #include <thread>
 
+#include "number_options.hpp"
+
 namespace proxnav::cli {
 namespace {
 
@@ -69,7 +71,7 @@ void add_threads_option(CLI::App& command, int& threads) {
       .add_option("--threads", threads,
                   "Threads for this run: 2 lends it a helper thread (the social layer's drawing; "
                   "same results, faster), 1 runs on one")
-      ->check(CLI::Range(1, 2))
+      ->check(whole_number(1, 2))
       ->capture_default_str();
 }
 

@@ -1,0 +1,53 @@
+// `--seed`: checked before CLI11 converts it, because the conversion wraps "-1" to 2^64 - 1 and
+// saturates values above 2^64 - 1 without a word.
+#include "number_options.hpp"
+
+#include <charconv>
+#include <limits>
+#include <system_error>
+
+namespace proxnav::cli {
+
+std::string seed_error(const std::string& text) {
+  std::uint64_t value = 0;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  // from_chars takes no sign, no blank and no prefix for an unsigned type, and reports overflow.
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (!text.empty() && ec == std::errc() && end == last) return "";
+  return "expected a whole number from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+         ", got '" + text + "'";
+}
+
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help) {
+  const CLI::Validator whole_number([](std::string& text) { return seed_error(text); }, "", "seed");
+  return command.add_option("--seed", seed, help)->check(whole_number)->capture_default_str();
+}
+
+CLI::Validator whole_number(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        long long value = 0;
+        const char* first = text.data();
+        const char* last = first + text.size();
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        const auto [end, ec] = std::from_chars(first, last, value);
+        if (digits && ec == std::errc() && end == last && value >= lo && value <= hi) return "";
+        return "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" +
+               text + "'";
+      },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]", "whole number");
+}
+
+const CLI::Validator kFiniteNumber(
+    [](std::string& text) -> std::string {
+      double value = 0.0;
+      const char* first = text.data();
+      const char* last = first + text.size();
+      const auto [end, ec] = std::from_chars(first, last, value);
+      if (!text.empty() && ec == std::errc() && end == last && std::isfinite(value)) return "";
+      return "expected a finite number, got '" + text + "'";
+    },
+    "", "finite number");
+
+}  // namespace proxnav::cli
