@@ -169,6 +169,15 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
                           " bytes from byte offset " + std::to_string(data) + ", found " +
                           std::to_string(have));
     }
+    // Bytes after the pixels mean the header was misread: a CRLF after the maximum grey value
+    // makes its '\n' the first pixel and shifts the image by one (one more image, as netpbm
+    // allows, is not what a map is).
+    if (have > need) {
+      throw LoadError(shown, 0, 0,
+                      std::to_string(have - need) + " byte(s) after the " + std::to_string(need) +
+                          " bytes of PGM pixel data from byte offset " + std::to_string(data) +
+                          " (a CRLF after the maximum grey value? exactly one whitespace byte may end the header)");
+    }
     img.value.resize(n);
     const auto* p = reinterpret_cast<const unsigned char*>(b.data() + data);
     for (std::size_t i = 0; i < n; ++i) {

@@ -90,6 +90,27 @@ void report_unknown_attributes(const XmlReader& r, const pugi::xml_node& n,
   }
 }
 
+/// What pugixml accepts but XML does not: an attribute given twice on one element (the first
+/// would win without a word) and a second root element after the first.
+void reject_malformed_structure(const XmlReader& r, const pugi::xml_document& doc) {
+  int roots = 0;
+  for (const pugi::xml_node& n : doc.children()) {
+    if (n.type() != pugi::node_element) continue;
+    if (++roots > 1) r.fail(n, "a second root element <" + std::string(n.name()) + "> (an XML file has one root)");
+  }
+  std::vector<pugi::xml_node> stack{doc.document_element()};
+  while (!stack.empty()) {
+    const pugi::xml_node n = stack.back();
+    stack.pop_back();
+    for (auto a = n.first_attribute(); a; a = a.next_attribute())
+      for (auto b = a.next_attribute(); b; b = b.next_attribute())
+        if (std::string_view(a.name()) == b.name())
+          r.fail(n, "attribute '" + std::string(a.name()) + "' given twice on <" + n.name() + ">");
+    for (const pugi::xml_node& c : n.children())
+      if (c.type() == pugi::node_element) stack.push_back(c);
+  }
+}
+
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 }  // namespace
@@ -100,6 +121,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
   const pugi::xml_parse_result res =
       doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!res) r.fail_at(res.offset, std::string("malformed XML: ") + res.description());
+  reject_malformed_structure(r, doc);
   const pugi::xml_node root = doc.document_element();
   if (std::string(root.name()) != "scenario")
     r.fail(root, "expected the root element <scenario>");

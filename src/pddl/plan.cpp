@@ -63,6 +63,7 @@ std::string format_classical(const Plan& plan) {
 std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& file) {
   std::vector<PlanLine> out;
   if (text.size() > (16u << 20)) throw LoadError(file, 0, 0, "plan file too large");
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   int line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {

@@ -24,7 +24,8 @@ std::vector<SExpr> parse_sexprs(std::string_view text, const std::string& file,
   std::vector<SExpr*> stack{&root};
   std::size_t nodes = 0;
   int line = 1, col = 1;
-  std::size_t i = 0;
+  // A UTF-8 byte-order mark (editors on Windows write one) is not text; YAML and XML skip it too.
+  std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   auto advance = [&](char c) {
     if (c == '\n') {
       ++line;

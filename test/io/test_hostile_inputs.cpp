@@ -167,6 +167,11 @@ TEST(HostileInputs, PedsimXml) {
   EXPECT_EQ(pedsim_error("<scenario><obstacle x1=\"0\" y1=\"0\" x2=\"1\"/></scenario>"),
             "t.xml:1:11: <obstacle>: missing attribute 'y2'");
   EXPECT_EQ(pedsim_error("<world/>"), "t.xml:1:1: <world>: expected the root element <scenario>");
+  // pugixml takes both; XML does not (the first x1 won without a word).
+  EXPECT_EQ(pedsim_error("<scenario>\n  <obstacle x1=\"-5\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\"/>\n</scenario>"),
+            "t.xml:2:3: <obstacle>: attribute 'x1' given twice on <obstacle>");
+  EXPECT_EQ(pedsim_error("<scenario/>\n<scenario/>\n"),
+            "t.xml:2:1: <scenario>: a second root element <scenario> (an XML file has one root)");
   // Unknown elements are listed, never silently dropped; deep nesting inside one is not walked.
   const Scenario s = parse_pedsim_xml("<scenario>\n<queue id=\"q\"/>\n" + repeat("<a>", 100000) +
                                           repeat("</a>", 100000) + "</scenario>",

@@ -193,6 +193,10 @@ TEST(MapServer, MalformedPgm) {
   EXPECT_EQ(pgm("P5\n# comment\n4"), img + ":3:2: unexpected end of file at byte 14: expected image height");
   EXPECT_EQ(pgm("P5\n4 2\n255\nabc"),
             img + ": truncated PGM pixel data: expected 8 bytes from byte offset 11, found 3");
+  // A CRLF header loaded with every pixel shifted by one (the '\n' read as the first pixel).
+  EXPECT_EQ(pgm("P5\r\n2 1\r\n255\r\nab"),
+            img + ": 1 byte(s) after the 2 bytes of PGM pixel data from byte offset 13 (a CRLF after the "
+                  "maximum grey value? exactly one whitespace byte may end the header)");
   EXPECT_EQ(pgm("P5\n30000 2\n255\n"), img + ":2:1: image width out of range: expected 1..20000, found 30000");
   EXPECT_EQ(pgm("P5\n20000 20000\n255\n"),
             img + ":2:7: image 20000x20000 exceeds the size limit (20000 per side, 100000000 cells)");

@@ -52,6 +52,17 @@ TEST(PddlSexpr, PositionsCaseAndComments) {
   EXPECT_EQ(v[0].items[2].items[1].column, 11);
 }
 
+// A UTF-8 byte-order mark is skipped (it was "found 'M-oM-;M-?'"); positions count from after it.
+TEST(PddlSexpr, AByteOrderMarkIsSkipped) {
+  const auto v = parse_sexprs("\xEF\xBB\xBF(define (domain x))", "f");
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].items[0].atom, "define");
+  EXPECT_EQ(v[0].line, 1);
+  const auto plan = parse_plan_text("\xEF\xBB\xBF" "0.000: (move r1 home hall)  [10.000]\n", "p.txt");
+  ASSERT_EQ(plan.size(), 1u);
+  EXPECT_EQ(plan[0].line, 1);
+}
+
 TEST(PddlSexpr, UnbalancedAndDeepInput) {
   try {
     parse_sexprs("(define (domain d)\n  (:predicates (p))", "t.pddl");
