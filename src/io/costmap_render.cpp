@@ -263,6 +263,11 @@ RenderJob load_render_config(const std::filesystem::path& path) {
     fail(root, file, "missing 'map' (map_server YAML) or 'area' (empty free space)");
   }
   if (const auto r = root["robot"]) {
+    if (!r.IsMap()) fail(r, file, "robot: expected {x, y, yaw}");
+    for (const auto& kv : r) {
+      const std::string k = kv.first.Scalar();
+      if (k != "x" && k != "y" && k != "yaw") fail(kv.first, file, "robot: unknown key '" + k + "' (x|y|yaw)");
+    }
     job.options.robot = geometry::Pose2D{req_double(r, "x", file, "robot"), req_double(r, "y", file, "robot"),
                                          r["yaw"] ? to_double(r["yaw"], file, "robot.yaw") : 0.0};
   }

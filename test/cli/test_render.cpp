@@ -33,8 +33,8 @@ TEST(CliRender, UnknownLayerAndBadConfigFail) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "y.png"));
 }
 
-// A person's activity must name a profile (a typo drew the "default" zone without a word), and
-// person ids are unique, as in scenarios.
+// A person's activity must name a profile (a typo drew the "default" zone without a word),
+// person ids are unique, as in scenarios, and the robot takes x, y, yaw only.
 TEST(CliRender, UnknownActivityAndDuplicateIdAreLocated) {
   TempDir tmp;
   proxnav::testing::write_text(tmp / "a.yaml", "area: {size: [2, 2]}\npeople:\n  - {id: a, x: 0, y: 0, activity: cookin}\n");
@@ -47,6 +47,12 @@ TEST(CliRender, UnknownActivityAndDuplicateIdAreLocated) {
   r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "d.yaml").string() + " --out " + (tmp / "d.png").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("d.yaml:4:10: people[1].id: duplicate person id 'a'"), std::string::npos) << r.err;
+  // The robot's keys are checked too (a radius was ignored without a word).
+  proxnav::testing::write_text(tmp / "r.yaml", "area: {size: [2, 2]}\nrobot: {x: 0, y: 0, radius: 1}\n");
+  r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "r.yaml").string() + " --out " + (tmp / "r.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("r.yaml:2:21: robot: unknown key 'radius' (x|y|yaw)"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp / "a.png"));
   EXPECT_FALSE(std::filesystem::exists(tmp / "d.png"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "r.png"));
 }
