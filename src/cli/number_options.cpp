@@ -1,8 +1,10 @@
-// `--seed`: checked before CLI11 converts it, because the conversion wraps "-1" to 2^64 - 1 and
-// saturates values above 2^64 - 1 without a word.
+// Number options checked as written, before CLI11 converts them: `--seed` (the conversion wraps
+// "-1" to 2^64 - 1 and saturates values above 2^64 - 1 without a word), whole-number counts and
+// finite reals.
 #include "number_options.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <system_error>
 

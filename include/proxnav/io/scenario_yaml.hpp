@@ -28,7 +28,7 @@ struct Scenario {
   /// run's profile catalog is known (a mission may add profiles).
   struct ActivityMention {
     std::string activity;
-    int line = 0, column = 0;  ///< 1-based, in `file`
+    int line = 0, column = 0;  ///< 1-based, in `source`
     std::string key_path;      ///< e.g. "people[0].activity"
   };
   std::vector<ActivityMention> activity_mentions;  ///< located in `source`
