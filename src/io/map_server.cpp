@@ -399,10 +399,8 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
   fs::path image = meta.image;
   if (image.is_relative()) image = yaml_path.parent_path() / image;
   meta.image = image;
-  std::error_code ec;
-  if (!fs::is_regular_file(image, ec)) {
-    throw error_at(file, image_node, "'image': file '" + image.string() + "' not found");
-  }
+  if (const std::string why = unreadable_reason(image); !why.empty())
+    throw error_at(file, image_node, "'image': file '" + image.string() + "' " + (why == "not found" ? why : "is a directory"));
   return build_map(meta, read_image_bytes(read_file_limited(image, kMaxImageFileBytes, "image file"), image.string()));
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/pose.hpp"
 
 namespace proxnav::io {
@@ -151,8 +152,8 @@ struct YamlReader {
   std::filesystem::path existing_file(const YAML::Node& n, const std::string& path) const {
     const std::filesystem::path p = std::filesystem::path(text(n, path));
     const std::filesystem::path full = p.is_absolute() ? p : base / p;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(full, ec)) fail(n, path, "file not found: " + full.string());
+    if (const std::string why = unreadable_reason(full); !why.empty())
+      fail(n, path, (why == "not found" ? "file not found: " : "expected a file, found a directory: ") + full.string());
     return full;
   }
 };

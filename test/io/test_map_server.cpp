@@ -168,6 +168,9 @@ TEST(MapServer, MalformedYaml) {
             f + ":4:7: 'mode': expected trinary, scale or raw, found 'fancy'");
   EXPECT_EQ(yaml("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"),
             f + ":1:8: 'image': file '" + (d / "missing.pgm").string() + "' not found");
+  // A directory is named as one (it was "not found"); a device goes on to the bounded reader.
+  EXPECT_EQ(yaml("image: .\nresolution: 0.05\norigin: [0, 0, 0]\n"),
+            f + ":1:8: 'image': file '" + (d / ".").string() + "' is a directory");
   EXPECT_EQ(yaml("resolution: 0.05\norigin: [0, 0, 0]\n"),
             f + ": image: missing required key (the PGM/PNG file name)");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nressolution: 1\n"),

@@ -81,6 +81,8 @@ TEST(ScenarioYaml, ErrorsAreLocated) {
             "s.yaml:1:16: laser.beams: expected an integer in 1..100000");
   EXPECT_EQ(error_of("map: nowhere/map.yaml\n"),
             "s.yaml:1:6: map: file not found: " + (proxnav::testing::source_dir() / "nowhere/map.yaml").string());
+  EXPECT_EQ(error_of("map: scenarios\n"),
+            "s.yaml:1:6: map: expected a file, found a directory: " + (proxnav::testing::source_dir() / "scenarios").string());
   EXPECT_EQ(error_of("robot: [1, 2\n").substr(0, 9), "s.yaml:2:");  // YAML syntax error, located
   EXPECT_EQ(error_of("regions:\n  - {id: r, activity: bathroom}\n"),
             "s.yaml:2:5: regions[0]: give exactly one of 'box' or 'polygon'");

@@ -25,6 +25,16 @@ inline std::string byte_limit_text(std::size_t bytes) {
   return std::to_string(bytes) + " bytes";
 }
 
+/// "" when `path` names something a loader can read (a file, a pipe, a device: read_file_limited
+/// bounds them all), else why not: "not found" or "it is a directory".
+inline std::string unreadable_reason(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return "not found";
+  if (std::filesystem::is_directory(st)) return "it is a directory";
+  return "";
+}
+
 /// The bytes of `path`, at most `max_bytes`, read in chunks, so regular files, pipes and devices
 /// all stop at the limit. `what` names the file in the messages. Throws LoadError(path):
 /// "cannot open WHAT" (missing or unreadable), "cannot open WHAT: it is a directory",
