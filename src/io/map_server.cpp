@@ -481,9 +481,7 @@ void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const 
   if (image == yaml)
     throw std::invalid_argument(yaml.string() + ": the map YAML needs another extension than its image's (" +
                                 image.extension().string() + "), e.g. .yaml");
-  std::error_code ec;
-  const auto st = fs::symlink_status(yaml, ec);
-  if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+  if (exists_not_regular(yaml))
     throw std::invalid_argument(yaml.string() + ": cannot write: it exists and is not a regular file");
   std::string bytes;
   if (o.mode == MapMode::kScale) {

@@ -357,8 +357,7 @@ std::vector<fs::path> write_mission_outputs(const mission::MissionResult& result
                                .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   }
   for (const auto& [path, bytes] : files) {
-    const auto st = fs::symlink_status(path, ec);
-    if (!ec && fs::exists(st) && !fs::is_regular_file(st))
+    if (exists_not_regular(path))
       throw std::runtime_error(path.string() + ": cannot write: it exists and is not a regular file");
   }
   std::vector<fs::path> written;

@@ -31,14 +31,20 @@ inline void commit_temp_file(const std::filesystem::path& tmp, const std::filesy
   }
 }
 
+/// True when `target` exists and is not a regular file (a device, a directory, a FIFO): a rename
+/// over it would replace it, so every writer refuses it.
+inline bool exists_not_regular(const std::filesystem::path& target) {
+  std::error_code ec;
+  const auto st = std::filesystem::symlink_status(target, ec);
+  return !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st);
+}
+
 /// Writes `content` to `target` atomically. Throws std::runtime_error on I/O failure, naming the
 /// target and the reason ("out/x.png: cannot write: No such file or directory").
 /// A target that exists and is not a regular file (a device, a directory, a FIFO) is refused:
 /// the rename would replace it.
 inline void write_file_atomic(const std::filesystem::path& target, std::string_view content) {
-  std::error_code st_ec;
-  const auto st = std::filesystem::symlink_status(target, st_ec);
-  if (!st_ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+  if (exists_not_regular(target))
     throw std::runtime_error(target.string() + ": cannot write: it exists and is not a regular file");
   const auto tmp = temp_path_for(target);
   {
