@@ -93,5 +93,61 @@ TEST(PddlValidator, TimedLinesAreOrderedByStart) {
   EXPECT_TRUE(r.valid) << r.reason;
 }
 
+TEST(PddlValidator, OverlappingStepsSeeEachOthersEffects) {
+  // The second move starts at 5 s while the first (10 s) is still running: the robot has left
+  // home (at-start effect) but is not yet in the hall. Checked one after the other it would pass.
+  auto r = check("0.000: (move r1 home hall)  [10.000]\n5.000: (move r1 hall living_room)  [10.000]\n");
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.step, 1);
+  EXPECT_EQ(r.line, 2);
+  EXPECT_EQ(r.reason, "step 2 (move r1 hall living_room): at start: (robot_at r1 hall) is false");
+
+  // return_home starts at 22 s, inside approach's 20.002-25.002 s: its at-start effect deletes
+  // (robot_at r1 living_room), which approach needs over all.
+  r = check("0.000: (move r1 home hall)  [10.000]\n10.001: (move r1 hall living_room)  [10.000]\n"
+            "20.002: (approach r1 p1 living_room)  [5.000]\n22.000: (return_home r1 living_room home)  [15.000]\n");
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.step, 2);
+  EXPECT_EQ(r.line, 3);
+  EXPECT_EQ(r.reason,
+            "step 3 (approach r1 p1 living_room): over all: (robot_at r1 living_room) is false after step 4 "
+            "(return_home r1 living_room home) starts at 22.000");
+
+  // The same steps one after the other are valid; so is a step starting exactly when the one
+  // before it ends (ends come first at one instant), with or without written durations.
+  EXPECT_TRUE(check("(move r1 home hall)\n(move r1 hall living_room)\n(approach r1 p1 living_room)\n"
+                    "(return_home r1 living_room home)\n")
+                  .valid);
+  r = check("0: (move r1 home hall)\n10: (move r1 hall living_room)\n20: (approach r1 p1 living_room)\n"
+            "25: (return_home r1 living_room home)\n");
+  EXPECT_TRUE(r.valid) << r.reason;
+  EXPECT_DOUBLE_EQ(r.cost, 4.0);
+}
+
+TEST(PddlValidator, ConcurrentStepsThatDoNotInterfereAreValid) {
+  // Two robots moving at the same time, each along its own link.
+  const auto l = testing::load_text(domains("social_nav.pddl"),
+                                    "(define (problem two) (:domain social_nav)\n"
+                                    " (:objects r1 r2 - robot home hall kitchen - waypoint)\n"
+                                    " (:init (robot_at r1 home) (robot_at r2 hall) (connected home hall)"
+                                    " (connected hall kitchen))\n"
+                                    " (:goal (and (robot_at r1 hall) (robot_at r2 kitchen))))\n");
+  auto r = validate_plan(*l.domain, *l.problem,
+                         parse_plan_text("0.000: (move r1 home hall)  [10.000]\n"
+                                         "0.000: (move r2 hall kitchen)  [10.000]\n"));
+  EXPECT_TRUE(r.valid) << r.reason;
+  EXPECT_DOUBLE_EQ(r.cost, 2.0);
+  // r2 starting 4 s later still overlaps r1's move and is still valid; r1 cannot start a
+  // second move from the hall before its first one ends at 10 s.
+  EXPECT_TRUE(validate_plan(*l.domain, *l.problem,
+                            parse_plan_text("0.000: (move r1 home hall)  [10.000]\n"
+                                            "4.000: (move r2 hall kitchen)  [10.000]\n"))
+                  .valid);
+  r = validate_plan(*l.domain, *l.problem,
+                    parse_plan_text("0.000: (move r1 home hall)  [10.000]\n"
+                                    "9.999: (move r1 hall kitchen)  [10.000]\n"));
+  EXPECT_EQ(r.reason, "step 2 (move r1 hall kitchen): at start: (robot_at r1 hall) is false");
+}
+
 }  // namespace
 }  // namespace proxnav::pddl

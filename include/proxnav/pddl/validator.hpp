@@ -18,10 +18,14 @@ struct ValidationResult {
   double cost = 0.0;      ///< total cost (number of steps without :action-costs)
 };
 
-/// Checks `steps` (ordered by start time if all have one) against `problem`: each step's action
-/// must exist with the right arity, objects and types; at-start and over-all conditions must hold,
-/// then at-start effects apply, then over-all and at-end must hold, then at-end effects apply;
-/// a given duration must equal the action's. Finally the goal must hold.
+/// Checks `steps` against `problem`. Each step's action must exist with the right arity, objects
+/// and types, and a given duration must equal the action's (these static checks come first, in
+/// plan order). Then the plan runs: a classical plan step by step; a timed plan (every line has a
+/// start time) as happenings in time order, so overlapping steps see each other's effects. At a
+/// step's start its at-start and over-all conditions must hold, then its at-start effects apply;
+/// at its end over-all and at-end must hold, then its at-end effects apply; after every
+/// happening each running step's over-all condition must still hold. At one instant, ends come
+/// before starts. Finally the goal must hold.
 ValidationResult validate_plan(const Domain& domain, const Problem& problem, std::vector<PlanLine> steps);
 
 }  // namespace proxnav::pddl
