@@ -1,6 +1,7 @@
 // `proxnav plan DOMAIN PROBLEM` and `proxnav validate DOMAIN PROBLEM PLAN`: the built-in PDDL
 // planner and plan validator. Exit codes: 0 ok, 1 unsolvable/invalid, 2 parse or usage error,
-// 3 unsupported PDDL feature, 4 timeout or search limit.
+// 3 unsupported PDDL feature, 4 a limit reached: --timeout, or the size limits on ground actions
+// and stored states (the problem may be solvable; the planner gave up).
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -16,7 +17,7 @@ namespace proxnav::cli {
 namespace {
 
 constexpr int kExitUnsupported = 3;
-constexpr int kExitTimeout = 4;
+constexpr int kExitLimit = 4;  // timeout or size limit
 
 struct PlanArgs {
   std::string domain, problem, plan_file, format = "popf";
@@ -73,10 +74,10 @@ int run_plan(const PlanArgs& a) {
       return kExitFailure;
     case pddl::SearchStatus::Timeout:
       std::cerr << "error: " << a.problem << ": timeout: no plan within " << a.timeout_s << " s\n";
-      return kExitTimeout;
+      return kExitLimit;
     case pddl::SearchStatus::LimitReached:
       std::cerr << "error: " << a.problem << ": " << r.reason << "\n";
-      return kExitTimeout;
+      return kExitLimit;
   }
   return kExitFailure;
 }
@@ -112,7 +113,7 @@ int run_validate(const PlanArgs& a) {
 void register_plan(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<PlanArgs>();
   auto* plan = app.add_subcommand("plan", "Plan a PDDL problem (exit 0 solved, 1 unsolvable, 2 parse error, "
-                                          "3 unsupported feature, 4 timeout)");
+                                          "3 unsupported feature, 4 timeout or size limit)");
   plan->add_option("domain", args->domain, "PDDL domain file")->required();
   plan->add_option("problem", args->problem, "PDDL problem file")->required();
   plan->add_option("--timeout", args->timeout_s, "Time limit for grounding + search [s] (0 = none)")

@@ -90,9 +90,8 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("--condition", args->condition, "proposed|default|concentric")
       ->check(CLI::IsMember({"proposed", "default", "concentric"}))
       ->capture_default_str();
-  s->add_option("--max-time", args->max_time_s, "Simulated time limit [s]")
-      ->check(kFiniteNumber)
-      ->check(CLI::PositiveNumber)
+  s->add_option("--max-time", args->max_time_s, "Simulated time limit [s], at most 86400 (one day)")
+      ->check(positive_up_to(mission::kMaxMissionTime))
       ->capture_default_str();
   s->add_flag("--quiet", args->quiet, "No live status on stderr");
   s->add_flag("--json", args->json, "Print metrics.json on stdout instead of the summary");

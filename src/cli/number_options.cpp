@@ -5,7 +5,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <optional>
 #include <system_error>
 
 namespace proxnav::cli {
@@ -41,15 +43,36 @@ CLI::Validator whole_number(long long lo, long long hi) {
       "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]", "whole number");
 }
 
+namespace {
+/// The finite number `text` spells out in full, if it does.
+std::optional<double> finite_number(const std::string& text) {
+  double value = 0.0;
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (!text.empty() && ec == std::errc() && end == last && std::isfinite(value)) return value;
+  return std::nullopt;
+}
+}  // namespace
+
 const CLI::Validator kFiniteNumber(
     [](std::string& text) -> std::string {
-      double value = 0.0;
-      const char* first = text.data();
-      const char* last = first + text.size();
-      const auto [end, ec] = std::from_chars(first, last, value);
-      if (!text.empty() && ec == std::errc() && end == last && std::isfinite(value)) return "";
+      if (finite_number(text)) return "";
       return "expected a finite number, got '" + text + "'";
     },
     "", "finite number");
+
+CLI::Validator positive_up_to(double hi) {
+  char bound[32];
+  std::snprintf(bound, sizeof bound, "%g", hi);
+  const std::string expected = std::string("expected a number > 0 and <= ") + bound;
+  return CLI::Validator(
+      [expected, hi](std::string& text) -> std::string {
+        const auto v = finite_number(text);
+        if (v && *v > 0.0 && *v <= hi) return "";
+        return expected + ", got '" + text + "'";
+      },
+      std::string("(0, ") + bound + "]", "positive number up to " + std::string(bound));
+}
 
 }  // namespace proxnav::cli

@@ -23,4 +23,7 @@ CLI::Validator whole_number(long long lo, long long hi);
 /// it is false); else "expected a finite number, got 'TEXT'".
 extern const CLI::Validator kFiniteNumber;
 
+/// Accepts a finite real number in (0, hi], else "expected a number > 0 and <= HI, got 'TEXT'".
+CLI::Validator positive_up_to(double hi);
+
 }  // namespace proxnav::cli

@@ -211,7 +211,12 @@ void read_metrics(const Reader& r, const YAML::Node& n, const proxemics::Profile
 void read_limits(const Reader& r, const YAML::Node& n, mi::MissionLimits& l) {
   r.only_keys(n, "limits", {"max_time_s", "max_replans", "at_start_timeout_s", "planner_timeout_s",
                             "replan_delay_s", "revert_unfinished_steps"});
-  if (n["max_time_s"]) l.max_time_s = r.positive(n["max_time_s"], "limits.max_time_s");
+  if (n["max_time_s"]) {
+    l.max_time_s = r.positive(n["max_time_s"], "limits.max_time_s");
+    if (l.max_time_s > mi::kMaxMissionTime)
+      r.fail(n["max_time_s"], "limits.max_time_s",
+             "expected at most " + std::to_string(static_cast<int>(mi::kMaxMissionTime)) + " s (one simulated day)");
+  }
   if (n["max_replans"]) l.max_replans = static_cast<int>(r.integer(n["max_replans"], "limits.max_replans", 0, 1000));
   if (n["at_start_timeout_s"]) l.at_start_timeout_s = r.non_negative(n["at_start_timeout_s"], "limits.at_start_timeout_s");
   if (n["planner_timeout_s"]) l.planner_timeout_s = r.positive(n["planner_timeout_s"], "limits.planner_timeout_s");

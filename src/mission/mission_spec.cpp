@@ -98,7 +98,8 @@ std::string validate(const MissionSpec& spec) {
     }
   }
   const MissionLimits& l = spec.limits;
-  if (!(finite(l.max_time_s) && l.max_time_s > 0.0)) return "limits.max_time_s must be finite and > 0";
+  if (!(finite(l.max_time_s) && l.max_time_s > 0.0 && l.max_time_s <= kMaxMissionTime))
+    return "limits.max_time_s must be > 0 and <= " + std::to_string(static_cast<int>(kMaxMissionTime)) + " s";
   if (l.max_replans < 0) return "limits.max_replans must be >= 0";
   if (!non_negative(l.at_start_timeout_s) || !non_negative(l.planner_timeout_s) ||
       !non_negative(l.replan_delay_s))

@@ -253,6 +253,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"RulerProfile", "metrics:\n  ruler_profiles: {default: juggling}\n", 5,
                 "metrics.ruler_profiles.default: unknown profile 'juggling'"},
         BadCase{"LimitsType", "limits:\n  max_replans: many\n", 5, "expected a number"},
+        // An endless mission keeps every tick's sample: the limit is one simulated day.
+        BadCase{"LimitsMaxTimeAboveADay", "limits:\n  max_time_s: 1e300\n", 5,
+                "limits.max_time_s: expected at most 86400 s (one simulated day)"},
         BadCase{"HeadingFilterNegative", "actions:\n  escort: {heading_filter_s: -1}\n", 5,
                 "actions.escort.heading_filter_s: expected a number >= 0"},
         BadCase{"LimitsRevertType", "limits:\n  revert_unfinished_steps: maybe\n", 5,

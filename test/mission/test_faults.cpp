@@ -428,7 +428,15 @@ TEST(Faults, NanInAMissionEventOrLimitIsRefusedAtConstruction) {
   {
     auto spec = room_mission(kPi);
     spec.limits.max_time_s = nan;  // would never end
-    EXPECT_EQ(construction_error(std::move(spec)), "limits.max_time_s must be finite and > 0");
+    EXPECT_EQ(construction_error(std::move(spec)), "limits.max_time_s must be > 0 and <= 86400 s");
+  }
+  {
+    auto spec = room_mission(kPi);
+    spec.limits.max_time_s = 86400.5;  // above one simulated day
+    EXPECT_EQ(construction_error(std::move(spec)), "limits.max_time_s must be > 0 and <= 86400 s");
+    auto at_bound = room_mission(kPi);
+    at_bound.limits.max_time_s = 86400.0;
+    EXPECT_EQ(construction_error(std::move(at_bound)), "constructed");
   }
   {
     auto spec = room_mission(kPi);

@@ -71,8 +71,13 @@ struct MissionEvent {
   std::string description() const;
 };
 
+/// The longest simulated time a mission may ask for: one day. Every tick's sample is kept for the
+/// metrics and the trajectory (about 30 kB of memory per simulated second with one person), so an
+/// unbounded limit on a mission that never ends would grow until memory runs out.
+inline constexpr double kMaxMissionTime = 86400.0;  ///< [s]
+
 struct MissionLimits {
-  double max_time_s = 600.0;         ///< simulated time limit of the whole mission [s]
+  double max_time_s = 600.0;         ///< simulated time limit of the whole mission [s], <= kMaxMissionTime
   int max_replans = 3;
   double at_start_timeout_s = 5.0;
   double planner_timeout_s = 5.0;    ///< per planning call [s]
@@ -109,7 +114,7 @@ struct MissionSpec {
 
 /// Checks what the world's own validation does not: finite event triggers and values (times,
 /// delays, poses, walls, speeds, headings, profile values), finite non-negative limits (max_time_s
-/// > 0) and finite action timeouts. Returns "" when valid, else what is wrong, e.g.
+/// in (0, kMaxMissionTime]) and finite action timeouts. Returns "" when valid, else what is wrong, e.g.
 /// "event 2 (set_pose p1 (nan, -3.000, 0.000)): pose is not finite".
 std::string validate(const MissionSpec& spec);
 
