@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "command_registry.hpp"
 #include "proxnav/common/load_error.hpp"
@@ -36,6 +37,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (app.get_subcommands().empty() && dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
+      // CLI11 says "A subcommand is required" for a missing and for a misspelt command alike.
+      std::string names;
+      for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+        names += (names.empty() ? "" : ", ") + c->get_name();
+      const std::vector<std::string> rest = app.remaining();
+      if (!rest.empty() && !rest.front().empty() && rest.front()[0] != '-')
+        std::cerr << "error: unknown command '" << rest.front() << "'; the commands are " << names << "\n";
+      else
+        std::cerr << "error: expected a command: " << names << "\n";
+      std::cerr << "Run with --help for more information.\n";
+      return kExitInputError;
+    }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitInputError;
   } catch (const proxnav::LoadError& e) {
