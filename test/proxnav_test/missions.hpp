@@ -21,7 +21,7 @@ inline std::string house_mission(const std::string& problem, const std::string& 
 /// A follow that cannot end by itself (p1 never walks) and no time limit to speak of.
 inline std::string endless_follow_mission() {
   return house_mission("mission_follow_walker",
-                       "actions: {follow: {timeout_s: 100000}}\nlimits: {max_time_s: 100000}\n");
+                       "actions: {follow: {timeout_s: 86400}}\nlimits: {max_time_s: 86400}\n");
 }
 
 /// The five files `proxnav run` writes, whatever the result.
