@@ -11,6 +11,7 @@
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/common/helper_thread.hpp"
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/printable.hpp"
 #include "proxnav_test/helpers.hpp"
 
 using namespace proxnav;
@@ -26,6 +27,29 @@ TEST(LoadError, FormatsFileLineColumnAndKeyPath) {
   const LoadError k = LoadError::at_key("m.yaml", "robot.radius", "must be > 0");
   EXPECT_STREQ(k.what(), "m.yaml: robot.radius: must be > 0");
   EXPECT_EQ(k.key_path(), "robot.radius");
+}
+
+TEST(Printable, EscapesControlBytesAndBytesThatAreNotUtf8) {
+  EXPECT_EQ(printable("plain ascii: 0.65"), "plain ascii: 0.65");
+  EXPECT_EQ(printable("h\x01\x1b[31m.pgm"), "h\\x01\\x1b[31m.pgm");  // a terminal escape
+  EXPECT_EQ(printable(std::string("a\0b\n\t\x7f", 6)), "a\\x00b\\x0a\\x09\\x7f");
+  EXPECT_EQ(printable("\xff\xfe"), "\\xff\\xfe");
+  // Well-formed UTF-8 is kept: 2, 3 and 4 bytes (é, σ, ≥, 😀).
+  EXPECT_EQ(printable("caf\xc3\xa9 \xcf\x83 \xe2\x89\xa5 \xf0\x9f\x98\x80"),
+            "caf\xc3\xa9 \xcf\x83 \xe2\x89\xa5 \xf0\x9f\x98\x80");
+  // Truncated, overlong, surrogate and beyond U+10FFFF sequences are escaped byte by byte
+  // (a following ASCII byte is kept).
+  EXPECT_EQ(printable("\xc3"), "\\xc3");
+  EXPECT_EQ(printable("\xe2\x89x"), "\\xe2\\x89x");
+  EXPECT_EQ(printable("\xc0\xaf"), "\\xc0\\xaf");
+  EXPECT_EQ(printable("\xe0\x80\x80"), "\\xe0\\x80\\x80");
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");
+  EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");
+}
+
+TEST(LoadError, QuotedBadInputIsPrintable) {
+  const LoadError e("m.yaml", 4, 18, "'occupied_thresh': expected a number, found '\xff\xfe\x1b[2J'");
+  EXPECT_STREQ(e.what(), "m.yaml:4:18: 'occupied_thresh': expected a number, found '\\xff\\xfe\\x1b[2J'");
 }
 
 TEST(AtomicFile, WritesThroughATempFileAndReplaces) {

@@ -5,10 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "proxnav/common/printable.hpp"
+
 namespace proxnav {
 
 /// Error raised by a loader (file formats, configs). what() is the one-line message the CLI prints:
-/// "FILE:LINE:COLUMN: MESSAGE" (line/column 1-based, omitted when 0) or "FILE: KEY.PATH: MESSAGE".
+/// "FILE:LINE:COLUMN: MESSAGE" (line/column 1-based, omitted when 0) or "FILE: KEY.PATH: MESSAGE",
+/// made printable(): control bytes and bytes that are not UTF-8 (quoted bad input) appear as \xNN.
 class LoadError : public std::runtime_error {
  public:
   LoadError(std::string file, int line, int column, std::string message)
@@ -44,7 +47,7 @@ class LoadError : public std::runtime_error {
     }
     if (!key_path.empty()) out.append(": ").append(key_path);
     out.append(": ").append(message);
-    return out;
+    return printable(out);
   }
 
   std::string file_;
