@@ -4,6 +4,7 @@
 
 #include "proxnav/common/load_error.hpp"
 
+#include <cstdio>
 #include <string>
 #include <unordered_map>
 
@@ -35,9 +36,31 @@ void reject_duplicate_keys(const YAML::Node& n, const std::string& file, std::si
     for (const auto& item : n) reject_duplicate_keys(item, file, budget);
   }
 }
+
+/// Throws at the first control byte YAML does not allow (all below 0x20 but tab, LF and CR, and
+/// 0x7f): yaml-cpp reads a NUL as an escape ("unknown escape character: y").
+void reject_control_bytes(const std::string& text, const std::string& file) {
+  int line = 1, column = 1;
+  for (const char ch : text) {
+    const auto b = static_cast<unsigned char>(ch);
+    if ((b < 0x20 && b != '\t' && b != '\n' && b != '\r') || b == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", b);
+      throw LoadError(file, line, column,
+                      std::string("control byte ") + hex + " (YAML text holds no control characters but tab and line breaks)");
+    }
+    if (b == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+}
 }  // namespace
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
+  reject_control_bytes(text, file);
   try {
     YAML::Node root = YAML::Load(text);
     std::size_t budget = text.size() + 64;

@@ -296,6 +296,20 @@ TEST(HostileInputs, EveryYamlLoaderRefusesADuplicateKey) {
             "s.yaml:3:30: duplicate key 'id' (first at line 3; a key may appear once in a mapping)");
 }
 
+// yaml-cpp read a NUL as the start of an escape ("unknown escape character: y"); every YAML loader
+// now names the control byte at its line and column. Tabs and CRLF line ends stay allowed.
+TEST(HostileInputs, EveryYamlLoaderNamesAControlByte) {
+  const std::string because = " (YAML text holds no control characters but tab and line breaks)";
+  EXPECT_EQ(what_of([&] { parse_walls(std::string("resolution: 0.05\nsize: [4\0, 4]\n", 28), "f.yaml"); }),
+            "f.yaml:2:9: control byte 0x00" + because);
+  EXPECT_EQ(what_of([&] { parse_profiles_text("profiles:\n  cooking: {sigma_side: 1\x1b}\n", "f.yaml"); }),
+            "f.yaml:2:26: control byte 0x1b" + because);
+  EXPECT_EQ(what_of([&] { (void)parse_map_server("image: a.pgm\x7f\n", "m.yaml", ""); }),
+            "m.yaml:1:13: control byte 0x7f" + because);
+  EXPECT_EQ(what_of([&] { parse_walls("resolution: 0.05\r\norigin: [0, 0]\r\nsize:\t[4, 4]\r\n", "f.yaml"); }),
+            "no error");
+}
+
 // Nine levels of mappings, each naming the one below ten times through an alias: 862 bytes that
 // name 10^9 mappings. The Nav2 search for the social block visits each aliased mapping once, so
 // it answers at once; a block after the bomb is found.
