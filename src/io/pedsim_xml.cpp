@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/io/map_server.hpp"
 
 namespace proxnav::io {
 
@@ -113,6 +116,38 @@ void reject_malformed_structure(const XmlReader& r, const pugi::xml_document& do
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
+/// What the map of a PedSim scenario will cover: a PedSim file names no map, so a run rasterises
+/// its walls over the walls, the robot start, the people and the waypoints (rasterise_walls).
+/// Grown element by element, so the element that takes it past the map size limit is named;
+/// before, the run refused the whole file, blaming "the walls".
+class Extent {
+ public:
+  void grow(double x, double y) {
+    x0_ = std::min(x0_, x);
+    y0_ = std::min(y0_, y);
+    x1_ = std::max(x1_, x);
+    y1_ = std::max(y1_, y);
+  }
+  /// Throws at `n` when the map would exceed the limit; `what` says what `n` added, with its verb
+  /// ("this obstacle makes"), `expected` which attributes to change.
+  void check(const XmlReader& r, const pugi::xml_node& n, const std::string& what,
+             const std::string& expected) const {
+    if (x0_ > x1_ || walls_map_fits(x0_, y0_, x1_, y1_)) return;
+    std::ostringstream msg;
+    msg << what << " the scenario span " << x1_ - x0_
+        << " x " << y1_ - y0_ << " m: more than the map size limit (its walls are rasterised at "
+        << kWallsMapResolution << " m/cell with a " << kWallsMapMargin << " m margin, at most " << kMaxMapSide
+        << " cells a side and " << kMaxMapCells << " in all: "
+        << kMaxMapSide * kWallsMapResolution - 2.0 * kWallsMapMargin << " m a side at most); expected "
+        << expected << " within that";
+    r.fail(n, msg.str());
+  }
+
+ private:
+  double x0_ = std::numeric_limits<double>::infinity(), y0_ = x0_;
+  double x1_ = -x0_, y1_ = -x0_;
+};
+
 }  // namespace
 
 Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std::uint64_t seed) {
@@ -135,6 +170,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
   double route_entries = 0.0;  // waypoint ids copied into people's routes
   int person_no = 0;
   bool robot_seen = false;
+  Extent extent;
 
   for (const pugi::xml_node& n : root.children()) {
     if (n.type() != pugi::node_element) continue;
@@ -144,6 +180,9 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
       if (s.world.walls.size() >= kMaxScenarioWalls) r.fail(n, "too many obstacles");
       s.world.walls.push_back({{r.number(n, "x1"), r.number(n, "y1")},
                                {r.number(n, "x2"), r.number(n, "y2")}});
+      extent.grow(s.world.walls.back().a.x(), s.world.walls.back().a.y());
+      extent.grow(s.world.walls.back().b.x(), s.world.walls.back().b.y());
+      extent.check(r, n, "this obstacle makes", "x1, y1, x2, y2");
     } else if (tag == "waypoint") {
       report_unknown_attributes(r, n, {"id", "x", "y", "r", "b"}, s.unsupported);
       sim::Waypoint w;
@@ -159,6 +198,8 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
         s.unsupported.push_back("waypoint " + w.id + " behaviour b=" + n.attribute("b").value());
       waypoints.emplace(w.id, w);
       s.world.waypoints.push_back(w);
+      extent.grow(w.x, w.y);
+      extent.check(r, n, "this waypoint makes", "x, y");
     } else if (tag == "agent") {
       report_unknown_attributes(r, n, {"x", "y", "n", "dx", "dy", "type"}, s.unsupported);
       const double x = r.number(n, "x"), y = r.number(n, "y");
@@ -210,6 +251,8 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
           }
           s.world.robot.start_given = true;
           robot_seen = true;
+          extent.grow(x, y);
+          extent.check(r, n, "this robot start makes", "x, y");
         }
         continue;
       }
@@ -218,7 +261,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
                                                   : sim::PersonType::kAdult;
       for (long k = 0; k < static_cast<long>(count); ++k) {
         sim::PersonSpec p;
-        p.id = "p" + std::to_string(++person_no);
+        p.id = std::string("p").append(std::to_string(++person_no));  // GCC 12: a false -Wrestrict for "p" + ...
         p.type = ptype;
         p.pose.x = x + (uniform01(rng) - 0.5) * dx;
         p.pose.y = y + (uniform01(rng) - 0.5) * dy;
@@ -228,7 +271,13 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
           p.behaviour.kind = sim::BehaviourKind::kWalking;
           p.behaviour.route = route;
         }
+        extent.grow(p.pose.x, p.pose.y);
         s.world.people.push_back(std::move(p));
+      }
+      if (count >= 1.0) {
+        std::ostringstream what;
+        what << "its people, spread over dx x dy = " << dx << " x " << dy << " m, make";
+        extent.check(r, n, what.str(), "x, y, dx, dy");
       }
     } else {
       std::string what = tag;

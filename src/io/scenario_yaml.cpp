@@ -26,6 +26,16 @@ using geometry::Segment;
 using geometry::Vec2;
 namespace sim = proxnav::simulation;
 
+bool walls_map_fits(double x0, double y0, double x1, double y1) {
+  // rasterise_walls' arithmetic, operation for operation, so the two agree on every input.
+  x0 -= kWallsMapMargin;
+  y0 -= kWallsMapMargin;
+  x1 += kWallsMapMargin;
+  y1 += kWallsMapMargin;
+  const double nx = std::ceil((x1 - x0) / kWallsMapResolution), ny = std::ceil((y1 - y0) / kWallsMapResolution);
+  return !(nx > kMaxMapSide || ny > kMaxMapSide || nx * ny > static_cast<double>(kMaxMapCells));
+}
+
 std::vector<Segment> segments_from_occupied_cells(const costmap::Costmap2D& map,
                                                   std::uint8_t threshold) {
   struct CellBox {

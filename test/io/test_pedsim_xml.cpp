@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/io/pedsim_xml.hpp"
 #include "proxnav/simulation/world.hpp"
 #include "proxnav_test/helpers.hpp"
@@ -111,4 +112,34 @@ TEST(PedsimXml, RouteCopiesAreBounded) {
   const auto path = proxnav::testing::source_dir() / "test/fuzz/corpus/fuzz_pedsim_xml/regress_route_copies.xml";
   EXPECT_EQ(error_of(proxnav::testing::read_text(path)),
             "t.xml:3:1: <agent>: routes too long in all (agents x waypoints above 2000000)");
+}
+
+// A PedSim file names no map: a run rasterises its walls over everything in it. An agent spread
+// over 1e9 m made that map too large, and the run refused the file blaming "the walls"; the loader
+// names the element that takes the scenario past the limit, with rasterise_walls' arithmetic.
+TEST(PedsimXml, AnElementBeyondTheMapSizeLimitIsNamed) {
+  const std::string limit =
+      " m: more than the map size limit (its walls are rasterised at 0.05 m/cell with a 1 m margin, "
+      "at most 20000 cells a side and 100000000 in all: 998 m a side at most); expected ";
+  const std::string wall = "<scenario>\n  <obstacle x1=\"0\" y1=\"0\" x2=\"10\" y2=\"0\"/>\n";
+  EXPECT_EQ(error_of(wall + "  <agent x=\"1\" y=\"1\" n=\"1\" dx=\"1e9\" dy=\"0\" type=\"0\"/>\n</scenario>\n"),
+            "t.xml:3:3: <agent>: its people, spread over dx x dy = 1e+09 x 0 m, make the scenario span 3.66123e+08 x 1" +
+                limit + "x, y, dx, dy within that");
+  EXPECT_EQ(error_of(wall + "  <obstacle x1=\"0\" y1=\"0\" x2=\"0\" y2=\"998.5\"/>\n</scenario>\n"),
+            "t.xml:3:3: <obstacle>: this obstacle makes the scenario span 10 x 998.5" + limit +
+                "x1, y1, x2, y2 within that");
+  EXPECT_EQ(error_of(wall + "  <waypoint id=\"w\" x=\"-1e6\" y=\"0\"/>\n</scenario>\n"),
+            "t.xml:3:3: <waypoint>: this waypoint makes the scenario span 1.00001e+06 x 0" + limit + "x, y within that");
+  EXPECT_EQ(error_of(wall + "  <agent x=\"600\" y=\"600\" type=\"2\"/>\n</scenario>\n"),  // 12040 x 12040 cells
+            "t.xml:3:3: <agent>: this robot start makes the scenario span 600 x 600" + limit + "x, y within that");
+
+  // At the limit the file loads and its map is rasterised; just past it both refuse.
+  const Scenario s = parse_pedsim_xml(wall + "  <obstacle x1=\"0\" y1=\"0\" x2=\"0\" y2=\"998\"/>\n"
+                                             "  <agent x=\"5\" y=\"5\" type=\"2\"/>\n</scenario>\n", "t.xml", 1);
+  EXPECT_EQ(rasterise_walls(s.world).size_y(), 20001);
+  EXPECT_TRUE(walls_map_fits(0.0, 0.0, 10.0, 998.0));
+  EXPECT_FALSE(walls_map_fits(0.0, 0.0, 10.0, 998.01));
+  sim::WorldSpec past = s.world;
+  past.walls.back().b = {0.0, 998.01};
+  EXPECT_THROW(rasterise_walls(past), std::invalid_argument);
 }

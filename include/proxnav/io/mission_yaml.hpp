@@ -63,7 +63,8 @@ mission::MissionSpec mission_from_scenario(const Scenario& scenario);
 /// The static map of a world given only as wall segments: a grid covering the walls, the robot
 /// start, the people and the waypoints plus `margin_m`, with every cell a wall touches lethal.
 /// Throws std::invalid_argument when the grid would exceed the map_server size limits.
-costmap::Costmap2D rasterise_walls(const simulation::WorldSpec& world, double resolution_m = 0.05,
-                                   double margin_m = 1.0);
+costmap::Costmap2D rasterise_walls(const simulation::WorldSpec& world,
+                                   double resolution_m = kWallsMapResolution,
+                                   double margin_m = kWallsMapMargin);
 
 }  // namespace proxnav::io

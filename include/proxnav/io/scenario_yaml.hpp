@@ -61,4 +61,14 @@ inline constexpr std::size_t kMaxScenarioWaypoints = 100000;
 inline constexpr std::size_t kMaxScenarioWalls = 1000000;
 inline constexpr std::size_t kMaxScenarioListItems = 100000;  ///< route, script, polygon lengths
 
+/// The map of a scenario that names no map_server map (mission_from_scenario): its walls
+/// rasterised with cells of kWallsMapResolution over everything plus a kWallsMapMargin border.
+inline constexpr double kWallsMapResolution = 0.05;  ///< [m/cell]
+inline constexpr double kWallsMapMargin = 1.0;       ///< [m]
+
+/// Whether that map of a world whose walls, robot start, people and waypoints lie within
+/// [x0, x1] x [y0, y1] [m] keeps within the map_server size limits (kMaxMapSide cells a side,
+/// kMaxMapCells in all), computed as rasterise_walls computes it.
+bool walls_map_fits(double x0, double y0, double x1, double y1);
+
 }  // namespace proxnav::io
