@@ -211,6 +211,18 @@ std::filesystem::path resolve(const std::filesystem::path& base, const std::stri
   return q.is_absolute() ? q : base / q;
 }
 
+/// The file the config's `key` names, resolved against `base`; a missing file or a directory is
+/// reported at the key's value in the config (the loader of the file itself could only name the
+/// file it did not find), with the words scenario files use.
+std::filesystem::path existing_file(const YAML::Node& n, const std::string& file, const std::filesystem::path& base,
+                                    const std::string& key) {
+  const std::filesystem::path full = resolve(base, to_string(n, file, key));
+  if (const std::string why = unreadable_reason(full); !why.empty())
+    fail(n, file, key + (why == "not found" ? ": file not found: " : ": expected a file, found a directory: ") +
+                      full.string());
+  return full;
+}
+
 double req_double(const YAML::Node& m, const char* key, const std::string& file, const std::string& ctx) {
   if (!m[key]) fail(m, file, ctx + ": missing '" + key + "'");
   return to_double(m[key], file, ctx + "." + key);
@@ -239,7 +251,7 @@ RenderJob load_render_config(const std::filesystem::path& path) {
   if (root["title"]) job.title = to_string(root["title"], file, "title");
   if (root["map"] && root["area"]) fail(root["area"], file, "give either 'map' or 'area', not both");
   if (root["map"]) {
-    job.map = load_map_server(resolve(base, to_string(root["map"], file, "map")));
+    job.map = load_map_server(existing_file(root["map"], file, base, "map"));
   } else if (const auto a = root["area"]) {
     if (!a.IsMap()) fail(a, file, "area: expected {size: [w, h], origin: [x, y], resolution}");
     double res = 0.05, ox = 0, oy = 0, sw = 0, sh = 0;
@@ -273,12 +285,12 @@ RenderJob load_render_config(const std::filesystem::path& path) {
   }
   if (root["nav2_params"]) {
     const std::string key = root["nav2_key"] ? to_string(root["nav2_key"], file, "nav2_key") : "";
-    const auto n2 = load_nav2_social(resolve(base, to_string(root["nav2_params"], file, "nav2_params")), key);
+    const auto n2 = load_nav2_social(existing_file(root["nav2_params"], file, base, "nav2_params"), key);
     job.catalog = n2.catalog;
     nav2_social = apply_to(n2);
   }
   if (root["profiles_file"]) {
-    job.catalog = load_profiles(resolve(base, to_string(root["profiles_file"], file, "profiles_file")), job.catalog);
+    job.catalog = load_profiles(existing_file(root["profiles_file"], file, base, "profiles_file"), job.catalog);
   }
   if (root["profiles"]) job.catalog = parse_profiles(root["profiles"], file, job.catalog);
   job.costmap = parse_costmap_config(root["costmap"], file, "costmap");

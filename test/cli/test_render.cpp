@@ -56,3 +56,31 @@ TEST(CliRender, UnknownActivityAndDuplicateIdAreLocated) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "d.png"));
   EXPECT_FALSE(std::filesystem::exists(tmp / "r.png"));
 }
+
+// A file the config names that is missing (or a directory) is reported at its key in the config,
+// as scenarios do; the map loader alone said "maps/none.yaml: cannot open map YAML file".
+TEST(CliRender, MissingFilesAreLocatedInTheConfig) {
+  TempDir tmp;
+  const auto render = [&](const std::string& name, const std::string& text) {
+    proxnav::testing::write_text(tmp / name, text);
+    return run_command(std::string(PROXNAV_EXE) + " render " + (tmp / name).string() + " --out " +
+                       (tmp / "x.png").string());
+  };
+  auto r = render("m.yaml", "title: t\nmap: maps/none.yaml\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "m.yaml").string() + ":2:6: map: file not found: " +
+                       (tmp / "maps/none.yaml").string() + "\n");
+  r = render("d.yaml", "map: " + tmp.path().string() + "\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "d.yaml").string() + ":1:6: map: expected a file, found a directory: " +
+                       tmp.path().string() + "\n");
+  r = render("n.yaml", "area: {size: [2, 2]}\nnav2_params: none.yaml\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "n.yaml").string() + ":2:14: nav2_params: file not found: " +
+                       (tmp / "none.yaml").string() + "\n");
+  r = render("p.yaml", "area: {size: [2, 2]}\nprofiles_file: none.yaml\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "p.yaml").string() + ":2:16: profiles_file: file not found: " +
+                       (tmp / "none.yaml").string() + "\n");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "x.png"));
+}
