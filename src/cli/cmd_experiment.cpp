@@ -1,6 +1,7 @@
 // `proxnav experiment approach|escort|follow`: the paper's experiments (issue 6) run as many
 // missions over conditions x iterations in parallel; writes tables, summaries, series and plots.
-// Exit codes: 0 every run completed (failed missions included), 1 error, 2 input error, 130 Ctrl-C.
+// Exit codes: 0 every run completed (failed missions included), 1 error, 2 input error, 130 Ctrl-C
+// (SIGINT), 143 SIGTERM.
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
 #include "number_options.hpp"
+#include "stop_signals.hpp"
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -32,10 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_experiment_sigint(int) { g_stop.store(true); }
-
-constexpr int kExitCancelled = 130;
 
 struct ExperimentArgs {
   std::string name;  // approach | escort | follow
@@ -228,10 +226,10 @@ int run_experiment_command(const ExperimentArgs& a) {
     std::cerr << a.name << ": " << conditions.size() << " condition(s) x " << iterations << " iteration(s) on "
               << plan.jobs << " thread(s), mission " << mission_file.string() << ", seed " << a.seed << "\n";
   }
-  // Ctrl-C stops the runs; once they have stopped it is ignored (outputs, exit code 130).
-  ignore_sigint_until_exit();
-  g_stop.store(false);
-  auto* previous = std::signal(SIGINT, on_experiment_sigint);
+  // Ctrl-C or SIGTERM stops the runs; once they have stopped both are ignored (the outputs are
+  // written, exit code 130 or 143).
+  std::optional<StopSignals> signals;
+  signals.emplace();
   Progress progress(a.quiet, a.name);
   std::mutex mu;
   const mission::ExperimentResult result = mission::run_experiment(
@@ -240,9 +238,9 @@ int run_experiment_command(const ExperimentArgs& a) {
         std::lock_guard<std::mutex> lock(mu);
         progress(done, total);
       },
-      &g_stop);
+      &stop_flag());
   progress.finish();
-  std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
+  signals.reset();
 
   if (approach) {
     io::write_approach_outputs(result, base, info, out);
@@ -260,8 +258,8 @@ int run_experiment_command(const ExperimentArgs& a) {
   for (const auto& r : result.runs) failed += r.result.success ? 0 : 1;
   std::cout << "\n" << speed_line(result) << "\n";
   if (failed > 0) std::cout << failed << " run(s) failed their mission (see failure_reason)\n";
-  std::cout << "outputs in " << out.string() << (result.complete ? "" : " (partial: stopped by Ctrl-C)") << "\n";
-  if (!result.complete) return kExitCancelled;
+  std::cout << "outputs in " << out.string() << (result.complete ? "" : stop_signal() == SIGTERM ? " (partial: stopped by SIGTERM)" : " (partial: stopped by Ctrl-C)") << "\n";
+  if (!result.complete) return stopped_exit_code();
   return kExitOk;
 }
 
@@ -302,10 +300,10 @@ void register_experiment(CLI::App& app, Context& ctx) {
                   ? "Writes DIR/iterations.csv, summary.json, table.md, dist_<metric>.png, psi_by_heading.png,\n"
                     "paths_<condition>.png; prints the table and the paper's claims judged on this run.\n"
                     "Exit: 0 every run completed (failed missions count as completed: see success_rate), "
-                    "2 input error, 130 stopped by Ctrl-C (partial results written, \"complete\": false)."
+                    "2 input error, 130 stopped by Ctrl-C, 143 by SIGTERM (partial results written, \"complete\": false)."
                   : "Writes DIR/series.csv, summary.json, distance.png, paths.png; escort also judges the\n"
                     "paper's escort claims.\n"
-                    "Exit: 0 every run completed, 2 input error, 130 stopped by Ctrl-C (partial results written).");
+                    "Exit: 0 every run completed, 2 input error, 130 stopped by Ctrl-C, 143 by SIGTERM (partial results written).");
     s->callback([&ctx, args] { ctx.exit_code = run_experiment_command(*args); });
   }
 }

@@ -1,6 +1,7 @@
 // `proxnav run MISSION`: loads a mission file, plans, executes it in the simulated world with a
 // live status on stderr, prints a summary and writes plan, events, metrics, trajectory, picture.
-// Exit codes: 0 every goal achieved, 1 mission failed, 2 input error, 130 cancelled (SIGINT).
+// Exit codes: 0 every goal achieved, 1 mission failed, 2 input error, 130 cancelled by SIGINT,
+// 143 by SIGTERM.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -46,7 +47,6 @@ int run_mission(const RunArgs& a) {
     return kExitInputError;
   }
   if (!prepare_output_dir(out)) return kExitInputError;
-  ignore_sigint_until_exit();  // outside the run loop (writing outputs, exiting) Ctrl-C is ignored
   const mission::MissionResult result = run_with_status(*runner, a.quiet);
   io::MissionOutputOptions options;
   options.seed = a.seed;
@@ -74,7 +74,7 @@ void register_run(CLI::App& app, Context& ctx) {
   s->footer(
       "Writes DIR/plan.txt, DIR/events.jsonl, DIR/metrics.json, DIR/trajectory.csv, DIR/mission.png "
       "(also for failed and cancelled missions).\nExit: 0 every goal achieved, 1 mission failed, "
-      "2 input error, 130 cancelled by Ctrl-C.");
+      "2 input error, 130 cancelled by Ctrl-C (SIGINT), 143 by SIGTERM.");
   s->callback([&ctx, args] { ctx.exit_code = run_mission(*args); });
 }
 

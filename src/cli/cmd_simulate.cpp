@@ -1,6 +1,7 @@
 // `proxnav simulate SCENARIO --goal X Y [YAW]`: drives the robot of a scenario to one pose with the
 // full navigation stack (no PDDL) and writes DIR/metrics.json, DIR/trajectory.csv, DIR/mission.png.
-// Exit codes: 0 goal reached, 1 not reached (the reason on stderr), 2 input error, 130 cancelled.
+// Exit codes: 0 goal reached, 1 not reached (the reason on stderr), 2 input error, 130 cancelled
+// by SIGINT, 143 by SIGTERM.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -96,7 +97,8 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_flag("--quiet", args->quiet, "No live status on stderr");
   s->add_flag("--json", args->json, "Print metrics.json on stdout instead of the summary");
   s->footer("Writes DIR/metrics.json, DIR/trajectory.csv and DIR/mission.png.\n"
-            "Exit: 0 goal reached, 1 not reached (reason on stderr), 2 input error, 130 cancelled.");
+            "Exit: 0 goal reached, 1 not reached (reason on stderr), 2 input error, 130 cancelled by Ctrl-C "
+            "(SIGINT), 143 by SIGTERM.");
   s->callback([&ctx, args] { ctx.exit_code = simulate(*args); });
 }
 

@@ -1,15 +1,13 @@
-// Live status, Ctrl-C handling and the summary of a mission run (see mission_cli.hpp).
+// Live status, Ctrl-C / SIGTERM cancellation and the summary of a mission run (see mission_cli.hpp).
 #include "mission_cli.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -19,13 +17,10 @@
 #include <thread>
 
 #include "number_options.hpp"
+#include "stop_signals.hpp"
 
 namespace proxnav::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_sigint(int) { g_stop.store(true); }
 
 /// The part of a status line that identifies the action and its status: the time, percentages
 /// and other numbers (distances left) are dropped, so they alone never print a new line.
@@ -61,8 +56,6 @@ std::string pad(std::string s, std::size_t w) {
 
 }  // namespace
 
-void ignore_sigint_until_exit() { std::signal(SIGINT, SIG_IGN); }
-
 int default_run_threads() { return std::thread::hardware_concurrency() >= 2 ? 2 : 1; }
 
 void add_threads_option(CLI::App& command, int& threads) {
@@ -76,13 +69,17 @@ void add_threads_option(CLI::App& command, int& threads) {
 }
 
 mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet) {
-  g_stop.store(false);
-  auto* previous = std::signal(SIGINT, on_sigint);
+  const StopSignals signals;
+  bool cancelled = false;
   const bool tty = !quiet && ::isatty(STDERR_FILENO);
   std::string last_key;
   std::size_t ticks = 0;
   bool open_line = false;  // a CR-updated line is on screen
   auto on_tick = [&](const mission::MissionRunner& r) {
+    if (!cancelled && stop_flag().load()) {
+      cancelled = true;
+      runner.cancel(stop_reason());  // the next step ends the mission, cancelled
+    }
     if (quiet) return;
     ++ticks;
     const std::string line = r.status_line();
@@ -97,9 +94,8 @@ mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quie
       open_line = true;
     }
   };
-  mission::MissionResult result = runner.run(&g_stop, on_tick);
+  mission::MissionResult result = runner.run(nullptr, on_tick);
   if (open_line) std::cerr << "\r\033[K" << std::flush;
-  std::signal(SIGINT, previous == SIG_ERR ? SIG_DFL : previous);
   return result;
 }
 
@@ -194,7 +190,7 @@ std::filesystem::path default_output_dir(const std::string& name) {
 }
 
 int mission_exit_code(const mission::MissionResult& result) {
-  if (result.cancelled) return 130;
+  if (result.cancelled) return stopped_exit_code();
   return result.success ? 0 : 1;
 }
 

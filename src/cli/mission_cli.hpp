@@ -1,5 +1,5 @@
 // Shared by `proxnav run` and `proxnav simulate`: run a mission with a live status on stderr,
-// Ctrl-C cancellation, and the printed summary of its result.
+// cancellation by Ctrl-C or SIGTERM, and the printed summary of its result.
 #pragma once
 
 #include <cstdint>
@@ -15,16 +15,11 @@ class App;
 
 namespace proxnav::cli {
 
-/// Ignores SIGINT for the rest of the process. A command calls it before it runs missions and
-/// then writes their results and exits: run_with_status (or the experiment) installs its own
-/// Ctrl-C handler inside and restores "ignored" afterwards, so a second Ctrl-C while the outputs
-/// are written, or while the process exits, can neither leave them half done (they are written
-/// atomically, but would be missing) nor change the exit code (130 after a cancel).
-void ignore_sigint_until_exit();
-
 /// Runs the mission to its end. Prints one status line on stderr each time the running action or
 /// its status changes (and, when stderr is a terminal, a carriage-return updated line between);
-/// `quiet` prints nothing. SIGINT cancels the mission (the result is then marked cancelled).
+/// `quiet` prints nothing. SIGINT or SIGTERM cancels the mission (the result is then marked
+/// cancelled, the reason names the signal); from then on both are ignored until the process exits
+/// (StopSignals), so the outputs written after it are never cut short.
 mission::MissionResult run_with_status(mission::MissionRunner& runner, bool quiet);
 
 /// The human summary: outcome, τ, d_t, d_min, Ψ (both definitions, radii, rate), collisions, and
@@ -52,7 +47,7 @@ bool prepare_output_dir(const std::filesystem::path& dir);
 /// like "../../x" or "/tmp/x" stays inside out/.
 std::filesystem::path default_output_dir(const std::string& name);
 
-/// 130 when cancelled (SIGINT), 0 on success, 1 otherwise.
+/// 128 + the signal when cancelled (130 SIGINT, 143 SIGTERM), 0 on success, 1 otherwise.
 int mission_exit_code(const mission::MissionResult& result);
 
 }  // namespace proxnav::cli

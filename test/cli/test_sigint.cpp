@@ -1,6 +1,7 @@
 // Ctrl-C in the middle of `proxnav run` and `proxnav experiment` (issue 7): the binary is spawned,
 // interrupted with SIGINT once it reports progress, and must exit 130 with every output written
-// atomically, parseable and marked incomplete, and no temporary file left behind.
+// atomically, parseable and marked incomplete, and no temporary file left behind. SIGTERM (kill,
+// timeout(1), a job scheduler) does the same with exit 143.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,7 @@ class Spawned {
     sigset_t def;
     sigemptyset(&def);
     sigaddset(&def, SIGINT);
+    sigaddset(&def, SIGTERM);
     posix_spawnattr_setsigdefault(&attr, &def);
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
     spawned_ = posix_spawn(&pid_, argv[0], &fa, &attr, argv.data(), environ) == 0;
@@ -78,6 +80,7 @@ class Spawned {
     return reaped_;
   }
   void interrupt() { ::kill(pid_, SIGINT); }
+  void send(int sig) { ::kill(pid_, sig); }
   /// Waits for the exit (at most `limit`); -1 when it did not exit or was killed by a signal.
   int wait(std::chrono::seconds limit) {
     const auto until = std::chrono::steady_clock::now() + limit;
@@ -282,6 +285,50 @@ TEST(Sigint, RepeatedCtrlCDuringARunStillWritesEveryOutput) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
   EXPECT_EQ(nlohmann::json::parse(read_text(out / "metrics.json"))["cancelled"], true);
+}
+
+// SIGTERM stops a run as Ctrl-C does (exit 143, the reason names it); before, it killed the
+// process and no output was written. Further signals of either kind while the outputs are
+// written are ignored, and the exit code stays the first signal's.
+TEST(Sigint, SigtermCancelsARunAndFurtherSignalsAreIgnored) {
+  TempDir dir;
+  const fs::path out = dir / "out";
+  std::string why;
+  const auto started = start_endless_run(dir.path(), why);
+  ASSERT_TRUE(started) << why;
+  Spawned& child = *started;
+  for (int i = 0; i < 40 && !child.exited(); ++i) {
+    child.send(i % 2 == 0 ? SIGTERM : SIGINT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(child.wait(std::chrono::seconds(120)), 143) << child.out() << child.err();
+  EXPECT_NE(child.out().find("result: CANCELLED (cancelled by SIGTERM)"), std::string::npos) << child.out();
+  for (const char* f : kRunOutputs)
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
+  const auto j = nlohmann::json::parse(read_text(out / "metrics.json"));
+  EXPECT_EQ(j["cancelled"], true);
+  EXPECT_EQ(j["reason"], "cancelled by SIGTERM");
+}
+
+TEST(Sigint, SigtermStopsAnExperimentWithPartialResults) {
+  TempDir dir;
+  const fs::path out = dir / "exp";
+  Spawned child({PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
+                 (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
+                dir / "stdout.txt", dir / "stderr.txt");
+  ASSERT_TRUE(child.ok());
+  ASSERT_TRUE(wait_for([&] { return child.err().find("/60 runs") != std::string::npos || child.exited(); },
+                       std::chrono::seconds(120)))
+      << child.err();
+  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  child.send(SIGTERM);
+  EXPECT_EQ(child.wait(std::chrono::seconds(120)), 143) << child.out() << child.err();
+  EXPECT_NE(child.out().find("(partial: stopped by SIGTERM)"), std::string::npos) << child.out();
+  for (const char* f : {"iterations.csv", "summary.json", "table.md"})
+    EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+  EXPECT_TRUE(temp_files(out).empty()) << temp_files(out).front();
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "summary.json"))["complete"], false);
 }
 
 }  // namespace
