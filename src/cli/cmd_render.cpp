@@ -31,7 +31,7 @@ void register_render(CLI::App& app, Context& ctx) {
     if (o->no_legend) job.options.legend = false;
     const auto r = io::render_job(job, o->layer);
     if (!r.ok) {
-      std::cerr << "error: " << r.reason << "\n";
+      std::cerr << "error: " << (o->layer.empty() ? "" : "--layer: ") << r.reason << "\n";
       ctx.exit_code = kExitInputError;
       return;
     }

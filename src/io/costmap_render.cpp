@@ -223,6 +223,13 @@ std::filesystem::path existing_file(const YAML::Node& n, const std::string& file
   return full;
 }
 
+/// "master|static_layer|...": what `render.layer` and the caller's layer may name.
+std::string layer_names(const proxemics::CostmapConfig& config) {
+  std::string names = "master";
+  for (const auto& l : config.layers) names += "|" + l.name;
+  return names;
+}
+
 double req_double(const YAML::Node& m, const char* key, const std::string& file, const std::string& ctx) {
   if (!m[key]) fail(m, file, ctx + ": missing '" + key + "'");
   return to_double(m[key], file, ctx + "." + key);
@@ -346,8 +353,11 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       if (k == "scale") {
         job.options.scale = to_int(kv.second, file, "render.scale");
         if (job.options.scale < 1 || job.options.scale > 16) fail(kv.second, file, "render.scale: expected 1..16");
-      } else if (k == "layer") job.layer = to_string(kv.second, file, "render.layer");
-      else if (k == "labels") job.options.labels = to_bool(kv.second, file, "render.labels");
+      } else if (k == "layer") {
+        job.layer = to_string(kv.second, file, "render.layer");
+        job.layer_line = line_of(kv.second);
+        job.layer_column = col_of(kv.second);  // checked by render_job, when it is the layer drawn
+      } else if (k == "labels") job.options.labels = to_bool(kv.second, file, "render.labels");
       else if (k == "legend") job.options.legend = to_bool(kv.second, file, "render.legend");
       else if (k == "label_offset") job.options.label_offset = to_double(kv.second, file, "render.label_offset");
       else fail(kv.first, file, "render: unknown key '" + k + "' (scale|layer|labels|legend|label_offset)");
@@ -360,6 +370,11 @@ RenderJob load_render_config(const std::filesystem::path& path) {
 RenderResult render_job(const RenderJob& job, const std::string& layer_in) {
   RenderResult res;
   const std::string layer = layer_in.empty() ? job.layer : layer_in;
+  // The job's own layer is located at its render.layer; a caller's (the CLI's --layer) names the file.
+  const auto why = [&](const std::string& msg) {
+    return layer_in.empty() ? std::string(LoadError(job.file, job.layer_line, job.layer_column, "render.layer: " + msg).what())
+                            : msg;
+  };
   auto lc = proxemics::build_costmap(job.costmap, job.map, job.catalog);
   costmap::UpdateInput in;
   in.people = job.people;
@@ -369,13 +384,12 @@ RenderResult render_job(const RenderJob& job, const std::string& layer_in) {
   if (layer != "master") {
     const costmap::Layer* l = lc->find(layer);
     if (!l) {
-      std::string names;
-      for (const auto& x : lc->layers()) names += (names.empty() ? "" : "|") + x->name();
-      res.reason = "no layer named '" + layer + "' (master|" + names + ")";
+      res.reason = why("no layer named '" + layer + "'" + (layer_in.empty() ? "" : " in " + job.file) + " (" +
+                       layer_names(job.costmap) + ")");
       return res;
     }
     if (!l->own_grid()) {
-      res.reason = "layer '" + layer + "' keeps no grid of its own (it edits the master in place)";
+      res.reason = why("layer '" + layer + "' keeps no grid of its own (it edits the master in place)");
       return res;
     }
     grid = l->own_grid();

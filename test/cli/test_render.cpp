@@ -84,3 +84,28 @@ TEST(CliRender, MissingFilesAreLocatedInTheConfig) {
                        (tmp / "none.yaml").string() + "\n");
   EXPECT_FALSE(std::filesystem::exists(tmp / "x.png"));
 }
+
+// An unknown layer lists the layers there are; one named by the config's render.layer is located
+// there, one named by --layer says so and names the config (both printed only the list).
+TEST(CliRender, UnknownLayerIsLocatedAndListsTheLayers) {
+  TempDir tmp;
+  const std::string cfg = (source_dir() / "scenarios/render/activity_shapes.yaml").string();
+  auto r = run_command(std::string(PROXNAV_EXE) + " render " + cfg + " --layer nope --out " + (tmp / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --layer: no layer named 'nope' in " + cfg + " (master|social_layer)\n");
+  const std::string area = "area: {size: [2, 2]}\ncostmap: {plugins: [social_layer, people_filter]}\n";
+  proxnav::testing::write_text(tmp / "l.yaml", area + "render: {layer: nope}\n");
+  r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "l.yaml").string() + " --out " + (tmp / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "l.yaml").string() +
+                       ":3:17: render.layer: no layer named 'nope' (master|social_layer|people_filter)\n");
+  proxnav::testing::write_text(tmp / "f.yaml", area + "render: {layer: people_filter}\n");
+  r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "f.yaml").string() + " --out " + (tmp / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + (tmp / "f.yaml").string() +
+                       ":3:17: render.layer: layer 'people_filter' keeps no grid of its own (it edits the master in place)\n");
+  // --layer overrides the config's choice, as before.
+  r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "l.yaml").string() + " --layer social_layer --out " +
+                  (tmp / "x.png").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}

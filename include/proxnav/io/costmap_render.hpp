@@ -57,6 +57,7 @@ struct RenderJob {
   proxemics::ProfileCatalog catalog;
   RenderOptions options;
   std::string layer = "master";
+  int layer_line = 0, layer_column = 0;  ///< where `render.layer` is written in `file` (0: it is not)
 };
 
 /// Reads a render config. Throws LoadError.
@@ -70,7 +71,8 @@ struct RenderResult {
 };
 
 /// Builds the job's costmap, runs one update with its people, and renders `layer` ("master" or a
-/// layer name; empty = the job's own choice).
+/// layer name; empty = the job's own choice). A reason about the job's own choice is located where
+/// `render.layer` is written ("FILE:L:C: render.layer: ..."); an unknown `layer` names the file.
 RenderResult render_job(const RenderJob& job, const std::string& layer = "");
 
 }  // namespace proxnav::io
