@@ -1,8 +1,8 @@
 #include "proxnav/io/nav2_params.hpp"
 
 #include <functional>
-#include <sstream>
 #include <unordered_map>
+#include <utility>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
@@ -62,14 +62,36 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
   if (!key_path.empty()) {
     YAML::Node cur = root;
     std::string walked;
-    std::stringstream ss(key_path);
-    std::string part;
-    while (std::getline(ss, part, '.')) {
+    std::size_t from = 0;
+    for (;;) {
+      const std::size_t dot = key_path.find('.', from);
+      const std::string part = key_path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+      if (part.empty())
+        throw LoadError::at_key(file, key_path, "expected keys joined by dots, such as a.b.social_layer (an empty key)");
+      if (!cur.IsMap())  // a top level that is no mapping names no key either
+        throw LoadError::at_key(file, key_path, "key path not found (" +
+                                    (walked.empty() ? std::string("the file is not a mapping") : walked + " is not a mapping") + ")");
+      const YAML::Node next = std::as_const(cur)[part];  // const: a lookup adds nothing to the tree
+      if (!next)
+        throw LoadError::at_key(file, key_path, "key path not found (" +
+                                    (walked.empty() ? "no key '" + part + "' at the top level"
+                                                    : walked + " has no key '" + part + "'") + ")");
       walked += (walked.empty() ? "" : ".") + part;
-      if (!cur.IsMap() || !cur[part]) throw LoadError::at_key(file, walked, "key not found");
-      cur = cur[part];
+      cur.reset(next);  // not operator=, which would overwrite the node cur named with next
+      if (dot == std::string::npos) break;
+      from = dot + 1;
     }
     if (!cur.IsMap()) fail(cur, file, key_path + ": expected a mapping (the social layer block)");
+    if (!cur["action_names"]) {
+      // The mapping exists but is not the block: say where the block is, if the file has one.
+      std::string found;
+      YAML::Node ignored;
+      long budget = kMaxMappingsVisited;
+      std::unordered_map<int, int> searched;
+      const bool has = find_block(root, found, ignored, 0, budget, searched);
+      fail(cur, file, key_path + ": not a social layer block (no 'action_names'); " +
+                          (has ? "the file has one at " + found : std::string("no mapping in the file has one")));
+    }
     block = cur;
     out.key_path = key_path;
   } else {

@@ -59,3 +59,16 @@ TEST(CliProfiles, ProfileFileOnTopIsNamedAndHeadingKnownIsListed) {
   EXPECT_EQ(by_name["bathroom"]["heading_known"], false);
   EXPECT_EQ(by_name["cooking"]["heading_known"], true);
 }
+
+// --key naming a mapping of the file that is not the social layer block (it said "action_names:
+// expected a list of action names", with no line), or no mapping at all: exit 2 and why.
+TEST(CliProfiles, KeyThatIsNotTheBlockSaysWhereTheBlockIs) {
+  const std::string params = (source_dir() / "scenarios/params/nav2_social_params.yaml").string();
+  auto r = run_command(std::string(PROXNAV_EXE) + " profiles --params " + params + " --key local_costmap");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + params + ":23:3: local_costmap: not a social layer block (no 'action_names'); "
+                   "the file has one at global_costmap.global_costmap.ros__parameters.social_layer\n");
+  r = run_command(std::string(PROXNAV_EXE) + " profiles --params " + params + " --key local_costmap.nosuch");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: " + params + ": local_costmap.nosuch: key path not found (local_costmap has no key 'nosuch')\n");
+}

@@ -96,3 +96,36 @@ TEST(Nav2Params, ErrorsCarryLineOrKey) {
     EXPECT_GT(e.line(), 0);
   }
 }
+
+// --key names the block: a path that leads nowhere says so, and a mapping without action_names is
+// not taken for the block (it said "action_names: expected a list of action names", no line).
+TEST(Nav2Params, KeyPathThatNamesNoBlockSaysWhy) {
+  const std::string text =
+      "robot:\n  costmap:\n    size: 3\n    social:\n      action_names: [talking]\n";
+  auto what_of = [&](const std::string& key) {
+    try {
+      io::parse_nav2_social_text(text, "p.yaml", key);
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what_of("robot.costmap"),
+            "p.yaml:3:5: robot.costmap: not a social layer block (no 'action_names'); the file has one at "
+            "robot.costmap.social");
+  EXPECT_EQ(what_of("robot.costmap."), "p.yaml: robot.costmap.: expected keys joined by dots, such as "
+                                       "a.b.social_layer (an empty key)");
+  EXPECT_EQ(what_of("robot.cost"), "p.yaml: robot.cost: key path not found (robot has no key 'cost')");
+  EXPECT_EQ(what_of("rob.costmap"), "p.yaml: rob.costmap: key path not found (no key 'rob' at the top level)");
+  EXPECT_EQ(what_of("robot.costmap.size.x"),
+            "p.yaml: robot.costmap.size.x: key path not found (robot.costmap.size is not a mapping)");
+  EXPECT_EQ(what_of("robot.costmap.size"), "p.yaml:3:11: robot.costmap.size: expected a mapping (the social layer block)");
+  EXPECT_EQ(io::parse_nav2_social_text(text, "p.yaml", "robot.costmap.social").catalog.names(),
+            (std::vector<std::string>{"talking", "default"}));
+  try {
+    io::parse_nav2_social_text("a: {b: 1}\n", "p.yaml", "a");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "p.yaml:1:4: a: not a social layer block (no 'action_names'); no mapping in the file has one");
+  }
+}

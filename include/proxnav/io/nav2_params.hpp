@@ -32,7 +32,9 @@ struct Nav2SocialParams {
 ///   n = 2 with alpha > 0: {+phi, alpha} and {-phi, alpha} (mirrored about the heading);
 ///   n = 2 without alpha (the reference's escort: phi is the width of the two lobes it drew
 ///   front and back): the side gaps {+pi/2, pi - phi} and {-pi/2, pi - phi}.
-/// sigma = var / 2 for every axis; max_radius = personal_z_radius. Throws LoadError.
+/// sigma = var / 2 for every axis; max_radius = personal_z_radius. Throws LoadError, also when
+/// `key_path` leads to no key ("key path not found (a has no key 'b')") or to a mapping without
+/// `action_names` (located there, with the path of the file's block if it has one).
 Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& file,
                                    const std::string& key_path = "");
 Nav2SocialParams load_nav2_social(const std::filesystem::path& path, const std::string& key_path = "");
