@@ -38,24 +38,24 @@ void each_param(const YAML::Node& block, F&& f) {
   }
 }
 
-[[noreturn]] void unknown(const YAML::Node& key_node, const std::string& file, const std::string& layer,
+[[noreturn]] void unknown(const YAML::Node& key_node, const std::string& file, const std::string& path,
                           const std::string& key, const char* allowed) {
-  fail(key_node, file, layer + ": unknown key '" + key + "' (" + allowed + ")");
+  fail(key_node, file, path + ": unknown key '" + key + "' (" + allowed + ")");
 }
 
-void parse_static(const YAML::Node& b, const std::string& file, const std::string& name,
+void parse_static(const YAML::Node& b, const std::string& file, const std::string& path,
                   proxemics::StaticLayerConfig& p) {
   each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
-    if (k == "use_maximum") p.params.use_maximum = to_bool(v, file, name + "." + k);
+    if (k == "use_maximum") p.params.use_maximum = to_bool(v, file, path + "." + k);
     else if (k == "map_subscribe_transient_local" || k == "map_topic") {}  // Nav2 keys, meaningless here
-    else unknown(kn, file, name, k, "use_maximum");
+    else unknown(kn, file, path, k, "use_maximum");
   });
 }
 
-void parse_obstacle(const YAML::Node& b, const std::string& file, const std::string& name,
+void parse_obstacle(const YAML::Node& b, const std::string& file, const std::string& path,
                     costmap::ObstacleLayer::Params& p) {
   each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
-    const std::string key = name + "." + k;
+    const std::string key = path + "." + k;
     auto dist = [&](double& out) {
       out = to_double(v, file, key);
       if (out < 0.0) fail(v, file, key + ": must be >= 0 m");
@@ -69,22 +69,22 @@ void parse_obstacle(const YAML::Node& b, const std::string& file, const std::str
     else if (k == "footprint_clearing_enabled") p.footprint_clearing_enabled = to_bool(v, file, key);
     else if (k == "track_unknown_space") p.track_unknown_space = to_bool(v, file, key);
     else if (k == "observation_sources" || k == "scan" || k == "max_obstacle_height") {}  // Nav2 wiring
-    else unknown(kn, file, name, k,
+    else unknown(kn, file, path, k,
                  "obstacle_max_range|obstacle_min_range|raytrace_max_range|raytrace_min_range|"
                  "combination_method|footprint_clearing_enabled|robot_radius|track_unknown_space");
   });
 }
 
-void parse_inflation(const YAML::Node& b, const std::string& file, const std::string& name,
+void parse_inflation(const YAML::Node& b, const std::string& file, const std::string& path,
                      costmap::InflationLayer::Params& p) {
   each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
-    const std::string key = name + "." + k;
+    const std::string key = path + "." + k;
     if (k == "inflation_radius") p.inflation_radius = to_double(v, file, key);
     else if (k == "cost_scaling_factor") p.cost_scaling_factor = to_double(v, file, key);
     else if (k == "inscribed_radius") p.inscribed_radius = to_double(v, file, key);
     else if (k == "inflate_unknown") p.inflate_unknown = to_bool(v, file, key);
     else if (k == "inflate_around_unknown") p.inflate_around_unknown = to_bool(v, file, key);
-    else unknown(kn, file, name, k,
+    else unknown(kn, file, path, k,
                  "inflation_radius|cost_scaling_factor|inscribed_radius|inflate_unknown|inflate_around_unknown");
     if ((k == "inflation_radius" || k == "inscribed_radius") && p.inflation_radius < 0.0) {
       fail(v, file, key + ": must be >= 0 m");
@@ -92,18 +92,19 @@ void parse_inflation(const YAML::Node& b, const std::string& file, const std::st
     if (k == "inscribed_radius" && p.inscribed_radius < 0.0) fail(v, file, key + ": must be >= 0 m");
     if (k == "cost_scaling_factor" && p.cost_scaling_factor < 0.0) fail(v, file, key + ": must be >= 0");
   });
-  if (p.inflation_radius > 100.0) fail(b, file, name + ".inflation_radius: at most 100 m");
+  if (p.inflation_radius > 100.0) fail(b, file, path + ".inflation_radius: at most 100 m");
 }
 
 /// Fills `cfg.params` from a block; the block's `plugin` (if any) must match the variant's type.
-void apply_block(LayerConfig& cfg, const YAML::Node& b, const std::string& file) {
-  if (b && !b.IsNull() && !b.IsMap()) fail(b, file, cfg.name + ": expected a mapping of parameters");
-  if (b && b.IsMap() && b["enabled"]) cfg.enabled = to_bool(b["enabled"], file, cfg.name + ".enabled");
-  if (auto* s = std::get_if<proxemics::StaticLayerConfig>(&cfg.params)) parse_static(b, file, cfg.name, *s);
-  else if (auto* o = std::get_if<costmap::ObstacleLayer::Params>(&cfg.params)) parse_obstacle(b, file, cfg.name, *o);
-  else if (auto* f = std::get_if<proxemics::PeopleFilterLayer::Params>(&cfg.params)) *f = parse_people_filter_params(b, file);
-  else if (auto* i = std::get_if<costmap::InflationLayer::Params>(&cfg.params)) parse_inflation(b, file, cfg.name, *i);
-  else if (auto* p = std::get_if<proxemics::SocialLayer::Params>(&cfg.params)) *p = parse_social_params(b, file, *p);
+/// `path` is the block's key path in the file (costmap.social_layer), which errors name.
+void apply_block(LayerConfig& cfg, const YAML::Node& b, const std::string& file, const std::string& path) {
+  if (b && !b.IsNull() && !b.IsMap()) fail(b, file, path + ": expected a mapping of parameters");
+  if (b && b.IsMap() && b["enabled"]) cfg.enabled = to_bool(b["enabled"], file, path + ".enabled");
+  if (auto* s = std::get_if<proxemics::StaticLayerConfig>(&cfg.params)) parse_static(b, file, path, *s);
+  else if (auto* o = std::get_if<costmap::ObstacleLayer::Params>(&cfg.params)) parse_obstacle(b, file, path, *o);
+  else if (auto* f = std::get_if<proxemics::PeopleFilterLayer::Params>(&cfg.params)) *f = parse_people_filter_params(b, file, path);
+  else if (auto* i = std::get_if<costmap::InflationLayer::Params>(&cfg.params)) parse_inflation(b, file, path, *i);
+  else if (auto* p = std::get_if<proxemics::SocialLayer::Params>(&cfg.params)) *p = parse_social_params(b, file, path, *p);
 }
 
 /// Maps a `plugin:` value (ours, or a Nav2 class name) to a layer type.
@@ -129,9 +130,9 @@ LayerConfig make_layer(const std::string& name, const std::string& type) {
 }  // namespace
 
 proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const std::string& file,
-                                                   proxemics::SocialLayer::Params p) {
+                                                   const std::string& path, proxemics::SocialLayer::Params p) {
   each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
-    const std::string key = "social." + k;
+    const std::string key = join(path, k);
     auto nonneg = [&](double& out) {
       out = to_double(v, file, key);
       if (out < 0.0) fail(v, file, key + ": must be >= 0");
@@ -149,31 +150,32 @@ proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const st
       p.intimate_cost = to_int(v, file, key);
       if (p.intimate_cost < 1 || p.intimate_cost > 254) fail(v, file, key + ": expected 1..254 (252 = reference)");
     } else {
-      unknown(kn, file, "social", k,
+      unknown(kn, file, path, k,
               "intimate_radius|personal_radius|robot_radius|intimate_cost|amplitude|cutoff|"
               "speed_adaptive|speed_gain_s|combine|line_of_sight");
     }
   });
-  if (p.amplitude > 254.0) fail(b, file, "social.amplitude: at most 254");
-  if (p.intimate_radius > 50.0 || p.personal_radius > 50.0) fail(b, file, "social: radii at most 50 m");
+  if (p.amplitude > 254.0) fail(b, file, join(path, "amplitude") + ": at most 254");
+  if (p.intimate_radius > 50.0 || p.personal_radius > 50.0) fail(b, file, path + ": radii at most 50 m");
   // Both drew nothing without a word: a cutoff at or above the amplitude leaves every cell out,
   // and a personal zone inside the intimate disc has no personal band.
   if (p.cutoff >= p.amplitude)
-    fail(b, file, "social.cutoff: must be below amplitude (" + (std::ostringstream() << p.cutoff).str() +
+    fail(b, file, join(path, "cutoff") + ": must be below amplitude (" + (std::ostringstream() << p.cutoff).str() +
                       " >= " + (std::ostringstream() << p.amplitude).str() + ": no zone would be drawn)");
   if (p.personal_radius <= p.intimate_radius)
-    fail(b, file, "social: personal_radius must be greater than intimate_radius");
+    fail(b, file, path + ": personal_radius must be greater than intimate_radius");
   return p;
 }
 
-proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node& b, const std::string& file) {
+proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node& b, const std::string& file,
+                                                                const std::string& path) {
   proxemics::PeopleFilterLayer::Params p;
   each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
     if (k == "filter_radius") {
-      p.filter_radius = to_double(v, file, "people_filter.filter_radius");
-      if (p.filter_radius < 0.0 || p.filter_radius > 50.0) fail(v, file, "people_filter.filter_radius: expected 0..50 m");
+      p.filter_radius = to_double(v, file, join(path, k));
+      if (p.filter_radius < 0.0 || p.filter_radius > 50.0) fail(v, file, join(path, k) + ": expected 0..50 m");
     } else {
-      unknown(kn, file, "people_filter", k, "filter_radius");
+      unknown(kn, file, path, k, "filter_radius");
     }
   });
   return p;
@@ -183,7 +185,7 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
                                    const std::string& key_path) {
   CostmapConfig cfg = CostmapConfig::defaults();
   if (!node || node.IsNull()) return cfg;
-  if (!node.IsMap()) fail(node, file, join(key_path, "") + (key_path.empty() ? "" : ": ") + "expected a mapping");
+  if (!node.IsMap()) fail(node, file, (key_path.empty() ? "" : key_path + ": ") + "expected a mapping");
   const YAML::Node plugins = node["plugins"];
   if (!plugins) {
     // Defaults, with blocks named like the default layers applied on top.
@@ -191,47 +193,50 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
       const std::string k = kv.first.Scalar();
       LayerConfig* l = cfg.find(k);
       if (!l) {
-        fail(kv.first, file, "unknown key '" + k + "' (plugins|static_layer|obstacle_layer|people_filter|"
-                             "inflation_layer|social_layer)");
+        fail(kv.first, file, (key_path.empty() ? "" : key_path + ": ") + "unknown key '" + k +
+                                 "' (plugins|static_layer|obstacle_layer|people_filter|inflation_layer|social_layer)");
       }
+      const std::string path = join(key_path, k);
       if (kv.second.IsMap() && kv.second["plugin"]) {
-        const auto t = plugin_type(to_string(kv.second["plugin"], file, k + ".plugin"));
-        if (t != l->type()) fail(kv.second["plugin"], file, k + ".plugin: this default layer is of type " + l->type());
+        const auto t = plugin_type(to_string(kv.second["plugin"], file, path + ".plugin"));
+        if (t != l->type()) fail(kv.second["plugin"], file, path + ".plugin: this default layer is of type " + l->type());
       }
-      apply_block(*l, kv.second, file);
+      apply_block(*l, kv.second, file, path);
     }
     return cfg;
   }
-  if (!plugins.IsSequence()) fail(plugins, file, "plugins: expected a list of layer names");
-  if (plugins.size() > 64) fail(plugins, file, "plugins: at most 64 layers");
+  const std::string plugins_path = join(key_path, "plugins");
+  if (!plugins.IsSequence()) fail(plugins, file, plugins_path + ": expected a list of layer names");
+  if (plugins.size() > 64) fail(plugins, file, plugins_path + ": at most 64 layers");
   cfg.layers.clear();
   std::set<std::string> seen;
   for (const auto& pn : plugins) {
-    const std::string name = to_string(pn, file, "plugins[]");
-    if (name.empty()) fail(pn, file, "plugins: empty layer name");
-    if (!seen.insert(name).second) fail(pn, file, "plugins: layer '" + name + "' listed twice");
+    const std::string name = to_string(pn, file, plugins_path + "[]");
+    if (name.empty()) fail(pn, file, plugins_path + ": empty layer name");
+    if (!seen.insert(name).second) fail(pn, file, plugins_path + ": layer '" + name + "' listed twice");
     const YAML::Node block = node[name];
+    const std::string path = join(key_path, name);
     std::string type;
     if (block && block.IsMap() && block["plugin"]) {
-      const std::string plugin = to_string(block["plugin"], file, name + ".plugin");
+      const std::string plugin = to_string(block["plugin"], file, path + ".plugin");
       type = plugin_type(plugin);
       if (type.empty()) {
-        fail(block["plugin"], file, name + ".plugin: unknown plugin '" + plugin +
+        fail(block["plugin"], file, path + ".plugin: unknown plugin '" + plugin +
                                         "' (static|obstacle|people_filter|inflation|social)");
       }
     } else {
       // No block or no plugin key: the default layer of that name.
       const CostmapConfig defaults = CostmapConfig::defaults();  // find() points into it: keep it alive
       if (const LayerConfig* d = defaults.find(name)) type = d->type();
-      else fail(block ? block : pn, file, name + ": missing 'plugin' (static|obstacle|people_filter|inflation|social)");
+      else fail(block ? block : pn, file, path + ": missing 'plugin' (static|obstacle|people_filter|inflation|social)");
     }
     LayerConfig l = make_layer(name, type);
-    apply_block(l, block, file);
+    apply_block(l, block, file, path);
     cfg.layers.push_back(std::move(l));
   }
   for (const auto& kv : node) {
     const std::string k = kv.first.Scalar();
-    if (k != "plugins" && !seen.count(k)) fail(kv.first, file, "'" + k + "' is not listed in plugins");
+    if (k != "plugins" && !seen.count(k)) fail(kv.first, file, join(key_path, k) + ": not listed in " + plugins_path);
   }
   return cfg;
 }

@@ -109,5 +109,37 @@ TEST(CostmapConfigYaml, FromTextWithLocatedErrors) {
   EXPECT_EQ(what_of("plugins: [a\n"), "c.yaml:2:1: YAML syntax error: end of sequence flow not found");
   EXPECT_EQ(what_of("inflation_layer: {inflation_radius: 500}\n").rfind("c.yaml:1:", 0), 0u);
   EXPECT_EQ(what_of("social_layer:\n  line_of_sight: walls\n"),
-            "c.yaml:2:18: social.line_of_sight: expected true or false, got 'walls'");
+            "c.yaml:2:18: social_layer.line_of_sight: expected true or false, got 'walls'");
+}
+
+// Errors name a layer's keys by their path in the file, the layer's own name included: every
+// social layer was "social.KEY" and every people filter "people_filter.KEY", whatever its name,
+// and the other layers' keys lacked the block's own path (costmap).
+TEST(CostmapConfigYaml, KeyPathsAreTheFilesOwn) {
+  auto what_of = [](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what_of("social_layer: {amplitude: 300}\n"), "c.yaml:1:15: costmap.social_layer.amplitude: at most 254");
+  EXPECT_EQ(what_of("plugins: [zones]\nzones: {plugin: social, cutoff: -1}\n"),
+            "c.yaml:2:33: costmap.zones.cutoff: must be >= 0");
+  EXPECT_EQ(what_of("plugins: [zones]\nzones: {plugin: social, intimate_radius: 2, personal_radius: 1}\n"),
+            "c.yaml:2:8: costmap.zones: personal_radius must be greater than intimate_radius");
+  EXPECT_EQ(what_of("plugins: [zones]\nzones: {plugin: social, cutof: 3}\n"),
+            "c.yaml:2:25: costmap.zones: unknown key 'cutof' (intimate_radius|personal_radius|robot_radius|"
+            "intimate_cost|amplitude|cutoff|speed_adaptive|speed_gain_s|combine|line_of_sight)");
+  EXPECT_EQ(what_of("plugins: [pf]\npf: {plugin: people_filter, filter_radius: 60}\n"),
+            "c.yaml:2:44: costmap.pf.filter_radius: expected 0..50 m");
+  EXPECT_EQ(what_of("inflation_layer: {inflation_radius: -1}\n"),
+            "c.yaml:1:37: costmap.inflation_layer.inflation_radius: must be >= 0 m");
+  EXPECT_EQ(what_of("plugins: [a]\na: {plugin: teleporter}\n"),
+            "c.yaml:2:13: costmap.a.plugin: unknown plugin 'teleporter' (static|obstacle|people_filter|inflation|social)");
+  EXPECT_EQ(what_of("plugins: [static_layer]\nsocial_layer: {}\n"),
+            "c.yaml:2:1: costmap.social_layer: not listed in costmap.plugins");
+  EXPECT_EQ(what_of("plugins: 3\n"), "c.yaml:1:10: costmap.plugins: expected a list of layer names");
+  EXPECT_EQ(what_of("3\n"), "c.yaml:1:1: costmap: expected a mapping");  // was "costmap.: ..."
 }

@@ -100,10 +100,10 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
   EXPECT_EQ(error_of("social_force: {speed_max: 20}\n"),
             "s.yaml:1:27: social_force.speed_max: expected a speed > 0 and <= 10 [m/s]");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n  social_layer: {plugin: social, cutoff: 300}\n"),
-            "s.yaml:3:17: social.cutoff: must be below amplitude (300 >= 254: no zone would be drawn)");
+            "s.yaml:3:17: costmap.social_layer.cutoff: must be below amplitude (300 >= 254: no zone would be drawn)");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n"
                      "  social_layer: {plugin: social, intimate_radius: 2, personal_radius: 1}\n"),
-            "s.yaml:3:17: social: personal_radius must be greater than intimate_radius");
+            "s.yaml:3:17: costmap.social_layer: personal_radius must be greater than intimate_radius");
 }
 
 TEST(ScenarioYaml, OccupiedCellsBecomeBoxes) {

@@ -19,7 +19,8 @@ namespace proxnav::io {
 ///   social_layer:   {plugin: social, intimate_radius: 0.45, ...}
 /// `plugins` absent: CostmapConfig::defaults(), with any block named like a default layer applied
 /// on top. Every block may have `enabled: false`. Null/absent node gives defaults().
-/// `file` and `key_path` (e.g. "costmap") locate errors: LoadError with line/column.
+/// `file` and `key_path` (e.g. "costmap") locate errors: LoadError with line/column and the key
+/// path as written in the file ("costmap.social_layer.amplitude: at most 254").
 proxemics::CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& file,
                                               const std::string& key_path);
 
@@ -29,11 +30,13 @@ proxemics::CostmapConfig parse_costmap_config_text(const std::string& text, cons
 
 /// Parses the keys of a social layer block (intimate_radius, personal_radius, robot_radius,
 /// intimate_cost, amplitude, cutoff, speed_adaptive, speed_gain_s, combine) over `defaults`.
+/// `key_path` is where the block is in `file` (costmap.social_layer): errors name its keys by it.
 proxemics::SocialLayer::Params parse_social_params(const YAML::Node& node, const std::string& file,
+                                                   const std::string& key_path,
                                                    proxemics::SocialLayer::Params defaults = {});
 
-/// Parses `filter_radius` of a people filter block.
-proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node& node,
-                                                                const std::string& file);
+/// Parses `filter_radius` of a people filter block at `key_path` in `file`.
+proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node& node, const std::string& file,
+                                                                const std::string& key_path);
 
 }  // namespace proxnav::io
