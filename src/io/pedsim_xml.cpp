@@ -116,37 +116,15 @@ void reject_malformed_structure(const XmlReader& r, const pugi::xml_document& do
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-/// What the map of a PedSim scenario will cover: a PedSim file names no map, so a run rasterises
-/// its walls over the walls, the robot start, the people and the waypoints (rasterise_walls).
-/// Grown element by element, so the element that takes it past the map size limit is named;
-/// before, the run refused the whole file, blaming "the walls".
-class Extent {
- public:
-  void grow(double x, double y) {
-    x0_ = std::min(x0_, x);
-    y0_ = std::min(y0_, y);
-    x1_ = std::max(x1_, x);
-    y1_ = std::max(y1_, y);
-  }
-  /// Throws at `n` when the map would exceed the limit; `what` says what `n` added, with its verb
-  /// ("this obstacle makes"), `expected` which attributes to change.
-  void check(const XmlReader& r, const pugi::xml_node& n, const std::string& what,
-             const std::string& expected) const {
-    if (x0_ > x1_ || walls_map_fits(x0_, y0_, x1_, y1_)) return;
-    std::ostringstream msg;
-    msg << what << " the scenario span " << x1_ - x0_
-        << " x " << y1_ - y0_ << " m: more than the map size limit (its walls are rasterised at "
-        << kWallsMapResolution << " m/cell with a " << kWallsMapMargin << " m margin, at most " << kMaxMapSide
-        << " cells a side and " << kMaxMapCells << " in all: "
-        << kMaxMapSide * kWallsMapResolution - 2.0 * kWallsMapMargin << " m a side at most); expected "
-        << expected << " within that";
-    r.fail(n, msg.str());
-  }
-
- private:
-  double x0_ = std::numeric_limits<double>::infinity(), y0_ = x0_;
-  double x1_ = -x0_, y1_ = -x0_;
-};
+/// A PedSim file names no map, so a run rasterises its walls over the walls, the robot start,
+/// the people and the waypoints (rasterise_walls). Grown element by element, so the element
+/// that takes it past the map size limit is named; before, the run refused the whole file,
+/// blaming "the walls". `what` says what `n` added, with its verb ("this obstacle makes"),
+/// `expected` which attributes to change.
+void check_extent(const XmlReader& r, const pugi::xml_node& n, const WallsMapExtent& extent,
+                  const std::string& what, const std::string& expected) {
+  if (!extent.fits()) r.fail(n, what + " " + extent.span_error() + "; expected " + expected + " within that");
+}
 
 }  // namespace
 
@@ -170,7 +148,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
   double route_entries = 0.0;  // waypoint ids copied into people's routes
   int person_no = 0;
   bool robot_seen = false;
-  Extent extent;
+  WallsMapExtent extent;
 
   for (const pugi::xml_node& n : root.children()) {
     if (n.type() != pugi::node_element) continue;
@@ -182,7 +160,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
                                {r.number(n, "x2"), r.number(n, "y2")}});
       extent.grow(s.world.walls.back().a.x(), s.world.walls.back().a.y());
       extent.grow(s.world.walls.back().b.x(), s.world.walls.back().b.y());
-      extent.check(r, n, "this obstacle makes", "x1, y1, x2, y2");
+      check_extent(r, n, extent, "this obstacle makes", "x1, y1, x2, y2");
     } else if (tag == "waypoint") {
       report_unknown_attributes(r, n, {"id", "x", "y", "r", "b"}, s.unsupported);
       sim::Waypoint w;
@@ -199,7 +177,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
       waypoints.emplace(w.id, w);
       s.world.waypoints.push_back(w);
       extent.grow(w.x, w.y);
-      extent.check(r, n, "this waypoint makes", "x, y");
+      check_extent(r, n, extent, "this waypoint makes", "x, y");
     } else if (tag == "agent") {
       report_unknown_attributes(r, n, {"x", "y", "n", "dx", "dy", "type"}, s.unsupported);
       const double x = r.number(n, "x"), y = r.number(n, "y");
@@ -252,7 +230,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
           s.world.robot.start_given = true;
           robot_seen = true;
           extent.grow(x, y);
-          extent.check(r, n, "this robot start makes", "x, y");
+          check_extent(r, n, extent, "this robot start makes", "x, y");
         }
         continue;
       }
@@ -277,7 +255,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
       if (count >= 1.0) {
         std::ostringstream what;
         what << "its people, spread over dx x dy = " << dx << " x " << dy << " m, make";
-        extent.check(r, n, what.str(), "x, y, dx, dy");
+        check_extent(r, n, extent, what.str(), "x, y, dx, dy");
       }
     } else {
       std::string what = tag;

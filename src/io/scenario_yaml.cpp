@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <string_view>
 
 #include "proxnav/common/load_error.hpp"
@@ -34,6 +35,30 @@ bool walls_map_fits(double x0, double y0, double x1, double y1) {
   y1 += kWallsMapMargin;
   const double nx = std::ceil((x1 - x0) / kWallsMapResolution), ny = std::ceil((y1 - y0) / kWallsMapResolution);
   return !(nx > kMaxMapSide || ny > kMaxMapSide || nx * ny > static_cast<double>(kMaxMapCells));
+}
+
+void WallsMapExtent::grow(double x, double y) {
+  if (x0_ > x1_) {
+    x0_ = x1_ = x;
+    y0_ = y1_ = y;
+    return;
+  }
+  x0_ = std::min(x0_, x);
+  y0_ = std::min(y0_, y);
+  x1_ = std::max(x1_, x);
+  y1_ = std::max(y1_, y);
+}
+
+bool WallsMapExtent::fits() const { return x0_ > x1_ || walls_map_fits(x0_, y0_, x1_, y1_); }
+
+std::string WallsMapExtent::span_error() const {
+  if (fits()) return "";
+  std::ostringstream msg;
+  msg << "the scenario span " << x1_ - x0_ << " x " << y1_ - y0_
+      << " m: more than the map size limit (its walls are rasterised at " << kWallsMapResolution << " m/cell with a "
+      << kWallsMapMargin << " m margin, at most " << kMaxMapSide << " cells a side and " << kMaxMapCells
+      << " in all: " << kMaxMapSide * kWallsMapResolution - 2.0 * kWallsMapMargin << " m a side at most)";
+  return msg.str();
 }
 
 std::vector<Segment> segments_from_occupied_cells(const costmap::Costmap2D& map,
@@ -350,6 +375,34 @@ void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog&
   }
 }
 
+namespace {
+/// Without a map: the map a run rasterises from the walls must cover the walls, the robot start,
+/// the waypoints and the people (rasterise_walls). The element that takes it past the size limit
+/// is named, in the order the run's map grows.
+void check_walls_map_extent(const Reader& r, const YAML::Node& root, const sim::WorldSpec& w) {
+  WallsMapExtent extent;
+  auto check = [&](const YAML::Node& n, const std::string& path, const std::string& what) {
+    if (!extent.fits()) r.fail(n, path, what + " " + extent.span_error() + "; a scenario with a map: has no such limit");
+  };
+  for (const auto& seg : w.walls) {
+    extent.grow(seg.a.x(), seg.a.y());
+    extent.grow(seg.b.x(), seg.b.y());
+  }
+  const char* walls_key = root["walls"] ? "walls" : "boxes";
+  if (root[walls_key]) check(root[walls_key], walls_key, "these walls make");
+  extent.grow(w.robot.start.x, w.robot.start.y);
+  if (root["robot"] && root["robot"]["start"]) check(root["robot"]["start"], "robot.start", "this robot start makes");
+  for (std::size_t k = 0; k < w.people.size(); ++k) {
+    extent.grow(w.people[k].pose.x, w.people[k].pose.y);
+    check(root["people"][k]["pose"], Reader::index("people", k) + ".pose", "this person makes");
+  }
+  for (std::size_t k = 0; k < w.waypoints.size(); ++k) {
+    extent.grow(w.waypoints[k].x, w.waypoints[k].y);
+    check(root["waypoints"][k], Reader::index("waypoints", k), "this waypoint makes");
+  }
+}
+}  // namespace
+
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir) {
   Reader r{file, base_dir};
@@ -376,6 +429,7 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
   std::set<std::string> waypoint_ids;
   for (const auto& w : s.world.waypoints) waypoint_ids.insert(w.id);
   if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people, s.activity_mentions);
+  if (!s.map_yaml) check_walls_map_extent(r, root, s.world);
   if (root["costmap"]) s.costmap = parse_costmap_config(root["costmap"], file, "costmap");
   if (const std::string err = simulation::validate(s.world); !err.empty())
     throw LoadError(file, 0, 0, "invalid scenario: " + err);

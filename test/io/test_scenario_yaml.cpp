@@ -106,6 +106,27 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
             "s.yaml:3:17: costmap.social_layer: personal_radius must be greater than intimate_radius");
 }
 
+// Without a map, a run rasterises the walls over everything the scenario places. A person at
+// x = 1e9 made that map too large, and the run said "rasterise_walls: the walls span more than
+// the map size limit", naming neither the file nor the person.
+TEST(ScenarioYaml, AnElementBeyondTheWallsMapLimitIsNamed) {
+  const std::string limit =
+      " m: more than the map size limit (its walls are rasterised at 0.05 m/cell with a 1 m margin, at most 20000 "
+      "cells a side and 100000000 in all: 998 m a side at most); a scenario with a map: has no such limit";
+  const std::string walls = "walls: [[0, 0, 10, 0]]\nrobot: {start: [1, 1, 0]}\n";
+  EXPECT_EQ(error_of(walls + "people:\n  - {id: a, pose: [2, 2]}\n  - {id: b, pose: [1e9, 0]}\n"),
+            "s.yaml:5:19: people[1].pose: this person makes the scenario span 1e+09 x 2" + limit);
+  EXPECT_EQ(error_of(walls + "waypoints: [{id: w, x: 0, y: -999}]\n"),
+            "s.yaml:3:13: waypoints[0]: this waypoint makes the scenario span 10 x 1000" + limit);
+  EXPECT_EQ(error_of("walls: [[0, 0, 0, 1e6]]\n"),
+            "s.yaml:1:8: walls: these walls make the scenario span 0 x 1e+06" + limit);
+  EXPECT_EQ(error_of("walls: [[0, 0, 10, 0]]\nrobot: {start: [600, 600, 0]}\n"),
+            "s.yaml:2:16: robot.start: this robot start makes the scenario span 600 x 600" + limit);
+  // With a map the walls are not rasterised, so there is no such limit; within it, it loads.
+  EXPECT_EQ(error_of("map: scenarios/maps/house.yaml\npeople:\n  - {id: b, pose: [1e9, 0]}\n"), "no error");
+  EXPECT_EQ(error_of(walls + "people:\n  - {id: b, pose: [900, 0]}\n"), "no error");
+}
+
 TEST(ScenarioYaml, OccupiedCellsBecomeBoxes) {
   costmap::Costmap2D m(6, 4, 1.0, -1.0, -2.0);
   // Two rows of the same run (one box 2x2) and one separate cell.

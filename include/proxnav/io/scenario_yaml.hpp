@@ -71,4 +71,19 @@ inline constexpr double kWallsMapMargin = 1.0;       ///< [m]
 /// kMaxMapCells in all), computed as rasterise_walls computes it.
 bool walls_map_fits(double x0, double y0, double x1, double y1);
 
+/// What that map must cover, grown point by point as a loader reads the scenario, so the loader
+/// can name the element that takes it past the limit.
+class WallsMapExtent {
+ public:
+  void grow(double x, double y);
+  /// True while nothing was grown or the map still keeps within the limits (walls_map_fits).
+  bool fits() const;
+  /// "the scenario span W x H m: more than the map size limit (its walls are rasterised at ...:
+  /// 998 m a side at most)"; "" while it fits.
+  std::string span_error() const;
+
+ private:
+  double x0_ = 1.0, y0_ = 1.0, x1_ = 0.0, y1_ = 0.0;  // empty until the first grow()
+};
+
 }  // namespace proxnav::io
