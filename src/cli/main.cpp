@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 
 namespace proxnav::cli {
@@ -39,9 +40,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (app.get_subcommands().empty() && dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
       // CLI11 says "A subcommand is required" for a missing and for a misspelt command alike.
-      std::string names;
-      for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
-        names += (names.empty() ? "" : ", ") + c->get_name();
+      const std::string names =
+          proxnav::join(app.get_subcommands([](const CLI::App*) { return true; }), ", ",
+                        [](const CLI::App* c) { return c->get_name(); });
       const std::vector<std::string> rest = app.remaining();
       if (!rest.empty() && !rest.front().empty() && rest.front()[0] != '-')
         std::cerr << "error: unknown command '" << rest.front() << "'; the commands are " << names << "\n";

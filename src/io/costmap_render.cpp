@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
@@ -331,9 +332,8 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       if (pn["yaw"]) p.pose.yaw = geometry::normalize_angle(to_double(pn["yaw"], file, ctx + ".yaw"));
       p.activity = pn["activity"] ? to_string(pn["activity"], file, ctx + ".activity") : "default";
       if (!job.catalog.contains(p.activity)) {
-        std::string names;
-        for (const auto& n : job.catalog.names()) names += (names.empty() ? "" : ", ") + n;
-        fail(pn["activity"], file, ctx + ".activity: unknown activity '" + p.activity + "' (profiles: " + names + ")");
+        fail(pn["activity"], file,
+             ctx + ".activity: unknown activity '" + p.activity + "' (profiles: " + join(job.catalog.names()) + ")");
       }
       if (!ids.insert(p.id).second)
         fail(pn["id"] ? pn["id"] : pn, file, ctx + ".id: duplicate person id '" + p.id + "'");

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/costmap/cost_values.hpp"
@@ -180,11 +181,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
 std::string known_profile(const Reader& r, const YAML::Node& n, const std::string& path,
                           const proxemics::ProfileCatalog& profiles) {
   std::string profile = r.text(n, path);
-  if (!profiles.contains(profile)) {
-    std::string names;
-    for (const auto& s : profiles.names()) names += (names.empty() ? "" : ", ") + s;
-    r.fail(n, path, "unknown profile '" + profile + "' (known: " + names + ")");
-  }
+  if (!profiles.contains(profile)) r.fail(n, path, "unknown profile '" + profile + "' (known: " + join(profiles.names()) + ")");
   return profile;
 }
 
@@ -254,13 +251,11 @@ struct World {
     return std::any_of(w.waypoints.begin(), w.waypoints.end(), [&](const auto& p) { return p.id == id; });
   }
   std::string people_list() const {
-    std::string s;
-    for (const auto& p : w.people) s += (s.empty() ? "" : ", ") + p.id;
+    const std::string s = join(w.people, ", ", &sim::PersonSpec::id);
     return s.empty() ? "none" : s;
   }
   std::string waypoint_list() const {
-    std::string s;
-    for (const auto& p : w.waypoints) s += (s.empty() ? "" : ", ") + p.id;
+    const std::string s = join(w.waypoints, ", ", &sim::Waypoint::id);
     return s.empty() ? "none" : s;
   }
 };
@@ -374,11 +369,8 @@ void read_trigger(const Reader& r, const YAML::Node& e, const std::string& path,
   const std::string apath = path + (start ? ".on.start" : ".on.end");
   t.kind = start ? mi::Trigger::Kind::kActionStart : mi::Trigger::Kind::kActionEnd;
   t.action = lower(r.text(a, apath));
-  if (domain && !domain->action_index.count(t.action)) {
-    std::string names;
-    for (const auto& act : domain->actions) names += (names.empty() ? "" : ", ") + act.name;
-    r.fail(a, apath, "no action '" + t.action + "' in the domain (it has: " + names + ")");
-  }
+  if (domain && !domain->action_index.count(t.action))
+    r.fail(a, apath, "no action '" + t.action + "' in the domain (it has: " + join(domain->actions, ", ", &pddl::Action::name) + ")");
   if (on["delay"]) t.delay_s = r.non_negative(on["delay"], path + ".on.delay");
 }
 

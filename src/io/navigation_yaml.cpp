@@ -1,11 +1,13 @@
 #include "proxnav/io/navigation_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/navigation/planner_factory.hpp"
 
@@ -135,13 +137,9 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
   const std::map<std::string, Reader::Handler> planner = {
       {"plugin", [&](const YAML::Node& n, const std::string& k) {
          pl.plugin = r.string(n, k);
-         std::string names;
-         bool ok = false;
-         for (const auto& name : navigation::planner_names()) {
-           ok = ok || name == pl.plugin;
-           names += (names.empty() ? "" : ", ") + name;
-         }
-         if (!ok) r.fail(n, k, "unknown planner '" + pl.plugin + "' (expected one of: " + names + ")");
+         const auto names = navigation::planner_names();
+         if (std::find(names.begin(), names.end(), pl.plugin) == names.end())
+           r.fail(n, k, "unknown planner '" + pl.plugin + "' (expected one of: " + join(names) + ")");
        }},
       {"allow_unknown", flag(pl.cost.allow_unknown)},
       {"neutral_cost", num(pl.cost.neutral_cost, 0.0, true)},

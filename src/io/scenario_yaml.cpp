@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
@@ -368,10 +369,8 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
 void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog& catalog) {
   for (const auto& m : scenario.activity_mentions) {
     if (catalog.contains(m.activity)) continue;
-    std::string names;
-    for (const auto& n : catalog.names()) names += (names.empty() ? "" : ", ") + n;
     throw LoadError(scenario.source.string(), m.line, m.column,
-                    m.key_path + ": unknown activity '" + m.activity + "' (profiles: " + names + ")");
+                    m.key_path + ": unknown activity '" + m.activity + "' (profiles: " + join(catalog.names()) + ")");
   }
 }
 
