@@ -151,6 +151,28 @@ std::unique_ptr<Spawned> start_endless_run(const fs::path& dir, std::string& why
   return child;
 }
 
+/// Starts `proxnav experiment approach` (20 iterations x 3 conditions on one worker, so a signal
+/// arrives in the middle) writing to `out`, and waits for its first progress line; nullptr with
+/// the reason in `why` when it does not get there.
+std::unique_ptr<Spawned> start_experiment(const fs::path& dir, const fs::path& out, std::string& why) {
+  auto child = std::make_unique<Spawned>(
+      std::vector<std::string>{PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
+                               (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
+      dir / "stdout.txt", dir / "stderr.txt");
+  if (!child->ok()) {
+    why = "could not spawn " PROXNAV_EXE;
+    return nullptr;
+  }
+  // Running: the first progress line ("approach: 1/60 runs (1%), ...") comes after the first run.
+  const bool running = wait_for(
+      [&] { return child->err().find("/60 runs") != std::string::npos || child->exited(); }, std::chrono::seconds(120));
+  if (!running || child->exited()) {
+    why = "not running before the signal:\n" + child->out() + child->err();
+    return nullptr;
+  }
+  return child;
+}
+
 TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
   TempDir dir;
   const fs::path out = dir / "out";
@@ -212,16 +234,10 @@ TEST(Sigint, RunIsCancelledWithEveryOutputWritten) {
 TEST(Sigint, ExperimentWritesPartialResultsMarkedIncomplete) {
   TempDir dir;
   const fs::path out = dir / "exp";
-  // One worker: 60 runs take seconds, so the signal arrives in the middle.
-  Spawned child({PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
-                 (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
-                dir / "stdout.txt", dir / "stderr.txt");
-  ASSERT_TRUE(child.ok());
-  // Running: the first progress line ("approach: 1/60 runs (1%), ...") comes after the first run.
-  ASSERT_TRUE(wait_for([&] { return child.err().find("/60 runs") != std::string::npos || child.exited(); },
-                       std::chrono::seconds(120)))
-      << child.err();
-  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  std::string why;
+  const auto started = start_experiment(dir.path(), out, why);
+  ASSERT_TRUE(started) << why;
+  Spawned& child = *started;
   child.interrupt();
   const int code = child.wait(std::chrono::seconds(120));
   EXPECT_EQ(code, 130) << child.out() << child.err();
@@ -247,14 +263,10 @@ TEST(Sigint, ExperimentWritesPartialResultsMarkedIncomplete) {
 TEST(Sigint, RepeatedCtrlCStillWritesEveryOutput) {
   TempDir dir;
   const fs::path out = dir / "exp";
-  Spawned child({PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
-                 (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
-                dir / "stdout.txt", dir / "stderr.txt");
-  ASSERT_TRUE(child.ok());
-  ASSERT_TRUE(wait_for([&] { return child.err().find("/60 runs") != std::string::npos || child.exited(); },
-                       std::chrono::seconds(120)))
-      << child.err();
-  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  std::string why;
+  const auto started = start_experiment(dir.path(), out, why);
+  ASSERT_TRUE(started) << why;
+  Spawned& child = *started;
   for (int i = 0; i < 40 && !child.exited(); ++i) {
     child.interrupt();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -314,14 +326,10 @@ TEST(Sigint, SigtermCancelsARunAndFurtherSignalsAreIgnored) {
 TEST(Sigint, SigtermStopsAnExperimentWithPartialResults) {
   TempDir dir;
   const fs::path out = dir / "exp";
-  Spawned child({PROXNAV_EXE, "experiment", "approach", "--iterations", "20", "--jobs", "1", "--mission",
-                 (source_dir() / "scenarios/experiments/approach.yaml").string(), "--out", out.string()},
-                dir / "stdout.txt", dir / "stderr.txt");
-  ASSERT_TRUE(child.ok());
-  ASSERT_TRUE(wait_for([&] { return child.err().find("/60 runs") != std::string::npos || child.exited(); },
-                       std::chrono::seconds(120)))
-      << child.err();
-  ASSERT_FALSE(child.exited()) << "ended before the signal:\n" << child.out() << child.err();
+  std::string why;
+  const auto started = start_experiment(dir.path(), out, why);
+  ASSERT_TRUE(started) << why;
+  Spawned& child = *started;
   child.send(SIGTERM);
   EXPECT_EQ(child.wait(std::chrono::seconds(120)), 143) << child.out() << child.err();
   EXPECT_NE(child.out().find("(partial: stopped by SIGTERM)"), std::string::npos) << child.out();
