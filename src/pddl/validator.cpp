@@ -139,6 +139,7 @@ struct Resolved {
   std::vector<int> binding;
   double start_s = 0.0;
   double end_s = 0.0;
+  bool instant = true;  ///< ends at its start (a classical plan's step, or zero duration)
 };
 
 /// A happening: a step starting or ending. `key_s` is the time rounded to a microsecond, so
@@ -190,6 +191,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
     res[k].binding = std::move(b);
     res[k].start_s = timed ? *s.start_s : static_cast<double>(k);
     res[k].end_s = timed ? res[k].start_s + a.duration_s : res[k].start_s;
+    res[k].instant = !timed || res[k].end_s - res[k].start_s <= 1e-6;
   }
 
   // Happenings in time order. A classical plan is sequential: each step ends before the next
@@ -197,9 +199,8 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
   // may start when another ends), ties in plan order. A step of zero duration ends at its start.
   std::vector<Happening> hs;
   for (std::size_t k = 0; k < res.size(); ++k) {
-    const bool instant = !timed || res[k].end_s - res[k].start_s <= 1e-6;
     hs.push_back({std::round(res[k].start_s * 1e6) / 1e6, false, static_cast<int>(k)});
-    if (!instant) hs.push_back({std::round(res[k].end_s * 1e6) / 1e6, true, static_cast<int>(k)});
+    if (!res[k].instant) hs.push_back({std::round(res[k].end_s * 1e6) / 1e6, true, static_cast<int>(k)});
   }
   if (timed) {
     std::stable_sort(hs.begin(), hs.end(), [](const Happening& x, const Happening& y) {
@@ -264,8 +265,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
       return failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables));
     if (!invariants_hold(k, false, r)) return r;
     if (a.over_all.kind != FormulaKind::True) active.push_back(h.step);
-    const bool instant = !timed || s.end_s - s.start_s <= 1e-6;
-    if (instant && !finish(k)) return r;
+    if (s.instant && !finish(k)) return r;
   }
   for (double x : cost) r.cost += domain.uses_action_costs ? x : 1.0;
   std::vector<int> gb(problem.goal_variables.size(), -1);
