@@ -32,8 +32,10 @@ std::string relative(double p, double d) { return f("%+.1f %%", 100.0 * (p / d -
 std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars,
                                    const PairedDifference* psi_drop_paired) {
   std::vector<Claim> out;
-  const ConditionSummary* d = find(conditions, "default");
-  const ConditionSummary* p = find(conditions, "proposed");
+  // A condition listed without runs (an interrupted experiment) was not run: it has no figures.
+  auto with_runs = [](const ConditionSummary* s) { return s != nullptr && s->runs > 0 ? s : nullptr; };
+  const ConditionSummary* d = with_runs(find(conditions, "default"));
+  const ConditionSummary* p = with_runs(find(conditions, "proposed"));
   // A claim comparing default and proposed: judged only when both ran and its inputs are finite.
   auto pair_claim = [&](std::string id, std::string claim, auto&& judge) {
     Claim c{std::move(id), std::move(claim), "", std::nullopt};
@@ -98,16 +100,18 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
   auto every = [&](std::string id, std::string claim, MeanStd ConditionSummary::*field, double scale,
                    const char* unit, double expected) {
     Claim c{std::move(id), std::move(claim), "", std::nullopt};
-    bool all = !conditions.empty();
+    bool all = true, every_ran = !conditions.empty();
     for (const auto& s : conditions) {
       const double v = (s.*field).mean;
-      c.measured += (c.measured.empty() ? "" : ", ") + s.condition + " " + f(unit, scale * v);
-      all = all && std::isfinite(v) && v == expected;
+      c.measured += (c.measured.empty() ? "" : ", ") + s.condition + " " +
+                    (s.runs == 0 ? std::string("not run") : f(unit, scale * v));
+      every_ran = every_ran && s.runs > 0;
+      if (s.runs > 0) all = all && std::isfinite(v) && v == expected;
     }
     if (conditions.empty()) {
       c.measured = "no condition was run";
-    } else {
-      c.held = all;
+    } else if (every_ran || !all) {
+      c.held = all;  // a failure among the conditions that ran is a failure whatever the rest do
     }
     out.push_back(std::move(c));
   };

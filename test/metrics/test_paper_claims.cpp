@@ -95,6 +95,29 @@ TEST(PaperClaims, ConditionsNotRunAreNotJudged) {
   EXPECT_EQ(verdicts(approach_claims(s)), "n--yyyyy");
 }
 
+TEST(PaperClaims, ConditionsListedWithoutRunsAreNotRun) {
+  // An experiment stopped during its default runs: concentric and proposed are listed with no
+  // runs (NaN means). Nothing is judged on them, and their NaN never shows.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto empty = [&](std::string name) {
+    ConditionSummary c = cond(std::move(name), nan, nan, nan, nan, nan, nan, nan);
+    c.runs = 0;
+    return c;
+  };
+  std::vector<ConditionSummary> s{cond("default", 30.0, 7.0, 0.7, 13.48, 2.0), empty("concentric"),
+                                  empty("proposed")};
+  auto claims = approach_claims(s);
+  EXPECT_EQ(verdicts(claims), "--------");
+  EXPECT_EQ(claims[0].measured, "needs the conditions default and proposed; proposed was not run");
+  EXPECT_EQ(claims[6].measured, "default 100 %, concentric not run, proposed not run");
+  EXPECT_EQ(claims[7].measured, "default 0.00 per run, concentric not run, proposed not run");
+  EXPECT_EQ(claims_markdown(claims).find("nan"), std::string::npos);
+  // A condition that ran and failed fails the every-condition claims even so.
+  s[0].success_rate.mean = 0.99;
+  s[0].collisions.mean = 0.01;
+  EXPECT_EQ(verdicts(approach_claims(s)), "------nn");
+}
+
 TEST(PaperClaims, EscortClaimsOnBothSidesOfTheirBars) {
   // The README's escort run: proposed 74 % beside in the open, 86 % behind in the doorway;
   // concentric 100 % behind, farther away.

@@ -30,7 +30,9 @@ struct Claim {
 
 /// The checks, in this order: psi_personal_drop, d_min_closer, d_min_band,
 /// psi_intimate_proposed_zero, tau_within, d_t_within (those compare the conditions named
-/// "default" and "proposed"), success_all, no_collisions (every condition given).
+/// "default" and "proposed"), success_all, no_collisions (every condition given). A condition
+/// listed with no runs (an interrupted experiment) counts as not run: the pair claims are not
+/// judged, and the every-condition claims only fail (a condition that ran failed) or wait.
 /// `psi_drop_paired`, when given (the runs of default and proposed paired by iteration: the same
 /// heading), adds its 95 % confidence interval to the drop's measured figures; the claim is
 /// judged on the means either way.
