@@ -1,6 +1,7 @@
 // `proxnav scenario-info FILE`: loads a scenario (YAML or PedSim XML) and prints what was loaded
 // as JSON: wall, waypoint and people counts, people by type, each person's start (PedSim agents
-// spread by --seed, as `run` and `simulate` spread them), the robot's start, unsupported items.
+// spread by --seed, as `run` and `simulate` spread them), the robot's start, unsupported items
+// and the activities no built-in profile has.
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -8,6 +9,7 @@
 #include "command_registry.hpp"
 #include "number_options.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
+#include "proxnav/proxemics/profile_catalog.hpp"
 
 namespace proxnav::cli {
 namespace {
@@ -49,6 +51,16 @@ void register_scenario_info(CLI::App& app, Context& ctx) {
     else
       out["robot_start"] = nullptr;
     out["unsupported"] = s.unsupported;
+    // Activities no built-in profile has: `simulate` refuses them; a mission can define them
+    // under `profiles:`, so here they are listed, not an error.
+    const auto builtin = proxemics::ProfileCatalog::builtin();
+    nlohmann::ordered_json unknown = nlohmann::ordered_json::array();
+    for (const auto& m : s.activity_mentions) {
+      if (builtin.contains(m.activity)) continue;
+      unknown.push_back(s.source.string() + ":" + std::to_string(m.line) + ":" + std::to_string(m.column) + ": " +
+                        m.key_path + ": '" + m.activity + "'");
+    }
+    out["unknown_activities"] = std::move(unknown);
     std::cout << out.dump(2) << "\n";
     ctx.exit_code = kExitOk;
   });

@@ -34,6 +34,24 @@ TEST(ScenarioInfo, BundledHouse) {
   EXPECT_EQ(j["people"], 1);
   EXPECT_EQ(j["robot_start"], nlohmann::json::parse("[-1.0, -3.0]"));
   EXPECT_TRUE(j["unsupported"].empty());
+  EXPECT_TRUE(j["unknown_activities"].empty());
+}
+
+// An activity no built-in profile has is listed with its location (simulate refuses it, a
+// mission may define it), and the file still loads.
+TEST(ScenarioInfo, ListsActivitiesWithNoBuiltInProfile) {
+  pt::TempDir tmp;
+  pt::write_text(tmp / "s.yaml",
+                 "robot: {start: [0, 0]}\n"
+                 "people:\n"
+                 "  - {id: p1, pose: [1, 0, 0], activity: juggling}\n"
+                 "  - {id: p2, pose: [2, 0, 0], activity: cooking}\n");
+  const auto r = info((tmp / "s.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["unknown_activities"].size(), 1u) << r.out;
+  EXPECT_EQ(j["unknown_activities"][0], (tmp / "s.yaml").string() + ":3:41: people[0].activity: 'juggling'");
+  EXPECT_EQ(j["people_detail"][0]["activity"], "juggling");
 }
 
 TEST(ScenarioInfo, NoRobotGivesNull) {
