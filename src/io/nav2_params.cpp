@@ -60,14 +60,15 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
   Nav2SocialParams out;
   YAML::Node block;
   if (!key_path.empty()) {
+    // The path's syntax first, whatever the file holds: `a.` is malformed even without a key `a`.
+    if (key_path.front() == '.' || key_path.back() == '.' || key_path.find("..") != std::string::npos)
+      throw LoadError::at_key(file, key_path, "expected keys joined by dots, such as a.b.social_layer (an empty key)");
     YAML::Node cur = root;
     std::string walked;
     std::size_t from = 0;
     for (;;) {
       const std::size_t dot = key_path.find('.', from);
       const std::string part = key_path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
-      if (part.empty())
-        throw LoadError::at_key(file, key_path, "expected keys joined by dots, such as a.b.social_layer (an empty key)");
       if (!cur.IsMap())  // a top level that is no mapping names no key either
         throw LoadError::at_key(file, key_path, "key path not found (" +
                                     (walked.empty() ? std::string("the file is not a mapping") : walked + " is not a mapping") + ")");

@@ -115,6 +115,11 @@ TEST(Nav2Params, KeyPathThatNamesNoBlockSaysWhy) {
             "robot.costmap.social");
   EXPECT_EQ(what_of("robot.costmap."), "p.yaml: robot.costmap.: expected keys joined by dots, such as "
                                        "a.b.social_layer (an empty key)");
+  // Malformed whatever the file holds (there is no key 'rob'; it said "key path not found").
+  for (const char* bad : {"rob.", ".rob", "rob..x"}) {
+    EXPECT_EQ(what_of(bad), "p.yaml: " + std::string(bad) +
+                                ": expected keys joined by dots, such as a.b.social_layer (an empty key)");
+  }
   EXPECT_EQ(what_of("robot.cost"), "p.yaml: robot.cost: key path not found (robot has no key 'cost')");
   EXPECT_EQ(what_of("rob.costmap"), "p.yaml: rob.costmap: key path not found (no key 'rob' at the top level)");
   EXPECT_EQ(what_of("robot.costmap.size.x"),
