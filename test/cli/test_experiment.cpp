@@ -108,7 +108,12 @@ TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {
   EXPECT_EQ(j["complete"], false);
   EXPECT_EQ(j["planned_runs"], 3000);
   EXPECT_LT(j["finished_runs"].get<int>(), 3000);
-  EXPECT_NE(pt::read_text(tmp / "p" / "table.md").find("INCOMPLETE"), std::string::npos);
+  const std::string table = pt::read_text(tmp / "p" / "table.md");
+  EXPECT_NE(table.find("INCOMPLETE"), std::string::npos);
+  // The conditions that had not started are "not run" in the claims, never NaN figures judged
+  // as failures (every run that finished succeeded without a collision).
+  EXPECT_EQ(table.find("nan"), std::string::npos) << table;
+  for (const auto& c : j["claims"]) EXPECT_NE(c["held"], false) << c.dump();
 }
 
 TEST(ExperimentCli, EscortWritesSeriesAndSummary) {
