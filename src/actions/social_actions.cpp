@@ -23,17 +23,47 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-/// The first argument bound to an entity of `kind` (last when `last`).
-std::optional<std::string> find_arg(const ActionContext& ctx, const PlanStep& step,
-                                    EntityKind kind, bool last = false) {
-  std::optional<std::string> found;
+/// What the first argument bound to an entity of `kind` is bound to.
+std::optional<std::string> find_arg(const ActionContext& ctx, const PlanStep& step, EntityKind kind) {
   for (const auto& a : step.args) {
-    if (auto e = ctx.bound(a, kind)) {
-      found = e;
-      if (!last) break;
-    }
+    if (auto e = ctx.bound(a, kind)) return e;
   }
-  return found;
+  return std::nullopt;
+}
+
+/// The lower-case action name: the executor registry matches names case-insensitively.
+std::string lower(const std::string& name) {
+  std::string s = name;
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// The destination of a move, return_home or escort step: its last argument, unless that is the
+/// step's robot argument (the first bound to the robot) or its person argument (the first bound
+/// to a person); then the step names none. `object` is that argument, `waypoint` what it is bound
+/// to (nullopt when it is bound to no waypoint: the step cannot run).
+struct DestinationArg {
+  std::optional<std::string> object;
+  std::optional<std::string> waypoint;
+};
+DestinationArg destination_arg(const ActionContext& ctx, const PlanStep& step) {
+  DestinationArg d;
+  if (step.args.empty()) return d;
+  auto first_bound = [&](EntityKind kind) -> std::size_t {
+    for (std::size_t i = 0; i < step.args.size(); ++i)
+      if (ctx.bound(step.args[i], kind)) return i;
+    return step.args.size();
+  };
+  const std::size_t last = step.args.size() - 1;
+  if (first_bound(EntityKind::kRobot) == last || first_bound(EntityKind::kPerson) == last) return d;
+  d.object = step.args[last];
+  d.waypoint = ctx.bound(step.args[last], EntityKind::kWaypoint);
+  return d;
+}
+
+bool is_return_home(const std::string& action) {
+  const std::string a = lower(action);
+  return a == "return_home" || a == "return-home";
 }
 
 /// "navigation failed: no_path (start blocked)" from the navigator's last command.
@@ -269,7 +299,9 @@ class EscortAction final : public AccompanyAction {
 
  private:
   StartResult on_start(const PlanStep& step, double) override {
-    destination_ = find_arg(ctx_, step, EntityKind::kWaypoint, /*last=*/true);
+    const DestinationArg d = destination_arg(ctx_, step);
+    if (d.object && !d.waypoint) return StartResult::failure(unbindable(ctx_, step));
+    destination_ = d.waypoint;
     if (destination_ && !ctx_.waypoint(*destination_)) {
       return StartResult::failure("unknown waypoint '" + *destination_ + "'");
     }
@@ -335,10 +367,9 @@ class MoveAction final : public execution::ActionExecutor {
   MoveAction(ActionContext& ctx, const MoveActionParams& p) : ctx_(ctx), p_(p) {}
 
   StartResult start(const PlanStep& step, double now_s) override {
-    auto wp = find_arg(ctx_, step, EntityKind::kWaypoint, /*last=*/true);
-    if (!wp && (step.action == "return_home" || step.action == "return-home")) {
-      wp = p_.home_waypoint;
-    }
+    const DestinationArg d = destination_arg(ctx_, step);
+    std::optional<std::string> wp = d.waypoint;
+    if (!d.object && is_return_home(step.action)) wp = p_.home_waypoint;
     if (!wp) return StartResult::failure(unbindable(ctx_, step));
     const auto pose = ctx_.waypoint(*wp);
     if (!pose) return StartResult::failure("unknown waypoint '" + *wp + "'");
@@ -397,8 +428,7 @@ std::unique_ptr<execution::ActionExecutor> make_move(ActionContext& ctx, const M
 }
 
 std::optional<EntityKind> needed_argument(const std::string& name) {
-  std::string action = name;
-  for (char& c : action) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string action = lower(name);
   if (action == "approach" || action == "escort" || action == "follow") return EntityKind::kPerson;
   if (action == "move") return EntityKind::kWaypoint;
   return std::nullopt;
@@ -406,7 +436,21 @@ std::optional<EntityKind> needed_argument(const std::string& name) {
 
 std::string unbindable(const ActionContext& ctx, const PlanStep& step) {
   const std::optional<EntityKind> needed = needed_argument(step.action);
-  if (!needed || find_arg(ctx, step, *needed)) return "";
+  const std::string action = lower(step.action);
+  std::string why;
+  if (needed && !find_arg(ctx, step, *needed)) {
+    why = "no argument of (" + step.label() + ") is bound to a " +
+          (*needed == EntityKind::kPerson ? "person" : "waypoint");
+  } else if (action == "move" || action == "escort" || is_return_home(action)) {
+    const DestinationArg d = destination_arg(ctx, step);
+    if (d.object && !d.waypoint) {
+      why = "the destination of (" + step.label() + "), its last argument " + *d.object + ", is bound to no waypoint";
+    } else if (!d.object && action == "move") {
+      why = "(" + step.label() + ") names no destination: its last argument " + step.args.back() +
+            " is its robot or person argument";
+    }
+  }
+  if (why.empty()) return "";
   std::string bindings;
   for (const auto& a : step.args) {
     std::string what = "unbound";
@@ -420,8 +464,7 @@ std::string unbindable(const ActionContext& ctx, const PlanStep& step) {
     if (const std::string where = ctx.binding_source(a); !where.empty()) what += " (" + where + ")";
     bindings += (bindings.empty() ? "" : ", ") + a + ": " + what;
   }
-  return "no argument of (" + step.label() + ") is bound to a " +
-         (*needed == EntityKind::kPerson ? "person" : "waypoint") + " (" + bindings + ")";
+  return why + " (" + bindings + ")";
 }
 
 void register_social_actions(execution::ExecutorRegistry& registry, ActionContext& ctx,

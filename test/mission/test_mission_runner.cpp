@@ -182,6 +182,44 @@ TEST(MissionRunner, PlanWhoseStepCannotBindItsArgumentsFailsBeforeTheRobotMoves)
   EXPECT_DOUBLE_EQ(r.sim_time_s, 0.0);
 }
 
+// A move's destination is its last argument. Unbound, it failed nothing: the executor took the
+// last argument bound to a waypoint, ?from, drove nowhere and reported success.
+TEST(MissionRunner, MoveToAnUnboundDestinationFailsBeforeTheRobotMoves) {
+  auto spec = room_mission(kPi);
+  spec.problem = std::make_shared<pddl::Problem>(pddl::parse_problem(
+      *spec.domain,
+      "(define (problem room) (:domain social_nav) (:objects r1 - robot p1 - person home hall - waypoint)"
+      " (:init (robot_at r1 home) (connected home hall)) (:goal (robot_at r1 hall)))"));
+  MissionRunner runner(std::move(spec), 7);
+  const MissionResult r = runner.run();
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason,
+            "no plan: the planner's plan cannot run with the mission's bindings: step 1: the destination of "
+            "(move r1 home hall), its last argument hall, is bound to no waypoint (r1: the robot, home: waypoint "
+            "home, hall: unbound)");
+  EXPECT_TRUE(r.actions.empty());
+  EXPECT_DOUBLE_EQ(r.sim_time_s, 0.0);
+}
+
+// An escort's destination bound to the robot ran the escort with none, until its time limit.
+TEST(MissionRunner, EscortToADestinationThatIsNoWaypointFailsBeforeTheRobotMoves) {
+  auto spec = room_mission(kPi, "(escorted_to p1 home)");
+  spec.problem = std::make_shared<pddl::Problem>(pddl::parse_problem(
+      *spec.domain,
+      "(define (problem room) (:domain social_nav) (:objects r1 - robot p1 - person home living - waypoint)"
+      " (:init (robot_at r1 living) (person_at p1 living) (approached p1) (destination home))"
+      " (:goal (escorted_to p1 home)))"));
+  spec.bindings["home"] = {actions::EntityKind::kPerson, "p1"};
+  MissionRunner runner(std::move(spec), 7);
+  const MissionResult r = runner.run();
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason,
+            "no plan: the planner's plan cannot run with the mission's bindings: step 1: the destination of "
+            "(escort r1 p1 living home), its last argument home, is bound to no waypoint (r1: the robot, p1: "
+            "person p1, living: waypoint living, home: person p1)");
+  EXPECT_TRUE(r.actions.empty());
+}
+
 // Walkers keep the robot's body out of the run's r_i unless the scenario sets keep_robot_out.
 TEST(MissionRunner, WalkersKeepTheRobotOutOfTheRunsIntimateRadius) {
   auto spec = room_mission(kPi);

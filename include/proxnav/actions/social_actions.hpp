@@ -77,7 +77,11 @@ std::unique_ptr<execution::ActionExecutor> make_escort(ActionContext& ctx,
                                                        const EscortActionParams& p);
 std::unique_ptr<execution::ActionExecutor> make_follow(ActionContext& ctx,
                                                        const FollowActionParams& p);
-/// Navigates to the last argument bound to a waypoint (move ?r ?from ?to, return_home ?r [?wp]).
+/// Navigates to the step's destination: its last argument (move ?r ?from ?to, return_home ?r
+/// ?from ?h), which must be bound to a waypoint; a return_home whose last argument is its robot
+/// (or person) argument, i.e. that names no destination, goes to MoveActionParams::home_waypoint.
+/// Escort reads its destination the same way ((escort ?r ?p ?to); the reference's (escort ?r ?id)
+/// names none and ends when the person stops).
 std::unique_ptr<execution::ActionExecutor> make_move(ActionContext& ctx, const MoveActionParams& p);
 
 /// The kind of entity the executor of `action` (as registered below) needs among a step's
@@ -87,7 +91,8 @@ std::optional<EntityKind> needed_argument(const std::string& action);
 
 /// Why that executor cannot start `step` with the mission's bindings, "" when it can: "no
 /// argument of (approach r1 p1 living_room) is bound to a person (r1: the robot, p1: waypoint
-/// home, living_room: waypoint home)". A runner checks every plan with it before executing.
+/// home, living_room: waypoint home)"; "the destination of (move r1 home hall), its last argument
+/// hall, is bound to no waypoint (…)". A runner checks every plan with it before executing.
 std::string unbindable(const ActionContext& ctx, const execution::PlanStep& step);
 
 /// Registers approach, escort, follow, move and return_home for arities 1..4 (the executors find
