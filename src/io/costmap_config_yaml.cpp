@@ -59,6 +59,7 @@ void parse_obstacle(const YAML::Node& b, const std::string& file, const std::str
     auto dist = [&](double& out) {
       out = to_double(v, file, key);
       if (out < 0.0) fail(v, file, key + ": must be >= 0 m");
+      if (k == "robot_radius" && out > 50.0) fail(v, file, key + ": at most 50 m");
     };
     if (k == "obstacle_max_range") dist(p.obstacle_max_range);
     else if (k == "obstacle_min_range") dist(p.obstacle_min_range);
@@ -156,7 +157,8 @@ proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const st
     }
   });
   if (p.amplitude > 254.0) fail(b, file, join(path, "amplitude") + ": at most 254");
-  if (p.intimate_radius > 50.0 || p.personal_radius > 50.0) fail(b, file, path + ": radii at most 50 m");
+  if (p.intimate_radius > 50.0 || p.personal_radius > 50.0 || p.robot_radius > 50.0)
+    fail(b, file, path + ": radii at most 50 m");
   // Both drew nothing without a word: a cutoff at or above the amplitude leaves every cell out,
   // and a personal zone inside the intimate disc has no personal band.
   if (p.cutoff >= p.amplitude)

@@ -15,6 +15,7 @@
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/nav2_params.hpp"
 #include "proxnav/io/profile_yaml.hpp"
+#include "proxnav/simulation/world_spec.hpp"
 #include "social_yaml_util.hpp"
 
 namespace proxnav::io {
@@ -338,7 +339,11 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       if (!ids.insert(p.id).second)
         fail(pn["id"] ? pn["id"] : pn, file, ctx + ".id: duplicate person id '" + p.id + "'");
       if (pn["heading_known"]) p.heading_known = to_bool(pn["heading_known"], file, ctx + ".heading_known");
-      if (pn["radius"]) p.radius = to_double(pn["radius"], file, ctx + ".radius");
+      if (pn["radius"]) {
+        p.radius = to_double(pn["radius"], file, ctx + ".radius");
+        if (!(p.radius > 0.0 && p.radius <= simulation::kMaxBodyRadiusM))
+          fail(pn["radius"], file, ctx + ".radius: expected a radius > 0 and <= 5 [m]");
+      }
       if (pn["speed"]) {
         const double v = to_double(pn["speed"], file, ctx + ".speed");
         p.velocity = {v * std::cos(p.pose.yaw), v * std::sin(p.pose.yaw)};

@@ -161,7 +161,7 @@ void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot) {
     robot.start = r.pose(n["start"], "robot.start");
     robot.start_given = true;
   }
-  if (n["radius"]) robot.radius_m = r.positive(n["radius"], "robot.radius");
+  if (n["radius"]) robot.radius_m = r.body_radius(n["radius"], "robot.radius");
   if (n["max_v"]) robot.max_v_mps = r.positive(n["max_v"], "robot.max_v");
   if (n["max_reverse"]) robot.max_reverse_mps = r.non_negative(n["max_reverse"], "robot.max_reverse");
   if (n["max_w"]) robot.max_w_radps = r.positive(n["max_w"], "robot.max_w");
@@ -307,7 +307,7 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
     s.id = r.text(p["id"], path + ".id");
     if (!ids.insert(s.id).second) r.fail(p["id"], path + ".id", "duplicate person id '" + s.id + "'");
     s.pose = r.pose(p["pose"], path + ".pose");
-    if (p["radius"]) s.radius_m = r.positive(p["radius"], path + ".radius");
+    if (p["radius"]) s.radius_m = r.body_radius(p["radius"], path + ".radius");
     if (p["type"]) s.type = person_type(r, p["type"], path + ".type");
     if (p["activity"]) {
       s.activity = r.text(p["activity"], path + ".activity");

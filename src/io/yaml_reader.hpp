@@ -16,6 +16,7 @@
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/pose.hpp"
+#include "proxnav/simulation/world_spec.hpp"
 
 namespace proxnav::io {
 
@@ -116,6 +117,12 @@ struct YamlReader {
   double person_speed(const YAML::Node& n, const std::string& path) const {
     const double v = number(n, path);
     if (!(v > 0.0 && v <= 10.0)) fail(n, path, "expected a speed > 0 and <= 10 [m/s]");
+    return v;
+  }
+  /// A body's radius [m]: > 0 and at most simulation::kMaxBodyRadiusM.
+  double body_radius(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (!(v > 0.0 && v <= simulation::kMaxBodyRadiusM)) fail(n, path, "expected a radius > 0 and <= 5 [m]");
     return v;
   }
   double non_negative(const YAML::Node& n, const std::string& path) const {

@@ -1,6 +1,7 @@
 #include "proxnav/navigation/navigator.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "proxnav/geometry/angles.hpp"
@@ -32,6 +33,13 @@ std::string_view to_string(FailureReason r) {
 }
 
 namespace {
+/// A parameter in a message: "0.05", "10", "1e+300" (std::to_string wrote 0.050000, or 300 digits).
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::unique_ptr<GlobalPlanner> planner_or_throw(const PlannerParams& p) {
   auto planner = make_planner(p);
   if (!planner) throw std::invalid_argument("unknown planner plugin '" + p.plugin + "'");
@@ -153,8 +161,8 @@ NavCommand Navigator::tick(double time_s, const geometry::Pose2D& pose,
     progress_time_s_ = time_s;
   } else if (time_s - progress_time_s_ > params_.movement_time_allowance_s) {
     return finish(NavStatus::kFailed, FailureReason::kStuck,
-                  "moved less than " + std::to_string(params_.required_movement_radius_m) +
-                      " m in " + std::to_string(params_.movement_time_allowance_s) + " s");
+                  "moved less than " + short_number(params_.required_movement_radius_m) + " m in " +
+                      short_number(params_.movement_time_allowance_s) + " s");
   }
 
   // Goal checker (stateful like Nav2's: once the position is reached, only rotate).

@@ -52,6 +52,15 @@ TEST(CliRender, UnknownActivityAndDuplicateIdAreLocated) {
   r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "r.yaml").string() + " --out " + (tmp / "r.png").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("r.yaml:2:21: robot: unknown key 'radius' (x|y|yaw)"), std::string::npos) << r.err;
+  // A person's radius is a body's: a disc of 1e300 m hung the drawing (cairo_arc) for minutes.
+  for (const char* radius : {"1e300", "0", "-1"}) {
+    proxnav::testing::write_text(tmp / "b.yaml", std::string("area: {size: [2, 2]}\npeople:\n  - {id: a, x: 0, y: 0, radius: ") +
+                                                     radius + "}\n");
+    r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "b.yaml").string() + " --out " + (tmp / "b.png").string());
+    EXPECT_EQ(r.exit_code, 2) << radius;
+    EXPECT_NE(r.err.find("b.yaml:3:33: people[0].radius: expected a radius > 0 and <= 5 [m]"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(tmp / "b.png"));
   EXPECT_FALSE(std::filesystem::exists(tmp / "a.png"));
   EXPECT_FALSE(std::filesystem::exists(tmp / "d.png"));
   EXPECT_FALSE(std::filesystem::exists(tmp / "r.png"));

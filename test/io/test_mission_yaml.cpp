@@ -227,7 +227,7 @@ TEST(MissionYaml, InlineScenarioKeysAreNamedBelowScenario) {
   EXPECT_EQ(line, 8);
   EXPECT_EQ(what, "m.yaml:8:27: scenario.people[0].pose: expected a list of 2 to 3 numbers");
   std::tie(line, what) = error_of(head + "  robot: {start: [1, 1, 0], radius: -1}\n");
-  EXPECT_NE(what.find("m.yaml:7:37: scenario.robot.radius: expected a number > 0"), std::string::npos) << what;
+  EXPECT_NE(what.find("m.yaml:7:37: scenario.robot.radius: expected a radius > 0 and <= 5 [m]"), std::string::npos) << what;
   std::tie(line, what) = error_of(head + "  robot: {start: [1, 1, 0]}\n  costmap:\n    social_layer: {amplitude: x}\n");
   EXPECT_EQ(line, 9);
   EXPECT_NE(what.find(": scenario.costmap.social_layer.amplitude: "), std::string::npos) << what;

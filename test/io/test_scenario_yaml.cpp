@@ -65,7 +65,7 @@ TEST(ScenarioYaml, ErrorsAreLocated) {
   EXPECT_EQ(error_of("peple: []\n"),
             "s.yaml:1:1: peple: unknown key (expected one of: name, description, map, walls, boxes, "
             "robot, laser, rates, social_force, waypoints, regions, people, costmap)");
-  EXPECT_EQ(error_of("robot:\n  radius: -1\n"), "s.yaml:2:11: robot.radius: expected a number > 0");
+  EXPECT_EQ(error_of("robot:\n  radius: -1\n"), "s.yaml:2:11: robot.radius: expected a radius > 0 and <= 5 [m]");
   EXPECT_EQ(error_of("robot:\n  radius: .nan\n"), "s.yaml:2:11: robot.radius: expected a finite number");
   EXPECT_EQ(error_of("robot: {start: [1]}\n"),
             "s.yaml:1:16: robot.start: expected a list of 2 to 3 numbers");
@@ -104,6 +104,14 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n"
                      "  social_layer: {plugin: social, intimate_radius: 2, personal_radius: 1}\n"),
             "s.yaml:3:17: costmap.social_layer: personal_radius must be greater than intimate_radius");
+  // A body of 1e300 m ran, printed a 60-digit clearance, then hung for minutes drawing its disc.
+  EXPECT_EQ(error_of("robot: {radius: 1e300}\n"), "s.yaml:1:17: robot.radius: expected a radius > 0 and <= 5 [m]");
+  EXPECT_EQ(error_of("people:\n  - {id: p, pose: [0, 0], radius: 6}\n"),
+            "s.yaml:2:35: people[0].radius: expected a radius > 0 and <= 5 [m]");
+  EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n  social_layer: {plugin: social, robot_radius: 60}\n"),
+            "s.yaml:3:17: costmap.social_layer: radii at most 50 m");
+  EXPECT_EQ(error_of("costmap:\n  plugins: [obstacle_layer]\n  obstacle_layer: {plugin: obstacle, robot_radius: 60}\n"),
+            "s.yaml:3:52: costmap.obstacle_layer.robot_radius: at most 50 m");
 }
 
 // Without a map, a run rasterises the walls over everything the scenario places. A person at

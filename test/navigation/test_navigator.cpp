@@ -161,6 +161,9 @@ TEST(Navigator, FailsStuckWhenCommandsAreIgnored) {
   EXPECT_EQ(r.last.status, NavStatus::kFailed);
   EXPECT_EQ(r.last.reason, FailureReason::kStuck);
   EXPECT_NEAR(r.time_s, 10.05, 1e-9);  // first tick past the 10 s movement allowance
+  // Its parameters in short form (std::to_string wrote "0.500000 m in 10.000000 s", and 300
+  // digits for a radius of 1e300).
+  EXPECT_EQ(r.last.text, "moved less than 0.5 m in 10 s");
 }
 
 TEST(Navigator, FailsWithTimeout) {

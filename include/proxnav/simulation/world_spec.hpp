@@ -12,6 +12,10 @@
 
 namespace proxnav::simulation {
 
+/// The largest body radius (robot, person) a loader accepts [m]: bodies are discs of a service
+/// robot's or a person's size; a disc of 1e300 m hung the picture's drawing for minutes.
+inline constexpr double kMaxBodyRadiusM = 5.0;
+
 /// Diff-drive robot: start pose, body and limits (SPEC §6; acceleration defaults as Nav2's
 /// controllers: 2.5 m/s², 3.2 rad/s²).
 struct RobotSpec {
