@@ -523,6 +523,7 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
     spec.static_map = rasterise_walls(spec.world);
   }
   if (scenario.costmap) spec.costmap = *scenario.costmap;
+  if (scenario.planner_hz) spec.navigation.replan_period_s = 1.0 / *scenario.planner_hz;
   // Defaults tied to the world: selector radii from the robot, r_i from the social layer.
   double social_ri = spec.metrics.intimate_radius;
   for (const auto& layer : spec.costmap.layers) {
@@ -577,7 +578,8 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   if (root["condition"]) spec.condition = read_condition(r, root["condition"]);
   if (root["profiles"]) spec.profiles = read_profiles(r, root["profiles"]);
   check_activities(scenario, spec.profiles);
-  if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation");
+  // On top of the scenario's (its rates.planner is the replan rate until replan_frequency says otherwise).
+  if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation", spec.navigation);
 
   if (root["actions"]) read_actions(r, root["actions"], spec.actions);
   if (root["metrics"]) read_metrics(r, root["metrics"], spec.profiles, spec.metrics, spec.ruler_profiles);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
@@ -101,8 +102,8 @@ class Reader {
 }  // namespace
 
 NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string& file,
-                                       const std::string& key_path) {
-  NavigatorParams p;
+                                       const std::string& key_path, NavigatorParams base) {
+  NavigatorParams p = std::move(base);
   const Reader r(file);
   constexpr long kMaxLong = std::numeric_limits<long>::max();
   auto num = [&r](double& field, double min, bool strict = false) {

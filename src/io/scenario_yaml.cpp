@@ -180,7 +180,7 @@ void read_laser(const Reader& r, const YAML::Node& n, sim::LaserSpec& l) {
   if (l.fov_rad > 2.0 * geometry::kPi + 1e-9) r.fail(n["fov"], "laser.fov", "at most 2 pi");
 }
 
-void read_rates(const Reader& r, const YAML::Node& n, sim::Rates& q) {
+void read_rates(const Reader& r, const YAML::Node& n, sim::Rates& q, std::optional<double>& planner_hz) {
   r.only_keys(n, "rates", {"sim", "costmap", "planner", "controller"});
   auto rate = [&](const char* key, double& out) {
     if (!n[key]) return;
@@ -188,9 +188,15 @@ void read_rates(const Reader& r, const YAML::Node& n, sim::Rates& q) {
     if (out > 10000.0) r.fail(n[key], std::string("rates.") + key, "at most 10000 Hz");
   };
   rate("sim", q.sim_hz);
+  // A tick of 1000 s (sim 0.001 Hz) overran the time limit by minutes and teleported the robot.
+  if (n["sim"] && q.sim_hz < 1.0) r.fail(n["sim"], "rates.sim", "expected 1 to 10000 Hz (a tick is at most 1 s)");
   rate("costmap", q.costmap_hz);
-  rate("planner", q.planner_hz);
   rate("controller", q.controller_hz);
+  if (n["planner"]) {
+    double hz = 0.0;
+    rate("planner", hz);
+    planner_hz = hz;
+  }
 }
 
 void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForceParams& p) {
@@ -427,7 +433,7 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
   if (s.world.walls.size() > kMaxScenarioWalls) r.fail(root, "walls", "too many wall segments");
   if (root["robot"]) read_robot(r, root["robot"], s.world.robot);
   if (root["laser"]) read_laser(r, root["laser"], s.world.laser);
-  if (root["rates"]) read_rates(r, root["rates"], s.world.rates);
+  if (root["rates"]) read_rates(r, root["rates"], s.world.rates, s.planner_hz);
   if (root["social_force"]) read_social_force(r, root["social_force"], s.world.social_force);
   if (root["waypoints"]) read_waypoints(r, root["waypoints"], s.world.waypoints);
   if (root["regions"]) read_regions(r, root["regions"], s.world.regions, s.activity_mentions);

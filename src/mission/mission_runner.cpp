@@ -170,9 +170,12 @@ class MissionRunner::Impl final : public actions::ActionContext {
     }
     drain_executor_events();
 
+    // The navigator runs at the controller rate; its command holds between its ticks.
     // costmap_version_ counts updates from 0; the navigator takes 0 as "unknown".
-    last_nav_ = navigator_.tick(now, world_.robot().pose, world_.robot().velocity,
-                                costmap_->master(), costmap_version_ + 1);
+    if (clock_.due(spec_.world.rates.controller_hz)) {
+      last_nav_ = navigator_.tick(now, world_.robot().pose, world_.robot().velocity,
+                                  costmap_->master(), costmap_version_ + 1);
+    }
     if (navigator_.recoveries() != recoveries_logged_) {
       recoveries_logged_ = navigator_.recoveries();
       const auto& np = navigator_.params();

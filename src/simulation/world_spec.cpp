@@ -77,9 +77,8 @@ std::string validate(const WorldSpec& spec) {
   if (!std::isfinite(l.angle_min_rad) || !positive(l.fov_rad) || l.fov_rad > 2.0 * geometry::kPi + 1e-9)
     return "laser field of view must be in (0, 2 pi]";
   const Rates& q = spec.rates;
-  if (!positive(q.sim_hz) || !positive(q.costmap_hz) || !positive(q.planner_hz) ||
-      !positive(q.controller_hz) || q.sim_hz > 10000.0)
-    return "rates must be > 0 (sim at most 10000 Hz)";
+  if (!(q.sim_hz >= 1.0 && q.sim_hz <= 10000.0) || !positive(q.costmap_hz) || !positive(q.controller_hz))
+    return "rates must be > 0 (sim from 1 to 10000 Hz)";
   const SocialForceParams& s = spec.social_force;
   if (!positive(s.relaxation_time_s) || !positive(s.speed_mean_mps) || !non_negative(s.speed_std_mps) ||
       !positive(s.speed_min_mps) || !(s.speed_max_mps >= s.speed_min_mps) || !positive(s.gamma) ||

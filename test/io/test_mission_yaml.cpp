@@ -54,6 +54,24 @@ TEST(MissionYaml, EveryBundledMissionLoads) {
   EXPECT_GE(n, 6);
 }
 
+// The scenario's rates.planner is the navigator's replan rate (it was read and ignored); the
+// mission's navigation.replan_frequency overrides it, and other navigation keys keep it.
+TEST(MissionYaml, ScenarioPlannerRateIsTheReplanRateUnlessTheMissionSetsOne) {
+  const std::string scenario =
+      "scenario:\n  map: ../maps/house.yaml\n  robot: {start: [-1, -3, 0]}\n  rates: {planner: 4}\n"
+      "  people: [{id: p1, pose: [2.5, -3, 3.14]}]\n"
+      "domain: ../../domains/social_nav.pddl\n"
+      "problem: ../../domains/problems/mission_approach_and_return.pddl\n";
+  EXPECT_DOUBLE_EQ(parse(scenario).navigation.replan_period_s, 0.25);
+  EXPECT_DOUBLE_EQ(parse(scenario + "navigation: {goal_timeout: 30}\n").navigation.replan_period_s, 0.25);
+  EXPECT_DOUBLE_EQ(parse(scenario + "navigation: {replan_frequency: 2}\n").navigation.replan_period_s, 0.5);
+  EXPECT_DOUBLE_EQ(parse(kHeader).navigation.replan_period_s, 1.0);  // house.yaml: planner 1
+  // A tick of 1000 s overran the time limit by minutes.
+  std::string slow = scenario;
+  slow.replace(slow.find("planner: 4"), 10, "sim: 0.5");
+  EXPECT_EQ(error_of(slow).second, "m.yaml:4:16: scenario.rates.sim: expected 1 to 10000 Hz (a tick is at most 1 s)");
+}
+
 TEST(MissionYaml, ApproachAndReturnBindingsAndDefaults) {
   const auto spec = load_mission(missions_dir() / "approach_and_return.yaml");
   EXPECT_EQ(spec.condition, Condition::kProposed);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 #include "proxnav/mission/mission_runner.hpp"
 #include "proxnav/pddl/reader.hpp"
@@ -218,6 +220,26 @@ TEST(MissionRunner, EscortToADestinationThatIsNoWaypointFailsBeforeTheRobotMoves
             "(escort r1 p1 living home), its last argument home, is bound to no waypoint (r1: the robot, p1: "
             "person p1, living: waypoint living, home: person p1)");
   EXPECT_TRUE(r.actions.empty());
+}
+
+// rates.controller is the navigator's rate: at 1 Hz its command holds for a second (the robot
+// then only settles to it), at 20 Hz (every tick) pure pursuit changes it tick by tick. The rate
+// was read and ignored.
+TEST(MissionRunner, TheNavigatorRunsAtTheControllerRate) {
+  auto twists_in_second_half = [](double controller_hz) {
+    auto spec = room_mission(0.0);  // p1 faces away: the robot curves round her
+    spec.world.rates.controller_hz = controller_hz;
+    MissionRunner runner(std::move(spec), 7);
+    const MissionResult r = runner.run();
+    EXPECT_TRUE(r.success) << r.reason;
+    std::set<std::pair<double, double>> seen;
+    for (const auto& s : r.samples) {
+      if (s.time_s >= 2.5 && s.time_s < 2.95) seen.insert({s.velocity.v, s.velocity.w});
+    }
+    return seen.size();
+  };
+  EXPECT_EQ(twists_in_second_half(1.0), 1u);
+  EXPECT_GT(twists_in_second_half(20.0), 1u);
 }
 
 // Walkers keep the robot's body out of the run's r_i unless the scenario sets keep_robot_out.

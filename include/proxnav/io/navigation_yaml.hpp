@@ -28,11 +28,12 @@ namespace proxnav::io {
 ///   progress_checker: required_movement_radius, movement_time_allowance
 ///   replan_frequency [Hz] (0 = only on goal change / blocked path), goal_timeout [s] (0 = none),
 ///   max_planning_failures (>= 1)
-/// Every key is optional (defaults of NavigatorParams). A null node gives the defaults.
+/// Every key is optional (the values of `base`, by default NavigatorParams'). A null node gives `base`.
 /// Throws LoadError "file:line:col: key.path: message" for unknown keys, wrong types, negative or
 /// non-finite numbers and unknown planner names.
 navigation::NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string& file,
-                                                   const std::string& key_path);
+                                                   const std::string& key_path,
+                                                   navigation::NavigatorParams base = {});
 
 /// Parses YAML text and reads the block at dot-separated `key_path` ("" = the document root).
 navigation::NavigatorParams parse_navigator_params_text(const std::string& text, const std::string& file,

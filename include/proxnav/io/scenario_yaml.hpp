@@ -22,6 +22,9 @@ struct Scenario {
   std::optional<std::filesystem::path> map_yaml;     ///< map_server YAML for the static layer
   std::optional<std::filesystem::path> walls_file;   ///< walls file the segments came from
   std::optional<proxemics::CostmapConfig> costmap;   ///< `costmap:` section (absent: defaults)
+  /// `rates.planner` [Hz]: the navigator's replan rate (mission_from_scenario applies it; a
+  /// mission's navigation.replan_frequency overrides it). Absent: the navigator's 1 Hz.
+  std::optional<double> planner_hz;
   /// Things the file asked for that proxnav does not simulate, e.g. "queue info_desk".
   std::vector<std::string> unsupported;
   /// Where the file names an activity (people, regions): checked by check_activities once the

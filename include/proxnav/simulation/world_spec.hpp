@@ -129,12 +129,13 @@ struct LaserSpec {
   double fov_rad = 2.0 * geometry::kPi;   ///< beam i at angle_min + i * fov / beams
 };
 
-/// Update rates [Hz]; every rate is reached by ticks of the sim clock (see Clock::due).
+/// Update rates [Hz]; every rate is reached by ticks of the sim clock (see Clock::due), so a
+/// rate above sim_hz runs every tick. The global planner's rate is the navigator's
+/// (NavigatorParams::replan_period_s; a scenario's `rates.planner` sets it).
 struct Rates {
-  double sim_hz = 20.0;
-  double costmap_hz = 5.0;
-  double planner_hz = 1.0;
-  double controller_hz = 20.0;
+  double sim_hz = 20.0;         ///< 1..10000: a tick is at most 1 s
+  double costmap_hz = 5.0;      ///< layered costmap updates
+  double controller_hz = 20.0;  ///< navigator ticks (path following); the command holds between them
 };
 
 /// PedSim social force parameters (SPEC §6).
