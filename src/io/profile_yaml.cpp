@@ -57,14 +57,31 @@ proxemics::ActivityProfile parse_profile(const YAML::Node& node, const std::stri
                "' (sigma_front|sigma_side|sigma_rear|heading_known|max_radius|cooperation_zones)");
     }
   }
-  if (auto why = proxemics::validate(p); !why.empty()) fail(node, file, "profile " + p.name + ": " + why);
+  if (auto why = proxemics::validate(p); !why.empty()) {
+    // At the value at fault when the file gives it ("sigma_side must be ..." names its key), not
+    // at the start of the profile's mapping.
+    YAML::Node at = node;
+    for (const char* k : {"sigma_front", "sigma_side", "sigma_rear", "max_radius"}) {
+      if (why.rfind(k, 0) == 0 && node[k]) at = node[k];
+    }
+    if (why.rfind("cooperation zone", 0) == 0 && node["cooperation_zones"]) at = node["cooperation_zones"];
+    fail(at, file, "profile " + p.name + ": " + why);
+  }
   return p;
 }
 
 ProfileCatalog parse_profiles(const YAML::Node& root, const std::string& file, ProfileCatalog base) {
   if (!root || root.IsNull()) return base;
-  YAML::Node profiles = root;
-  if (root.IsMap() && root["profiles"]) profiles = root["profiles"];
+  // Not `profiles = root["profiles"]` on a copy of root: yaml-cpp's operator= would overwrite
+  // the node root names.
+  const bool wrapped = root.IsMap() && root["profiles"];
+  const YAML::Node profiles = wrapped ? root["profiles"] : root;
+  if (wrapped) {
+    for (const auto& kv : root) {  // beside `profiles:` a key was ignored without a word
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      if (key != "profiles") fail(kv.first, file, "unknown key '" + key + "' (a profile file has one key: profiles)");
+    }
+  }
   if (profiles.IsNull()) return base;
   if (!profiles.IsMap()) fail(profiles, file, "profiles: expected a mapping name -> parameters");
   if (profiles.size() > 10000) fail(profiles, file, "profiles: more than 10000 profiles");

@@ -52,3 +52,23 @@ TEST(ProfileYaml, ErrorsHaveLineAndColumn) {
   expect_error("profiles:\n  a: {sigma_side: 1\n", 3, "YAML syntax error");
   EXPECT_THROW(io::load_profiles("/nonexistent/p.yaml"), LoadError);
 }
+
+// A key beside `profiles:` was ignored without a word; a value out of range was reported at the
+// start of its profile's mapping (2:12 here), not at the value.
+TEST(ProfileYaml, UnknownTopLevelKeysAndBadValuesAreLocated) {
+  auto what_of = [](const std::string& text) {
+    try {
+      io::parse_profiles_text(text, "p.yaml");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what_of("profiles:\n  cooking: {sigma_side: 1}\nextra: 3\n"),
+            "p.yaml:3:1: unknown key 'extra' (a profile file has one key: profiles)");
+  EXPECT_EQ(what_of("profiles:\n  cooking: {sigma_side: -1}\n"),
+            "p.yaml:2:25: profile cooking: sigma_side must be in (0, 100] m");
+  EXPECT_EQ(what_of("profiles:\n  a: {max_radius: 0}\n"), "p.yaml:2:19: profile a: max_radius must be > 0 m");
+  EXPECT_EQ(what_of("profiles:\n  a:\n    cooperation_zones: [{direction: 0, width: 9}]\n"),
+            "p.yaml:3:24: profile a: cooperation zone width must be in (0, 2*pi] rad");
+}
