@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -310,13 +311,19 @@ namespace {
 
 constexpr std::uintmax_t kMaxMapYamlBytes = 1u << 20;
 
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 /// The YAML's keys into `meta` (meta.image = the image name as written); returns the image node.
 YAML::Node parse_metadata(const std::string& text, const std::string& file, MapMetadata& meta) {
   const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with keys image, resolution, origin, ...");
 
-  YAML::Node image_node;
-  bool have_image = false, have_res = false, have_origin = false;
+  YAML::Node image_node, free_node, occupied_node;
+  bool have_image = false, have_res = false, have_origin = false, have_free = false, have_occupied = false;
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
     const YAML::Node& v = kv.second;
@@ -343,6 +350,8 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
       const double t = as_number(file, v, key);
       if (t < 0.0 || t > 1.0) throw error_at(file, v, "'" + key + "': expected a number in [0, 1]");
       (key == "occupied_thresh" ? meta.occupied_thresh : meta.free_thresh) = t;
+      (key == "occupied_thresh" ? occupied_node : free_node).reset(v);
+      (key == "occupied_thresh" ? have_occupied : have_free) = true;
     } else if (key == "mode") {
       const std::string s = v.IsScalar() ? v.Scalar() : std::string();
       if (s == "trinary") meta.mode = MapMode::kTrinary;
@@ -358,9 +367,14 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
   if (!have_image) throw LoadError::at_key(file, "image", "missing required key (the PGM/PNG file name)");
   if (!have_res) throw LoadError::at_key(file, "resolution", "missing required key [m/cell]");
   if (!have_origin) throw LoadError::at_key(file, "origin", "missing required key [x, y, yaw]");
-  if (meta.free_thresh > meta.occupied_thresh ||
-      (meta.mode == MapMode::kScale && meta.free_thresh == meta.occupied_thresh)) {
-    throw LoadError::at_key(file, "free_thresh", "expected free_thresh < occupied_thresh");
+  // Strictly below in every mode (equal ones passed in trinary; save_map_server then refused the
+  // map it had loaded), reported at the value the file gives.
+  if (!(meta.free_thresh < meta.occupied_thresh)) {
+    const std::string what = "expected free_thresh < occupied_thresh (" + number_text(meta.free_thresh) +
+                             " >= " + number_text(meta.occupied_thresh) + ")";
+    if (have_free) throw error_at(file, free_node, "'free_thresh': " + what);
+    if (have_occupied) throw error_at(file, occupied_node, "'occupied_thresh': " + what);
+    throw LoadError::at_key(file, "free_thresh", what);
   }
 
   meta.image = image_node.Scalar();

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
@@ -46,6 +47,7 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with resolution, origin, size, walls");
   WallsFile w;
   bool have_res = false, have_origin = false, have_size = false;
+  YAML::Node size_node;
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
     const YAML::Node& v = kv.second;
@@ -63,6 +65,7 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
       if (s[0] <= 0.0 || s[1] <= 0.0) throw error_at(file, v, "'size': expected positive [width, height]");
       w.size = {s[0], s[1]};
       have_size = true;
+      size_node.reset(v);
     } else if (key == "wall_thickness") {
       w.wall_thickness = number(file, v, "'wall_thickness'");
       if (w.wall_thickness < 0.0) throw error_at(file, v, "'wall_thickness': expected a number >= 0 [m]");
@@ -90,10 +93,17 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
   if (!have_size) throw LoadError::at_key(file, "size", "missing required key [width, height]");
   const double cx = std::round(w.size.x() / w.resolution), cy = std::round(w.size.y() / w.resolution);
   if (cx < 1 || cy < 1 || cx > kMaxMapSide || cy > kMaxMapSide || cx * cy > static_cast<double>(kMaxMapCells)) {
-    throw LoadError::at_key(file, "size", "map of " + std::to_string(static_cast<long long>(cx)) + "x" +
-                                              std::to_string(static_cast<long long>(cy)) +
-                                              " cells is outside the limits (1.." + std::to_string(kMaxMapSide) +
-                                              " per side, " + std::to_string(kMaxMapCells) + " cells)");
+    // In floating point: a cast of 1e308 / 0.05 cells to an integer is undefined (it printed
+    // -9223372036854775808).
+    auto cells = [](double c) {
+      if (!(c < 1e15)) return std::string("over 1e15");
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.0f", c);
+      return std::string(buf);
+    };
+    throw error_at(file, size_node, "'size': a map of " + cells(cx) + "x" + cells(cy) +
+                                        " cells is outside the limits (1.." + std::to_string(kMaxMapSide) +
+                                        " per side, " + std::to_string(kMaxMapCells) + " cells)");
   }
   return w;
 }

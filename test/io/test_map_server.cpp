@@ -164,6 +164,12 @@ TEST(MapServer, MalformedYaml) {
             f + ":3:13: 'origin[1]': expected a number, found 'zero'");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n"),
             f + ":4:18: 'occupied_thresh': expected a number in [0, 1]");
+  // Equal thresholds passed in trinary mode, against the message, and save_map_server refused
+  // the loaded map; the error had no line.
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.5\nfree_thresh: 0.5\n"),
+            f + ":5:14: 'free_thresh': expected free_thresh < occupied_thresh (0.5 >= 0.5)");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.1\n"),
+            f + ":4:18: 'occupied_thresh': expected free_thresh < occupied_thresh (0.196 >= 0.1)");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
             f + ":4:7: 'mode': expected trinary, scale or raw, found 'fancy'");
   EXPECT_EQ(yaml("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"),

@@ -66,7 +66,11 @@ TEST(WallsYaml, Errors) {
   EXPECT_EQ(error_of("resolution: 1e300\norigin: [0, 0]\nsize: [1, 1]\n"),
             "w.yaml:1:13: 'resolution': expected a number from 0.001 to 100 [m/cell]");
   EXPECT_EQ(error_of("resolution: 0.001\norigin: [0, 0]\nsize: [100, 100]\n"),
-            "w.yaml: size: map of 100000x100000 cells is outside the limits (1..20000 per side, "
+            "w.yaml:3:7: 'size': a map of 100000x100000 cells is outside the limits (1..20000 per side, "
+            "100000000 cells)");
+  // Counted in floating point (a cast to an integer printed -9223372036854775808), and located.
+  EXPECT_EQ(error_of("resolution: 0.05\norigin: [0, 0]\nsize: [1e308, 2]\n"),
+            "w.yaml:3:7: 'size': a map of over 1e15x40 cells is outside the limits (1..20000 per side, "
             "100000000 cells)");
   EXPECT_EQ(error_of("origin: [0, 0]\nsize: [1, 1]\n"), "w.yaml: resolution: missing required key [m/cell]");
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\ndoors: []\n"),
