@@ -22,6 +22,7 @@
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
 #include "number_options.hpp"
+#include "path_options.hpp"
 #include "stop_signals.hpp"
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
@@ -285,7 +286,7 @@ void register_experiment(CLI::App& app, Context& ctx) {
     add_seed_option(*s, args->seed, "Seed of the headings and of every iteration's world");
     s->add_option("--jobs,-j", args->jobs, "Worker threads (default: hardware concurrency); results do not depend on it")
         ->check(whole_number(1, 1024));
-    s->add_option("--out", args->out, std::string("Output directory (default: out/experiment_") + d.name + ")");
+    s->add_option("--out", args->out, std::string("Output directory (default: out/experiment_") + d.name + ")")->check(kNonEmptyPath);
     s->add_option("--mission", args->mission,
                   std::string("Mission file (default: scenarios/experiments/") + d.name + ".yaml)");
     s->add_option("--person", args->person, "The person the experiment measures (default: the mission's first)");

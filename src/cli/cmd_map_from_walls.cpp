@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "command_registry.hpp"
+#include "path_options.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/walls_yaml.hpp"
 
@@ -19,7 +20,7 @@ void register_map_from_walls(CLI::App& app, Context& ctx) {
   auto* sub = app.add_subcommand("map-from-walls", "Rasterise a walls file into a map_server YAML + image");
   auto o = std::make_shared<MapFromWallsOptions>();
   sub->add_option("walls", o->walls, "walls YAML file")->required();
-  sub->add_option("--out", o->out, "output map YAML (the image is written beside it)")->required();
+  sub->add_option("--out", o->out, "output map YAML (the image is written beside it)")->required()->check(kNonEmptyPath);
   sub->add_option("--mode", o->mode, "trinary|scale|raw")
       ->check(CLI::IsMember({"trinary", "scale", "raw"}))
       ->capture_default_str();

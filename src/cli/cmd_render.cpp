@@ -4,6 +4,7 @@
 
 #include "command_registry.hpp"
 #include "number_options.hpp"
+#include "path_options.hpp"
 #include "proxnav/io/costmap_render.hpp"
 
 namespace proxnav::cli {
@@ -21,7 +22,7 @@ void register_render(CLI::App& app, Context& ctx) {
   auto o = std::make_shared<RenderOptionsCli>();
   auto* sub = app.add_subcommand("render", "Render a costmap with people and their zones to PNG");
   sub->add_option("config", o->config, "render config YAML")->required();
-  sub->add_option("--out", o->out, "PNG file to write")->required();
+  sub->add_option("--out", o->out, "PNG file to write")->required()->check(kNonEmptyPath);
   sub->add_option("--layer", o->layer, "master (default) or a layer name, e.g. social_layer");
   sub->add_option("--scale", o->scale, "pixels per cell (overrides the config)")->check(whole_number(1, 16));
   sub->add_flag("--no-legend", o->no_legend, "omit the legend strip");

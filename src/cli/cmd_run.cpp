@@ -12,6 +12,7 @@
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
 #include "number_options.hpp"
+#include "path_options.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 
@@ -64,7 +65,7 @@ void register_run(CLI::App& app, Context& ctx) {
   auto args = std::make_shared<RunArgs>();
   auto* s = app.add_subcommand("run", "Run a mission file: plan, execute in simulation, write the outputs");
   s->add_option("MISSION", args->mission, "Mission YAML file")->required()->check(CLI::ExistingFile);
-  s->add_option("--out", args->out, "Output directory (default: out/<mission name>)");
+  s->add_option("--out", args->out, "Output directory (default: out/<mission name>)")->check(kNonEmptyPath);
   add_seed_option(*s, args->seed, "Random seed of the world (people's speeds, ...)");
   add_threads_option(*s, args->threads);
   s->add_option("--condition", args->condition, "Override the mission's condition: proposed|default|concentric")

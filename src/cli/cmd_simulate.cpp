@@ -13,6 +13,7 @@
 #include "command_registry.hpp"
 #include "mission_cli.hpp"
 #include "number_options.hpp"
+#include "path_options.hpp"
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
@@ -85,7 +86,7 @@ void register_simulate(CLI::App& app, Context& ctx) {
       ->required()
       ->expected(2, 3)
       ->check(kFiniteNumber);
-  s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)");
+  s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)")->check(kNonEmptyPath);
   add_seed_option(*s, args->seed, "Random seed");
   add_threads_option(*s, args->threads);
   s->add_option("--condition", args->condition, "proposed|default|concentric")

@@ -96,3 +96,20 @@ TEST(NumberOptions, CountsAreDigitsAndRealsAreFinite) {
     EXPECT_FALSE(std::filesystem::exists(tmp / "out.png")) << c.args;
   }
 }
+
+// An empty --out: render and map-from-walls said "error: : cannot write: Success" (exit 1), run
+// and simulate wrote to their default directory as if no --out had been given.
+TEST(PathOptions, AnEmptyOutIsAnInputError) {
+  const std::string commands[] = {
+      " run " + src("scenarios/missions/approach_and_return.yaml") + " --quiet",
+      " simulate " + src("scenarios/house.yaml") + " --goal 1 -3 --quiet",
+      " experiment follow --quiet",
+      " render " + src("scenarios/render/house_activities.yaml"),
+      " map-from-walls " + src("scenarios/maps/house_walls.yaml"),
+  };
+  for (const auto& command : commands) {
+    const auto r = pt::run_command(exe() + command + " --out ''");
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_NE(r.err.find("--out: expected a path, got an empty string"), std::string::npos) << command << "\n" << r.err;
+  }
+}
