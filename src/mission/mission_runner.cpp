@@ -108,7 +108,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
     replanner_ = replanner;
     execution::ExecutorParams ep;
     ep.at_start_timeout_s = spec_.limits.at_start_timeout_s;
-    ep.max_replans = spec_.limits.max_replans;
+    // A goal pose has no plan to repair: its failure is the run's reason, with no replan tried
+    // ("...; replan 1: no plan: a goal pose has no plan to repair" beside "0 replans").
+    ep.max_replans = spec_.goto_goal && !(spec_.domain && spec_.problem) ? 0 : spec_.limits.max_replans;
     ep.replan_delay_s = spec_.limits.replan_delay_s;
     ep.revert_unfinished_steps = spec_.limits.revert_unfinished_steps;
     executor_ = std::make_unique<execution::PlanExecutor>(registry_, kb_, replanner, ep);

@@ -78,7 +78,9 @@ TEST(SimulateCommand, UnreachableGoalFailsWithTheReason) {
   EXPECT_TRUE(fs::is_regular_file(dir / "metrics.json"));
   const auto j = nlohmann::json::parse(read_text(dir / "metrics.json"));
   EXPECT_EQ(j["success"], false);
-  EXPECT_FALSE(j["reason"].get<std::string>().empty());
+  // The navigation's reason alone: a goal pose has no plan to repair, so no replan is tried (the
+  // reason went on "; replan 1: no plan: a goal pose has no plan to repair").
+  EXPECT_EQ(j["reason"], "move robot __goal: navigation to __goal failed: no_path (goal_off_map: goal is off the map)");
 }
 
 TEST(SimulateCommand, GoalInsideAWallFails) {
