@@ -217,7 +217,9 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
                       std::to_string(static_cast<long>(kMaxPedsimRouteEntries)) + ")");
 
       if (type == 2.0) {
-        if (robot_seen || count != 1.0) {
+        if (count == 0.0) {
+          s.unsupported.push_back("robot agent with n=\"0\" (" + r.where(n) + "): no robot start");
+        } else if (robot_seen || count != 1.0) {
           s.unsupported.push_back("extra robot agent (" + r.where(n) + "): only the first robot start is used");
         }
         if (!robot_seen && count >= 1.0) {

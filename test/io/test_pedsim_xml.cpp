@@ -95,6 +95,22 @@ TEST(PedsimXml, SourcesAndUnknownAttributesAreReported) {
   EXPECT_FALSE(s.world.robot.start_given);
 }
 
+// A robot agent with n="0" was called an "extra robot agent: only the first robot start is used"
+// while no robot start was used at all; a second robot is extra.
+TEST(PedsimXml, RobotAgentsThatGiveNoStartOrASecondOneAreReported) {
+  const Scenario none = parse_pedsim_xml(
+      "<scenario>\n<agent x=\"-1\" y=\"-3\" n=\"0\" dx=\"0\" dy=\"0\" type=\"2\"/>\n</scenario>", "t.xml", 1);
+  EXPECT_EQ(none.unsupported, (std::vector<std::string>{"robot agent with n=\"0\" (line 2): no robot start"}));
+  EXPECT_FALSE(none.world.robot.start_given);
+  const Scenario two = parse_pedsim_xml(
+      "<scenario>\n<agent x=\"-1\" y=\"-3\" n=\"1\" type=\"2\"/>\n<agent x=\"1\" y=\"1\" n=\"1\" type=\"2\"/>\n"
+      "</scenario>",
+      "t.xml", 1);
+  EXPECT_EQ(two.unsupported,
+            (std::vector<std::string>{"extra robot agent (line 3): only the first robot start is used"}));
+  EXPECT_DOUBLE_EQ(two.world.robot.start.x, -1.0);
+}
+
 TEST(PedsimXml, BundledHouseRuns) {
   const Scenario s = load_scenario(proxnav::testing::source_dir() / "scenarios/pedsim/house.xml", 1);
   EXPECT_EQ(s.world.walls.size(), 12u);
