@@ -26,17 +26,30 @@ struct PlanArgs {
   bool optimal = false, json = false;
 };
 
-/// Loads domain and problem; on failure prints the error and returns the exit code.
-int load(const PlanArgs& a, std::shared_ptr<pddl::Domain>& d, std::shared_ptr<pddl::Problem>& p) {
+/// A file that did not load: the error on stderr, and with --json also on stdout as
+/// {"status": "parse_error" | "unsupported", "reason": ...} (plus "valid": false for validate),
+/// so a script reads every outcome from the JSON. Returns the exit code.
+int load_failure(const PlanArgs& a, bool validating, int code, const std::string& what) {
+  std::cerr << "error: " << what << "\n";
+  if (a.json) {
+    nlohmann::json j;
+    if (validating) j["valid"] = false;
+    j["status"] = code == kExitUnsupported ? "unsupported" : "parse_error";
+    j["reason"] = what;
+    std::cout << j.dump(2) << "\n";
+  }
+  return code;
+}
+
+/// Loads domain and problem; on failure reports it (load_failure) and returns the exit code.
+int load(const PlanArgs& a, bool validating, std::shared_ptr<pddl::Domain>& d, std::shared_ptr<pddl::Problem>& p) {
   try {
     d = std::make_shared<pddl::Domain>(pddl::read_domain_file(a.domain));
     p = std::make_shared<pddl::Problem>(pddl::read_problem_file(*d, a.problem));
   } catch (const pddl::UnsupportedFeature& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitUnsupported;
+    return load_failure(a, validating, kExitUnsupported, e.what());
   } catch (const LoadError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitInputError;
+    return load_failure(a, validating, kExitInputError, e.what());
   }
   return kExitOk;
 }
@@ -44,7 +57,7 @@ int load(const PlanArgs& a, std::shared_ptr<pddl::Domain>& d, std::shared_ptr<pd
 int run_plan(const PlanArgs& a) {
   std::shared_ptr<pddl::Domain> d;
   std::shared_ptr<pddl::Problem> p;
-  if (int rc = load(a, d, p)) return rc;
+  if (int rc = load(a, false, d, p)) return rc;
   pddl::SearchOptions so;
   so.mode = a.optimal ? pddl::SearchMode::Optimal : pddl::SearchMode::Greedy;
   so.timeout_s = a.timeout_s;
@@ -86,18 +99,17 @@ int run_plan(const PlanArgs& a) {
 int run_validate(const PlanArgs& a) {
   std::shared_ptr<pddl::Domain> d;
   std::shared_ptr<pddl::Problem> p;
-  if (int rc = load(a, d, p)) return rc;
+  if (int rc = load(a, true, d, p)) return rc;
   std::vector<pddl::PlanLine> lines;
   try {
     lines = pddl::parse_plan_text(pddl::read_text_file(a.plan_file, 16u << 20), a.plan_file);
   } catch (const LoadError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitInputError;
+    return load_failure(a, true, kExitInputError, e.what());
   }
   const std::size_t n = lines.size();
   const pddl::ValidationResult v = pddl::validate_plan(*d, *p, std::move(lines), a.epsilon_s);
   if (a.json) {
-    nlohmann::json j{{"valid", v.valid}, {"steps", n}, {"cost", v.cost}};
+    nlohmann::json j{{"valid", v.valid}, {"status", v.valid ? "valid" : "invalid"}, {"steps", n}, {"cost", v.cost}};
     if (!v.valid) j["reason"] = v.reason, j["line"] = v.line;
     std::cout << j.dump(2) << "\n";
   }

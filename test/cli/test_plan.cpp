@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
@@ -97,6 +98,38 @@ TEST(CliPlan, ExitCodes) {
   r = run_command(exe() + " plan " + (tmp / "when.pddl").string() + " " + (tmp / "w1.pddl").string());
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.err, "error: " + (tmp / "when.pddl").string() + ":3:36: unsupported feature: conditional effect 'when'\n");
+}
+
+// With --json every outcome is on stdout: a parse error or an unsupported feature printed no JSON
+// (only exits 1 and 4 did), so a script could tell them apart by the exit code alone.
+TEST(CliPlan, JsonReportsParseErrorsAndUnsupportedFeatures) {
+  TempDir tmp;
+  write_text(tmp / "bad.pddl", "(define (problem p) (:domain social_nav)\n  (:objects r1 - robot)\n  (:init (robot_at r1 nowhere))\n  (:goal (and)))\n");
+  auto r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "bad.pddl").string() + " --json");
+  EXPECT_EQ(r.exit_code, 2);
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "parse_error");
+  EXPECT_EQ(j["reason"], (tmp / "bad.pddl").string() + ":3:23: unknown object 'nowhere'");
+  write_text(tmp / "when.pddl", "(define (domain w) (:requirements :adl)\n (:predicates (p) (q))\n"
+                                " (:action a :parameters () :effect (when (p) (q))))\n");
+  write_text(tmp / "w1.pddl", "(define (problem w1) (:domain w) (:goal (q)))\n");
+  r = run_command(exe() + " plan " + (tmp / "when.pddl").string() + " " + (tmp / "w1.pddl").string() + " --json");
+  EXPECT_EQ(r.exit_code, 3);
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "unsupported");
+  EXPECT_EQ(j["reason"], (tmp / "when.pddl").string() + ":3:36: unsupported feature: conditional effect 'when'");
+  // validate: the same, with "valid": false; a checked plan says "valid" or "invalid".
+  write_text(tmp / "p.txt", "0.000: (move r1 home\n");
+  const std::string base = exe() + " validate " + dom("social_nav.pddl") + " " + dom("problems/approach_return_home.pddl") + " ";
+  r = run_command(base + (tmp / "p.txt").string() + " --json");
+  EXPECT_EQ(r.exit_code, 2);
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["valid"], false);
+  EXPECT_EQ(j["status"], "parse_error");
+  write_text(tmp / "p.txt", "(move r1 home hall)\n");
+  r = run_command(base + (tmp / "p.txt").string() + " --json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "invalid");
 }
 
 TEST(CliValidate, RejectsWrongPlans) {
