@@ -147,8 +147,8 @@ int run_experiment_command(const ExperimentArgs& a) {
   const bool approach = a.name == "approach";
   const fs::path mission_file = a.mission.empty() ? default_mission(a.name) : fs::path(a.mission);
   if (!fs::exists(mission_file)) {
-    std::cerr << "error: mission file " << mission_file.string()
-              << " not found (run from the source tree or give --mission FILE)\n";
+    std::cerr << "error: mission file " << mission_file.string() << " not found"
+              << (a.mission.empty() ? " (run from the source tree or give --mission FILE)" : " (--mission)") << "\n";
     return kExitInputError;
   }
   mission::MissionSpec base = io::load_mission(mission_file, a.seed);

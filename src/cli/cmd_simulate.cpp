@@ -84,7 +84,8 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("--goal", args->goal,
                 "Goal X Y, or X Y YAW (2 or 3 values) [m, m, rad]; with YAW the robot turns to it at the goal")
       ->required()
-      ->expected(2, 3)
+      ->expected(1, 3)  // 2 or 3, checked below: with (2, 3) the help read "FLOAT x 2"
+      ->type_name("X Y [YAW]")
       ->check(kFiniteNumber);
   s->add_option("--out", args->out, "Output directory (default: out/simulate_<scenario name>)")->check(kNonEmptyPath);
   add_seed_option(*s, args->seed, "Random seed");
@@ -100,7 +101,10 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->footer("Writes DIR/metrics.json, DIR/trajectory.csv and DIR/mission.png.\n"
             "Exit: 0 goal reached, 1 not reached (reason on stderr), 2 input error, 130 cancelled by Ctrl-C "
             "(SIGINT), 143 by SIGTERM.");
-  s->callback([&ctx, args] { ctx.exit_code = simulate(*args); });
+  s->callback([&ctx, args] {
+    if (args->goal.size() < 2) throw CLI::ValidationError("--goal", "expected X Y or X Y YAW, got 1 value");
+    ctx.exit_code = simulate(*args);
+  });
 }
 
 const RegisterCommand kReg(&register_simulate);
