@@ -76,24 +76,28 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
     auto skip_ws = [&] {
       while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
     };
-    auto fail = [&](const std::string& msg) { throw LoadError(file, line_no, static_cast<int>(i + 1), msg); };
+    auto fail_at = [&](std::size_t at, const std::string& msg) {
+      throw LoadError(file, line_no, static_cast<int>(at + 1), msg);
+    };
+    auto fail = [&](const std::string& msg) { fail_at(i, msg); };
     skip_ws();
     if (i == line.size()) continue;
     PlanLine pl;
     pl.line = line_no;
     if (line[i] != '(') {
       // "T:" prefix.
+      const std::size_t time_at = i;  // a bad time is reported where it is written
       const std::string rest(line.substr(i));
       char* end = nullptr;
       const double t = std::strtod(rest.c_str(), &end);
       if (end == rest.c_str()) fail("expected '(' or a start time such as '0.000:'");
-      if (!std::isfinite(t)) fail("expected a finite start time");
+      if (!std::isfinite(t)) fail_at(time_at, "expected a finite start time");
       i += static_cast<std::size_t>(end - rest.c_str());
       skip_ws();
       if (i >= line.size() || line[i] != ':') fail("expected ':' after the start time");
       ++i;
       skip_ws();
-      if (t < 0) fail("expected a non-negative start time");
+      if (t < 0) fail_at(time_at, "expected a non-negative start time");
       pl.start_s = t;
     }
     if (i >= line.size() || line[i] != '(') fail("expected '(' to start an action such as (move r1 a b)");

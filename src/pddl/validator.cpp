@@ -338,8 +338,8 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
       b[i] = oit->second;
     }
     if (s.duration_s && std::fabs(*s.duration_s - a.duration_s) > 1e-6)
-      return failed(k, "duration " + std::to_string(*s.duration_s) + " differs from the domain's " +
-                           std::to_string(a.duration_s));
+      return failed(k, "duration " + time_text(*s.duration_s) + " differs from the domain's " +
+                           time_text(a.duration_s));
     res[k].action = &a;
     res[k].binding = std::move(b);
     res[k].start_s = timed ? *s.start_s : static_cast<double>(k);

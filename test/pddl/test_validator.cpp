@@ -63,6 +63,8 @@ TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
   // Non-finite numbers (strtod reads nan, inf and overflowing exponents).
   EXPECT_EQ(what("nan: (a b) [5]"), "plan.txt:1:1: expected a finite start time");
   EXPECT_EQ(what("0.0: (a b) [1e999]"), "plan.txt:1:13: expected a finite duration");
+  // At the time as written (a negative one was reported at the '(' after it, column 11 here).
+  EXPECT_EQ(what("  -5.000: (a b) [5]"), "plan.txt:1:3: expected a non-negative start time");
 }
 
 TEST(PddlValidator, AcceptsCorrectPlans) {
@@ -100,7 +102,7 @@ TEST(PddlValidator, RejectsWrongPlans) {
   r = check("(move p1 home hall)\n");
   EXPECT_EQ(r.reason, "step 1 (move p1 home hall): object 'p1' does not have the type of parameter ?r");
   r = check("0.000: (move r1 home hall)  [3.000]\n");
-  EXPECT_NE(r.reason.find("duration 3.000000 differs from the domain's 10.000000"), std::string::npos);
+  EXPECT_NE(r.reason.find("duration 3.000 differs from the domain's 10.000"), std::string::npos);
   // Negative at-start condition: return_home while already home.
   r = check("(return_home r1 home home)\n");
   EXPECT_EQ(r.reason, "step 1 (return_home r1 home home): at start: (robot_at r1 home) is true, must be false");
