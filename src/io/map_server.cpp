@@ -491,12 +491,15 @@ void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const 
   fs::path image = yaml;
   image.replace_extension(o.mode == MapMode::kScale ? ".png" : ".pgm");
   // Refused before anything is written: a YAML path that is the image's own (it would overwrite
-  // it), and a YAML path that exists and is not a regular file (the image would be left alone).
+  // it; a usage error), and a YAML or image path that exists and is not a regular file (a write
+  // failure, as write_file_atomic reports it; the other file would be left alone).
   if (image == yaml)
     throw std::invalid_argument(yaml.string() + ": the map YAML needs another extension than its image's (" +
                                 image.extension().string() + "), e.g. .yaml");
-  if (exists_not_regular(yaml))
-    throw std::invalid_argument(yaml.string() + ": cannot write: it exists and is not a regular file");
+  for (const fs::path& target : {yaml, image}) {
+    if (exists_not_regular(target))
+      throw std::runtime_error(target.string() + ": cannot write: it exists and is not a regular file");
+  }
   std::string bytes;
   if (o.mode == MapMode::kScale) {
     std::vector<std::uint8_t> ga(grey.size() * 2);

@@ -52,11 +52,20 @@ TEST(MapFromWalls, AnOutThatIsADirectoryLeavesNoImageBehind) {
   pt::TempDir dir;
   fs::create_directories(dir / "m.yaml");
   const auto r = map_from_walls("--out " + (dir / "m.yaml").string());
-  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(r.exit_code, 1) << r.out;  // a file that cannot be written, as for run (it was 2)
   EXPECT_NE(r.err.find((dir / "m.yaml").string() + ": cannot write: it exists and is not a regular file"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(entries(dir.path()), 1);  // only the directory
+  // The image's path likewise, checked before the image or the YAML is written.
+  pt::TempDir other;
+  fs::create_directories(other / "m.pgm");
+  const auto i = map_from_walls("--out " + (other / "m.yaml").string());
+  EXPECT_EQ(i.exit_code, 1) << i.out;
+  EXPECT_NE(i.err.find((other / "m.pgm").string() + ": cannot write: it exists and is not a regular file"),
+            std::string::npos)
+      << i.err;
+  EXPECT_EQ(entries(other.path()), 1);
 }
 
 }  // namespace
