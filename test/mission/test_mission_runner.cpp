@@ -26,6 +26,13 @@ double min_distance(const MissionResult& r) {
   return d;
 }
 
+/// Runs `spec` with the problem `problem_text` (in its domain) in place of its own.
+MissionResult run_with_problem(MissionSpec spec, const std::string& problem_text) {
+  spec.problem = std::make_shared<pddl::Problem>(pddl::parse_problem(*spec.domain, problem_text));
+  MissionRunner runner(std::move(spec), 7);
+  return runner.run();
+}
+
 }  // namespace
 
 TEST(MissionRunner, ApproachThenReturnHomeUnderProposed) {
@@ -187,13 +194,10 @@ TEST(MissionRunner, PlanWhoseStepCannotBindItsArgumentsFailsBeforeTheRobotMoves)
 // A move's destination is its last argument. Unbound, it failed nothing: the executor took the
 // last argument bound to a waypoint, ?from, drove nowhere and reported success.
 TEST(MissionRunner, MoveToAnUnboundDestinationFailsBeforeTheRobotMoves) {
-  auto spec = room_mission(kPi);
-  spec.problem = std::make_shared<pddl::Problem>(pddl::parse_problem(
-      *spec.domain,
+  const MissionResult r = run_with_problem(
+      room_mission(kPi),
       "(define (problem room) (:domain social_nav) (:objects r1 - robot p1 - person home hall - waypoint)"
-      " (:init (robot_at r1 home) (connected home hall)) (:goal (robot_at r1 hall)))"));
-  MissionRunner runner(std::move(spec), 7);
-  const MissionResult r = runner.run();
+      " (:init (robot_at r1 home) (connected home hall)) (:goal (robot_at r1 hall)))");
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason,
             "no plan: the planner's plan cannot run with the mission's bindings: step 1: the destination of "
@@ -203,17 +207,16 @@ TEST(MissionRunner, MoveToAnUnboundDestinationFailsBeforeTheRobotMoves) {
   EXPECT_DOUBLE_EQ(r.sim_time_s, 0.0);
 }
 
-// An escort's destination bound to the robot ran the escort with none, until its time limit.
+// An escort's destination bound to no waypoint (the robot, or here the person herself) ran the
+// escort with no destination, or towards ?from, instead of failing.
 TEST(MissionRunner, EscortToADestinationThatIsNoWaypointFailsBeforeTheRobotMoves) {
-  auto spec = room_mission(kPi, "(escorted_to p1 home)");
-  spec.problem = std::make_shared<pddl::Problem>(pddl::parse_problem(
-      *spec.domain,
+  auto spec = room_mission(kPi);
+  spec.bindings["home"] = {actions::EntityKind::kPerson, "p1"};
+  const MissionResult r = run_with_problem(
+      std::move(spec),
       "(define (problem room) (:domain social_nav) (:objects r1 - robot p1 - person home living - waypoint)"
       " (:init (robot_at r1 living) (person_at p1 living) (approached p1) (destination home))"
-      " (:goal (escorted_to p1 home)))"));
-  spec.bindings["home"] = {actions::EntityKind::kPerson, "p1"};
-  MissionRunner runner(std::move(spec), 7);
-  const MissionResult r = runner.run();
+      " (:goal (escorted_to p1 home)))");
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason,
             "no plan: the planner's plan cannot run with the mission's bindings: step 1: the destination of "
