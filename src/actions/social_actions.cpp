@@ -321,7 +321,7 @@ class EscortAction final : public AccompanyAction {
       if (start_distance_ < 0) start_distance_ = d;
       return std::nullopt;
     }
-    if (p.route_finished || stood_still(now_s)) return person_ + " stopped";
+    if (stood_still(now_s)) return person_ + " stopped";  // also at her route's end, as for follow
     return std::nullopt;
   }
   double progress(const PersonView& p, double) const override {
@@ -348,11 +348,13 @@ class FollowAction final : public AccompanyAction {
     return select_follow_goal(ctx_.costmap(), p.pose, p_.selector,
                               [this](const Pose2D& g) { return ctx_.reachable(g); });
   }
-  std::optional<std::string> done(const PersonView& p, double now_s) override {
+  std::optional<std::string> done(const PersonView&, double now_s) override {
     if (p_.max_duration_s > 0 && now_s - start_s_ >= p_.max_duration_s) {
       return "followed " + person_ + " for " + fmt("%.1f s", now_s - start_s_);
     }
-    if (p.route_finished || stood_still(now_s)) return person_ + " stopped";
+    // At her route's end she stops like anywhere else: the follow ends stop_time_s later (it
+    // ended at once, with the robot still metres behind, whatever stop_time_s said).
+    if (stood_still(now_s)) return person_ + " stopped";
     return std::nullopt;
   }
   double progress(const PersonView&, double now_s) const override {

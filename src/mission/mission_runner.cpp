@@ -306,7 +306,6 @@ class MissionRunner::Impl final : public actions::ActionContext {
     v.pose = p->pose;
     v.velocity = p->velocity;
     v.heading_known = p->heading_known;
-    v.route_finished = p->route_finished;
     v.activity = p->activity;
     return v;
   }

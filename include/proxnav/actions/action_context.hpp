@@ -18,7 +18,6 @@ struct PersonView {
   geometry::Pose2D pose;
   geometry::Vec2 velocity{0.0, 0.0};  ///< [m/s]
   bool heading_known = true;
-  bool route_finished = false;        ///< a walking person reached the end of a non-cycling route
   std::string activity;               ///< the activity the world gives them
 };
 
