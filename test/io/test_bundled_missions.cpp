@@ -60,6 +60,27 @@ INSTANTIATE_TEST_SUITE_P(Missions, BundledMission,
                          ::testing::Values("approach_and_return", "escort_doorway", "follow_walker",
                                            "combined", "replan_blocked", "reference_approach"));
 
+// follow_walker: p1 walks to the window and stops there, at her route's end. The follow ends when
+// she has stood still stop_time_s (3 s), with the robot behind her; it ended the moment her route
+// did (18.9 s, the robot 1.10 m away at best), whatever stop_time_s said.
+TEST(BundledMission, FollowEndsWhenTheWalkerHasStoodStillStopTimeAfterHerRoute) {
+  mission::MissionSpec spec = io::load_mission(pt::source_dir() / "scenarios/missions/follow_walker.yaml");
+  ASSERT_DOUBLE_EQ(spec.actions.follow.stop_time_s, 3.0);
+  const auto r = mission::MissionRunner(spec, 1).run();
+  ASSERT_TRUE(r.success) << r.reason;
+  ASSERT_EQ(r.actions.size(), 1u);
+  double last_move = 0.0;
+  for (std::size_t i = 1; i < r.samples.size(); ++i) {
+    const auto& a = r.samples[i - 1].people.at(0).pose;
+    const auto& b = r.samples[i].people.at(0).pose;
+    if (a.x != b.x || a.y != b.y) last_move = r.samples[i].time_s;
+  }
+  EXPECT_NEAR(last_move, 18.9, 1e-9);  // the first sample at her final pose
+  // 3 s after the last tick at which she walked (18.85 s, one tick before that sample).
+  EXPECT_NEAR(r.actions[0].end_s, 21.85, 1e-9);
+  EXPECT_NEAR(r.metrics.d_min_m, 0.751, 0.001);  // the robot closed in behind her
+}
+
 // The bundled walkers scenario driven to the kitchen, as the full-stack benchmark runs it: its
 // replans behind the walkers include no-path searches (raced by the helper's region flood) and
 // every costmap update draws the social layer on the helper. The run is the same, sample for
