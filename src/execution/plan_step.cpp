@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "proxnav/pddl/plan.hpp"
+
 namespace proxnav::execution {
 
 std::string PlanStep::label() const {
@@ -22,13 +24,8 @@ void TimedPlan::sort() {
 
 std::string TimedPlan::to_string() const {
   std::string out;
-  char buf[64];
   for (const auto& s : steps) {
-    std::snprintf(buf, sizeof buf, "%.3f: ", s.start_s);
-    out += buf;
-    out += s.to_string();
-    std::snprintf(buf, sizeof buf, "  [%.3f]\n", s.duration_s);
-    out += buf;
+    out += pddl::plan_time_text(s.start_s) + ": " + s.to_string() + "  [" + pddl::plan_time_text(s.duration_s) + "]\n";
   }
   return out;
 }

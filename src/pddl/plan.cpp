@@ -17,21 +17,33 @@ namespace proxnav::pddl {
 
 Plan schedule(const Task& task, const std::vector<int>& ops, double epsilon_s) {
   Plan p;
-  double t = 0.0;
+  const double eps_us = std::round(epsilon_s * 1e6);
+  double end_us = 0.0;  // the previous step's end, on the microsecond grid
   for (std::size_t k = 0; k < ops.size(); ++k) {
     const GroundAction& a = task.actions()[ops[k]];
     PlanStep s;
     s.op = ops[k];
     s.action = task.domain().actions[a.action].name;
     for (int o : a.args) s.args.push_back(task.problem().objects[o].name);
-    s.start_s = k == 0 ? 0.0 : t + epsilon_s;
+    const double start_us = k == 0 ? 0.0 : end_us + eps_us;
+    s.start_s = start_us / 1e6;
     s.duration_s = a.duration_s;
-    t = s.start_s + s.duration_s;
+    end_us = std::round((s.start_s + s.duration_s) * 1e6);
+    p.makespan_s = s.start_s + s.duration_s;
     p.cost += a.cost;
     p.steps.push_back(std::move(s));
   }
-  p.makespan_s = t;
   return p;
+}
+
+std::string plan_time_text(double t_s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", t_s);
+  std::string s = buf;
+  const std::size_t dot = s.find('.');
+  if (dot == std::string::npos) return s;
+  while (s.size() > dot + 4 && s.back() == '0') s.pop_back();
+  return s;
 }
 
 namespace {
@@ -44,12 +56,8 @@ std::string call(const PlanStep& s) {
 
 std::string format_popf(const Plan& plan) {
   std::string out = ";;;; Solution Found\n";
-  char buf[64];
   for (const auto& s : plan.steps) {
-    std::snprintf(buf, sizeof buf, "%.3f: ", s.start_s);
-    out += buf + call(s);
-    std::snprintf(buf, sizeof buf, "  [%.3f]\n", s.duration_s);
-    out += buf;
+    out += plan_time_text(s.start_s) + ": " + call(s) + "  [" + plan_time_text(s.duration_s) + "]\n";
   }
   return out;
 }

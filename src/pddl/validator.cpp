@@ -291,16 +291,6 @@ class SeparationCheck {
   std::unordered_map<int, Entry*> starts_;                         // step -> its start in the window
 };
 
-/// A time for messages: three decimals, more when the microseconds need them (10.0005).
-std::string time_text(double t_s) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6f", t_s);
-  std::string s = buf;
-  const std::size_t dot = s.find('.');
-  if (dot == std::string::npos) return s;
-  while (s.size() > dot + 4 && s.back() == '0') s.pop_back();
-  return s;
-}
 
 }  // namespace
 
@@ -338,8 +328,8 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
       b[i] = oit->second;
     }
     if (s.duration_s && std::fabs(*s.duration_s - a.duration_s) > 1e-6)
-      return failed(k, "duration " + time_text(*s.duration_s) + " differs from the domain's " +
-                           time_text(a.duration_s));
+      return failed(k, "duration " + plan_time_text(*s.duration_s) + " differs from the domain's " +
+                           plan_time_text(a.duration_s));
     res[k].action = &a;
     res[k].binding = std::move(b);
     res[k].start_s = timed ? *s.start_s : static_cast<double>(k);
@@ -400,7 +390,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
   auto part_text = [&](const Happening& h) {
     const Resolved& s = res[h.step];
     return "step " + std::to_string(h.step + 1) + " " + call_text(steps[h.step]) +
-           (s.instant ? " at " : h.is_end ? " at end " : " at start ") + time_text(h.key_us / 1e6);
+           (s.instant ? " at " : h.is_end ? " at end " : " at start ") + plan_time_text(h.key_us / 1e6);
   };
   // Happening `i` and the later `k.other` are mutex on `k.atom`; the later one is the failing step.
   auto mutex_failure = [&](std::size_t i, const SeparationCheck::Conflict& k) {
@@ -417,7 +407,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
     r.reason = part_text(b) + " and " + part_text(a) + " are mutex: step " + std::to_string(first.step + 1) + " " +
                kVerb[a_first ? k.mine : k.theirs] + " " + c.atom_name(k.atom) + ", which step " +
                std::to_string(second.step + 1) + " " + kVerb[a_first ? k.theirs : k.mine] +
-               "; mutex happenings must be at least " + time_text(eps_us / 1e6) + " apart";
+               "; mutex happenings must be at least " + plan_time_text(eps_us / 1e6) + " apart";
     return r;
   };
   // After a happening, every step still running must have its over-all condition.
@@ -430,7 +420,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
       out = failed(static_cast<std::size_t>(j),
                    "over all: " + c.explain(o.action->over_all, o.binding, o.action->variables) + " after step " +
                        std::to_string(by + 1) + " " + call_text(steps[by]) + (by_end ? " ends" : " starts") +
-                       " at " + time_text(by_end ? res[by].end_s : res[by].start_s));
+                       " at " + plan_time_text(by_end ? res[by].end_s : res[by].start_s));
       return false;
     }
     return true;

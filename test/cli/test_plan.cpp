@@ -100,6 +100,35 @@ TEST(CliPlan, ExitCodes) {
   EXPECT_EQ(r.err, "error: " + (tmp / "when.pddl").string() + ":3:36: unsupported feature: conditional effect 'when'\n");
 }
 
+// Durations that are not whole milliseconds: the plan was printed with three decimals
+// ("0.334: (step2)  [0.333]") and its own validator refused it (duration differs; with 0.0004 s
+// the next start was printed 0.6 ms after the end). Times now lie on the microsecond grid that
+// validate compares on, each start epsilon after the end as validate computes it.
+TEST(CliPlan, PlansWithFractionalDurationsValidate) {
+  TempDir tmp;
+  write_text(tmp / "d.pddl",
+             "(define (domain fr) (:requirements :strips :durative-actions) (:predicates (a) (b) (c) (d))\n"
+             " (:durative-action s1 :parameters () :duration (= ?duration 0.3333336)\n"
+             "  :condition (at start (a)) :effect (at end (b)))\n"
+             " (:durative-action s2 :parameters () :duration (= ?duration 0.3333336)\n"
+             "  :condition (at start (b)) :effect (at end (c)))\n"
+             " (:durative-action s3 :parameters () :duration (= ?duration 0.0004)\n"
+             "  :condition (at start (c)) :effect (at end (d))))\n");
+  write_text(tmp / "p.pddl", "(define (problem p) (:domain fr) (:init (a)) (:goal (d)))\n");
+  const auto r = run_command(exe() + " plan " + (tmp / "d.pddl").string() + " " + (tmp / "p.pddl").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            ";;;; Solution Found\n"
+            "0.000: (s1)  [0.333334]\n"
+            "0.334334: (s2)  [0.333334]\n"
+            "0.668668: (s3)  [0.0004]\n");
+  write_text(tmp / "plan.txt", r.out);
+  const auto v = run_command(exe() + " validate " + (tmp / "d.pddl").string() + " " + (tmp / "p.pddl").string() +
+                             " " + (tmp / "plan.txt").string());
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_EQ(v.out, "valid: 3 steps, cost 3\n");
+}
+
 // With --json every outcome is on stdout: a parse error or an unsupported feature printed no JSON
 // (only exits 1 and 4 did), so a script could tell them apart by the exit code alone.
 TEST(CliPlan, JsonReportsParseErrorsAndUnsupportedFeatures) {

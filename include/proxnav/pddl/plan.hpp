@@ -31,10 +31,17 @@ struct Plan {
 };
 
 /// Schedules `ops` sequentially: the first step starts at 0, each next one at the previous
-/// step's end + epsilon (one robot does one thing at a time, as PlanSys2 executes it).
+/// step's end + epsilon (one robot does one thing at a time, as PlanSys2 executes it). Start
+/// times lie on whole microseconds, the grid `validate` compares times on, and each start is
+/// epsilon after the previous end as validate computes it (printed start + duration, rounded to
+/// the microsecond), so a printed plan validates whatever its durations (0.3333333 s).
 Plan schedule(const Task& task, const std::vector<int>& ops, double epsilon_s = kPlanEpsilon);
 
-/// ";;;; Solution Found" then "0.000: (approach r1 p1)  [5.000]" lines.
+/// A plan time or duration as written in plans and messages: three decimals, more (up to the
+/// microsecond) when they are needed: "10.000", "10.0005", "0.333333".
+std::string plan_time_text(double t_s);
+
+/// ";;;; Solution Found" then "0.000: (approach r1 p1)  [5.000]" lines (times as plan_time_text).
 std::string format_popf(const Plan& plan);
 /// "(approach r1 p1)" lines.
 std::string format_classical(const Plan& plan);
