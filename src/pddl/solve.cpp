@@ -1,11 +1,40 @@
 // ground -> search -> schedule -> lifted validation.
 #include "proxnav/pddl/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "proxnav/pddl/validator.hpp"
 
 namespace proxnav::pddl {
+namespace {
+
+/// The predicates `e` adds (positive = true) or deletes, through conjunctions and foralls.
+void literals(const Effect& e, bool positive, std::vector<int>& out) {
+  if (e.kind == EffectKind::Literal && e.positive == positive) out.push_back(e.predicate);
+  for (const auto& c : e.children) literals(c, positive, out);
+}
+
+/// A durative action whose at-start effect adds a predicate its at-end effect deletes: the fact
+/// holds only while it runs, so another action that needs it must overlap it, which sequential
+/// plans never do. Returns "(light) while light-match runs" (arguments as "...") for the first
+/// one, else "".
+std::string window_fact(const Domain& d) {
+  for (const auto& a : d.actions) {
+    if (!a.durative) continue;
+    std::vector<int> added, deleted;
+    literals(a.start_effect, true, added);
+    literals(a.end_effect, false, deleted);
+    for (int p : added) {
+      if (std::find(deleted.begin(), deleted.end(), p) == deleted.end()) continue;
+      const Predicate& pred = d.predicates[static_cast<std::size_t>(p)];
+      return "(" + pred.name + (pred.params.empty() ? "" : " ...") + ") while " + a.name + " runs";
+    }
+  }
+  return "";
+}
+
+}  // namespace
 
 SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Problem> problem,
                   const SearchOptions& options) {
@@ -37,6 +66,12 @@ SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Pr
   const SearchResult s = search(*g.task, g.task->initial_state(), g.task->goal(), so);
   r.status = s.status;
   r.reason = s.reason;
+  if (s.status == SearchStatus::Unsolvable) {
+    // The verdict is about sequential plans; say so where the domain may need overlap.
+    if (const std::string w = window_fact(*domain); !w.empty())
+      r.reason += " with sequential plans; the planner does not overlap durative actions, and this domain has a fact "
+                  "that holds only while an action runs: " + w;
+  }
   r.expanded = s.expanded;
   r.generated = s.generated;
   if (s.status == SearchStatus::Solved) {

@@ -129,6 +129,24 @@ TEST(PddlPlanner, UnsolvableAndTimeout) {
   EXPECT_EQ(plan(l, SearchMode::Optimal, 0.05).status, SearchStatus::Timeout);
 }
 
+// A problem that needs two durative actions to overlap: the planner's plans are sequential, so
+// it has none, and the verdict says so and names the fact that holds only while an action runs
+// (it said only "goal can never be reached", which overlapping plans contradict: validate
+// accepts one).
+TEST(PddlPlanner, UnsolvableForSequentialPlansSaysSo) {
+  const auto l = load_text(data("match.pddl"),
+                           "(define (problem m) (:domain match) (:init (have-match) (handfree)) (:goal (mended)))");
+  const SolveResult r = plan(l);
+  EXPECT_EQ(r.status, SearchStatus::Unsolvable);
+  EXPECT_EQ(r.reason,
+            "goal can never be reached (no reachable fact satisfies it) with sequential plans; the planner does not "
+            "overlap durative actions, and this domain has a fact that holds only while an action runs: (light) "
+            "while light-match runs");
+  EXPECT_TRUE(validate_plan(*l.domain, *l.problem,
+                            parse_plan_text("0.000: (light-match)  [5.000]\n0.001: (mend)  [3.000]\n", "plan.txt"))
+                  .valid);
+}
+
 // PlanSys2's rule, shared by planner, validator and executor: an over-all condition must hold
 // before the at-start effects too, so an action cannot make its own over-all condition true.
 TEST(PddlPlanner, OverAllMustHoldBeforeTheStartEffects) {
