@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "proxnav/pddl/plan.hpp"
 #include "proxnav/pddl/task.hpp"
 
 namespace proxnav::pddl {
@@ -220,6 +221,8 @@ class Grounder {
     effect(a.start_effect, b, a.variables, g.start_effect, cost);
     effect(a.end_effect, b, a.variables, g.end_effect, cost);
     g.cost = t_.domain_->uses_action_costs ? cost : 1.0;
+    // A sequential plan's makespan is the sum of its durations plus epsilon between steps.
+    g.search_cost = t_.problem_->minimize_time ? a.duration_s + kPlanEpsilon : g.cost;
     finish(g.start_effect);
     finish(g.end_effect);
     // Classical effect of start-then-end: add = end.add + (start.add - end.del);

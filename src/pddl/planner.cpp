@@ -23,7 +23,7 @@ class RelaxedHeuristic {
     for (const auto& a : acts) {
       pre_.push_back(a.pre.pos);
       add_.push_back(a.effect.add);
-      cost_.push_back(unit_cost ? 1.0 : a.cost);
+      cost_.push_back(unit_cost ? 1.0 : a.search_cost);
     }
     num_real_ = acts.size();
     for (const auto& c : goal.disjuncts) {
@@ -328,7 +328,7 @@ SearchResult search(const Task& task, const State& start, const Goal& goal, cons
       std::copy(s, s + words, scratch.begin());
       for (int f : acts[o].effect.del) scratch[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
       for (int f : acts[o].effect.add) scratch[f >> 6] |= std::uint64_t{1} << (f & 63);
-      const double ng = g + acts[o].cost;
+      const double ng = g + acts[o].search_cost;
       const auto [id, fresh] = pool.insert(scratch.data());
       ++r.generated;
       if (fresh) {

@@ -662,9 +662,9 @@ class Reader {
         if (dir.is_atom("minimize") && what.has_head("total-cost") && what.items.size() == 1) {
           p.minimize_cost = true;
         } else if (dir.is_atom("minimize") && what.has_head("total-time") && what.items.size() == 1) {
-          // Sequential plans: makespan is fixed by the actions chosen; accepted and not optimised.
+          p.minimize_time = true;  // --optimal: actions cost their duration + epsilon
         } else {
-          unsupported(sec, "metric " + to_string(sec), "only (:metric minimize (total-cost)) is supported");
+          unsupported(sec, "metric " + to_string(sec), "only (:metric minimize (total-cost)) and (:metric minimize (total-time)) are supported");
         }
       } else if (h == ":constraints") {
         unsupported(sec, "constraints");

@@ -147,6 +147,23 @@ TEST(PddlPlanner, UnsolvableForSequentialPlansSaysSo) {
                   .valid);
 }
 
+// (:metric minimize (total-time)) was accepted and ignored: --optimal took the one 100 s action.
+// Now a sequential plan's makespan is minimised (each action costs its duration + epsilon);
+// without the metric the fewest actions win, as before.
+TEST(PddlPlanner, OptimalMinimisesMakespanUnderTotalTime) {
+  const std::string problem = "(define (problem p) (:domain makespan) (:init (a)) (:goal (g))";
+  auto l = load_text(data("makespan.pddl"), problem + " (:metric minimize (total-time)))");
+  SolveResult r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(names(r), (std::vector<std::string>{"f1", "f2"}));
+  EXPECT_DOUBLE_EQ(r.plan.makespan_s, 2.001);
+  EXPECT_DOUBLE_EQ(r.plan.cost, 2.0);  // the plan's cost is still its action count
+  l = load_text(data("makespan.pddl"), problem + ")");
+  r = plan(l, SearchMode::Optimal);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(names(r), (std::vector<std::string>{"slow"}));
+}
+
 // PlanSys2's rule, shared by planner, validator and executor: an over-all condition must hold
 // before the at-start effects too, so an action cannot make its own over-all condition true.
 TEST(PddlPlanner, OverAllMustHoldBeforeTheStartEffects) {

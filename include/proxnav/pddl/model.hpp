@@ -120,6 +120,7 @@ struct Problem {
   Formula goal;
   std::vector<TypedVar> goal_variables;       ///< slots bound by quantifiers in the goal
   bool minimize_cost = false;                 ///< (:metric minimize (total-cost))
+  bool minimize_time = false;                 ///< (:metric minimize (total-time)): makespan
 };
 
 }  // namespace proxnav::pddl

@@ -75,6 +75,9 @@ struct GroundAction {
   std::vector<int> args;         ///< object ids (Problem::objects), one per parameter
   double duration_s = 0.0;       ///< 0 for plain actions
   double cost = 1.0;             ///< total-cost increase with :action-costs, else 1
+  /// What the search adds for this action: `cost`, or under (:metric minimize (total-time)) the
+  /// time it adds to a sequential plan, duration + kPlanEpsilon (so --optimal minimises makespan).
+  double search_cost = 1.0;
   // PlanSys2 semantics, what the executor checks and applies:
   Conjunction at_start, over_all, at_end;
   GroundEffect start_effect, end_effect;
