@@ -139,7 +139,7 @@ void register_plan(CLI::App& app, Context& ctx) {
 
   auto vargs = std::make_shared<PlanArgs>();
   auto* val = app.add_subcommand("validate", "Check a plan (popf or classical lines) against a PDDL problem "
-                                             "(exit 0 valid, 1 invalid, 2 parse error)");
+                                             "(exit 0 valid, 1 invalid, 2 parse error, 3 unsupported feature)");
   val->add_option("domain", vargs->domain, "PDDL domain file")->required();
   val->add_option("problem", vargs->problem, "PDDL problem file")->required();
   val->add_option("plan", vargs->plan_file, "Plan file")->required();

@@ -503,6 +503,15 @@ class Reader {
   void duration(const SExpr& e, Action& a) const {
     const SExpr* d = &e;
     if (d->has_head("and") && d->items.size() == 2) d = &d->items[1];
+    // PDDL 2.1's (and (>= ?duration 1) (<= ?duration 5)): valid, not supported (it was a parse error).
+    if (d->has_head("and")) {
+      for (std::size_t i = 1; i < d->items.size(); ++i) {
+        const SExpr& c = d->items[i];
+        if (c.is_list && c.items.size() == 3 && !c.items[0].is_list &&
+            (c.items[0].atom == "<=" || c.items[0].atom == ">=" || c.items[0].atom == "<" || c.items[0].atom == ">"))
+          unsupported(*d, "duration inequalities");
+      }
+    }
     if (!d->is_list || d->items.size() != 3 || d->items[0].is_list)
       fail(*d, "expected (= ?duration NUMBER), found " + describe(*d));
     const std::string& op = d->items[0].atom;

@@ -209,6 +209,12 @@ TEST(PddlReader, UnsupportedFeaturesAreNamed) {
                    "(:durative-action a :parameters () :duration (<= ?duration 4) :condition () :effect ()))");
   EXPECT_TRUE(c.unsupported);
   EXPECT_EQ(c.feature, "duration inequalities");
+  // A range, PDDL 2.1's usual form, was a parse error ("expected (= ?duration NUMBER)", exit 2).
+  c = domain_error("(define (domain d) (:requirements :durative-actions :duration-inequalities) (:predicates (p))\n"
+                   "(:durative-action a :parameters ()\n :duration (and (>= ?duration 1) (<= ?duration 5))"
+                   " :condition () :effect ()))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:3:12: unsupported feature: duration inequalities");
 }
 
 TEST(PddlReader, ProblemErrors) {
