@@ -2,9 +2,10 @@
 # through the 1.2 m doorway at x = 5 towards the kitchen with the robot beside her; at 14 s, in
 # the doorway, she stops (set_behaviour standing) and stays. The escort keeps its fall-back
 # place behind her (no room beside her in the door) and waits; she never reaches the kitchen, so
-# the escort ends with its time limit (timeout_s 40: "timeout after 40.0 s"). The escort's
-# at-start effects moved the robot and p1 off living_room symbolically, so no new plan exists
-# and the mission fails with that chain of reasons. No collision; the robot stops.
+# the first escort ends with its time limit (timeout_s 40: "timeout after 40.0 s"). Its at-start
+# effects are undone, so each replan escorts her again; those end once she has come no nearer the
+# kitchen for stall_s (30 s), and after max_replans the mission fails with that chain of reasons.
+# No collision; the robot stops.
 name: fault_escort_stops_in_doorway
 description: the escorted person stops in the doorway; the escort waits behind her and times out
 scenario:

@@ -217,6 +217,8 @@ class AccompanyAction : public PersonAction {
   virtual Selection select(const PersonView& p) = 0;
   /// Done for an action-specific reason (destination reached, duration), or nullopt.
   virtual std::optional<std::string> done(const PersonView& p, double now_s) = 0;
+  /// Why the action cannot succeed any more (the person makes no progress), or nullopt.
+  virtual std::optional<std::string> hopeless(const PersonView&, double) { return std::nullopt; }
 
   ActionFeedback on_tick(const PersonView& seen, double now_s) override {
     const double speed = seen.velocity.norm();
@@ -229,6 +231,7 @@ class AccompanyAction : public PersonAction {
     PersonView p = seen;
     p.pose.yaw = heading_.update(now_s, seen.pose.yaw);
     if (auto why = done(p, now_s)) return ActionFeedback::succeeded(*why);
+    if (auto why = hopeless(p, now_s)) return ActionFeedback::failed(*why);
     if (first_tick_) {  // the grace for "no free candidate" also runs from the start
       first_tick_ = false;
       last_ok_s_ = now_s;
@@ -324,6 +327,19 @@ class EscortAction final : public AccompanyAction {
     if (stood_still(now_s)) return person_ + " stopped";  // also at her route's end, as for follow
     return std::nullopt;
   }
+  std::optional<std::string> hopeless(const PersonView& p, double now_s) override {
+    if (!destination_ || p_.stall_s <= 0) return std::nullopt;
+    const auto wp = ctx_.waypoint(*destination_);
+    const double d = std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
+    if (nearest_ < 0 || d < nearest_ - kStallProgressM) {
+      nearest_ = d;
+      nearer_at_s_ = now_s;
+    } else if (now_s - nearer_at_s_ >= p_.stall_s) {
+      return person_ + " came no nearer " + *destination_ + " for " + fmt("%.1f s", now_s - nearer_at_s_) + " (" +
+             fmt("%.2f m left)", d);
+    }
+    return std::nullopt;
+  }
   double progress(const PersonView& p, double) const override {
     if (!destination_ || start_distance_ <= 0) return 0.0;
     const auto wp = ctx_.waypoint(*destination_);
@@ -331,9 +347,12 @@ class EscortAction final : public AccompanyAction {
     return std::clamp(1.0 - d / start_distance_, 0.0, 0.99);
   }
 
+  static constexpr double kStallProgressM = 0.1;  ///< progress that counts as coming nearer [m]
   EscortActionParams p_;
   std::optional<std::string> destination_;
   double start_distance_ = -1.0;
+  double nearest_ = -1.0;     ///< the person's least distance to the destination so far [m]
+  double nearer_at_s_ = 0.0;  ///< when she last came kStallProgressM nearer
 };
 
 class FollowAction final : public AccompanyAction {

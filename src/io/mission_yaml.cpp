@@ -126,7 +126,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
   if (const YAML::Node q = n["escort"]) {
     const std::string p = "actions.escort";
     r.only_keys(q, p, {PROXNAV_SELECTOR_KEYS, "side_points", "fallback_points", "fallback_cost_threshold",
-                       "reselect_period_s", "stop_time_s", "still_speed", "heading_filter_s"});
+                       "reselect_period_s", "stop_time_s", "still_speed", "heading_filter_s", "stall_s"});
     read_selector(r, q, p, a.escort.selector);
     if (q["profile"]) a.escort.profile = r.text(q["profile"], p + ".profile");
     if (q["timeout_s"]) a.escort.timeout_s = r.positive(q["timeout_s"], p + ".timeout_s");
@@ -145,6 +145,7 @@ void read_actions(const Reader& r, const YAML::Node& n, actions::SocialActionPar
     if (q["stop_time_s"]) a.escort.stop_time_s = r.non_negative(q["stop_time_s"], p + ".stop_time_s");
     if (q["still_speed"]) a.escort.still_speed_mps = r.positive(q["still_speed"], p + ".still_speed");
     if (q["heading_filter_s"]) a.escort.heading_filter_s = r.non_negative(q["heading_filter_s"], p + ".heading_filter_s");
+    if (q["stall_s"]) a.escort.stall_s = r.non_negative(q["stall_s"], p + ".stall_s");
   }
   if (const YAML::Node q = n["follow"]) {
     const std::string p = "actions.follow";

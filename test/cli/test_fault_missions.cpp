@@ -121,22 +121,26 @@ TEST(FaultMissions, PersonWalksAwayApproachReTargets) {
   EXPECT_GT(goals, 3);  // re-targeted while she walked
 }
 
-TEST(FaultMissions, EscortedPersonStopsInTheDoorwayEscortWaitsBehindThenTimesOut) {
+TEST(FaultMissions, EscortedPersonStopsInTheDoorwayEscortWaitsBehindThenGivesUp) {
   TempDir dir;
   const auto f = run_fault("escort_stops_in_doorway", dir);
   ASSERT_EQ(f.exit_code, 1) << f.out << f.err;
   // The failed escort's at-start effects (robot and person no longer at living_room) are undone,
-  // so each replan escorts her again: max_replans 2 gives three escorts, each timing out.
-  EXPECT_EQ(f.metrics["reason"],
-            "escort r1 p1 living_room kitchen: timeout after 40.0 s; "
-            "replan 1: escort r1 p1 living_room kitchen: timeout after 40.0 s; "
-            "replan 2: escort r1 p1 living_room kitchen: timeout after 40.0 s");
+  // so each replan escorts her again: max_replans 2 gives three escorts. The first, during which
+  // she walked until 14 s, ends with its 40 s time limit; the others end once she has come no
+  // nearer the kitchen for stall_s (30 s), not at 40 s each.
+  const std::string stalled = "p1 came no nearer kitchen for 30.0 s (3.21 m left)";
+  EXPECT_EQ(f.metrics["reason"], "escort r1 p1 living_room kitchen: timeout after 40.0 s; "
+                                 "replan 1: escort r1 p1 living_room kitchen: " + stalled + "; "
+                                 "replan 2: escort r1 p1 living_room kitchen: " + stalled);
   EXPECT_EQ(f.metrics["plans"], 3);
   ASSERT_EQ(f.metrics["actions"].size(), 3u);
+  EXPECT_EQ(f.metrics["actions"][0]["reason"], "timeout after 40.0 s");
   for (const auto& a : f.metrics["actions"]) {
     EXPECT_EQ(a["outcome"], "failed");
-    EXPECT_EQ(a["reason"], "timeout after 40.0 s");
+    if (&a != &f.metrics["actions"][0]) EXPECT_EQ(a["reason"], stalled);
   }
+  EXPECT_NEAR(f.metrics["sim_time_s"].get<double>(), 100.4, 1e-9);
   EXPECT_TRUE(f.logged("event", "set_behaviour p1 standing"));
   // While she stands in the doorway the robot keeps the fall-back place behind her.
   std::string last_feedback;

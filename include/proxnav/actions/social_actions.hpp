@@ -31,8 +31,12 @@ struct EscortActionParams {
   double reselect_period_s = 0.2;      ///< re-evaluated as the person walks (reference 0.5 Hz)
   navigation::GoalTolerance tolerance{0.10, 0.5, false};
   /// Without a destination (reference domain): done when the person has stood still this long
-  /// after walking (or finished a route).
+  /// after walking (also at her route's end).
   double stop_time_s = 2.0;
+  /// With a destination: the escort fails when the person has come no nearer to it (by 0.1 m)
+  /// for this long, e.g. held at a door that closed ("p1 came no nearer kitchen for 30.0 s
+  /// (3.05 m left)"); 0 = never (then only timeout_s ends it).
+  double stall_s = 30.0;
   double still_speed_mps = 0.05;
   /// [s] time constant of the heading the side and fall-back points are placed by (HeadingFilter;
   /// 0 = the raw heading). A walker's heading is her velocity's direction: where she hovers or is
