@@ -120,14 +120,6 @@ std::string plugin_type(const std::string& plugin) {
   return {};
 }
 
-LayerConfig make_layer(const std::string& name, const std::string& type) {
-  if (type == "static") return {name, true, proxemics::StaticLayerConfig{}};
-  if (type == "obstacle") return {name, true, costmap::ObstacleLayer::Params{}};
-  if (type == "people_filter") return {name, true, proxemics::PeopleFilterLayer::Params{}};
-  if (type == "inflation") return {name, true, costmap::InflationLayer::Params{}};
-  return {name, true, proxemics::SocialLayer::Params{}};
-}
-
 }  // namespace
 
 proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const std::string& file,
@@ -184,8 +176,8 @@ proxemics::PeopleFilterLayer::Params parse_people_filter_params(const YAML::Node
 }
 
 CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& file,
-                                   const std::string& key_path) {
-  CostmapConfig cfg = CostmapConfig::defaults();
+                                   const std::string& key_path, double robot_radius) {
+  CostmapConfig cfg = CostmapConfig::defaults(robot_radius);
   if (!node || node.IsNull()) return cfg;
   if (!node.IsMap()) fail(node, file, (key_path.empty() ? "" : key_path + ": ") + "expected a mapping");
   const YAML::Node plugins = node["plugins"];
@@ -232,7 +224,7 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
       if (const LayerConfig* d = defaults.find(name)) type = d->type();
       else fail(block ? block : pn, file, path + ": missing 'plugin' (static|obstacle|people_filter|inflation|social)");
     }
-    LayerConfig l = make_layer(name, type);
+    LayerConfig l = proxemics::default_layer(name, type, robot_radius);
     apply_block(l, block, file, path);
     cfg.layers.push_back(std::move(l));
   }

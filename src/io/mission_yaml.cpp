@@ -523,7 +523,7 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
     if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
     spec.static_map = rasterise_walls(spec.world);
   }
-  if (scenario.costmap) spec.costmap = *scenario.costmap;
+  spec.costmap = scenario.costmap ? *scenario.costmap : proxemics::CostmapConfig::defaults(spec.world.robot.radius_m);
   if (scenario.planner_hz) spec.navigation.replan_period_s = 1.0 / *scenario.planner_hz;
   // Defaults tied to the world: selector radii from the robot, r_i from the social layer.
   double social_ri = spec.metrics.intimate_radius;

@@ -441,7 +441,9 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
   for (const auto& w : s.world.waypoints) waypoint_ids.insert(w.id);
   if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people, s.activity_mentions);
   if (!s.map_yaml) check_walls_map_extent(r, root, s.world);
-  if (root["costmap"]) s.costmap = parse_costmap_config(root["costmap"], file, r.key("costmap"));
+  // The layers' robot-size parameters follow the robot (a radius of 0.35 m kept the social
+  // layer's 0.22 m ring, and the approach stalled short of its goal).
+  if (root["costmap"]) s.costmap = parse_costmap_config(root["costmap"], file, r.key("costmap"), s.world.robot.radius_m);
   if (const std::string err = simulation::validate(s.world); !err.empty())
     throw LoadError(file, 0, 0, "invalid scenario: " + err);
   return s;

@@ -22,13 +22,31 @@ std::string LayerConfig::type() const {
                     params);
 }
 
-CostmapConfig CostmapConfig::defaults() {
+LayerConfig default_layer(const std::string& name, const std::string& type, double robot_radius) {
+  if (type == "static") return {name, true, StaticLayerConfig{}};
+  if (type == "obstacle") {
+    costmap::ObstacleLayer::Params p;
+    p.robot_radius = robot_radius;
+    return {name, true, p};
+  }
+  if (type == "people_filter") return {name, true, PeopleFilterLayer::Params{}};
+  if (type == "inflation") {
+    costmap::InflationLayer::Params p;
+    p.inscribed_radius = robot_radius;
+    return {name, true, p};
+  }
+  SocialLayer::Params p;
+  p.robot_radius = robot_radius;
+  return {name, true, p};
+}
+
+CostmapConfig CostmapConfig::defaults(double robot_radius) {
   CostmapConfig c;
-  c.layers.push_back({"static_layer", true, StaticLayerConfig{}});
-  c.layers.push_back({"obstacle_layer", true, costmap::ObstacleLayer::Params{}});
-  c.layers.push_back({"people_filter", true, PeopleFilterLayer::Params{}});
-  c.layers.push_back({"inflation_layer", true, costmap::InflationLayer::Params{}});
-  c.layers.push_back({"social_layer", true, SocialLayer::Params{}});
+  c.layers.push_back(default_layer("static_layer", "static", robot_radius));
+  c.layers.push_back(default_layer("obstacle_layer", "obstacle", robot_radius));
+  c.layers.push_back(default_layer("people_filter", "people_filter", robot_radius));
+  c.layers.push_back(default_layer("inflation_layer", "inflation", robot_radius));
+  c.layers.push_back(default_layer("social_layer", "social", robot_radius));
   return c;
 }
 

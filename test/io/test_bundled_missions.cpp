@@ -9,6 +9,7 @@
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/mission/mission_runner.hpp"
+#include "proxnav/proxemics/social_layer.hpp"
 #include "proxnav_test/helpers.hpp"
 
 namespace pt = proxnav::testing;
@@ -59,6 +60,27 @@ TEST_P(BundledMission, SucceedsWithTheRightProfilesAndKeepsOutOfIntimateZones) {
 INSTANTIATE_TEST_SUITE_P(Missions, BundledMission,
                          ::testing::Values("approach_and_return", "escort_doorway", "follow_walker",
                                            "combined", "replan_blocked", "reference_approach"));
+
+// A 0.35 m robot with no costmap block: the layers are sized for it, so the approach ends at
+// r_i + 0.35 in front of p1. With the layers' 0.22 m defaults its goal lay where the guard's
+// 0.80 m keep-out stopped it short, three times "stuck", and the mission failed.
+TEST(BundledMission, ALargerRobotApproachesWithLayersSizedForIt) {
+  const std::string text =
+      "scenario:\n  map: ../maps/house.yaml\n  walls: ../maps/house_walls.yaml\n"
+      "  robot: {start: [-1, -3, 0], radius: 0.35}\n  waypoints: [{id: home, x: -1, y: -3, r: 0.3}]\n"
+      "  people: [{id: p1, pose: [2.5, -3.0, 3.14159265], activity: standing}]\n"
+      "domain: ../../domains/social_nav.pddl\nproblem: ../../domains/problems/mission_approach_and_return.pddl\n"
+      "bindings: {r1: robot, p1: {person: p1}, home: {waypoint: home}, living_room: {waypoint: home}}\n";
+  const mission::MissionSpec spec =
+      io::parse_mission_yaml(text, "m.yaml", pt::source_dir() / "scenarios/missions");
+  EXPECT_DOUBLE_EQ(std::get<proxemics::SocialLayer::Params>(spec.costmap.find("social_layer")->params).robot_radius,
+                   0.35);
+  const auto r = mission::MissionRunner(spec, 1).run();
+  ASSERT_TRUE(r.success) << r.reason;
+  ASSERT_EQ(r.actions.size(), 2u);
+  EXPECT_EQ(r.actions[0].reason.rfind("reached front r_i+r_robot 0.80", 0), 0u) << r.actions[0].reason;
+  EXPECT_GE(r.metrics.d_min_m, 0.45 + 0.35 - 0.01);
+}
 
 // follow_walker: p1 walks to the window and stops there, at her route's end. The follow ends when
 // she has stood still stop_time_s (3 s), with the robot behind her; it ended the moment her route

@@ -2,6 +2,9 @@
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
+#include "proxnav/costmap/inflation_layer.hpp"
+#include "proxnav/costmap/obstacle_layer.hpp"
+#include "proxnav/proxemics/social_layer.hpp"
 #include "proxnav/simulation/world.hpp"
 #include "proxnav_test/helpers.hpp"
 
@@ -209,4 +212,26 @@ TEST(ScenarioYaml, AliasesCannotMultiplyTheWork) {
   EXPECT_EQ(error_of(proxnav::testing::read_text(path)),
             "s.yaml:5:55: people[27].route: too many list items for the file's size (more than 139040 in a file of "
             "39040 bytes; an alias counts at every use)");
+}
+
+// The layers' robot-size parameters follow the scenario's robot, as Nav2 takes them from the
+// footprint; a layer block's own value wins. A 0.35 m robot kept the social layer's 0.22 m
+// inscribed ring (and the inflation's 0.22 m), so its approach goal, chosen for 0.35 m, lay in
+// cells the costmap called free for the robot's centre and the guard stopped it short.
+TEST(ScenarioYaml, CostmapLayersAreSizedForTheRobot) {
+  auto radii = [](const proxemics::CostmapConfig& c) {
+    const auto& ob = std::get<costmap::ObstacleLayer::Params>(c.find("obstacle_layer")->params);
+    const auto& in = std::get<costmap::InflationLayer::Params>(c.find("inflation_layer")->params);
+    const auto& so = std::get<proxemics::SocialLayer::Params>(c.find("social_layer")->params);
+    return std::vector<double>{ob.robot_radius, in.inscribed_radius, so.robot_radius};
+  };
+  const auto src = proxnav::testing::source_dir();
+  Scenario s = parse_scenario_yaml("robot: {radius: 0.35}\ncostmap: {inflation_layer: {inflation_radius: 0.7}}\n",
+                                   "s.yaml", src);
+  EXPECT_EQ(radii(*s.costmap), (std::vector<double>{0.35, 0.35, 0.35}));
+  s = parse_scenario_yaml("robot: {radius: 0.35}\ncostmap:\n  plugins: [obstacle_layer, inflation_layer, social_layer]\n"
+                          "  social_layer: {plugin: social, robot_radius: 0.3}\n",
+                          "s.yaml", src);
+  EXPECT_EQ(radii(*s.costmap), (std::vector<double>{0.35, 0.35, 0.3}));
+  EXPECT_EQ(radii(proxemics::CostmapConfig::defaults()), (std::vector<double>{0.22, 0.22, 0.22}));
 }

@@ -21,8 +21,11 @@ namespace proxnav::io {
 /// on top. Every block may have `enabled: false`. Null/absent node gives defaults().
 /// `file` and `key_path` (e.g. "costmap") locate errors: LoadError with line/column and the key
 /// path as written in the file ("costmap.social_layer.amplitude: at most 254").
+/// `robot_radius` is where the layers' robot-size parameters start (a scenario passes its
+/// robot's radius; a block's own obstacle robot_radius, inflation inscribed_radius or social
+/// robot_radius wins).
 proxemics::CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& file,
-                                              const std::string& key_path);
+                                              const std::string& key_path, double robot_radius = 0.22);
 
 /// The same from YAML text whose root mapping is the costmap block (an empty document gives
 /// defaults()); syntax errors and excessive nesting are LoadErrors located in `file`.

@@ -32,11 +32,18 @@ struct LayerConfig {
   std::string type() const;
 };
 
+/// A layer of `type` ("static", "obstacle", "people_filter", "inflation", otherwise "social")
+/// with its default parameters, its robot-size parameters (obstacle robot_radius, inflation
+/// inscribed_radius, social robot_radius) set to `robot_radius`, as Nav2 takes them from the
+/// footprint.
+LayerConfig default_layer(const std::string& name, const std::string& type, double robot_radius = 0.22);
+
 struct CostmapConfig {
   std::vector<LayerConfig> layers;
   /// static_layer -> obstacle_layer -> people_filter -> inflation_layer -> social_layer,
-  /// every layer with its default parameters (SPEC §2, the paper's order).
-  static CostmapConfig defaults();
+  /// every layer with its default parameters (SPEC §2, the paper's order), sized for a robot of
+  /// `robot_radius` (default_layer).
+  static CostmapConfig defaults(double robot_radius = 0.22);
   /// First layer with this name, or nullptr.
   LayerConfig* find(const std::string& name);
   const LayerConfig* find(const std::string& name) const;
