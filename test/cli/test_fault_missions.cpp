@@ -135,10 +135,9 @@ TEST(FaultMissions, EscortedPersonStopsInTheDoorwayEscortWaitsBehindThenGivesUp)
                                  "replan 2: escort r1 p1 living_room kitchen: " + stalled);
   EXPECT_EQ(f.metrics["plans"], 3);
   ASSERT_EQ(f.metrics["actions"].size(), 3u);
-  EXPECT_EQ(f.metrics["actions"][0]["reason"], "timeout after 40.0 s");
-  for (const auto& a : f.metrics["actions"]) {
-    EXPECT_EQ(a["outcome"], "failed");
-    if (&a != &f.metrics["actions"][0]) EXPECT_EQ(a["reason"], stalled);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(f.metrics["actions"][i]["outcome"], "failed");
+    EXPECT_EQ(f.metrics["actions"][i]["reason"], i == 0 ? std::string("timeout after 40.0 s") : stalled);
   }
   EXPECT_NEAR(f.metrics["sim_time_s"].get<double>(), 100.4, 1e-9);
   EXPECT_TRUE(f.logged("event", "set_behaviour p1 standing"));

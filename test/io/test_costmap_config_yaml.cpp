@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav_test/helpers.hpp"
 
 using namespace proxnav;
 using proxemics::CostmapConfig;
@@ -99,12 +100,7 @@ TEST(CostmapConfigYaml, FromTextWithLocatedErrors) {
   ASSERT_NE(c.find("inflation_layer"), nullptr);
   EXPECT_DOUBLE_EQ(std::get<costmap::InflationLayer::Params>(c.find("inflation_layer")->params).inflation_radius, 0.8);
   auto what_of = [](const std::string& text) {
-    try {
-      io::parse_costmap_config_text(text, "c.yaml");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return proxnav::testing::load_error_of([&] { io::parse_costmap_config_text(text, "c.yaml"); });
   };
   EXPECT_EQ(what_of("plugins: [a\n"), "c.yaml:2:1: YAML syntax error: end of sequence flow not found");
   EXPECT_EQ(what_of("inflation_layer: {inflation_radius: 500}\n").rfind("c.yaml:1:", 0), 0u);

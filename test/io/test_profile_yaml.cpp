@@ -57,12 +57,7 @@ TEST(ProfileYaml, ErrorsHaveLineAndColumn) {
 // start of its profile's mapping (2:12 here), not at the value.
 TEST(ProfileYaml, UnknownTopLevelKeysAndBadValuesAreLocated) {
   auto what_of = [](const std::string& text) {
-    try {
-      io::parse_profiles_text(text, "p.yaml");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return proxnav::testing::load_error_of([&] { io::parse_profiles_text(text, "p.yaml"); });
   };
   EXPECT_EQ(what_of("profiles:\n  cooking: {sigma_side: 1}\nextra: 3\n"),
             "p.yaml:3:1: unknown key 'extra' (a profile file has one key: profiles)");

@@ -1,5 +1,6 @@
 // Test helpers shared by every test binary: temp directories, running the proxnav executable,
-// reading files, and an ASCII printer for small grids (failing maps print readably).
+// reading files, load errors' messages, and an ASCII printer for small grids (failing maps print
+// readably).
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "proxnav/common/load_error.hpp"
 #include "proxnav/costmap/costmap_2d.hpp"
 
 namespace proxnav::testing {
@@ -39,6 +41,17 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// The message of the LoadError `f()` throws, or "no error".
+template <class F>
+std::string load_error_of(F&& f) {
+  try {
+    f();
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 inline void write_text(const std::filesystem::path& p, const std::string& s) {
   std::ofstream out(p, std::ios::binary);
