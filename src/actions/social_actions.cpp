@@ -1,11 +1,11 @@
 #include "proxnav/actions/social_actions.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 
 #include "proxnav/actions/heading_filter.hpp"
 #include "proxnav/costmap/cost_values.hpp"
+#include "proxnav/execution/executor_registry.hpp"
 
 namespace proxnav::actions {
 
@@ -29,13 +29,6 @@ std::optional<std::string> find_arg(const ActionContext& ctx, const PlanStep& st
     if (auto e = ctx.bound(a, kind)) return e;
   }
   return std::nullopt;
-}
-
-/// The lower-case action name: the executor registry matches names case-insensitively.
-std::string lower(const std::string& name) {
-  std::string s = name;
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 /// The destination of a move, return_home or escort step: its last argument, unless that is the
@@ -62,7 +55,7 @@ DestinationArg destination_arg(const ActionContext& ctx, const PlanStep& step) {
 }
 
 bool is_return_home(const std::string& action) {
-  const std::string a = lower(action);
+  const std::string a = execution::registry_name(action);
   return a == "return_home" || a == "return-home";
 }
 
@@ -316,8 +309,7 @@ class EscortAction final : public AccompanyAction {
   }
   std::optional<std::string> done(const PersonView& p, double now_s) override {
     if (destination_) {
-      const auto wp = ctx_.waypoint(*destination_);
-      const double d = std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
+      const double d = distance_left(p);
       if (d <= ctx_.waypoint_radius(*destination_)) {
         return person_ + " reached " + *destination_;
       }
@@ -329,8 +321,7 @@ class EscortAction final : public AccompanyAction {
   }
   std::optional<std::string> hopeless(const PersonView& p, double now_s) override {
     if (!destination_ || p_.stall_s <= 0) return std::nullopt;
-    const auto wp = ctx_.waypoint(*destination_);
-    const double d = std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
+    const double d = distance_left(p);
     if (nearest_ < 0 || d < nearest_ - kStallProgressM) {
       nearest_ = d;
       nearer_at_s_ = now_s;
@@ -342,9 +333,12 @@ class EscortAction final : public AccompanyAction {
   }
   double progress(const PersonView& p, double) const override {
     if (!destination_ || start_distance_ <= 0) return 0.0;
+    return std::clamp(1.0 - distance_left(p) / start_distance_, 0.0, 0.99);
+  }
+  /// The person's distance to the destination [m] (on_start checked that the waypoint exists).
+  double distance_left(const PersonView& p) const {
     const auto wp = ctx_.waypoint(*destination_);
-    const double d = std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
-    return std::clamp(1.0 - d / start_distance_, 0.0, 0.99);
+    return std::hypot(p.pose.x - wp->x, p.pose.y - wp->y);
   }
 
   static constexpr double kStallProgressM = 0.1;  ///< progress that counts as coming nearer [m]
@@ -449,7 +443,7 @@ std::unique_ptr<execution::ActionExecutor> make_move(ActionContext& ctx, const M
 }
 
 std::optional<EntityKind> needed_argument(const std::string& name) {
-  const std::string action = lower(name);
+  const std::string action = execution::registry_name(name);
   if (action == "approach" || action == "escort" || action == "follow") return EntityKind::kPerson;
   if (action == "move") return EntityKind::kWaypoint;
   return std::nullopt;
@@ -457,7 +451,7 @@ std::optional<EntityKind> needed_argument(const std::string& name) {
 
 std::string unbindable(const ActionContext& ctx, const PlanStep& step) {
   const std::optional<EntityKind> needed = needed_argument(step.action);
-  const std::string action = lower(step.action);
+  const std::string action = execution::registry_name(step.action);
   std::string why;
   if (needed && !find_arg(ctx, step, *needed)) {
     why = "no argument of (" + step.label() + ") is bound to a " +

@@ -3,29 +3,26 @@
 #include <cctype>
 
 namespace proxnav::execution {
-namespace {
 
-std::string lower(const std::string& s) {
-  std::string out = s;
+std::string registry_name(const std::string& action) {
+  std::string out = action;
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 
-}  // namespace
-
 void ExecutorRegistry::add(const std::string& action, std::size_t arity, ExecutorFactory factory) {
-  factories_[{lower(action), arity}] = std::move(factory);
+  factories_[{registry_name(action), arity}] = std::move(factory);
 }
 
 bool ExecutorRegistry::contains(const std::string& action, std::size_t arity) const {
-  auto it = factories_.find({lower(action), arity});
+  auto it = factories_.find({registry_name(action), arity});
   return it != factories_.end() && it->second;
 }
 
 std::unique_ptr<ActionExecutor> ExecutorRegistry::create(const std::string& action,
                                                          std::size_t arity,
                                                          std::string* why_not) const {
-  const std::string name = lower(action);
+  const std::string name = registry_name(action);
   auto it = factories_.find({name, arity});
   if (it == factories_.end() || !it->second) {
     if (why_not) {

@@ -76,7 +76,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
     actions::register_social_actions(registry_, *this, spec_.actions);
 
     execution::Replanner replanner;
-    if (spec_.domain && spec_.problem) {
+    const bool has_task = spec_.domain && spec_.problem;
+    if (has_task) {
       kb_ = execution::knowledge_from_problem(*spec_.domain, *spec_.problem);
       pddl::SearchOptions options;
       options.timeout_s = spec_.limits.planner_timeout_s;
@@ -110,7 +111,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     ep.at_start_timeout_s = spec_.limits.at_start_timeout_s;
     // A goal pose has no plan to repair: its failure is the run's reason, with no replan tried
     // ("...; replan 1: no plan: a goal pose has no plan to repair" beside "0 replans").
-    ep.max_replans = spec_.goto_goal && !(spec_.domain && spec_.problem) ? 0 : spec_.limits.max_replans;
+    ep.max_replans = has_task ? spec_.limits.max_replans : 0;
     ep.replan_delay_s = spec_.limits.replan_delay_s;
     ep.revert_unfinished_steps = spec_.limits.revert_unfinished_steps;
     executor_ = std::make_unique<execution::PlanExecutor>(registry_, kb_, replanner, ep);

@@ -16,6 +16,9 @@ namespace proxnav::execution {
 
 using ExecutorFactory = std::function<std::unique_ptr<ActionExecutor>()>;
 
+/// An action name as the registry matches it: lower-case ("Approach" and "approach" are one).
+std::string registry_name(const std::string& action);
+
 class ExecutorRegistry {
  public:
   /// Registers (or replaces) the factory for `action` with `arity` arguments.
