@@ -8,12 +8,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(PROXNAV_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(PROXNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Tests and benchmarks are built only when proxnav is the top-level project (not when another
+# project pulls it in with add_subdirectory); install rules are there in both cases.
+option(PROXNAV_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(PROXNAV_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(PROXNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PROXNAV_TSAN "Build with ThreadSanitizer (scripts/tsan.sh; not with PROXNAV_SANITIZE)" OFF)
 option(PROXNAV_FUZZ "Build the libFuzzer targets test/fuzz/fuzz_*.cpp (clang only; scripts/fuzz.sh)" OFF)
@@ -76,18 +78,26 @@ if(PROXNAV_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# proxnav_module(NAME DEPS...): library from src/NAME/*.cpp, tests from test/NAME/*.cpp.
+include(GNUInstallDirs)
+set(PROXNAV_INCLUDE_DIRS $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# proxnav_module(NAME DEPS...): library proxnav::NAME from src/NAME/*.cpp, tests from
+# test/NAME/*.cpp.
 function(proxnav_module name)
   file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
     add_library(proxnav_${name} STATIC ${srcs})
     target_link_libraries(proxnav_${name} PUBLIC ${ARGN} PRIVATE proxnav_warnings)
-    target_include_directories(proxnav_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(proxnav_${name} PUBLIC ${PROXNAV_INCLUDE_DIRS})
   else()
     add_library(proxnav_${name} INTERFACE)
     target_link_libraries(proxnav_${name} INTERFACE ${ARGN})
-    target_include_directories(proxnav_${name} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(proxnav_${name} INTERFACE ${PROXNAV_INCLUDE_DIRS})
   endif()
+  set_target_properties(proxnav_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(proxnav::${name} ALIAS proxnav_${name})
+  set_property(GLOBAL APPEND PROPERTY PROXNAV_LIBRARIES proxnav_${name})
   if(PROXNAV_BUILD_TESTS)
     file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${name}/*.cpp)
     if(tests)
@@ -130,6 +140,36 @@ add_executable(proxnav ${cli_srcs})
 target_link_libraries(proxnav PRIVATE proxnav_io CLI11::CLI11 spdlog::spdlog proxnav_warnings)
 target_compile_definitions(proxnav PRIVATE PROXNAV_VERSION="${PROJECT_VERSION}")
 
+# Using proxnav from another CMake project (README "Using the library"): proxnav::proxnav links every
+# module; proxnav::<module> links one floor and those below. The same names work after
+# find_package(proxnav CONFIG) on an installed tree and after add_subdirectory(proxnav).
+add_library(proxnav_all INTERFACE)
+target_link_libraries(proxnav_all INTERFACE proxnav_io)
+set_target_properties(proxnav_all PROPERTIES EXPORT_NAME proxnav)
+add_library(proxnav::proxnav ALIAS proxnav_all)
+set_target_properties(proxnav_warnings PROPERTIES EXPORT_NAME warnings)
+set_target_properties(proxnav_ompl PROPERTIES EXPORT_NAME ompl)
+
+include(CMakePackageConfigHelpers)
+set(PROXNAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/proxnav)
+get_property(proxnav_libraries GLOBAL PROPERTY PROXNAV_LIBRARIES)
+install(TARGETS ${proxnav_libraries} proxnav_all proxnav_warnings proxnav_ompl EXPORT proxnavTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS proxnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/proxnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY domains scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/proxnav)
+install(EXPORT proxnavTargets NAMESPACE proxnav:: DESTINATION ${PROXNAV_CMAKE_DIR})
+configure_package_config_file(cmake/proxnavConfig.cmake.in ${PROJECT_BINARY_DIR}/proxnavConfig.cmake
+                              INSTALL_DESTINATION ${PROXNAV_CMAKE_DIR}
+                              PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/proxnavConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/proxnavConfig.cmake ${PROJECT_BINARY_DIR}/proxnavConfigVersion.cmake
+        DESTINATION ${PROXNAV_CMAKE_DIR})
+if(NOT PROJECT_IS_TOP_LEVEL)
+  set(proxnav_DATA_DIR ${PROJECT_SOURCE_DIR} PARENT_SCOPE)  # domains/ and scenarios/
+endif()
+
 if(PROXNAV_BUILD_TESTS)
   # End-to-end tests of the proxnav executable (test/cli/*.cpp), run against the built binary.
   file(GLOB cli_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/cli/*.cpp)
@@ -141,6 +181,15 @@ if(PROXNAV_BUILD_TESTS)
     gtest_discover_tests(test_cli WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                          PROPERTIES LABELS "cli" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
   endif()
+endif()
+
+if(PROXNAV_BUILD_TESTS AND NOT (PROXNAV_SANITIZE OR PROXNAV_TSAN OR PROXNAV_FUZZ))
+  # A user's project built against this build's `cmake --install` (find_package) and configured
+  # with add_subdirectory (test/consumer).
+  add_test(NAME consumer_find_package
+           COMMAND bash ${PROJECT_SOURCE_DIR}/test/consumer/check.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_BINARY_DIR}/consumer)
+  set_tests_properties(consumer_find_package PROPERTIES LABELS "consumer" TIMEOUT 600)
 endif()
 
 if(PROXNAV_BUILD_TESTS)

@@ -50,7 +50,8 @@ struct ExperimentArgs {
 };
 
 /// The bundled mission of an experiment: ./scenarios/experiments/NAME.yaml, else next to the
-/// executable's parent (build/../scenarios/...), else /usr/share/proxnav/... .
+/// executable's parent (build/../scenarios/...), else <prefix>/share/proxnav/... for an installed
+/// proxnav (bin/proxnav; `cmake --install`).
 fs::path default_mission(const std::string& name) {
   const fs::path rel = fs::path("scenarios") / "experiments" / (name + ".yaml");
   std::vector<fs::path> candidates{rel};
