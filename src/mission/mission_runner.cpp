@@ -486,6 +486,19 @@ class MissionRunner::Impl final : public actions::ActionContext {
       s.collision_with = c.kind == simulation::CollisionKind::kPerson ? c.what : "wall";
     }
     recorder_.add(std::move(s));
+    apply_pending_marks();
+  }
+
+  /// An action that starts or ends in this tick's events owns the tick intervals after this
+  /// tick's sample (the robot moves after it) up to the sample of the tick it ends in, so its
+  /// segment's start_time and end_time are the action's own and consecutive actions' segments
+  /// add up to the run. Events are drained before the tick's sample; the marks wait for it.
+  void apply_pending_marks() {
+    for (auto& m : pending_marks_) {
+      if (m) recorder_.mark(std::move(*m));
+      else recorder_.end_segment();
+    }
+    pending_marks_.clear();
   }
 
   // ---------------------------------------------------------------- events
@@ -576,7 +589,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
           running_[e.step_id + 1000003u * static_cast<std::size_t>(e.plan_index)] =
               actions_.size();
           actions_.push_back(std::move(r));
-          recorder_.mark(label);
+          pending_marks_.emplace_back(label);
           arm_action_triggers(e.action, true, e.time_s);
           break;
         }
@@ -595,7 +608,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
             r.robot_start = r.robot_end = world_.robot().pose;
             it = running_.emplace(key, actions_.size()).first;
             actions_.push_back(std::move(r));
-            recorder_.mark(label);
+            pending_marks_.emplace_back(label);
           }
           if (it != running_.end()) {
             ActionRecord& r = actions_[it->second];
@@ -606,7 +619,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
                                                              : "cancelled";
             r.reason = e.text;
             running_.erase(it);
-            recorder_.end_segment();
+            pending_marks_.emplace_back(std::nullopt);
           }
           arm_action_triggers(e.action, false, e.time_s);  // "end" = any outcome
           break;
@@ -716,10 +729,12 @@ class MissionRunner::Impl final : public actions::ActionContext {
     success_ = success;
     reason_ = std::move(reason);
     navigator_.cancel();
+    apply_pending_marks();
     for (auto& [key, idx] : running_) {
       actions_[idx].outcome = "cancelled";
       actions_[idx].end_s = clock_.time_s();
     }
+    if (!running_.empty()) recorder_.end_segment();  // the braking samples are no action's
     running_.clear();
   }
 
@@ -748,6 +763,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
   execution::Replanner replanner_;
   std::unique_ptr<execution::PlanExecutor> executor_;
   metrics::Recorder recorder_;
+  /// Segment marks of this tick's events (a label opens, nullopt closes), applied after its sample.
+  std::vector<std::optional<std::string>> pending_marks_;
 
   std::map<std::string, std::vector<std::pair<int, std::string>>> overrides_;
   int next_token_ = 0;

@@ -57,6 +57,25 @@ TEST(MissionRunner, ApproachThenReturnHomeUnderProposed) {
   EXPECT_LT(std::hypot(r.actions[1].robot_end.x + 1, r.actions[1].robot_end.y + 3), 0.16);
   ASSERT_EQ(r.metrics.segments.size(), 2u);
   EXPECT_EQ(r.metrics.segments[0].label, "approach r1 p1 living");
+  // Each segment spans its action exactly (the tick intervals after the start's sample up to the
+  // end's), so the segments add up to the run: time, ticks and path.
+  double tau = 0.0, d_t = 0.0;
+  std::size_t ticks = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& seg = r.metrics.segments[i];
+    EXPECT_DOUBLE_EQ(seg.start_time_s, r.actions[i].start_s) << seg.label;
+    EXPECT_DOUBLE_EQ(seg.end_time_s, r.actions[i].end_s) << seg.label;
+    EXPECT_EQ(seg.ticks, static_cast<std::size_t>(std::lround((seg.end_time_s - seg.start_time_s) / 0.05)));
+    tau += seg.tau_s;
+    d_t += seg.path_length_m;
+    ticks += seg.ticks;
+  }
+  EXPECT_DOUBLE_EQ(r.metrics.segments[0].start_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(r.metrics.segments[1].start_time_s, r.metrics.segments[0].end_time_s);
+  EXPECT_NEAR(tau, r.actions[1].end_s, 1e-9);
+  // The run goes on only for the braking ticks after the last action (none: it arrives slowly).
+  EXPECT_NEAR(d_t, r.metrics.path_length_m, 1e-9);
+  EXPECT_EQ(ticks + 1, r.samples.size());
   ASSERT_EQ(r.plans.size(), 1u);
   EXPECT_EQ(r.plans[0].rfind(";;;; Solution Found\n0.000: (approach r1 p1 living)", 0), 0u);
 }
