@@ -34,13 +34,23 @@ std::string to_string(MapMode m) {
 
 namespace {
 
-/// 8-bit grey image, row 0 = top. alpha empty when the image has none.
-struct GreyImage {
+/// A decoded image as Nav2's map_io sees it through GraphicsMagick (16-bit quanta, 0..65535),
+/// row 0 = top: per pixel the sum of its red, green and blue quanta (a grey pixel counts three
+/// times), and its alpha quantum (65535 = opaque; empty when the image has no alpha channel).
+struct MapImage {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> value;
-  std::vector<std::uint8_t> alpha;
+  std::vector<std::uint32_t> rgb_sum;
+  std::vector<std::uint16_t> alpha;
 };
+constexpr std::uint32_t kMaxQuantum = 65535;
+
+/// A sample of `bits` bits (or a PGM value of maxval `maxval`) as a 16-bit quantum.
+std::uint16_t to_quantum(long long v, long long maxval) {
+  if (maxval == kMaxQuantum) return static_cast<std::uint16_t>(v);
+  if (maxval == 255) return static_cast<std::uint16_t>(v * 257);
+  return static_cast<std::uint16_t>(std::lround(static_cast<double>(v) * kMaxQuantum / static_cast<double>(maxval)));
+}
 
 constexpr std::uintmax_t kMaxImageFileBytes = 1ull << 30;
 
@@ -131,7 +141,7 @@ class PgmReader {
   int col_ = 1;
 };
 
-GreyImage read_pgm(const std::string& b, const std::string& shown) {
+MapImage read_pgm(const std::string& b, const std::string& shown) {
   PgmReader r(b, shown);
   const bool binary = b[1] == '5';
   r.advance();
@@ -145,14 +155,11 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
   const long long h = r.integer("image height", 1, kMaxMapSide);
   check_size(shown, w, h, hl, hc);
   const long long maxval = r.integer("maximum grey value", 1, 65535);
-  GreyImage img;
+  MapImage img;
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
   const std::size_t n = static_cast<std::size_t>(w * h);
-  auto to8 = [maxval](long long v) -> std::uint8_t {
-    if (maxval == 255) return static_cast<std::uint8_t>(v);
-    return static_cast<std::uint8_t>(std::lround(static_cast<double>(v) * 255.0 / static_cast<double>(maxval)));
-  };
+  auto grey = [maxval](long long v) -> std::uint32_t { return 3u * to_quantum(v, maxval); };
   if (binary) {
     // Exactly one whitespace byte separates maxval from the pixel data.
     if (r.pos() >= b.size() || !std::isspace(static_cast<unsigned char>(b[r.pos()]))) {
@@ -179,7 +186,7 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
                           " bytes of PGM pixel data from byte offset " + std::to_string(data) +
                           " (a CRLF after the maximum grey value? exactly one whitespace byte may end the header)");
     }
-    img.value.resize(n);
+    img.rgb_sum.resize(n);
     const auto* p = reinterpret_cast<const unsigned char*>(b.data() + data);
     for (std::size_t i = 0; i < n; ++i) {
       const long long v = bpp == 1 ? p[i] : (p[2 * i] << 8) | p[2 * i + 1];
@@ -188,7 +195,7 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
                         "pixel value " + std::to_string(v) + " above the maximum " +
                             std::to_string(maxval) + " at byte offset " + std::to_string(data + i * bpp));
       }
-      img.value[i] = to8(v);
+      img.rgb_sum[i] = grey(v);
     }
   } else {
     // Each value takes at least one digit and one separator: check before allocating.
@@ -199,51 +206,101 @@ GreyImage read_pgm(const std::string& b, const std::string& shown) {
                           std::to_string(2 * n) + " bytes from byte offset " + std::to_string(r.pos()) +
                           ", found " + std::to_string(have));
     }
-    img.value.resize(n);
-    for (std::size_t i = 0; i < n; ++i) img.value[i] = to8(r.integer("pixel value", 0, maxval));
+    img.rgb_sum.resize(n);
+    for (std::size_t i = 0; i < n; ++i) img.rgb_sum[i] = grey(r.integer("pixel value", 0, maxval));
   }
   return img;
 }
 
-GreyImage read_png(const std::string& bytes, const std::string& shown) {
-  png_image image;
-  std::memset(&image, 0, sizeof image);
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
-    throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + image.message);
+/// libpng's low-level reader over bytes in memory. Errors longjmp back to decode(); nothing with a
+/// destructor lives in decode() between its setjmp and the end of reading.
+struct PngDecoder {
+  const std::string& bytes;
+  std::size_t offset = 0;
+  char error[256] = {};
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+
+  static void read(png_structp p, png_bytep out, png_size_t n) {
+    auto* self = static_cast<PngDecoder*>(png_get_io_ptr(p));
+    if (n > self->bytes.size() - self->offset) png_error(p, "unexpected end of file");
+    std::memcpy(out, self->bytes.data() + self->offset, n);
+    self->offset += n;
   }
-  const long long w = image.width, h = image.height;
-  try {
-    check_size(shown, w, h);
-  } catch (...) {
-    png_image_free(&image);
-    throw;
+  static void on_error(png_structp p, png_const_charp msg) {
+    auto* self = static_cast<PngDecoder*>(png_get_error_ptr(p));
+    std::snprintf(self->error, sizeof self->error, "%s", msg);
+    png_longjmp(p, 1);
   }
-  const bool has_alpha = (image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
-  image.format = PNG_FORMAT_RGBA;
-  std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr)) {
-    const std::string msg = image.message;
-    png_image_free(&image);
-    throw LoadError(shown, 0, 0, "invalid PNG: " + msg);
+  static void on_warning(png_structp, png_const_charp) {}
+
+  /// Reads the header (returns false with `error` set on failure).
+  bool header(png_uint_32& w, png_uint_32& h) {
+    png = png_create_read_struct(PNG_LIBPNG_VER_STRING, this, on_error, on_warning);
+    if (!png) return std::snprintf(error, sizeof error, "out of memory"), false;
+    info = png_create_info_struct(png);
+    if (!info) return std::snprintf(error, sizeof error, "out of memory"), false;
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_set_read_fn(png, this, read);
+    png_read_info(png, info);
+    w = png_get_image_width(png, info);
+    h = png_get_image_height(png, info);
+    return true;
   }
-  GreyImage img;
+  /// Decodes into `rows` (height pointers, each of rowbytes()); palette and grey of 1, 2 or 4
+  /// bits expand to 8 bits, tRNS to an alpha channel; 16-bit samples stay 16-bit (big-endian).
+  /// No gamma or colour conversion: the samples as stored, like GraphicsMagick's pixel quanta.
+  bool transform() {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_set_expand(png);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    return true;
+  }
+  bool pixels(png_bytepp rows) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_read_image(png, rows);
+    return true;
+  }
+  ~PngDecoder() { png_destroy_read_struct(png ? &png : nullptr, info ? &info : nullptr, nullptr); }
+};
+
+MapImage read_png(const std::string& bytes, const std::string& shown) {
+  PngDecoder d{bytes};
+  png_uint_32 w = 0, h = 0;
+  if (!d.header(w, h)) throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + d.error);
+  check_size(shown, w, h);
+  if (!d.transform()) throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + d.error);
+  const int channels = png_get_channels(d.png, d.info);
+  const int depth = png_get_bit_depth(d.png, d.info);
+  const std::size_t rowbytes = png_get_rowbytes(d.png, d.info);
+  std::vector<png_byte> buf(rowbytes * h);
+  std::vector<png_bytep> rows(h);
+  for (png_uint_32 y = 0; y < h; ++y) rows[y] = buf.data() + y * rowbytes;
+  if (!d.pixels(rows.data())) throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + d.error);
+
+  MapImage img;
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
-  const std::size_t n = static_cast<std::size_t>(w * h);
-  img.value.resize(n);
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  const bool has_alpha = channels == 2 || channels == 4;
+  const bool colour = channels >= 3;
+  img.rgb_sum.resize(n);
   if (has_alpha) img.alpha.resize(n);
+  const int bytes_per_sample = depth == 16 ? 2 : 1;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* px = &rgba[4 * i];
-    // Mean of the colour channels, as Nav2's map_io does for colour images.
-    img.value[i] = static_cast<std::uint8_t>((px[0] + px[1] + px[2] + 1) / 3);
-    if (has_alpha) img.alpha[i] = px[3];
+    const png_byte* px = buf.data() + i * channels * bytes_per_sample;
+    auto sample = [&](int c) -> std::uint32_t {
+      return depth == 16 ? (static_cast<std::uint32_t>(px[2 * c]) << 8 | px[2 * c + 1]) : px[c] * 257u;
+    };
+    img.rgb_sum[i] = colour ? sample(0) + sample(1) + sample(2) : 3 * sample(0);
+    if (has_alpha) img.alpha[i] = static_cast<std::uint16_t>(sample(colour ? 3 : 1));
   }
   return img;
 }
 
 /// Decodes a PGM (P5/P2) or PNG held in memory; `shown` names it in messages.
-GreyImage read_image_bytes(const std::string& bytes, const std::string& shown) {
+MapImage read_image_bytes(const std::string& bytes, const std::string& shown) {
   static const unsigned char kPngSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes.size() >= 8 && std::memcmp(bytes.data(), kPngSig, 8) == 0) return read_png(bytes, shown);
   if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2')) return read_pgm(bytes, shown);
@@ -293,18 +350,34 @@ std::string num(double v) {
 
 }  // namespace
 
+std::uint8_t shade_to_cost(double shade, bool opaque, const MapMetadata& meta) {
+  // Nav2 map_io: the occupancy probability of the pixel, then an OccupancyGrid value.
+  const double occ = meta.negate ? shade : 1.0 - shade;
+  int value = -1;  // OccupancyGrid: 0..100, -1 unknown
+  switch (meta.mode) {
+    case MapMode::kTrinary:
+      value = meta.occupied_thresh < occ ? 100 : occ < meta.free_thresh ? 0 : -1;
+      break;
+    case MapMode::kScale:
+      if (!opaque) value = -1;
+      else if (meta.occupied_thresh < occ) value = 100;
+      else if (occ < meta.free_thresh) value = 0;
+      else value = static_cast<int>(std::rint((occ - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh) * 100.0));
+      break;
+    case MapMode::kRaw: {
+      const double percent = std::round(shade * 255);
+      value = percent >= 0.0 && percent <= 100.0 ? static_cast<int>(percent) : -1;
+      break;
+    }
+  }
+  // Nav2 StaticLayer::interpretValue (unknown kept, lethal threshold 100, trinary_costmap false).
+  if (value < 0) return costmap::kNoInformation;
+  if (value >= 100) return costmap::kLethalObstacle;
+  return static_cast<std::uint8_t>(value / 100.0 * costmap::kLethalObstacle);
+}
+
 std::uint8_t pixel_to_cost(std::uint8_t v, std::uint8_t alpha, const MapMetadata& meta) {
-  if (meta.mode == MapMode::kRaw) return v;
-  const double p = meta.negate ? v / 255.0 : (255.0 - v) / 255.0;
-  if (meta.mode == MapMode::kScale && alpha != 255) return costmap::kNoInformation;
-  if (p > meta.occupied_thresh) return costmap::kLethalObstacle;
-  if (p < meta.free_thresh) return costmap::kFreeSpace;
-  if (meta.mode == MapMode::kTrinary) return costmap::kNoInformation;
-  // Nav2 map_io (scale): occupancy in 0..100; Nav2 StaticLayer::interpretValue (lethal threshold
-  // 100, trinary_costmap false): value / 100 * 254, truncated.
-  const double q = std::rint((p - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh) * 100.0);
-  if (q >= 100.0) return costmap::kLethalObstacle;
-  return static_cast<std::uint8_t>(q / 100.0 * costmap::kLethalObstacle);
+  return shade_to_cost(v / 255.0, alpha == 255, meta);
 }
 
 namespace {
@@ -381,23 +454,32 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
   return image_node;
 }
 
-LoadedMap build_map(const MapMetadata& meta, const GreyImage& img) {
+LoadedMap build_map(const MapMetadata& meta, const MapImage& img) {
   LoadedMap out;
   out.meta = meta;
   out.map = costmap::Costmap2D(img.width, img.height, meta.resolution, meta.origin_x, meta.origin_y,
                                costmap::kFreeSpace);
-  std::array<std::uint8_t, 256 * 2> lut{};  // [alpha opaque?][value]
-  for (int v = 0; v < 256; ++v) {
-    lut[v] = pixel_to_cost(static_cast<std::uint8_t>(v), 0, meta);
-    lut[256 + v] = pixel_to_cost(static_cast<std::uint8_t>(v), 255, meta);
-  }
+  // Nav2 map_io: the shade is the mean of the red, green and blue quanta; in trinary mode an
+  // alpha channel is averaged in as a fourth ("to preserve existing behavior"); in scale mode a
+  // pixel that is not opaque is unknown. One cost per possible quantum sum.
+  const bool alpha_in_mean = meta.mode == MapMode::kTrinary && !img.alpha.empty();
+  const std::uint32_t channels = alpha_in_mean ? 4 : 3;
+  std::vector<std::uint8_t> opaque_lut(channels * kMaxQuantum + 1);
+  for (std::uint32_t sum = 0; sum < opaque_lut.size(); ++sum)
+    opaque_lut[sum] = shade_to_cost(static_cast<double>(sum) / channels / kMaxQuantum, true, meta);
+  const std::uint8_t translucent = shade_to_cost(0.0, false, meta);  // scale mode: unknown
   auto& data = out.map.data();
   for (int row = 0; row < img.height; ++row) {
     const int my = img.height - 1 - row;  // first image row = top of the map
     for (int x = 0; x < img.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(row) * img.width + x;
-      const bool opaque = img.alpha.empty() || img.alpha[i] == 255;
-      data[out.map.index(x, my)] = lut[(opaque ? 256 : 0) + img.value[i]];
+      std::uint32_t sum = img.rgb_sum[i];
+      bool opaque = true;
+      if (!img.alpha.empty()) {
+        if (alpha_in_mean) sum += img.alpha[i];
+        opaque = img.alpha[i] == kMaxQuantum;
+      }
+      data[out.map.index(x, my)] = meta.mode == MapMode::kScale && !opaque ? translucent : opaque_lut[sum];
     }
   }
   return out;
@@ -454,7 +536,8 @@ void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const 
   for (int c = 0; c < 256; ++c) {
     switch (o.mode) {
       case MapMode::kRaw:
-        pixel[c] = static_cast<std::uint8_t>(c);
+        // Nav2 map_saver (raw): the OccupancyGrid value 0..100 as the pixel, 255 unknown.
+        pixel[c] = c == costmap::kNoInformation ? 255 : search(c);
         break;
       case MapMode::kTrinary: {
         // Nav2 map_saver's values: black occupied, white (254) free, grey 205 unknown.

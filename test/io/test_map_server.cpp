@@ -1,6 +1,9 @@
 // map_server maps: a hand-made PGM with known counts, thresholds, negate, origin, scale and raw
 // modes, PNG input, round trips, and malformed YAML/PGM with the expected location in the message.
 #include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstdlib>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/io/map_server.hpp"
@@ -87,8 +90,18 @@ TEST(MapServer, ScaleAndRawModes) {
   // v=200: p=0.216, q=4 -> 10; v=180: q=22 -> 55; v=128: q=67 -> 170; v=100: q=91 -> 231.
   EXPECT_EQ(load_map_server(write_map(d, "mode: scale\n", "0 100 128 180 200 254", 6)).data(),
             (std::vector<std::uint8_t>{254, 231, 170, 55, 10, 0}));
-  EXPECT_EQ(load_map_server(write_map(d, "mode: raw\n", "0 7 128 253 255", 5)).data(),
-            (std::vector<std::uint8_t>{0, 7, 128, 253, 255}));
+}
+
+TEST(MapServer, RawModeReadsThePixelAsNav2sOccupancyValue) {
+  TempDir d;
+  // Nav2 map_io (raw): the pixel 0..100 is the OccupancyGrid value, anything above is unknown;
+  // StaticLayer: 100 lethal, q below it floor(q/100 * 254). So black is free and Nav2
+  // map_saver's occupied pixel (100) is a wall.
+  EXPECT_EQ(load_map_server(write_map(d, "mode: raw\n", "0 7 50 99 100 101 254 255", 8)).data(),
+            (std::vector<std::uint8_t>{0, 17, 127, 251, 254, 255, 255, 255}));
+  // negate does not apply in raw mode (Nav2 ignores it there too).
+  EXPECT_EQ(load_map_server(write_map(d, "mode: raw\nnegate: 1\n", "0 100", 2)).data(),
+            (std::vector<std::uint8_t>{0, 254}));
 }
 
 TEST(MapServer, RoundTripTrinaryScaleRaw) {
@@ -120,8 +133,22 @@ TEST(MapServer, RoundTripTrinaryScaleRaw) {
   SaveOptions raw;
   raw.mode = MapMode::kRaw;
   for (int i = 0; i < 21; ++i) graded.data()[i] = static_cast<std::uint8_t>(i * 12);
+  graded.data()[19] = 254;
+  graded.data()[20] = 255;
   save_map_server(graded, d / "raw.yaml", raw);
-  EXPECT_EQ(load_map_server(d / "raw.yaml").data(), graded.data());
+  // Raw holds 101 levels (OccupancyGrid 0..100): every cost comes back within one; free, lethal
+  // and unknown exactly, written as Nav2's map_saver writes them (0, 100, 255).
+  const auto back_raw = load_map_server(d / "raw.yaml").data();
+  for (int i = 0; i < 21; ++i) EXPECT_LE(std::abs(back_raw[i] - graded.data()[i]), 1) << i;
+  EXPECT_EQ(back_raw[0], 0);
+  EXPECT_EQ(back_raw[19], 254);
+  EXPECT_EQ(back_raw[20], 255);
+  const std::string raw_pgm = read_text(d / "raw.pgm");
+  ASSERT_EQ(raw_pgm.substr(0, 11), "P5\n7 3\n255\n");
+  // Image row 0 is the map's top row (cells 14..20): 168 -> 66, 180 -> 71, ..., 254 -> 100, 255.
+  EXPECT_EQ(static_cast<unsigned char>(raw_pgm[11 + 5]), 100);
+  EXPECT_EQ(static_cast<unsigned char>(raw_pgm[11 + 6]), 255);
+  EXPECT_EQ(static_cast<unsigned char>(raw_pgm[11 + 7 * 2]), 0);  // cell 0 (bottom row)
 }
 
 TEST(MapServer, PngInput) {
@@ -249,6 +276,87 @@ TEST(MapServer, SixteenBitPgmIsScaled) {
   write_text(d / "m.pgm", std::string("P5\n2 1\n65535\n\xff\xff\x00\x00", 17));
   write_text(d / "m.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
   EXPECT_EQ(load_map_server(d / "m.yaml").data(), (std::vector<std::uint8_t>{0, 254}));
+  // Thresholded at 16 bits, not after rounding to 8: 52700 / 65535 leaves occupancy 0.19585,
+  // free (below 0.196); rounded to 8 bits (205) it would be unknown.
+  write_text(d / "m.pgm", std::string("P5\n1 1\n65535\n\xcd\xdc", 15));
+  EXPECT_EQ(load_map_server(d / "m.yaml").cost(0, 0), 0);
+}
+
+namespace {
+void put32(std::string& out, std::uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) out += static_cast<char>((v >> s) & 0xff);
+}
+void chunk(std::string& png, const std::string& type, const std::string& body) {
+  put32(png, static_cast<std::uint32_t>(body.size()));
+  const std::string tb = type + body;
+  png += tb;
+  put32(png, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(tb.data()), static_cast<uInt>(tb.size()))));
+}
+/// A PNG of one row: colour type 0 grey, 2 RGB, 4 grey+alpha, 6 RGBA; `samples` big-endian
+/// values of `depth` (8 or 16) bits; `extra` chunks (type, body) before the image data.
+std::string make_png(int width, int colour_type, int depth, const std::vector<std::uint32_t>& samples,
+                     const std::vector<std::pair<std::string, std::string>>& extra = {}) {
+  std::string png("\x89PNG\r\n\x1a\n", 8), ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(width));
+  put32(ihdr, 1);
+  ihdr += static_cast<char>(depth);
+  ihdr += static_cast<char>(colour_type);
+  ihdr += std::string(3, '\0');
+  chunk(png, "IHDR", ihdr);
+  for (const auto& [type, body] : extra) chunk(png, type, body);
+  std::string row(1, '\0');  // filter: none
+  for (auto v : samples) {
+    if (depth == 16) row += static_cast<char>(v >> 8);
+    row += static_cast<char>(v & 0xff);
+  }
+  uLongf size = compressBound(static_cast<uLong>(row.size()));
+  std::string z(size, '\0');
+  compress(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(row.data()),
+           static_cast<uLong>(row.size()));
+  z.resize(size);
+  chunk(png, "IDAT", z);
+  chunk(png, "IEND", "");
+  return png;
+}
+std::vector<std::uint8_t> png_costs(const std::string& png, const std::string& extra_yaml = "") {
+  TempDir d;
+  write_text(d / "m.png", png);
+  write_text(d / "m.yaml", "image: m.png\nresolution: 0.05\norigin: [0, 0, 0]\n" + extra_yaml);
+  return load_map_server(d / "m.yaml").data();
+}
+}  // namespace
+
+TEST(MapServer, PngSamplesAreReadAsStoredLikeNav2) {
+  // 16 bits: 205 * 257 is Nav2's unknown grey; 19660 (occupancy 0.70) occupied; no gamma.
+  EXPECT_EQ(png_costs(make_png(4, 0, 16, {205 * 257, 19660, 65535, 0})),
+            (std::vector<std::uint8_t>{255, 254, 0, 254}));
+  // A gAMA chunk (here gamma 1.0) changes nothing: 77 stays occupancy 0.698, occupied.
+  std::string gamma;
+  put32(gamma, 100000);
+  EXPECT_EQ(png_costs(make_png(1, 0, 8, {77}), ""), (std::vector<std::uint8_t>{254}));
+  EXPECT_EQ(png_costs(make_png(1, 0, 8, {77}, {{"gAMA", gamma}})), (std::vector<std::uint8_t>{254}));
+  // Colour: the exact mean of the channels, (90 + 89 + 89) / 3 = 89.33 -> occupancy 0.6497,
+  // below 0.65: unknown (an integer mean of 89 would make it occupied).
+  EXPECT_EQ(png_costs(make_png(1, 2, 8, {90, 89, 89})), (std::vector<std::uint8_t>{255}));
+}
+
+TEST(MapServer, AlphaIsAveragedInUnderTrinaryAndMakesScaleUnknown) {
+  // Nav2 map_io, trinary: alpha joins the mean as a fourth channel. Opaque grey 205 ->
+  // (3 * 205 + 255) / 4 = 217.5, occupancy 0.147: free; transparent white -> 191.25,
+  // occupancy 0.25: unknown; opaque black -> 63.75, occupancy 0.75: occupied.
+  const std::string rgba = make_png(3, 6, 8, {205, 205, 205, 255, 255, 255, 255, 0, 0, 0, 0, 255});
+  EXPECT_EQ(png_costs(rgba), (std::vector<std::uint8_t>{0, 255, 254}));
+  // Grey + alpha the same way.
+  EXPECT_EQ(png_costs(make_png(2, 4, 8, {205, 255, 255, 0})), (std::vector<std::uint8_t>{0, 255}));
+  // Scale: colours alone; a pixel that is not opaque is unknown. 205: occupancy 0.196, q 0.
+  EXPECT_EQ(png_costs(rgba, "mode: scale\n"), (std::vector<std::uint8_t>{0, 255, 254}));
+  EXPECT_EQ(png_costs(make_png(1, 6, 8, {0, 0, 0, 254}), "mode: scale\n"), (std::vector<std::uint8_t>{255}));
+}
+
+TEST(MapServer, ThresholdsCompareNav2sOccupancyExactly) {
+  TempDir d;
+  // Pixel 204: Nav2 computes 1.0 - 0.8 = 0.19999999999999996 < 0.2, free.
+  EXPECT_EQ(load_map_server(write_map(d, "free_thresh: 0.2\n", "204", 1)).cost(0, 0), 0);
 }
 
 }  // namespace

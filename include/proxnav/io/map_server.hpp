@@ -56,7 +56,19 @@ costmap::Costmap2D load_map_server(const std::filesystem::path& yaml);
 LoadedMap parse_map_server(const std::string& yaml_text, const std::string& file,
                            const std::string& image_bytes, const std::filesystem::path& base_dir = {});
 
-/// Cost of one pixel value `v` (0..255, `alpha` 0..255) under a mode and thresholds.
+/// Cost of a pixel of brightness `shade` (0 black .. 1 white; Nav2 map_io's mean of the colour
+/// quanta, with alpha averaged in under trinary when the image has an alpha channel), as Nav2's
+/// map_io makes it an OccupancyGrid value and StaticLayer::interpretValue a cost (unknown kept
+/// as 255, lethal threshold 100, trinary_costmap false):
+/// - trinary: occupancy (1 − shade, or shade with negate) above occupied_thresh → 254, below
+///   free_thresh → 0, else 255;
+/// - scale: the same, but a pixel that is not opaque is 255, and occupancies between the
+///   thresholds are graded: q = rint(100 (occ − free) / (occupied − free)), cost ⌊q/100 · 254⌋;
+/// - raw: q = round(255 · shade) is the OccupancyGrid value itself: 100 → 254, 0..99 →
+///   ⌊q/100 · 254⌋, above 100 → 255 (so a black pixel is free, pixel 100 lethal).
+std::uint8_t shade_to_cost(double shade, bool opaque, const MapMetadata& meta);
+/// shade_to_cost of an 8-bit grey pixel `v` (shade v/255) of an image without alpha channel in
+/// trinary and raw modes; `alpha` (0..255) only decides opacity in scale mode.
 std::uint8_t pixel_to_cost(std::uint8_t v, std::uint8_t alpha, const MapMetadata& meta);
 
 struct SaveOptions {
@@ -71,7 +83,8 @@ struct SaveOptions {
 /// Pixels are chosen so that loading the result gives back the same grid wherever the mode can
 /// express the cost: trinary writes 254 -> 0 (black), 0 -> 254 (white), 255 -> 205 (grey), and
 /// 253 -> black, 1..252 -> white; scale writes the pixel that loads back to the nearest cost; raw
-/// writes the cost as the pixel. Throws std::runtime_error on I/O failure, std::invalid_argument
+/// writes the OccupancyGrid value (0..100, 255 unknown) that loads back to the nearest cost, as
+/// Nav2's map_saver does (raw keeps 101 levels: 0, 2, 5, ..., 251, 254 and 255). Throws std::runtime_error on I/O failure, std::invalid_argument
 /// on bad thresholds.
 void save_map_server(const costmap::Costmap2D& map, const std::filesystem::path& yaml,
                      const SaveOptions& options = {});
