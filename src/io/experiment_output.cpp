@@ -28,11 +28,14 @@ namespace {
 
 Json num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
+
 std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
+/// A share (0..1) in percent; "none: no time there" when it has no figure (NaN).
+std::string share_text(double v) { return std::isfinite(v) ? fmt("%.0f%%", 100 * v) : "none: no time there"; }
 
 /// Colour of a condition: its position in the canonical list default, concentric, proposed, so
 /// a condition has the same colour in every picture whatever subset ran.
@@ -435,6 +438,7 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
       &mission::RelativeSummary::mean_distance_m,   &mission::RelativeSummary::beside_share_open,
       &mission::RelativeSummary::behind_share_open, &mission::RelativeSummary::behind_share_region};
   AccompanyMeans m;
+  for (auto f : kFields) m.summary.*f = 0.0;  // sums (a share a run has no figure for stays NaN)
   double tau = 0.0;
   for (const auto& a : runs) {
     if (a.condition != condition) continue;
@@ -659,10 +663,10 @@ std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const 
            fmt("%.2f m", s.mean_distance_m) + "\n";
     out += "  open space: beside " + fmt("%.1f s", s.beside_s) + ", behind " + fmt("%.1f s", s.behind_s) +
            ", front " + fmt("%.1f s", s.front_s) + "  (beside share " +
-           fmt("%.0f%%", 100 * s.beside_share_open) + ")\n";
+           share_text(s.beside_share_open) + ")\n";
     out += "  doorway:    beside " + fmt("%.1f s", s.region_beside_s) + ", behind " +
            fmt("%.1f s", s.region_behind_s) + ", front " + fmt("%.1f s", s.region_front_s) +
-           "  (behind share " + fmt("%.0f%%", 100 * s.behind_share_region) + ")\n";
+           "  (behind share " + share_text(s.behind_share_region) + ")\n";
   }
   if (const auto claims = accompany_claims(runs, info); !claims.empty()) {
     out += "\n" + metrics::claims_markdown(claims);

@@ -141,19 +141,23 @@ std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
   };
   // "Most of the time": the condition's share (0..1) of `field` is above one half.
   auto most = [&](const char* id, const char* text, const EscortFigures* const& who, bool is_p,
-                  double EscortFigures::*field, const char* word) {
+                  double EscortFigures::*field, const char* word, const char* where) {
     claim(id, text, is_p, !is_p, [&](Claim& c) {
       const double v = who->*field;
+      if (!std::isfinite(v)) {
+        c.measured = std::string("no figure: the person spent no time ") + where;
+        return;
+      }
       c.measured = f("%.0f %%", 100.0 * v) + " " + word;
-      if (std::isfinite(v)) c.held = v > 0.5;
+      c.held = v > 0.5;
     });
   };
   most("escort_beside_in_open", "proposed walks beside the person most of the open-space time", p, true,
-       &EscortFigures::beside_share_open, "beside");
+       &EscortFigures::beside_share_open, "beside", "in open space");
   most("escort_behind_in_doorway", "proposed drops behind in the doorway (most of the doorway time)", p, true,
-       &EscortFigures::behind_share_doorway, "behind");
+       &EscortFigures::behind_share_doorway, "behind", "in the doorway");
   most("escort_concentric_behind", "concentric stays behind (most of the open-space time)", k, false,
-       &EscortFigures::behind_share_open, "behind");
+       &EscortFigures::behind_share_open, "behind", "in open space");
   claim("escort_concentric_farther", "concentric stays farther away than proposed (mean distance)", true, true,
         [&](Claim& c) {
           c.measured = f("%.2f m", k->mean_distance_m) + " vs " + f("%.2f m", p->mean_distance_m);

@@ -104,6 +104,7 @@ TEST(ApproachSelector, AllBlockedGivesTheReason) {
   EXPECT_EQ(s.explain(),
             "no free candidate: front r_i 0.40: occupied (254); front r_i+r_robot 0.62: occupied "
             "(254); front r_i+2r_robot 0.84: occupied (254)");
+  EXPECT_THROW((void)s.best(), std::bad_optional_access);  // not candidate 0
 }
 
 TEST(ApproachSelector, OffMapAndUnreachableAreReported) {

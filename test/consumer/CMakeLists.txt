@@ -5,9 +5,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(proxnav_consumer LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-
+# No CMAKE_CXX_STANDARD here: proxnav's targets require C++20 of whoever links them.
 if(PROXNAV_SOURCE)
   add_subdirectory(${PROXNAV_SOURCE} proxnav)
 else()

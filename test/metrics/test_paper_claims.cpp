@@ -138,4 +138,10 @@ TEST(PaperClaims, EscortClaimsOnBothSidesOfTheirBars) {
   claims = escort_claims(s);
   EXPECT_EQ(verdicts(claims), "yy--");
   EXPECT_EQ(claims[2].measured, "needs the condition concentric, which was not run");
+  // No time in the doorway (a box she never entered): no figure, not "0 % behind" refuted.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  s = {{"proposed", 1, 0.65, 0.35, none, 0.78}, {"concentric", 1, 0.0, 1.0, none, 1.00}};
+  claims = escort_claims(s);
+  EXPECT_EQ(verdicts(claims), "y-yy");
+  EXPECT_EQ(claims[1].measured, "no figure: the person spent no time in the doorway");
 }

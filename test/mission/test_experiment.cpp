@@ -83,6 +83,11 @@ TEST(Experiment, RelativeSeriesAndSummaryOnAHandMadeRun) {
   EXPECT_NEAR(mixed.beside_share_open, 1.0 / 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(mixed.behind_share_region, 0.0);
   EXPECT_DOUBLE_EQ(mixed.region_beside_s, 0.5);
+  // Never in the doorway: its share has no figure (NaN), the open-space ones do.
+  q.pop_back();
+  const auto open_only = summarise_relative(q, 0.5);
+  EXPECT_TRUE(std::isnan(open_only.behind_share_region));
+  EXPECT_NEAR(open_only.behind_share_open, 2.0 / 3.0, 1e-12);
 }
 
 TEST(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {

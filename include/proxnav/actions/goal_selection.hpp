@@ -46,7 +46,8 @@ struct Selection {
   /// (SelectorParams::accept_cheapest).
   bool relaxed = false;
   bool ok() const { return chosen.has_value(); }
-  const Candidate& best() const { return candidates.at(*chosen); }
+  /// The chosen candidate; throws std::bad_optional_access when none was chosen (!ok()).
+  const Candidate& best() const { return candidates.at(chosen.value()); }
   /// One-line summary, e.g. "no free candidate: front r_i: occupied (253); ...".
   std::string explain() const;
 };

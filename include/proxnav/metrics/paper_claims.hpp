@@ -45,7 +45,7 @@ struct EscortFigures {
   std::size_t runs = 0;
   double beside_share_open = 0.0;     ///< beside / time outside the doorway
   double behind_share_open = 0.0;     ///< behind / time outside the doorway
-  double behind_share_doorway = 0.0;  ///< behind / time in the doorway
+  double behind_share_doorway = 0.0;  ///< behind / time in the doorway (NaN: no time there, not judged)
   double mean_distance_m = 0.0;
 };
 

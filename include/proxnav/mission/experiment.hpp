@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -87,9 +88,11 @@ struct RelativeSummary {
   double beside_s = 0.0, behind_s = 0.0, front_s = 0.0;            ///< outside the region
   double region_beside_s = 0.0, region_behind_s = 0.0, region_front_s = 0.0;
   double mean_distance_m = 0.0;
-  double beside_share_open = 0.0;    ///< beside_s / (time outside the region)
-  double behind_share_open = 0.0;    ///< behind_s / (time outside the region)
-  double behind_share_region = 0.0;  ///< region_behind_s / (time inside the region)
+  /// Shares (0..1); NaN when no time was spent where they are taken (a doorway box the person
+  /// never entered: no figure, rather than 0 % behind).
+  double beside_share_open = std::numeric_limits<double>::quiet_NaN();    ///< beside_s / (time outside the region)
+  double behind_share_open = std::numeric_limits<double>::quiet_NaN();    ///< behind_s / (time outside the region)
+  double behind_share_region = std::numeric_limits<double>::quiet_NaN();  ///< region_behind_s / (time inside the region)
 };
 RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, double dt_s);
 
