@@ -9,6 +9,7 @@
 
 #include "command_registry.hpp"
 #include "number_options.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/pddl/reader.hpp"
 #include "proxnav/pddl/solve.hpp"
 #include "proxnav/pddl/validator.hpp"
@@ -36,7 +37,7 @@ int load_failure(const PlanArgs& a, bool validating, int code, const std::string
     if (validating) j["valid"] = false;
     j["status"] = code == kExitUnsupported ? "unsupported" : "parse_error";
     j["reason"] = what;
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
   }
   return code;
 }
@@ -77,7 +78,7 @@ int run_plan(const PlanArgs& a) {
       for (const auto& s : r.plan.steps)
         j["steps"].push_back({{"start_s", s.start_s}, {"action", s.action}, {"args", s.args}, {"duration_s", s.duration_s}});
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
   } else if (solved) {
     std::cout << (a.format == "classical" ? pddl::format_classical(r.plan) : pddl::format_popf(r.plan));
   }
@@ -111,7 +112,7 @@ int run_validate(const PlanArgs& a) {
   if (a.json) {
     nlohmann::json j{{"valid", v.valid}, {"status", v.valid ? "valid" : "invalid"}, {"steps", n}, {"cost", v.cost}};
     if (!v.valid) j["reason"] = v.reason, j["line"] = v.line;
-    std::cout << j.dump(2) << "\n";
+    std::cout << io::json_text(j) << "\n";
   }
   if (!v.valid) {
     std::cerr << "error: " << a.plan_file;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/io/nav2_params.hpp"
 #include "proxnav/io/profile_yaml.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
@@ -66,7 +67,7 @@ void register_profiles(CLI::App& app, Context& ctx) {
       }
       j["intimate_radius"] = intimate;
       j["personal_radius"] = personal;
-      std::cout << j.dump(2) << "\n";
+      std::cout << io::json_text(j) << "\n";
       return;
     }
     std::cout << "profiles from " << source << "; intimate radius " << intimate << " m, personal radius "

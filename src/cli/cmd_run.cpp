@@ -13,6 +13,7 @@
 #include "mission_cli.hpp"
 #include "number_options.hpp"
 #include "path_options.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 
@@ -53,7 +54,7 @@ int run_mission(const RunArgs& a) {
   options.seed = a.seed;
   io::write_mission_outputs(result, *runner, out, options);
   if (a.json) {
-    std::cout << io::mission_metrics_json(result, runner->spec(), a.seed).dump(2) << "\n";
+    std::cout << io::json_text(io::mission_metrics_json(result, runner->spec(), a.seed)) << "\n";
   } else {
     print_mission_summary(std::cout, result, runner->spec(), a.seed, out.string());
   }

@@ -8,6 +8,7 @@
 
 #include "command_registry.hpp"
 #include "number_options.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/proxemics/profile_catalog.hpp"
 
@@ -61,7 +62,7 @@ void register_scenario_info(CLI::App& app, Context& ctx) {
                         m.key_path + ": '" + m.activity + "'");
     }
     out["unknown_activities"] = std::move(unknown);
-    std::cout << out.dump(2) << "\n";
+    std::cout << io::json_text(out) << "\n";
     ctx.exit_code = kExitOk;
   });
 }

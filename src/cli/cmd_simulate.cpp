@@ -15,6 +15,7 @@
 #include "number_options.hpp"
 #include "path_options.hpp"
 #include "proxnav/geometry/angles.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
@@ -67,7 +68,7 @@ int simulate(const SimulateArgs& a) {
   options.events = false;
   io::write_mission_outputs(result, *runner, out, options);
   if (a.json) {
-    std::cout << io::mission_metrics_json(result, runner->spec(), a.seed).dump(2) << "\n";
+    std::cout << io::json_text(io::mission_metrics_json(result, runner->spec(), a.seed)) << "\n";
   } else {
     print_mission_summary(std::cout, result, runner->spec(), a.seed, out.string());
   }

@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/io/csv.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/io/metrics_json.hpp"
 #include "proxnav/io/plot.hpp"
@@ -91,15 +93,41 @@ int scale_for(const costmap::Costmap2D& map, const std::array<double, 4>& view, 
   return std::clamp(static_cast<int>(std::floor(target_px / std::max(1.0, cells))), 1, 8);
 }
 
-void write_text_file(std::vector<fs::path>& written, const fs::path& path, const std::string& text) {
-  write_file_atomic(path, text);
-  written.push_back(path);
-}
+/// One experiment's output files, made in memory, then written as one result (write_all).
+struct OutputFiles {
+  std::vector<std::pair<fs::path, std::string>> files;
+  void text(const fs::path& path, std::string bytes) { files.emplace_back(path, std::move(bytes)); }
+  void image(const fs::path& path, const RgbImage& img) { files.emplace_back(path, encode_png(img)); }
 
-void write_image(std::vector<fs::path>& written, const fs::path& path, const RgbImage& img) {
-  write_png(img, path);
-  written.push_back(path);
-}
+  /// Every target is checked before the first is written. Then the outputs of an earlier run in
+  /// `dir` go: its summary.json first (so a run that fails half way leaves no summary vouching
+  /// for a mix of files), and every file named in `owned` that this run does not write (say
+  /// paths_default.png of a run with more conditions). The files follow in order; the last,
+  /// summary.json, means on disk that the others were written.
+  std::vector<fs::path> write_all(const fs::path& dir, const std::vector<std::string>& owned) const {
+    for (const auto& [path, bytes] : files) {
+      if (exists_not_regular(path))
+        throw std::runtime_error(path.string() + ": cannot write: it exists and is not a regular file");
+    }
+    auto remove_stale = [&](const fs::path& path) {
+      std::error_code ec;
+      if (fs::is_regular_file(fs::symlink_status(path, ec)) && !fs::remove(path, ec) && ec)
+        throw std::runtime_error(path.string() + ": cannot remove the earlier run's file: " + ec.message());
+    };
+    remove_stale(dir / "summary.json");
+    for (const auto& name : owned) {
+      const fs::path path = dir / name;
+      if (std::none_of(files.begin(), files.end(), [&](const auto& f) { return f.first == path; }))
+        remove_stale(path);
+    }
+    std::vector<fs::path> written;
+    for (const auto& [path, bytes] : files) {
+      write_file_atomic(path, bytes);
+      written.push_back(path);
+    }
+    return written;
+  }
+};
 
 /// [{"id", "claim", "held" (true | false | null), "measured"}, ...]
 Json claims_json(const std::vector<metrics::Claim>& claims) {
@@ -315,10 +343,10 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
                                              const mission::MissionSpec& base,
                                              const ExperimentInfo& info, const fs::path& dir) {
   fs::create_directories(dir);
-  std::vector<fs::path> written;
+  OutputFiles out;
   const auto summaries = summarise_conditions(result, info.conditions);
-  write_text_file(written, dir / "iterations.csv", iterations_csv(result, info.parameter_name));
-  write_text_file(written, dir / "table.md", approach_table_text(summaries, result, info));
+  out.text(dir / "iterations.csv", iterations_csv(result, info.parameter_name));
+  out.text(dir / "table.md", approach_table_text(summaries, result, info));
 
   const std::string suffix = result.complete ? "" : " (incomplete)";
   for (const auto& mp : approach_metric_plots()) {
@@ -341,10 +369,10 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
     f.title = info.name + ": " + mp.label + " per condition" + suffix;
     f.y_label = mp.label;
     f.legend = false;
-    write_image(written, dir / ("dist_" + mp.key + ".png"), group_plot(f, groups));
+    out.image(dir / ("dist_" + mp.key + ".png"), group_plot(f, groups));
   }
   if (const auto img = psi_by_heading_plot(result, base, info)) {
-    write_image(written, dir / "psi_by_heading.png", *img);
+    out.image(dir / "psi_by_heading.png", *img);
   }
 
   // Path overlays: one picture per condition, all in the same view.
@@ -379,12 +407,14 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
     o.markers.push_back(robot_start_marker(base.world.robot));
     o.title = info.name + ", " + mission::to_string(c) + ": " + std::to_string(n) + " robot paths" + suffix;
     o.legend.push_back({std::string(mission::to_string(c)) + " robot paths", condition_colour(c)});
-    write_image(written, dir / (std::string("paths_") + mission::to_string(c) + ".png"),
-                map_overlay(base.static_map, o));
+    out.image(dir / (std::string("paths_") + mission::to_string(c) + ".png"), map_overlay(base.static_map, o));
   }
-  // Last: a summary.json on disk means every other output of the run was written.
-  write_text_file(written, dir / "summary.json", approach_summary_json(summaries, result, info).dump(2) + "\n");
-  return written;
+  out.text(dir / "summary.json", json_text(approach_summary_json(summaries, result, info)) + "\n");
+  std::vector<std::string> owned{"iterations.csv", "table.md", "psi_by_heading.png"};
+  for (const auto& mp : approach_metric_plots()) owned.push_back("dist_" + mp.key + ".png");
+  for (Condition c : {Condition::kDefault, Condition::kConcentric, Condition::kProposed})
+    owned.push_back(std::string("paths_") + mission::to_string(c) + ".png");
+  return out.write_all(dir, owned);
 }
 
 // ---------------------------------------------------------------- escort / follow
@@ -533,10 +563,10 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
                                               const ExperimentInfo& info,
                                               const AccompanyConfig& config, const fs::path& dir) {
   fs::create_directories(dir);
-  std::vector<fs::path> written;
+  OutputFiles out;
   const double dt = 1.0 / std::max(1e-9, base.world.rates.sim_hz);
   const auto runs = accompany_runs(result, config, dt);
-  write_text_file(written, dir / "series.csv", series_csv(runs));
+  out.text(dir / "series.csv", series_csv(runs));
   const std::string suffix = result.complete ? "" : " (incomplete)";
 
   // distance.png: one line per run; the doorway intervals of each condition shaded (conditions
@@ -587,7 +617,7 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   f.x_label = "time since " + config.action + " started [s]";
   f.y_label = "distance, centre to centre [m]";
   f.y_min = 0.0;
-  write_image(written, dir / "distance.png", line_plot(f, lines, shades));
+  out.image(dir / "distance.png", line_plot(f, lines, shades));
 
   // paths.png: robot paths per condition, the person's path, the doorway.
   MapOverlay o;
@@ -642,10 +672,9 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   o.view = view_around(base.static_map, pts, 1.0);
   o.scale = scale_for(base.static_map, *o.view, 1000.0);
   o.title = info.name + ": robot paths per condition, " + config.person + "'s path dashed, doorway box" + suffix;
-  write_image(written, dir / "paths.png", map_overlay(base.static_map, o));
-  // Last: a summary.json on disk means every other output of the run was written.
-  write_text_file(written, dir / "summary.json", accompany_summary_json(runs, result, info, config).dump(2) + "\n");
-  return written;
+  out.image(dir / "paths.png", map_overlay(base.static_map, o));
+  out.text(dir / "summary.json", json_text(accompany_summary_json(runs, result, info, config)) + "\n");
+  return out.write_all(dir, {"series.csv", "distance.png", "paths.png"});
 }
 
 std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const ExperimentInfo& info) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "proxnav/common/atomic_file.hpp"
+#include "proxnav/io/json_text.hpp"
 
 namespace proxnav::io {
 namespace {
@@ -66,7 +67,7 @@ nlohmann::ordered_json run_metrics_to_json(const metrics::RunMetrics& run) {
 }
 
 std::string run_metrics_json_text(const metrics::RunMetrics& run) {
-  return run_metrics_to_json(run).dump(2) + "\n";
+  return json_text(run_metrics_to_json(run)) + "\n";
 }
 
 void write_run_metrics_json(const std::filesystem::path& path, const metrics::RunMetrics& run) {
@@ -107,7 +108,7 @@ nlohmann::ordered_json summary_to_json(std::span<const metrics::ConditionSummary
 
 std::string summary_json_text(std::span<const metrics::ConditionSummary> conditions,
                               const SummaryInfo& info) {
-  return summary_to_json(conditions, info).dump(2) + "\n";
+  return json_text(summary_to_json(conditions, info)) + "\n";
 }
 
 void write_summary_json(const std::filesystem::path& path,

@@ -12,6 +12,7 @@
 
 #include "proxnav/common/atomic_file.hpp"
 #include "proxnav/costmap/cost_values.hpp"
+#include "proxnav/io/json_text.hpp"
 #include "proxnav/io/metrics_json.hpp"
 #include "proxnav/io/trajectory_csv.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
@@ -73,7 +74,7 @@ std::string mission_events_jsonl(const mission::MissionResult& result) {
     j["action"] = e.action;
     j["progress"] = num(e.progress);
     j["text"] = e.text;
-    out += j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    out += json_text(j, -1) + "\n";
   }
   return out;
 }
@@ -353,8 +354,7 @@ std::vector<fs::path> write_mission_outputs(const mission::MissionResult& result
   if (options.picture) files.emplace_back(dir / "mission.png", render_mission_png(result, runner));
   if (options.metrics) {
     files.emplace_back(dir / "metrics.json",
-                       mission_metrics_json(result, runner.spec(), options.seed)
-                               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+                       json_text(mission_metrics_json(result, runner.spec(), options.seed)) + "\n");
   }
   for (const auto& [path, bytes] : files) {
     if (exists_not_regular(path))

@@ -63,6 +63,31 @@ TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
   EXPECT_NE(pt::read_text(tmp / "c" / "iterations.csv"), csv);
 }
 
+TEST(ExperimentCli, RerunIntoADirectoryReplacesTheEarlierRunsOutputsAsOneResult) {
+  pt::TempDir tmp;
+  const auto out = tmp / "e";
+  ASSERT_EQ(approach(out.string(), 2, 5).exit_code, 0);
+  ASSERT_TRUE(std::filesystem::exists(out / "paths_default.png"));
+  // A run with fewer conditions leaves none of the earlier run's pictures behind.
+  const auto one = pt::run_command(exe() + " experiment approach --iterations 1 --conditions proposed --quiet --out " +
+                                   out.string() + " --mission " + mission("approach"));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "paths_default.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "paths_proposed.png"));
+  const std::string csv = pt::read_text(out / "iterations.csv");
+  const std::string summary = pt::read_text(out / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(summary)["iterations"], 1);
+  // A target in the way is found before anything is written: the earlier result stays whole.
+  std::filesystem::remove(out / "table.md");
+  std::filesystem::create_directory(out / "table.md");
+  const auto blocked = approach(out.string(), 2, 6);
+  EXPECT_EQ(blocked.exit_code, 1);
+  EXPECT_NE(blocked.err.find("table.md: cannot write: it exists and is not a regular file"), std::string::npos)
+      << blocked.err;
+  EXPECT_EQ(pt::read_text(out / "iterations.csv"), csv);
+  EXPECT_EQ(pt::read_text(out / "summary.json"), summary);
+}
+
 TEST(ExperimentCli, InputErrorsExitTwo) {
   pt::TempDir tmp;
   auto r = pt::run_command(exe() + " experiment approach --conditions default,fast --quiet --out " +

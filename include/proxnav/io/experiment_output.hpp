@@ -94,7 +94,10 @@ std::optional<RgbImage> psi_by_heading_plot(const mission::ExperimentResult& res
 /// Writes iterations.csv, summary.json, table.md, dist_<metric>.png for every approach_metric_plots()
 /// entry, psi_by_heading.png (when psi_by_heading_plot draws one) and paths_<condition>.png
 /// (every robot path of the condition over `base`'s static map, the people at their start
-/// marked) into `dir` (created), every file atomically. Returns the paths written, in that order.
+/// marked) into `dir` (created), every file atomically, all targets checked before the first is
+/// written; summary.json comes last, and an earlier run's summary.json and the outputs above
+/// this run does not write (other conditions' paths, psi_by_heading.png) are removed first.
+/// Returns the paths written, in that order.
 std::vector<std::filesystem::path> write_approach_outputs(const mission::ExperimentResult& result,
                                                           const mission::MissionSpec& base,
                                                           const ExperimentInfo& info,
@@ -159,7 +162,9 @@ nlohmann::ordered_json accompany_summary_json(const std::vector<AccompanyRun>& r
 
 /// Writes series.csv, summary.json, distance.png (distance over time, one line per condition
 /// and iteration, the doorway intervals shaded) and paths.png (robot paths per condition and the
-/// person's path over the map, doorway outlined) into `dir`. Returns the paths written.
+/// person's path over the map, doorway outlined) into `dir`, as write_approach_outputs writes
+/// (targets checked first, the earlier summary.json removed, summary.json last). Returns the
+/// paths written.
 std::vector<std::filesystem::path> write_accompany_outputs(const mission::ExperimentResult& result,
                                                            const mission::MissionSpec& base,
                                                            const ExperimentInfo& info,
