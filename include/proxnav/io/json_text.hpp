@@ -8,9 +8,11 @@
 
 namespace proxnav::io {
 
-/// `j` as JSON text (indent < 0: one line), never throwing on invalid UTF-8.
-inline std::string json_text(const nlohmann::json& j, int indent = 2) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+/// `j` (nlohmann::json or ordered_json, its key order kept) as JSON text (indent < 0: one line),
+/// never throwing on invalid UTF-8.
+template <class Json>
+std::string json_text(const Json& j, int indent = 2) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace proxnav::io
