@@ -62,10 +62,13 @@ ExperimentResult run_experiment(const ExperimentPlan& plan,
   auto worker = [&] {
     while (true) {
       if (stop && stop->load()) return;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= total) return;
-      const std::size_t ci = k / n_iter;
-      const int it = static_cast<int>(k % n_iter);
+      const std::size_t order = next.fetch_add(1);
+      if (order >= total) return;
+      // Runs go iteration by iteration, every condition of one before the next, so a run stopped
+      // early (Ctrl-C) still pairs its conditions by iteration; results stay condition-major.
+      const std::size_t ci = order % plan.conditions.size();
+      const int it = static_cast<int>(order / plan.conditions.size());
+      const std::size_t k = ci * n_iter + static_cast<std::size_t>(it);
       MissionSpec spec = plan.base;
       spec.condition = plan.conditions[ci];
       if (plan.modify) plan.modify(spec, it);

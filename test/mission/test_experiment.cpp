@@ -128,3 +128,19 @@ TEST(Experiment, StopFlagEndsEarlyAndMarksIncomplete) {
   EXPECT_TRUE(r.runs.empty());
   EXPECT_EQ(r.planned_runs, 12u);
 }
+
+TEST(Experiment, RunsGoIterationByIterationSoAStoppedRunStaysPaired) {
+  auto plan = approach_protocol(proxnav::testing::room_mission(0.0), "p1", 4, 5);
+  plan.conditions = {Condition::kDefault, Condition::kProposed};
+  plan.jobs = 1;
+  std::atomic<bool> stop{false};
+  const auto r = run_experiment(plan, [&](std::size_t done, std::size_t) { stop = done >= 4; }, &stop);
+  EXPECT_FALSE(r.complete);
+  ASSERT_EQ(r.runs.size(), 4u);  // iterations 0 and 1 of both conditions, condition-major
+  const std::vector<std::pair<Condition, int>> want{
+      {Condition::kDefault, 0}, {Condition::kDefault, 1}, {Condition::kProposed, 0}, {Condition::kProposed, 1}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(r.runs[i].condition, want[i].first) << i;
+    EXPECT_EQ(r.runs[i].iteration, want[i].second) << i;
+  }
+}

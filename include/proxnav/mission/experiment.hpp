@@ -48,8 +48,10 @@ struct ExperimentResult {
   std::size_t planned_runs = 0;
 };
 
-/// Runs every (condition, iteration); `progress(done, total)` is called from worker threads
-/// (serialised). `stop` cancels: running missions are cancelled, unstarted ones skipped.
+/// Runs every (condition, iteration), iteration by iteration (every condition of iteration i
+/// starts before any of i + 1, so a stopped run still pairs its conditions);
+/// `progress(done, total)` is called from worker threads (serialised). `stop` cancels: running
+/// missions are cancelled, unstarted ones skipped.
 ExperimentResult run_experiment(const ExperimentPlan& plan,
                                 const std::function<void(std::size_t, std::size_t)>& progress = {},
                                 const std::atomic<bool>* stop = nullptr);
