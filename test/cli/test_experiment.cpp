@@ -135,10 +135,13 @@ TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {
   EXPECT_LT(j["finished_runs"].get<int>(), 3000);
   const std::string table = pt::read_text(tmp / "p" / "table.md");
   EXPECT_NE(table.find("INCOMPLETE"), std::string::npos);
-  // The conditions that had not started are "not run" in the claims, never NaN figures judged
-  // as failures (every run that finished succeeded without a collision).
   EXPECT_EQ(table.find("nan"), std::string::npos) << table;
-  for (const auto& c : j["claims"]) EXPECT_NE(c["held"], false) << c.dump();
+  // Runs go iteration by iteration: every condition has finished runs, within one iteration of
+  // each other, and every claim is judged on them (none "not run").
+  const int runs_default = j["default"]["runs"].get<int>();
+  EXPECT_GT(runs_default, 0);
+  for (const char* c : {"concentric", "proposed"}) EXPECT_LE(std::abs(j[c]["runs"].get<int>() - runs_default), 1) << c;
+  for (const auto& c : j["claims"]) EXPECT_FALSE(c["held"].is_null()) << c.dump();
 }
 
 TEST(ExperimentCli, EscortWritesSeriesAndSummary) {
