@@ -95,6 +95,7 @@ nlohmann::ordered_json summary_to_json(std::span<const metrics::ConditionSummary
     o["tau"] = mean_std(c.tau);
     o["d_t"] = mean_std(c.d_t);
     o["d_min"] = mean_std(c.d_min);
+    o["clearance"] = mean_std(c.clearance);
     o["psi_personal"] = mean_std(c.psi_personal);
     o["psi_intimate"] = mean_std(c.psi_intimate);
     o["psi_personal_geometric"] = mean_std(c.psi_personal_geometric);

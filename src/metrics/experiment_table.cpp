@@ -104,7 +104,7 @@ std::string approach_table_markdown(std::span<const ConditionSummary> conditions
 
   if (options.footnote && !conditions.empty()) {
     const ConditionSummary& c = conditions.front();
-    out += "\nMean (sample std, n − 1) over runs:";
+    out += "\nMean (sample std, n − 1) over all runs, failed ones included:";
     for (std::size_t i = 0; i < conditions.size(); ++i) {
       out += (i == 0 ? " " : ", ") + conditions[i].condition + " " +
              std::to_string(conditions[i].runs);

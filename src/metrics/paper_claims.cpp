@@ -68,20 +68,31 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                c.measured = f("%.3f m", b) + " vs " + f("%.3f m", a) + "; paper 0.57 vs 0.68 m";
                if (finite(a, b)) c.held = b < a;
              });
-  pair_claim("d_min_band",
-             "proposed d_min mean within " + f("%.2f", bars.d_min_low_m) + "–" + f("%.2f m", bars.d_min_high_m) +
-                 " (the body kept out of r_i)",
-             [&](Claim& c, const ConditionSummary&, const ConditionSummary& pp) {
-               const double b = pp.d_min.mean;
-               c.measured = f("%.3f m", b) + "; paper 0.57 m";
-               if (std::isfinite(b)) c.held = b >= bars.d_min_low_m && b <= bars.d_min_high_m;
-             });
-  pair_claim("psi_intimate_proposed_zero", "Ψ intimate (ruler) is 0 under proposed",
-             [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
-               const double b = pp.psi_intimate.mean;
-               c.measured = f("%.2f %%", b) + " (default " + f("%.2f %%", dd.psi_intimate.mean) + "); paper 0 / 0";
-               if (std::isfinite(b)) c.held = b == 0.0;
-             });
+  // A claim about proposed alone: judged when proposed ran (default's figure shown if it did).
+  auto proposed_claim = [&](std::string id, std::string claim, auto&& judge) {
+    Claim c{std::move(id), std::move(claim), "", std::nullopt};
+    if (p == nullptr) c.measured = "needs the condition proposed, which was not run";
+    else judge(c, *p);
+    out.push_back(std::move(c));
+  };
+  proposed_claim("d_min_band",
+                 "proposed d_min mean within " + f("%.2f", bars.d_min_low_m) + "–" +
+                     f("%.2f m", bars.d_min_high_m) + " (the body kept out of r_i)",
+                 [&](Claim& c, const ConditionSummary& pp) {
+                   const double b = pp.d_min.mean;
+                   // Four decimals where three would round onto the bar (0.650174 is above 0.65).
+                   const bool near_bar = std::abs(b - bars.d_min_high_m) < 0.0005 || std::abs(b - bars.d_min_low_m) < 0.0005;
+                   c.measured = f(near_bar ? "%.4f m" : "%.3f m", b) + "; paper 0.57 m";
+                   if (std::isfinite(b)) c.held = b >= bars.d_min_low_m && b <= bars.d_min_high_m;
+                 });
+  proposed_claim("psi_intimate_proposed_zero", "Ψ intimate (ruler) is 0 under proposed",
+                 [&](Claim& c, const ConditionSummary& pp) {
+                   const double b = pp.psi_intimate.mean;
+                   c.measured = f("%.2f %%", b) + " (default " +
+                                (d == nullptr ? std::string("not run") : f("%.2f %%", d->psi_intimate.mean)) +
+                                "); paper 0 / 0";
+                   if (std::isfinite(b)) c.held = b == 0.0;
+                 });
   auto within = [&](const char* id, const char* name, MeanStd ConditionSummary::*field, const char* unit,
                     const char* paper) {
     pair_claim(id,

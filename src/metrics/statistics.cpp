@@ -22,7 +22,7 @@ MeanStd mean_std(std::span<const double> values) {
   }
   r.mean = sum / static_cast<double>(r.n);
   if (r.n == 1) {
-    r.std = 0.0;
+    r.std = std::numeric_limits<double>::quiet_NaN();  // a sample std needs two values
     return r;
   }
   // Two-pass: sum of squared deviations from the mean (stable for values far from 0).

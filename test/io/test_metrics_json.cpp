@@ -87,6 +87,7 @@ TEST(SummaryJson, KeysAsIssue6) {
   d.runs = 2;
   d.tau = {90.0, 10.0, 2};
   d.d_min = {0.68, 0.1, 2};
+  d.clearance = {0.21, 0.1, 2};
   d.psi_personal = {39.86, 10.03, 2};
   d.success_rate = {1.0, 0.0, 2};
   d.sample_rate_hz = 1.0;
@@ -109,7 +110,7 @@ TEST(SummaryJson, KeysAsIssue6) {
 
   std::vector<std::string> keys;
   for (const auto& [k, v] : j["default"].items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"runs", "tau", "d_t", "d_min", "psi_personal",
+  EXPECT_EQ(keys, (std::vector<std::string>{"runs", "tau", "d_t", "d_min", "clearance", "psi_personal",
                                             "psi_intimate", "psi_personal_geometric",
                                             "psi_intimate_geometric", "success_rate",
                                             "collisions"}));
@@ -121,6 +122,7 @@ TEST(SummaryJson, KeysAsIssue6) {
   }
   EXPECT_EQ(j["default"]["runs"], 2);
   EXPECT_DOUBLE_EQ(j["default"]["tau"]["mean"].get<double>(), 90.0);
+  EXPECT_DOUBLE_EQ(j["default"]["clearance"]["mean"].get<double>(), 0.21);
   EXPECT_DOUBLE_EQ(j["proposed"]["psi_personal"]["std"].get<double>(), 5.33);
   EXPECT_TRUE(j["proposed"]["d_t"]["mean"].is_null());
 

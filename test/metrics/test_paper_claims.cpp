@@ -86,13 +86,21 @@ TEST(PaperClaims, EachBarCanFail) {
 TEST(PaperClaims, ConditionsNotRunAreNotJudged) {
   const std::vector<ConditionSummary> only{cond("proposed", 31.0, 7.3, 0.65, 9.5, 0.0)};
   const auto claims = approach_claims(only);
-  EXPECT_EQ(verdicts(claims), "------yy");
+  // The claims about proposed alone are judged without default.
+  EXPECT_EQ(verdicts(claims), "--yy--yy");
   EXPECT_EQ(claims[0].measured, "needs the conditions default and proposed; default was not run");
+  EXPECT_EQ(claims[2].measured, "0.6500 m; paper 0.57 m");  // on the bar: four decimals
+  EXPECT_EQ(claims[3].measured, "0.00 % (default not run); paper 0 / 0");
   EXPECT_EQ(verdicts(approach_claims({})), "--------");
   // A non-finite mean (no run finished) is not judged either.
   std::vector<ConditionSummary> s{cond("default", 30.0, 7.0, 0.7, 13.0, 0.0),
                                   cond("proposed", 30.0, 7.0, std::numeric_limits<double>::quiet_NaN(), 9.0, 0.0)};
   EXPECT_EQ(verdicts(approach_claims(s)), "n--yyyyy");
+  // Just above the bar, printed so that it shows: 0.650174 m is not within 0.55-0.65.
+  s[1].d_min.mean = 0.650174;
+  const auto above = approach_claims(s);
+  EXPECT_EQ(verdicts(above).substr(2, 1), "n");
+  EXPECT_EQ(above[2].measured, "0.6502 m; paper 0.57 m");
 }
 
 TEST(PaperClaims, ConditionsListedWithoutRunsAreNotRun) {

@@ -42,12 +42,14 @@ TEST(PairedDifference, StudentIntervalOfTheMeanDifference) {
   EXPECT_TRUE(std::isnan(one.ci95_low));
 }
 
-TEST(MeanStd, SingleValueHasZeroStd) {
+TEST(MeanStd, SingleValueHasNoSampleStd) {
+  // The sample std (n - 1) of one value is undefined: NaN, printed n/a, not a measured 0.
   const std::vector<double> v = {0.57};
   const MeanStd r = mean_std(v);
   EXPECT_DOUBLE_EQ(r.mean, 0.57);
-  EXPECT_DOUBLE_EQ(r.std, 0.0);
+  EXPECT_TRUE(std::isnan(r.std));
   EXPECT_EQ(r.n, 1u);
+  EXPECT_EQ(format_mean_std(r, 2), "0.57 (n/a)");
 }
 
 TEST(MeanStd, EmptyIsNanAndNonFiniteSkipped) {
@@ -159,7 +161,7 @@ TEST(ExperimentTable, PaperLayoutWithPaperColumns) {
       "| Ψ personal (%) | 40.00 (5.00) | 35.00 (5.00) | 39.86 (10.03) | 7.83 (5.33) |\n"
       "| Ψ intimate (%) | 0.00 (0.00) | 0.00 (0.00) | 0 (0) | 0 (0) |\n"
       "\n"
-      "Mean (sample std, n − 1) over runs: default 2, proposed 2. Ψ: reference \"ruler\" cost "
+      "Mean (sample std, n − 1) over all runs, failed ones included: default 2, proposed 2. Ψ: reference \"ruler\" cost "
       "definition, sampled 1 Hz; geometric bands r_i 0.4 m, personal 1.2 m. d_min "
       "centre-to-centre.\n";
   EXPECT_EQ(approach_table_markdown(cs), expected);

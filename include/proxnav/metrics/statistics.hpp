@@ -11,7 +11,8 @@
 
 namespace proxnav::metrics {
 
-/// Mean and sample standard deviation (divisor n − 1; std = 0 when n = 1) of the finite values.
+/// Mean and sample standard deviation (divisor n − 1; std NaN when n = 1: tables print n/a,
+/// JSON null) of the finite values.
 /// With no finite value both are NaN (JSON null). n = number of finite values used.
 struct MeanStd {
   double mean = 0.0;
@@ -32,7 +33,7 @@ struct ConditionSummary {
   MeanStd tau;                     ///< [s]
   MeanStd d_t;                     ///< [m]
   MeanStd d_min;                   ///< centre-to-centre [m]
-  MeanStd clearance;               ///< body-to-body [m] (not in summary.json)
+  MeanStd clearance;               ///< body-to-body [m] (d_min minus both radii)
   MeanStd psi_personal;            ///< [%]
   MeanStd psi_intimate;            ///< [%]
   MeanStd psi_personal_geometric;  ///< [%]
