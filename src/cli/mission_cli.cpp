@@ -49,8 +49,10 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+/// `s` padded to a column of width `w`; a longer value still gets one space, so columns never
+/// run together (11551.0 s of τ beside 3182.14 m of d_t).
 std::string pad(std::string s, std::size_t w) {
-  if (s.size() < w) s.append(w - s.size(), ' ');
+  s.append(s.size() < w ? w - s.size() : 1, ' ');
   return s;
 }
 

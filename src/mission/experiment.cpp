@@ -163,8 +163,12 @@ std::vector<RelativeSample> relative_series(const MissionResult& r, const std::s
 RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, double dt_s) {
   RelativeSummary s;
   double open = 0.0, inside = 0.0, dist = 0.0;
-  for (const auto& q : series) {
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const auto& q = series[i];
     dist += q.distance_m;
+    // Sample i stands for the tick interval that ends at it: the first sample starts the
+    // window and has none, so the zone times add up to the window's τ.
+    if (i == 0) continue;
     double* slot = nullptr;
     switch (q.zone) {
       case RelativeSample::Zone::kFront: slot = q.in_region ? &s.region_front_s : &s.front_s; break;

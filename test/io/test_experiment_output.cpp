@@ -290,14 +290,17 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   const std::string rest = csv.substr(csv.find('\n') + 1);
   const std::string row2 = rest.substr(rest.find('\n') + 1);
   EXPECT_EQ(row2.substr(0, row2.find('\n')), "proposed,0,0.5,0.7,-1.5707963267948966,beside,false");
-  // Beside at sim 0.5, 1.0, 1.5 (open); behind at 2.0 (open), 2.5, 3.0, 3.5 (doorway: p1 x 2.5..3.5).
+  // Beside at sim 0.5 (the window's start: no tick before it), 1.0, 1.5 (open); behind at 2.0
+  // (open), 2.5, 3.0, 3.5 (doorway: p1 x 2.5..3.5). The zone times add up to τ = 3 s.
   const auto& s = runs[0].summary;
-  EXPECT_DOUBLE_EQ(s.beside_s, 1.5);
+  EXPECT_DOUBLE_EQ(s.beside_s, 1.0);
   EXPECT_DOUBLE_EQ(s.behind_s, 0.5);
   EXPECT_DOUBLE_EQ(s.region_behind_s, 1.5);
-  EXPECT_DOUBLE_EQ(s.beside_share_open, 0.75);
+  EXPECT_DOUBLE_EQ(s.beside_s + s.behind_s + s.front_s + s.region_beside_s + s.region_behind_s + s.region_front_s,
+                   runs[0].tau_s);
+  EXPECT_DOUBLE_EQ(s.beside_share_open, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(s.behind_share_region, 1.0);
-  EXPECT_DOUBLE_EQ(s.behind_share_open, 0.25);
+  EXPECT_DOUBLE_EQ(s.behind_share_open, 1.0 / 3.0);
 
   ExperimentInfo in;
   in.name = "escort";
@@ -310,12 +313,12 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   EXPECT_EQ(j["proposed"]["runs"], 1);
   EXPECT_EQ(j["proposed"]["success_rate"], 1.0);
   EXPECT_EQ(j["proposed"]["tau_s"], 3.0);
-  EXPECT_EQ(j["proposed"]["open"]["beside_s"], 1.5);
+  EXPECT_EQ(j["proposed"]["open"]["beside_s"], 1.0);
   EXPECT_EQ(j["proposed"]["doorway"]["behind_s"], 1.5);
-  EXPECT_EQ(j["proposed"]["beside_share_open"], 0.75);
+  EXPECT_DOUBLE_EQ(j["proposed"]["beside_share_open"].get<double>(), 2.0 / 3.0);
   EXPECT_EQ(j["proposed"]["behind_share_doorway"], 1.0);
   EXPECT_DOUBLE_EQ(j["proposed"]["mean_distance_m"].get<double>(), (3 * 0.7 + 4 * 0.8) / 7.0);
-  EXPECT_EQ(j["proposed"]["behind_share_open"], 0.25);
+  EXPECT_DOUBLE_EQ(j["proposed"]["behind_share_open"].get<double>(), 1.0 / 3.0);
   EXPECT_EQ(j["concentric"]["runs"], 0);
   EXPECT_TRUE(j["concentric"]["tau_s"].is_null());
   // The escort claims: proposed's two judged, concentric's not (it has no run).

@@ -64,30 +64,35 @@ TEST(Experiment, RelativeSeriesAndSummaryOnAHandMadeRun) {
   EXPECT_TRUE(series[2].in_region);
   EXPECT_EQ(series[2].zone, RelativeSample::Zone::kBehind);
   EXPECT_EQ(series[3].zone, RelativeSample::Zone::kFront);
+  // Each sample after the first counts the tick ending at it: the first (beside) only starts
+  // the window, so the zone times add up to 3 ticks, the series' τ.
   const auto sum = summarise_relative(series, 0.05);
-  EXPECT_DOUBLE_EQ(sum.beside_s, 0.10);
+  EXPECT_DOUBLE_EQ(sum.beside_s, 0.05);
+  EXPECT_NEAR(sum.beside_s + sum.front_s + sum.behind_s + sum.region_beside_s + sum.region_behind_s +
+                  sum.region_front_s, 3 * 0.05, 1e-12);
   EXPECT_DOUBLE_EQ(sum.front_s, 0.05);
   EXPECT_DOUBLE_EQ(sum.region_behind_s, 0.05);
-  EXPECT_NEAR(sum.beside_share_open, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(sum.beside_share_open, 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(sum.behind_share_region, 1.0);
   EXPECT_NEAR(sum.mean_distance_m, (std::hypot(0.2, 0.6) + 0.7 + 0.8 + 0.9) / 4.0, 1e-12);
   EXPECT_DOUBLE_EQ(sum.behind_share_open, 0.0);  // no open-space sample is behind
-  // Open space: behind, behind, beside; one doorway sample: shares of each part's own time.
+  // Open space: behind (the window's start), behind, beside; one doorway sample: shares of each
+  // part's own time.
   std::vector<RelativeSample> q(4);
   q[0].zone = q[1].zone = RelativeSample::Zone::kBehind;
   q[2].zone = RelativeSample::Zone::kBeside;
   q[3].zone = RelativeSample::Zone::kBeside;
   q[3].in_region = true;
   const auto mixed = summarise_relative(q, 0.5);
-  EXPECT_NEAR(mixed.behind_share_open, 2.0 / 3.0, 1e-12);
-  EXPECT_NEAR(mixed.beside_share_open, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(mixed.behind_share_open, 0.5, 1e-12);
+  EXPECT_NEAR(mixed.beside_share_open, 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(mixed.behind_share_region, 0.0);
   EXPECT_DOUBLE_EQ(mixed.region_beside_s, 0.5);
   // Never in the doorway: its share has no figure (NaN), the open-space ones do.
   q.pop_back();
   const auto open_only = summarise_relative(q, 0.5);
   EXPECT_TRUE(std::isnan(open_only.behind_share_region));
-  EXPECT_NEAR(open_only.behind_share_open, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(open_only.behind_share_open, 0.5, 1e-12);
 }
 
 TEST(Experiment, ResultsDoNotDependOnTheNumberOfJobs) {

@@ -96,6 +96,8 @@ struct RelativeSummary {
   double behind_share_open = std::numeric_limits<double>::quiet_NaN();    ///< behind_s / (time outside the region)
   double behind_share_region = std::numeric_limits<double>::quiet_NaN();  ///< region_behind_s / (time inside the region)
 };
+/// Zone times: each sample after the first counts its tick interval (dt_s, the one ending at it)
+/// in its zone, so they add up to (n − 1) dt, the series' τ; mean distance over all n samples.
 RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, double dt_s);
 
 }  // namespace proxnav::mission
