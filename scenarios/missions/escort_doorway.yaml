@@ -1,6 +1,9 @@
 # Escort p1 from the living room through the 1.2 m doorway at x = 5 into the kitchen. p1 walks
-# slowly (0.25 m/s, the robot's top speed is 0.3 m/s) once the escort starts; the robot starts
-# about 1 m behind p1, moves to p1's right side, drops behind in the doorway and comes back.
+# at 0.25 m/s once the escort starts, close to the robot's top speed of 0.3 m/s; the robot starts
+# 1 m behind p1 and aims for her right side, but gains on her too slowly to reach it: it trails
+# 1.1-1.5 m behind-right in the open (bearing -115 to -165 degrees), straight behind in the
+# doorway, and behind-right again after it. `proxnav experiment escort` (0.2 m/s) shows the
+# side position and the drop behind.
 name: escort_doorway
 description: escort a slow walker through the doorway into the kitchen
 scenario:

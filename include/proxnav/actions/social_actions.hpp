@@ -17,7 +17,8 @@ struct ApproachActionParams {
   SelectorParams selector;
   std::string profile = "approaching";
   double timeout_s = 120.0;            ///< [s] from start to arrival
-  /// Tight: the approach distance is the point of the action (SPEC §8: 0.54–0.65 m). Under half
+  /// Tight: the approach distance is the point of the action (SPEC §8: Walters' 0.54–0.60 m,
+  /// issue 6's band 0.55–0.65 m). Under half
   /// a cell (0.025 m at 0.05 m/cell), so the robot stops inside the goal's cell.
   navigation::GoalTolerance tolerance{0.02, 0.15, true};
   double reselect_distance_m = 0.15;   ///< re-select when the person moved this far ...

@@ -1,5 +1,6 @@
 // Costmap2D: a row-major grid of Nav2 cost values with its world geometry.
-// Cell (mx, my) has its centre at origin + (m + 0.5) * resolution; every lookup is bounds-checked.
+// Cell (mx, my) has its centre at origin + (m + 0.5) * resolution; world lookups are
+// bounds-checked (cost_at), cell accessors take contains() as a precondition.
 #pragma once
 
 #include <cstddef>

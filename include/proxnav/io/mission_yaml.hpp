@@ -31,11 +31,11 @@ namespace proxnav::io {
 ///     approach: {cost_threshold, intimate_radius, max_nudge, profile, timeout_s, xy_tolerance,
 ///                yaw_tolerance, check_yaw, reselect_distance, reselect_turn}
 ///     escort:   {... , side_points: [[x, y], ...], fallback_points, fallback_cost_threshold,
-///                reselect_period_s, stop_time_s, still_speed}
+///                reselect_period_s, stop_time_s, still_speed, heading_filter_s, stall_s}
 ///     follow:   {... , behind_distances: [m, ...], reselect_period_s, stop_time_s, still_speed,
-///                max_duration_s}
+///                max_duration_s, heading_filter_s}
 ///     move:     {timeout_s, xy_tolerance, yaw_tolerance, check_yaw, home_waypoint}
-///   metrics: {intimate_radius, personal_radius, sample_rate_hz}
+///   metrics: {intimate_radius, personal_radius, sample_rate_hz, ruler_profiles: {CONDITION: PROFILE}}
 ///   events:
 ///     - {at: 12.0, set_activity: {person: p1, activity: cooking}}
 ///     - {on: {end: approach, delay: 2.0}, start_route: {person: p1, waypoints: [a, b],
@@ -44,7 +44,8 @@ namespace proxnav::io {
 ///     # rotating (heading, rate)}, set_pose {person, pose: [x, y, yaw]}, set_active {person,
 ///     # active}, set_profile_param {profile, param, value}, new_goal: "(approached p2)",
 ///     # add_wall: [x1, y1, x2, y2]
-///   limits: {max_time_s, max_replans, at_start_timeout_s, planner_timeout_s}
+///   limits: {max_time_s, max_replans, at_start_timeout_s, planner_timeout_s, replan_delay_s,
+///            revert_unfinished_steps}
 /// Unknown keys, bad values, unknown entities, PDDL objects or actions: LoadError with the
 /// mission file's line:column of the offending node and what was expected.
 /// `seed` spreads the agents of a PedSim XML scenario over their dx/dy (`run --seed`).
