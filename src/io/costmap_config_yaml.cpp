@@ -1,5 +1,6 @@
 #include "proxnav/io/costmap_config_yaml.hpp"
 
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -52,27 +53,84 @@ void parse_static(const YAML::Node& b, const std::string& file, const std::strin
   });
 }
 
+/// Keys Nav2 defines for an observation source that only wire a ROS topic or filter 3-D points;
+/// proxnav's laser is simulated in the plane, so they are accepted and have no effect.
+constexpr const char* kSourceWiringKeys[] = {"topic", "data_type", "marking", "clearing", "sensor_frame",
+                                             "expected_update_rate", "observation_persistence", "inf_is_valid",
+                                             "clear_after_reading", "max_obstacle_height", "min_obstacle_height"};
+constexpr const char* kRangeKeys[] = {"obstacle_max_range", "obstacle_min_range", "raytrace_max_range",
+                                      "raytrace_min_range"};
+
+bool is_one_of(const std::string& k, const auto& list) {
+  for (const char* s : list)
+    if (k == s) return true;
+  return false;
+}
+
+/// The whitespace-separated names of `observation_sources` (Nav2 writes "scan" or "scan bump").
+std::set<std::string> source_names(const YAML::Node& b, const std::string& file, const std::string& path) {
+  std::set<std::string> out;
+  if (!b || !b.IsMap() || !b["observation_sources"]) return out;
+  std::istringstream in(to_string(b["observation_sources"], file, path + ".observation_sources"));
+  for (std::string name; in >> name;) out.insert(name);
+  return out;
+}
+
 void parse_obstacle(const YAML::Node& b, const std::string& file, const std::string& path,
                     costmap::ObstacleLayer::Params& p) {
+  const std::set<std::string> sources = source_names(b, file, path);
+  // Nav2 sets the ranges per observation source; proxnav's simulated laser is one source, so a
+  // range may be given once, or several times with one value (at the layer or in any source).
+  struct Given {
+    double value;
+    std::string key;
+  };
+  std::map<std::string, Given> given;
+  auto range = [&](const std::string& k, const YAML::Node& v, const std::string& key) {
+    double* out = k == "obstacle_max_range"   ? &p.obstacle_max_range
+                  : k == "obstacle_min_range" ? &p.obstacle_min_range
+                  : k == "raytrace_max_range" ? &p.raytrace_max_range
+                                              : &p.raytrace_min_range;
+    const double d = to_double(v, file, key);
+    if (d < 0.0) fail(v, file, key + ": must be >= 0 m");
+    if (const auto it = given.find(k); it != given.end() && it->second.value != d)
+      fail(v, file, key + ": " + (std::ostringstream() << d).str() + " differs from " + it->second.key + " (" +
+                        (std::ostringstream() << it->second.value).str() +
+                        "); proxnav's simulated laser is one observation source, with one value of each range");
+    given.insert({k, {d, key}});
+    *out = d;
+  };
   each_param(b, [&](const YAML::Node& kn, const std::string& k, const YAML::Node& v) {
     const std::string key = path + "." + k;
-    auto dist = [&](double& out) {
-      out = to_double(v, file, key);
-      if (out < 0.0) fail(v, file, key + ": must be >= 0 m");
-      if (k == "robot_radius" && out > 50.0) fail(v, file, key + ": at most 50 m");
-    };
-    if (k == "obstacle_max_range") dist(p.obstacle_max_range);
-    else if (k == "obstacle_min_range") dist(p.obstacle_min_range);
-    else if (k == "raytrace_max_range") dist(p.raytrace_max_range);
-    else if (k == "raytrace_min_range") dist(p.raytrace_min_range);
-    else if (k == "robot_radius") dist(p.robot_radius);
+    if (is_one_of(k, kRangeKeys)) range(k, v, key);
+    else if (k == "robot_radius") {
+      p.robot_radius = to_double(v, file, key);
+      if (p.robot_radius < 0.0) fail(v, file, key + ": must be >= 0 m");
+      if (p.robot_radius > 50.0) fail(v, file, key + ": at most 50 m");
+    }
     else if (k == "combination_method") p.combination_method = to_combine(v, file, key);
     else if (k == "footprint_clearing_enabled") p.footprint_clearing_enabled = to_bool(v, file, key);
     else if (k == "track_unknown_space") p.track_unknown_space = to_bool(v, file, key);
-    else if (k == "observation_sources" || k == "scan" || k == "max_obstacle_height") {}  // Nav2 wiring
-    else unknown(kn, file, path, k,
-                 "obstacle_max_range|obstacle_min_range|raytrace_max_range|raytrace_min_range|"
-                 "combination_method|footprint_clearing_enabled|robot_radius|track_unknown_space");
+    else if (k == "observation_sources" || k == "max_obstacle_height") {}  // Nav2 wiring
+    else if (sources.count(k)) {
+      // An observation source: its ranges are the layer's, its wiring keys mean nothing here.
+      if (v.IsNull()) return;
+      if (!v.IsMap()) fail(v, file, key + ": expected a mapping (an observation source's parameters)");
+      for (const auto& skv : v) {
+        const std::string sk = skv.first.Scalar();
+        if (is_one_of(sk, kRangeKeys)) range(sk, skv.second, key + "." + sk);
+        else if (!is_one_of(sk, kSourceWiringKeys))
+          unknown(skv.first, file, key, sk,
+                  "obstacle_max_range|obstacle_min_range|raytrace_max_range|raytrace_min_range, or Nav2's "
+                  "topic|data_type|marking|clearing|sensor_frame|expected_update_rate|observation_persistence|"
+                  "inf_is_valid|clear_after_reading|max_obstacle_height|min_obstacle_height, which are ignored");
+      }
+    } else {
+      unknown(kn, file, path, k,
+              "obstacle_max_range|obstacle_min_range|raytrace_max_range|raytrace_min_range|"
+              "combination_method|footprint_clearing_enabled|robot_radius|track_unknown_space|"
+              "observation_sources|max_obstacle_height, or a source named in observation_sources");
+    }
   });
 }
 

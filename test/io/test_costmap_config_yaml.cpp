@@ -139,3 +139,65 @@ TEST(CostmapConfigYaml, KeyPathsAreTheFilesOwn) {
   EXPECT_EQ(what_of("plugins: 3\n"), "c.yaml:1:10: costmap.plugins: expected a list of layer names");
   EXPECT_EQ(what_of("3\n"), "c.yaml:1:1: costmap: expected a mapping");  // was "costmap.: ..."
 }
+
+// Nav2 sets the obstacle layer's ranges per observation source (scan: {obstacle_max_range: ...});
+// the source block was dropped without a word, so a Nav2 file's 2.5 m marking range became 5.5 m
+// and a typo in it passed.
+TEST(CostmapConfigYaml, ObstacleSourceRangesAreTheLayers) {
+  const auto c = parse(R"(
+plugins: [obstacle_layer]
+obstacle_layer:
+  plugin: "nav2_costmap_2d::ObstacleLayer"
+  observation_sources: scan
+  scan:
+    topic: /scan
+    data_type: "LaserScan"
+    marking: True
+    clearing: True
+    max_obstacle_height: 2.0
+    raytrace_max_range: 3.0
+    raytrace_min_range: 0.1
+    obstacle_max_range: 2.5
+    obstacle_min_range: 0.2
+)");
+  const auto& o = std::get<costmap::ObstacleLayer::Params>(c.layers[0].params);
+  EXPECT_DOUBLE_EQ(o.raytrace_max_range, 3.0);
+  EXPECT_DOUBLE_EQ(o.raytrace_min_range, 0.1);
+  EXPECT_DOUBLE_EQ(o.obstacle_max_range, 2.5);
+  EXPECT_DOUBLE_EQ(o.obstacle_min_range, 0.2);
+  // Two sources with one value between them are one laser; a range not given keeps the default.
+  const auto two = parse("plugins: [o]\no: {plugin: obstacle, observation_sources: 'a b',\n"
+                         "    a: {obstacle_max_range: 2.0}, b: {obstacle_max_range: 2.0, topic: /b}}\n");
+  const auto& t = std::get<costmap::ObstacleLayer::Params>(two.layers[0].params);
+  EXPECT_DOUBLE_EQ(t.obstacle_max_range, 2.0);
+  EXPECT_DOUBLE_EQ(t.raytrace_max_range, 6.0);
+}
+
+TEST(CostmapConfigYaml, ObstacleSourceTyposAndConflictsAreLocated) {
+  auto what_of = [](const std::string& text) {
+    return proxnav::testing::load_error_of([&] { parse(text); });
+  };
+  EXPECT_EQ(what_of("plugins: [o]\no:\n  plugin: obstacle\n  observation_sources: scan\n  scan:\n"
+                    "    topic: /scan\n    bogus_typo_key: 12\n"),
+            "c.yaml:7:5: costmap.o.scan: unknown key 'bogus_typo_key' (obstacle_max_range|obstacle_min_range|"
+            "raytrace_max_range|raytrace_min_range, or Nav2's topic|data_type|marking|clearing|sensor_frame|"
+            "expected_update_rate|observation_persistence|inf_is_valid|clear_after_reading|max_obstacle_height|"
+            "min_obstacle_height, which are ignored)");
+  EXPECT_EQ(what_of("plugins: [o]\no:\n  plugin: obstacle\n  observation_sources: a b\n"
+                    "  a: {raytrace_max_range: 3.0}\n  b: {raytrace_max_range: 4.0}\n"),
+            "c.yaml:6:27: costmap.o.b.raytrace_max_range: 4 differs from costmap.o.a.raytrace_max_range (3); "
+            "proxnav's simulated laser is one observation source, with one value of each range");
+  EXPECT_EQ(what_of("plugins: [o]\no: {plugin: obstacle, obstacle_max_range: 5, observation_sources: s,\n"
+                    "    s: {obstacle_max_range: 2.5}}\n"),
+            "c.yaml:3:29: costmap.o.s.obstacle_max_range: 2.5 differs from costmap.o.obstacle_max_range (5); "
+            "proxnav's simulated laser is one observation source, with one value of each range");
+  EXPECT_EQ(what_of("plugins: [o]\no: {plugin: obstacle, observation_sources: s, s: {obstacle_min_range: -1}}\n"),
+            "c.yaml:2:71: costmap.o.s.obstacle_min_range: must be >= 0 m");
+  EXPECT_EQ(what_of("plugins: [o]\no: {plugin: obstacle, observation_sources: s, s: 3}\n"),
+            "c.yaml:2:50: costmap.o.s: expected a mapping (an observation source's parameters)");
+  // A block that observation_sources does not name is a typo, not a source.
+  EXPECT_EQ(what_of("plugins: [o]\no: {plugin: obstacle, observation_sources: scan, sacn: {topic: /scan}}\n"),
+            "c.yaml:2:50: costmap.o: unknown key 'sacn' (obstacle_max_range|obstacle_min_range|"
+            "raytrace_max_range|raytrace_min_range|combination_method|footprint_clearing_enabled|robot_radius|"
+            "track_unknown_space|observation_sources|max_obstacle_height, or a source named in observation_sources)");
+}
