@@ -178,6 +178,20 @@ std::string plugin_type(const std::string& plugin) {
   return {};
 }
 
+/// Keys of a Nav2 costmap's own parameters (costmap_2d_ros), beside its plugins: a Nav2 block
+/// pasted as a costmap holds them. proxnav's grid follows the map or the area, its robot the
+/// scenario's robot, so they are refused with that said rather than taken for layer names.
+constexpr const char* kNav2CostmapKeys[] = {
+    "robot_radius", "footprint", "footprint_padding", "resolution", "width", "height", "origin_x", "origin_y",
+    "update_frequency", "publish_frequency", "global_frame", "robot_base_frame", "rolling_window",
+    "track_unknown_space", "always_send_full_costmap", "transform_tolerance", "lethal_cost_threshold",
+    "unknown_cost_value", "trinary_costmap", "use_maximum", "map_topic", "filters", "use_sim_time"};
+
+[[noreturn]] void nav2_costmap_key(const YAML::Node& key_node, const std::string& file, const std::string& path) {
+  fail(key_node, file, path + ": a Nav2 costmap parameter proxnav does not read here (the grid follows the map "
+                              "or the area, and the robot's size is robot.radius in the scenario)");
+}
+
 }  // namespace
 
 proxemics::SocialLayer::Params parse_social_params(const YAML::Node& b, const std::string& file,
@@ -244,6 +258,7 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
     for (const auto& kv : node) {
       const std::string k = kv.first.Scalar();
       LayerConfig* l = cfg.find(k);
+      if (!l && is_one_of(k, kNav2CostmapKeys)) nav2_costmap_key(kv.first, file, join(key_path, k));
       if (!l) {
         fail(kv.first, file, (key_path.empty() ? "" : key_path + ": ") + "unknown key '" + k +
                                  "' (plugins|static_layer|obstacle_layer|people_filter|inflation_layer|social_layer)");
@@ -288,7 +303,9 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
   }
   for (const auto& kv : node) {
     const std::string k = kv.first.Scalar();
-    if (k != "plugins" && !seen.count(k)) fail(kv.first, file, join(key_path, k) + ": not listed in " + plugins_path);
+    if (k == "plugins" || seen.count(k)) continue;
+    if (is_one_of(k, kNav2CostmapKeys)) nav2_costmap_key(kv.first, file, join(key_path, k));
+    fail(kv.first, file, join(key_path, k) + ": not listed in " + plugins_path);
   }
   return cfg;
 }

@@ -201,3 +201,24 @@ TEST(CostmapConfigYaml, ObstacleSourceTyposAndConflictsAreLocated) {
             "raytrace_max_range|raytrace_min_range|combination_method|footprint_clearing_enabled|robot_radius|"
             "track_unknown_space|observation_sources|max_obstacle_height, or a source named in observation_sources)");
 }
+
+// A Nav2 costmap block holds the costmap's own parameters beside its plugins; robot_radius was
+// taken for a layer name ("not listed in costmap.plugins").
+TEST(CostmapConfigYaml, Nav2CostmapLevelKeysAreNamedAsSuch) {
+  auto what_of = [](const std::string& text) {
+    return proxnav::testing::load_error_of([&] { parse(text); });
+  };
+  const std::string why =
+      ": a Nav2 costmap parameter proxnav does not read here (the grid follows the map or the area, and the "
+      "robot's size is robot.radius in the scenario)";
+  EXPECT_EQ(what_of("robot_radius: 0.3\nplugins: [static_layer, inflation_layer]\n"),
+            "c.yaml:1:1: costmap.robot_radius" + why);
+  EXPECT_EQ(what_of("plugins: [static_layer]\nfootprint: '[[0.1, 0.1], [-0.1, 0.1]]'\n"),
+            "c.yaml:2:1: costmap.footprint" + why);
+  EXPECT_EQ(what_of("resolution: 0.05\nsocial_layer: {cutoff: 30}\n"), "c.yaml:1:1: costmap.resolution" + why);
+  // A layer may still be called so when plugins lists it.
+  EXPECT_EQ(parse("plugins: [resolution]\nresolution: {plugin: inflation}\n").layers[0].type(), "inflation");
+  // Other keys keep their messages.
+  EXPECT_EQ(what_of("plugins: [static_layer]\nrobot_radiu: 0.3\n"),
+            "c.yaml:2:1: costmap.robot_radiu: not listed in costmap.plugins");
+}
