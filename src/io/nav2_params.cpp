@@ -1,6 +1,7 @@
 #include "proxnav/io/nav2_params.hpp"
 
 #include <functional>
+#include <set>
 #include <unordered_map>
 #include <utility>
 
@@ -109,6 +110,35 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
     out.key_path = path;
   }
 
+  const YAML::Node names = block["action_names"];
+  if (!names.IsSequence()) fail(names, file, "action_names: expected a list of action names");
+  if (names.size() > 1000) fail(names, file, "action_names: more than 1000 actions");
+  // Every key of the block is one the reference declares, or an action it lists: a typo
+  // (personal_z_radious) or an action block left out of action_names was ignored.
+  std::set<std::string> listed;
+  std::string listed_text;
+  for (const auto& n : names) {
+    const std::string name = to_string(n, file, "action_names[]");
+    if (listed.insert(name).second) listed_text += (listed_text.empty() ? "" : ", ") + name;
+  }
+  for (const auto& kv : block) {
+    const std::string k = kv.first.Scalar();
+    if (k == "intimate_z_radius" || k == "personal_z_radius" || k == "orientation_info" || k == "action_names" ||
+        listed.count(k))
+      continue;
+    // The reference's keys that change nothing proxnav imports (its layer wiring and debugging).
+    if (k == "plugin" || k == "enabled" || k == "debug_only" || k == "footprint_clearing_enabled" ||
+        k == "tf_prefix" || k == "use_proxemics")
+      continue;
+    if (kv.second.IsMap())
+      fail(kv.first, file, k + ": an action block that action_names does not list (action_names: [" + listed_text +
+                               "]); add it there or remove the block");
+    fail(kv.first, file, k + ": unknown key (expected one of: intimate_z_radius, personal_z_radius, "
+                             "orientation_info, action_names, an action block named in action_names, or the "
+                             "reference's plugin, enabled, debug_only, footprint_clearing_enabled, tf_prefix, "
+                             "use_proxemics, which are ignored)");
+  }
+
   if (auto n = block["intimate_z_radius"]) out.intimate_radius = to_double(n, file, "intimate_z_radius");
   if (auto n = block["personal_z_radius"]) out.personal_radius = to_double(n, file, "personal_z_radius");
   if (auto n = block["orientation_info"]) out.orientation_info = to_bool(n, file, "orientation_info");
@@ -117,10 +147,6 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
   if (out.personal_radius <= out.intimate_radius)
     fail(block["personal_z_radius"] ? block["personal_z_radius"] : block, file,
          "personal_z_radius must be greater than intimate_z_radius");
-
-  const YAML::Node names = block["action_names"];
-  if (!names.IsSequence()) fail(names, file, "action_names: expected a list of action names");
-  if (names.size() > 1000) fail(names, file, "action_names: more than 1000 actions");
 
   const double def_h = out.orientation_info ? 0.9 : 1.2;
   const double def_s = out.orientation_info ? 0.9 : 1.2;

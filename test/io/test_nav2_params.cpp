@@ -134,3 +134,27 @@ TEST(Nav2Params, KeyPathThatNamesNoBlockSaysWhy) {
     EXPECT_EQ(std::string(e.what()), "p.yaml:1:4: a: not a social layer block (no 'action_names'); no mapping in the file has one");
   }
 }
+
+// A typo at the block level and an action block that action_names does not list were ignored:
+// personal_z_radious left the personal radius at its default and `cooking` was never imported.
+TEST(Nav2Params, UnknownBlockKeysAndUnlistedActionsAreLocated) {
+  auto what_of = [](const std::string& text) {
+    return proxnav::testing::load_error_of([&] { io::parse_nav2_social_text(text, "p.yaml"); });
+  };
+  const std::string head = "social_layer:\n  plugin: \"nav2_social_costmap_plugin::SocialLayer\"\n"
+                           "  intimate_z_radius: 0.45\n  action_names: [\"reading\"]\n"
+                           "  reading: {var_h: 1.2, var_s: 1.6, var_r: 1.2}\n";
+  EXPECT_EQ(what_of(head + "  personal_z_radious: 3.0\n"),
+            "p.yaml:6:3: personal_z_radious: unknown key (expected one of: intimate_z_radius, personal_z_radius, "
+            "orientation_info, action_names, an action block named in action_names, or the reference's plugin, "
+            "enabled, debug_only, footprint_clearing_enabled, tf_prefix, use_proxemics, which are ignored)");
+  EXPECT_EQ(what_of(head + "  cooking: {var_h: 3.0, var_s: 3.0, var_r: 3.0}\n"),
+            "p.yaml:6:3: cooking: an action block that action_names does not list (action_names: [reading]); "
+            "add it there or remove the block");
+  // The reference's own wiring keys load, and change nothing.
+  const auto p = io::parse_nav2_social_text(head + "  enabled: true\n  tf_prefix: agent_\n  debug_only: false\n"
+                                                   "  use_proxemics: true\n  footprint_clearing_enabled: false\n",
+                                            "p.yaml");
+  EXPECT_EQ(p.catalog.names(), (std::vector<std::string>{"reading", "default"}));
+  EXPECT_DOUBLE_EQ(p.catalog.find("reading")->sigma_side, 0.8);
+}
