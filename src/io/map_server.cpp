@@ -3,7 +3,9 @@
 #include <png.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -328,17 +330,15 @@ double as_number(const std::string& file, const YAML::Node& n, const std::string
   return v;
 }
 
+/// Nav2 reads `negate` as an integer, any value but 0 meaning true; true and false are kept.
 bool as_flag(const std::string& file, const YAML::Node& n, const std::string& key) {
   if (n.IsScalar()) {
-    const std::string s = n.Scalar();
-    if (s == "0") return false;
-    if (s == "1") return true;
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-    }
+    int i = 0;
+    if (YAML::convert<int>::decode(n, i)) return i != 0;
+    bool b = false;
+    if (YAML::convert<bool>::decode(n, b)) return b;
   }
-  throw error_at(file, n, "'" + key + "': expected 0, 1, true or false");
+  throw error_at(file, n, "'" + key + "': expected an integer (0 false, any other true), true or false");
 }
 
 // Shortest decimal text that reads back to the same double.
@@ -392,7 +392,7 @@ std::string number_text(double v) {
 
 /// The YAML's keys into `meta` (meta.image = the image name as written); returns the image node.
 YAML::Node parse_metadata(const std::string& text, const std::string& file, MapMetadata& meta) {
-  const YAML::Node root = load_yaml_text(text, file);
+  const YAML::Node root = load_yaml_single_document(text, file, "a map YAML");
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with keys image, resolution, origin, ...");
 
   YAML::Node image_node, free_node, occupied_node;
@@ -426,11 +426,14 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
       (key == "occupied_thresh" ? occupied_node : free_node).reset(v);
       (key == "occupied_thresh" ? have_occupied : have_free) = true;
     } else if (key == "mode") {
-      const std::string s = v.IsScalar() ? v.Scalar() : std::string();
+      // Nav2's map_mode_from_string lower-cases the value first (Trinary, SCALE).
+      const std::string given = v.IsScalar() ? v.Scalar() : std::string();
+      std::string s = given;
+      std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
       if (s == "trinary") meta.mode = MapMode::kTrinary;
       else if (s == "scale") meta.mode = MapMode::kScale;
       else if (s == "raw") meta.mode = MapMode::kRaw;
-      else throw error_at(file, v, "'mode': expected trinary, scale or raw, found '" + s + "'");
+      else throw error_at(file, v, "'mode': expected trinary, scale or raw (any case), found '" + given + "'");
     } else {
       throw error_at(file, kv.first,
                      "unknown key '" + key +

@@ -1,12 +1,15 @@
 #include "yaml_text.hpp"
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "proxnav/common/load_error.hpp"
 
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace proxnav::io {
 
@@ -57,7 +60,42 @@ void reject_control_bytes(const std::string& text, const std::string& file) {
     }
   }
 }
+/// Records where each document starts (its `---`, else its first token) and nothing else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 }  // namespace
+
+YAML::Node load_yaml_single_document(const std::string& text, const std::string& file, const std::string& what) {
+  YAML::Node root = load_yaml_text(text, file);
+  // yaml-cpp's Load (and Nav2's LoadFile) reads the first document only: a second one after a
+  // `---` was dropped without a word. Its start is known before its text is parsed, so a
+  // syntax error inside it is reported as the second document it is.
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  try {
+    while (starts.starts.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+  } catch (const YAML::Exception&) {
+  }
+  if (starts.starts.size() >= 2) {
+    const YAML::Mark& m = starts.starts[1];
+    throw LoadError(file, one_based(m.line), one_based(m.column),
+                    "a second YAML document (" + what + " holds one; the first would be read and this one ignored)");
+  }
+  return root;
+}
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
   reject_control_bytes(text, file);

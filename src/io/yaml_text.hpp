@@ -12,4 +12,8 @@ namespace proxnav::io {
 /// "duplicate key 'K' (first at line L; …)" at the second of two equal keys in one mapping.
 YAML::Node load_yaml_text(const std::string& text, const std::string& file);
 
+/// load_yaml_text for a file that holds one document: a second one (after `---`) is an error at
+/// its start, "a second YAML document (WHAT holds one; …)", e.g. WHAT = "a map YAML".
+YAML::Node load_yaml_single_document(const std::string& text, const std::string& file, const std::string& what);
+
 }  // namespace proxnav::io

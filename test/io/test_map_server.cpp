@@ -198,7 +198,7 @@ TEST(MapServer, MalformedYaml) {
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 0.1\n"),
             f + ":4:18: 'occupied_thresh': expected free_thresh < occupied_thresh (0.196 >= 0.1)");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nmode: fancy\n"),
-            f + ":4:7: 'mode': expected trinary, scale or raw, found 'fancy'");
+            f + ":4:7: 'mode': expected trinary, scale or raw (any case), found 'fancy'");
   EXPECT_EQ(yaml("image: missing.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"),
             f + ":1:8: 'image': file '" + (d / "missing.pgm").string() + "' not found");
   // A directory is named as one (it was "not found"); a device goes on to the bounded reader.
@@ -212,7 +212,7 @@ TEST(MapServer, MalformedYaml) {
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: [0.05\norigin: [0, 0, 0]\n").substr(0, f.size() + 3),
             f + ":3:");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: maybe\n"),
-            f + ":4:9: 'negate': expected 0, 1, true or false");
+            f + ":4:9: 'negate': expected an integer (0 false, any other true), true or false");
   EXPECT_EQ(error_of(d / "nope.yaml"), (d / "nope.yaml").string() + ": cannot open map YAML file");
 }
 
@@ -357,6 +357,36 @@ TEST(MapServer, ThresholdsCompareNav2sOccupancyExactly) {
   TempDir d;
   // Pixel 204: Nav2 computes 1.0 - 0.8 = 0.19999999999999996 < 0.2, free.
   EXPECT_EQ(load_map_server(write_map(d, "free_thresh: 0.2\n", "204", 1)).cost(0, 0), 0);
+}
+
+// Nav2's map_io lower-cases `mode` and reads `negate` as an integer (any non-zero value is
+// true); `mode: Trinary` and `negate: 2` were refused. A second YAML document was ignored.
+TEST(MapServer, ModeAnyCaseNegateIntegerAndOneDocument) {
+  TempDir d;
+  const std::vector<std::uint8_t> plain = {254, 255, 255, 0};  // pixels 0 128 205 254, trinary
+  const std::vector<std::uint8_t> negated = {0, 255, 254, 254};
+  EXPECT_EQ(load_map_server(write_map(d, "mode: Trinary\n", "0 128 205 254", 4)).data(), plain);
+  EXPECT_EQ(load_map_server(write_map(d, "mode: SCALE\n", "0 254", 2)).data(), (std::vector<std::uint8_t>{254, 0}));
+  EXPECT_EQ(load_map_server_file(write_map(d, "mode: Raw\n", "0", 1)).meta.mode, MapMode::kRaw);
+  EXPECT_EQ(load_map_server(write_map(d, "negate: 2\n", "0 128 205 254", 4)).data(), negated);
+  EXPECT_EQ(load_map_server(write_map(d, "negate: -1\n", "0 128 205 254", 4)).data(), negated);
+  EXPECT_EQ(load_map_server(write_map(d, "negate: true\n", "0 128 205 254", 4)).data(), negated);
+  EXPECT_EQ(load_map_server(write_map(d, "negate: 0\n", "0 128 205 254", 4)).data(), plain);
+  EXPECT_EQ(load_map_server(write_map(d, "negate: false\n", "0 128 205 254", 4)).data(), plain);
+  const fs::path m = d / "m.yaml";
+  EXPECT_EQ(error_of(write_map(d, "negate: 0.5\n", "0", 1)),
+            m.string() + ":4:9: 'negate': expected an integer (0 false, any other true), true or false");
+  EXPECT_EQ(error_of(write_map(d, "---\nimage: x.pgm\n", "0", 1)),
+            m.string() + ":4:1: a second YAML document (a map YAML holds one; the first would be read and this "
+                         "one ignored)");
+  // Also when the second document does not parse, or is empty.
+  EXPECT_EQ(error_of(write_map(d, "--- \n  [broken\n", "0", 1)).substr(0, m.string().size() + 25),
+            m.string() + ":4:1: a second YAML docum");
+  EXPECT_EQ(error_of(write_map(d, "---\n", "0", 1)).substr(0, m.string().size() + 25),
+            m.string() + ":4:1: a second YAML docum");
+  // A first `---` and a closing `...` are one document.
+  write_text(d / "one.yaml", "---\nimage: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n...\n");
+  EXPECT_EQ(load_map_server(d / "one.yaml").size_x(), 1);
 }
 
 }  // namespace
