@@ -1,4 +1,4 @@
-// `proxnav map-info MAP.yaml`: size, resolution, origin and free/occupied/unknown counts as JSON.
+// `proxnav map-info MAP.yaml`: size, resolution, origin and free/occupied/unknown/other counts as JSON.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -13,11 +13,13 @@ void register_map_info(CLI::App& app, Context& ctx) {
   sub->add_option("map", *path, "map_server YAML file")->required();
   sub->callback([&ctx, path] {
     const io::LoadedMap m = io::load_map_server_file(*path);
-    long long free = 0, occupied = 0, unknown = 0;
+    // `other`: graded costs 1..253 (scale and raw maps), so the four counts add up to width x height.
+    long long free = 0, occupied = 0, unknown = 0, other = 0;
     for (const std::uint8_t c : m.map.data()) {
       if (c == costmap::kNoInformation) ++unknown;
       else if (c == costmap::kLethalObstacle) ++occupied;
       else if (c == costmap::kFreeSpace) ++free;
+      else ++other;
     }
     nlohmann::ordered_json j;
     j["width"] = m.map.size_x();
@@ -27,6 +29,7 @@ void register_map_info(CLI::App& app, Context& ctx) {
     j["free"] = free;
     j["occupied"] = occupied;
     j["unknown"] = unknown;
+    j["other"] = other;
     std::cout << j.dump() << "\n";
     ctx.exit_code = kExitOk;
   });

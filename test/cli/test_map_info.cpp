@@ -23,6 +23,7 @@ TEST(MapInfo, BundledHouse) {
   EXPECT_EQ(j["free"], 112136);
   EXPECT_EQ(j["occupied"], 7864);
   EXPECT_EQ(j["unknown"], 0);
+  EXPECT_EQ(j["other"], 0);
 }
 
 TEST(MapInfo, HandMadeMapCounts) {
@@ -46,4 +47,22 @@ TEST(MapInfo, BadInputIsALocatedErrorWithExitTwo) {
   const auto missing = map_info((dir / "nope.yaml").string());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
+}
+
+// Graded costs (scale and raw maps) fell in no count, so free + occupied + unknown fell short of
+// width x height.
+TEST(MapInfo, GradedCostsAreCountedAsOther) {
+  pt::TempDir dir;
+  // Raw mode: pixel q 0..99 is cost floor(q/100 * 254), 100 lethal, above 100 unknown.
+  pt::write_text(dir / "g.pgm", "P2\n6 1\n255\n0 1 50 99 100 255\n");
+  pt::write_text(dir / "g.yaml", "image: g.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: raw\n");
+  const auto r = map_info((dir / "g.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["free"], 1);
+  EXPECT_EQ(j["occupied"], 1);
+  EXPECT_EQ(j["unknown"], 1);
+  EXPECT_EQ(j["other"], 3);  // costs 2, 127 and 251
+  EXPECT_EQ(r.out, "{\"width\":6,\"height\":1,\"resolution\":1.0,\"origin\":[0.0,0.0,0.0],\"free\":1,"
+                   "\"occupied\":1,\"unknown\":1,\"other\":3}\n");
 }
