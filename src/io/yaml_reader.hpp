@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/printable.hpp"
+#include "proxnav/common/utf8.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/pose.hpp"
 #include "proxnav/simulation/world_spec.hpp"
@@ -148,6 +150,11 @@ struct YamlReader {
       fail(n, path, "too much text for the file's size (more than " + std::to_string(budget_text_bytes) +
                         " bytes of strings in a file of " + std::to_string(text_size) +
                         " bytes; an alias counts at every use)");
+    // Ids and names end up in the JSON outputs, which must be UTF-8 (nlohmann threw "incomplete
+    // UTF-8 string" after the run), and a Latin-1 file's bytes are not.
+    if (const std::size_t bad = first_invalid_utf8(n.Scalar()); bad != std::string::npos)
+      fail(n, path, "expected UTF-8 text (byte " + std::to_string(bad + 1) + " of '" + printable(n.Scalar()) +
+                        "' is not; save the file as UTF-8)");
     return n.Scalar();
   }
   std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::size_t lo,

@@ -235,3 +235,18 @@ TEST(ScenarioYaml, CostmapLayersAreSizedForTheRobot) {
   EXPECT_EQ(radii(*s.costmap), (std::vector<double>{0.35, 0.35, 0.3}));
   EXPECT_EQ(radii(proxemics::CostmapConfig::defaults()), (std::vector<double>{0.22, 0.22, 0.22}));
 }
+
+// An id that is not UTF-8 loaded, and the run's JSON outputs then threw "incomplete UTF-8
+// string" (exit 1). Every string the reader takes is checked.
+TEST(ScenarioYaml, TextThatIsNotUtf8IsLocated) {
+  const std::string head = "walls: [[0, 0, 8, 0], [0, 4, 8, 4], [0, 0, 0, 4], [8, 0, 8, 4]]\n"
+                           "robot: {start: [1, 1, 0], radius: 0.2}\n";
+  EXPECT_EQ(error_of(head + "people:\n  - {id: \"p\xe9\", pose: [6, 3, 0]}\n"),
+            "s.yaml:4:10: people[0].id: expected UTF-8 text (byte 2 of 'p\\xe9' is not; save the file as UTF-8)");
+  EXPECT_EQ(error_of("name: caf\xe9\n" + head),
+            "s.yaml:1:7: name: expected UTF-8 text (byte 4 of 'caf\\xe9' is not; save the file as UTF-8)");
+  // UTF-8 ids load as they are.
+  const Scenario s = parse_scenario_yaml(head + "people:\n  - {id: \"caf\xc3\xa9\", pose: [6, 3, 0]}\n", "s.yaml",
+                                         proxnav::testing::source_dir());
+  EXPECT_EQ(s.world.people[0].id, "caf\xc3\xa9");
+}
