@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <random>
@@ -13,6 +15,7 @@
 #include <sstream>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/common/utf8.hpp"
 #include "proxnav/io/map_server.hpp"
 
 namespace proxnav::io {
@@ -126,13 +129,104 @@ void check_extent(const XmlReader& r, const pugi::xml_node& n, const WallsMapExt
   if (!extent.fits()) r.fail(n, what + " " + extent.span_error() + "; expected " + expected + " within that");
 }
 
+/// `text`, in the encoding pugixml detected (its encoding_auto: a byte-order mark, UTF-16/32
+/// without one, or an ISO-8859-1 / latin1 declaration; else UTF-8), as UTF-8. Converted here
+/// rather than by pugixml so that the offsets pugixml reports and the lines XmlReader counts are
+/// of one text. Throws at the first code unit that is no character, with the line and column it
+/// would have had.
+std::string to_utf8(const std::string& text, pugi::xml_encoding enc, const std::string& file) {
+  std::size_t unit = 0;
+  bool big = false;
+  switch (enc) {
+    case pugi::encoding_utf8: return text;
+    case pugi::encoding_latin1: unit = 1; break;
+    case pugi::encoding_utf16_le: unit = 2; break;
+    case pugi::encoding_utf16_be: unit = 2, big = true; break;
+    case pugi::encoding_utf32_le: unit = 4; break;
+    case pugi::encoding_utf32_be: unit = 4, big = true; break;
+    default: throw LoadError(file, 0, 0, "unsupported text encoding (expected UTF-8, UTF-16, UTF-32 or ISO-8859-1)");
+  }
+  const char* name = enc == pugi::encoding_latin1 ? "ISO-8859-1" : unit == 2 ? (big ? "UTF-16BE" : "UTF-16LE")
+                                                                             : (big ? "UTF-32BE" : "UTF-32LE");
+  std::string out;
+  out.reserve(text.size() * (unit == 1 ? 2 : 1));
+  int line = 1, column = 1;
+  auto bad = [&](const std::string& what) {
+    throw LoadError(file, line, column, std::string("not ") + name + " text: " + what);
+  };
+  if (text.size() % unit != 0)
+    bad("the file's " + std::to_string(text.size()) + " bytes are no whole number of " + std::to_string(unit) +
+        "-byte code units");
+  auto read = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t j = 0; j < unit; ++j) {
+      const auto b = static_cast<std::uint8_t>(text[at + (big ? j : unit - 1 - j)]);
+      v = (v << 8) | b;
+    }
+    return v;
+  };
+  for (std::size_t at = 0; at < text.size(); at += unit) {
+    std::uint32_t cp = read(at);
+    if (unit == 2 && cp >= 0xd800 && cp <= 0xdbff) {
+      const std::uint32_t lo = at + 2 < text.size() ? read(at + 2) : 0;
+      if (lo < 0xdc00 || lo > 0xdfff) bad("a high surrogate without its low half");
+      cp = 0x10000 + ((cp - 0xd800) << 10) + (lo - 0xdc00);
+      at += 2;
+    } else if (cp >= 0xd800 && cp <= 0xdfff) {
+      bad("a lone surrogate");
+    } else if (cp > 0x10ffff) {
+      bad("a code point above U+10FFFF");
+    }
+    const std::size_t before = out.size();
+    if (cp < 0x80) {
+      out.push_back(static_cast<char>(cp));
+    } else if (cp < 0x800) {
+      out.push_back(static_cast<char>(0xc0 | (cp >> 6)));
+      out.push_back(static_cast<char>(0x80 | (cp & 0x3f)));
+    } else if (cp < 0x10000) {
+      out.push_back(static_cast<char>(0xe0 | (cp >> 12)));
+      out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3f)));
+      out.push_back(static_cast<char>(0x80 | (cp & 0x3f)));
+    } else {
+      out.push_back(static_cast<char>(0xf0 | (cp >> 18)));
+      out.push_back(static_cast<char>(0x80 | ((cp >> 12) & 0x3f)));
+      out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3f)));
+      out.push_back(static_cast<char>(0x80 | (cp & 0x3f)));
+    }
+    if (cp == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      column += static_cast<int>(out.size() - before);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std::uint64_t seed) {
-  XmlReader r(text, file);
+  // pugixml detects the encoding (encoding_auto); a file in another than UTF-8 is converted
+  // here and parsed again, so the text in memory, and every offset, is UTF-8.
   pugi::xml_document doc;
-  const pugi::xml_parse_result res =
-      doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+  pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
+  std::string converted;
+  const bool convert = res.encoding != pugi::encoding_utf8;
+  if (convert) {
+    converted = to_utf8(text, res.encoding, file);
+    res = doc.load_buffer(converted.data(), converted.size(), pugi::parse_default, pugi::encoding_utf8);
+  }
+  const std::string& utf8 = convert ? converted : text;
+  XmlReader r(utf8, file);
+  // Ids and names end up in the JSON outputs, which must be UTF-8 (nlohmann threw "incomplete
+  // UTF-8 string" after the run); so must every byte of a file read as UTF-8.
+  if (const std::size_t bad = first_invalid_utf8(utf8); bad != std::string::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(utf8[bad]));
+    r.fail_at(static_cast<std::ptrdiff_t>(bad),
+              std::string("byte ") + hex + " is not UTF-8 (a file without a byte-order mark or an encoding=\"ISO-8859-1\" "
+                                           "declaration is read as UTF-8)");
+  }
   if (!res) r.fail_at(res.offset, std::string("malformed XML: ") + res.description());
   reject_malformed_structure(r, doc);
   const pugi::xml_node root = doc.document_element();

@@ -169,3 +169,47 @@ TEST(PedsimXml, AnElementBeyondTheMapSizeLimitIsNamed) {
   past.walls.back().b = {0.0, 998.01};
   EXPECT_THROW(rasterise_walls(past), std::invalid_argument);
 }
+
+namespace {
+/// `ascii` as UTF-16 (little- or big-endian) with a byte-order mark.
+std::string utf16(const std::string& ascii, bool big) {
+  std::string out = big ? std::string("\xfe\xff", 2) : std::string("\xff\xfe", 2);
+  for (const char c : ascii) {
+    out.push_back(big ? '\0' : c);
+    out.push_back(big ? c : '\0');
+  }
+  return out;
+}
+}  // namespace
+
+// pugixml was forced to UTF-8: an ISO-8859-1 declaration was ignored (the id kept byte 0xe9 and
+// the JSON outputs threw "incomplete UTF-8 string") and a UTF-16 file was malformed XML.
+TEST(PedsimXml, EncodingIsDetectedAndTextIsUtf8) {
+  const std::string body = "<scenario>\n  <obstacle x1=\"0\" y1=\"0\" x2=\"8\" y2=\"0\"/>\n"
+                           "  <waypoint id=\"caf\xe9\" x=\"1\" y=\"2\" r=\"0.3\"/>\n"
+                           "  <agent x=\"1\" y=\"1\" n=\"1\"><addwaypoint id=\"caf\xe9\"/></agent>\n</scenario>\n";
+  const Scenario latin1 = parse_pedsim_xml("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" + body, "t.xml", 1);
+  ASSERT_EQ(latin1.world.waypoints.size(), 1u);
+  EXPECT_EQ(latin1.world.waypoints[0].id, "caf\xc3\xa9");
+  EXPECT_EQ(latin1.world.people[0].behaviour.route.waypoints, (std::vector<std::string>{"caf\xc3\xa9"}));
+  EXPECT_EQ(parse_pedsim_xml("<?xml version=\"1.0\" encoding=\"latin1\"?>\n" + body, "t.xml", 1).world.waypoints[0].id,
+            "caf\xc3\xa9");
+  // Without the declaration the file is read as UTF-8, and 0xe9 is no UTF-8: located.
+  EXPECT_EQ(error_of(body), "t.xml:3:20: byte 0xe9 is not UTF-8 (a file without a byte-order mark or an "
+                            "encoding=\"ISO-8859-1\" declaration is read as UTF-8)");
+  // UTF-16 with a byte-order mark, either byte order; errors are located in its UTF-8 text.
+  const std::string xml16 = "<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n<scenario>\n"
+                            "  <waypoint id=\"w1\" x=\"1\" y=\"2\"/>\n</scenario>\n";
+  for (const bool big : {false, true}) {
+    const Scenario s = parse_pedsim_xml(utf16(xml16, big), "t.xml", 1);
+    ASSERT_EQ(s.world.waypoints.size(), 1u);
+    EXPECT_EQ(s.world.waypoints[0].id, "w1");
+    EXPECT_DOUBLE_EQ(s.world.waypoints[0].y, 2.0);
+  }
+  EXPECT_EQ(error_of(utf16("<scenario>\n  <waypoint id=\"w1\" x=\"1\" y=\"2\" r=\"-1\"/>\n</scenario>\n", false)),
+            "t.xml:2:3: <waypoint>: attribute 'r': expected a number > 0");
+  EXPECT_EQ(error_of(utf16("<scenario>\n", false) + std::string("\x00\xd8", 2) + utf16("/>", false).substr(2)),
+            "t.xml:2:1: not UTF-16LE text: a high surrogate without its low half");
+  EXPECT_EQ(error_of(utf16("<scenario/>", true) + "x"),
+            "t.xml:1:1: not UTF-16BE text: the file's 25 bytes are no whole number of 2-byte code units");
+}
