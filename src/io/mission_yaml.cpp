@@ -546,7 +546,7 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
 mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& file,
                                    const fs::path& base_dir, std::uint64_t seed) {
   Reader r{file, base_dir, ""};
-  r.set_budget(text.size());
+  r.set_text(text);
   const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) r.fail(root, "", "a mission is a mapping (name, scenario, domain, problem, ...)");
   r.only_keys(root, "", {"name", "description", "scenario", "domain", "problem", "goals", "bindings",

@@ -417,7 +417,7 @@ void check_walls_map_extent(const Reader& r, const YAML::Node& root, const sim::
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir, const std::string& key_root) {
   Reader r{file, base_dir, key_root};
-  r.set_budget(text.size());
+  r.set_text(text);
   const YAML::Node root = load_yaml_text(text, file);
   if (!root.IsMap()) r.fail(root, "", "a scenario is a mapping (name, map, walls, robot, people, ...)");
   r.only_keys(root, "", {"name", "description", "map", "walls", "boxes", "robot", "laser", "rates",

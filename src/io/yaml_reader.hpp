@@ -38,10 +38,19 @@ struct YamlReader {
   mutable std::size_t text_bytes_read = 0;
   std::size_t text_size = 0;
 
+  /// The file's text (set_text), to place an empty value at its key; null: marks as yaml-cpp
+  /// gives them. Must outlive the reader's use.
+  const std::string* source = nullptr;
+
   void set_budget(std::size_t file_bytes) {
     text_size = file_bytes;
     budget_items = 100000 + file_bytes;
     budget_text_bytes = (1u << 20) + 2 * file_bytes;
+  }
+  /// set_budget for `text`, which the reader also keeps to locate empty values.
+  void set_text(const std::string& text) {
+    set_budget(text.size());
+    source = &text;
   }
 
   /// 1-based line and column of a node (0, 0 when unknown).
@@ -54,13 +63,52 @@ struct YamlReader {
     }
     return {line, col};
   }
+  /// where(), except for a value left empty (`radius:` with nothing after it): yaml-cpp marks
+  /// that null at the next token, often the next line's key; this places it just after the
+  /// key's ':' (or the list's '-'), where the value is missing. An explicit `~` or `null` keeps
+  /// its own mark.
+  std::pair<int, int> locate(const YAML::Node& n) const {
+    const auto [line, col] = where(n);
+    if (source == nullptr || line == 0 || !n.IsNull()) return {line, col};
+    const std::string& t = *source;
+    // Offsets of the start of every line up to the mark's.
+    std::vector<std::size_t> starts{0};
+    for (std::size_t i = 0; i < t.size() && static_cast<int>(starts.size()) < line; ++i)
+      if (t[i] == '\n') starts.push_back(i + 1);
+    if (static_cast<int>(starts.size()) < line) return {line, col};
+    const std::size_t at = std::min(t.size(), starts[line - 1] + static_cast<std::size_t>(col - 1));
+    const std::string_view rest = std::string_view(t).substr(at);
+    for (std::string_view word : {"~", "null", "Null", "NULL"})
+      if (rest.substr(0, word.size()) == word) return {line, col};
+    // Back over blanks and comments to the indicator before the missing value.
+    for (int l = line; l >= 1; --l) {
+      const std::size_t begin = starts[l - 1];
+      std::size_t end = l == line ? at : starts[l] - 1;  // the mark's line: only what precedes it
+      std::string_view text = std::string_view(t).substr(begin, end - begin);
+      if (l != line) {
+        // A comment starts at a '#' at the line's start or after a blank (quotes aside: an
+        // indicator line has none after its ':').
+        for (std::size_t k = 0; k < text.size(); ++k)
+          if (text[k] == '#' && (k == 0 || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+            text = text.substr(0, k);
+            break;
+          }
+      }
+      while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.remove_suffix(1);
+      if (text.empty()) continue;
+      const char last = text.back();
+      if (last == ':' || last == '-') return {l, static_cast<int>(text.size()) + 1};
+      return {line, col};
+    }
+    return {line, col};
+  }
   /// The full key path of `path` (relative to `root`).
   std::string key(const std::string& path) const {
     if (root.empty() || path.empty()) return root.empty() ? path : root;
     return path.front() == '[' ? root + path : root + "." + path;
   }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& msg) const {
-    const auto [line, col] = where(n);
+    const auto [line, col] = locate(n);
     const std::string k = key(path);
     throw LoadError(file, line, col, (k.empty() ? std::string() : k + ": ") + msg);
   }

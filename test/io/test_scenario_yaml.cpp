@@ -89,6 +89,13 @@ TEST(ScenarioYaml, ErrorsAreLocated) {
   EXPECT_EQ(error_of("robot: [1, 2\n").substr(0, 9), "s.yaml:2:");  // YAML syntax error, located
   EXPECT_EQ(error_of("regions:\n  - {id: r, activity: bathroom}\n"),
             "s.yaml:2:5: regions[0]: give exactly one of 'box' or 'polygon'");
+  // A value left empty is placed just after its key's ':', not at the next token (yaml-cpp
+  // marks the null there: the next line's key, or past a comment and a blank line).
+  EXPECT_EQ(error_of("robot:\n  radius:\n  max_v: 0.3\n"), "s.yaml:2:10: robot.radius: expected a number");
+  EXPECT_EQ(error_of("robot:\n  radius:   # none\n\n  max_v: 0.3\n"), "s.yaml:2:10: robot.radius: expected a number");
+  EXPECT_EQ(error_of("robot: {max_v: , radius: 0.2}\n"), "s.yaml:1:15: robot.max_v: expected a number");
+  EXPECT_EQ(error_of("robot:\n  radius:\n"), "s.yaml:2:10: robot.radius: expected a number");  // at the end
+  EXPECT_EQ(error_of("robot:\n  radius: ~\n"), "s.yaml:2:11: robot.radius: expected a number");  // explicit null
 }
 
 // Values that loaded and then broke the run without a word (a hostile-input audit): a robot that
