@@ -223,6 +223,7 @@ int run_experiment_command(const ExperimentArgs& a) {
   }
   const fs::path out = a.out.empty() ? fs::path("out") / ("experiment_" + a.name) : fs::path(a.out);
   if (!prepare_output_dir(out)) return kExitInputError;
+  io::check_experiment_targets(out);  // a target in the way: exit 1 now, not after the runs
 
   if (!a.quiet) {
     std::cerr << a.name << ": " << conditions.size() << " condition(s) x " << iterations << " iteration(s) on "

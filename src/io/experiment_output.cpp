@@ -339,6 +339,22 @@ std::optional<RgbImage> psi_by_heading_plot(const ExperimentResult& result, cons
   return line_plot(f, series);
 }
 
+std::vector<std::string> experiment_output_names() {
+  std::vector<std::string> names{"summary.json", "iterations.csv", "table.md", "psi_by_heading.png",
+                                 "series.csv", "distance.png", "paths.png"};
+  for (const auto& mp : approach_metric_plots()) names.push_back("dist_" + mp.key + ".png");
+  for (Condition c : {Condition::kDefault, Condition::kConcentric, Condition::kProposed})
+    names.push_back(std::string("paths_") + mission::to_string(c) + ".png");
+  return names;
+}
+
+void check_experiment_targets(const fs::path& dir) {
+  for (const auto& name : experiment_output_names()) {
+    if (exists_not_regular(dir / name))
+      throw std::runtime_error((dir / name).string() + ": cannot write: it exists and is not a regular file");
+  }
+}
+
 std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
                                              const mission::MissionSpec& base,
                                              const ExperimentInfo& info, const fs::path& dir) {
@@ -410,11 +426,7 @@ std::vector<fs::path> write_approach_outputs(const ExperimentResult& result,
     out.image(dir / (std::string("paths_") + mission::to_string(c) + ".png"), map_overlay(base.static_map, o));
   }
   out.text(dir / "summary.json", json_text(approach_summary_json(summaries, result, info)) + "\n");
-  std::vector<std::string> owned{"iterations.csv", "table.md", "psi_by_heading.png"};
-  for (const auto& mp : approach_metric_plots()) owned.push_back("dist_" + mp.key + ".png");
-  for (Condition c : {Condition::kDefault, Condition::kConcentric, Condition::kProposed})
-    owned.push_back(std::string("paths_") + mission::to_string(c) + ".png");
-  return out.write_all(dir, owned);
+  return out.write_all(dir, experiment_output_names());
 }
 
 // ---------------------------------------------------------------- escort / follow
@@ -460,27 +472,41 @@ std::string series_csv(const std::vector<AccompanyRun>& runs) {
 }
 
 AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition condition) {
-  // Every field of RelativeSummary is averaged over the runs.
-  static constexpr double mission::RelativeSummary::* kFields[] = {
-      &mission::RelativeSummary::beside_s,          &mission::RelativeSummary::behind_s,
-      &mission::RelativeSummary::front_s,           &mission::RelativeSummary::region_beside_s,
-      &mission::RelativeSummary::region_behind_s,   &mission::RelativeSummary::region_front_s,
-      &mission::RelativeSummary::mean_distance_m,   &mission::RelativeSummary::beside_share_open,
-      &mission::RelativeSummary::behind_share_open, &mission::RelativeSummary::behind_share_region};
+  // Zone times are averaged over the runs; the shares are the pooled times' ratios (the
+  // condition's behind time in the doorway over its doorway time), so a run that never entered
+  // the doorway adds nothing instead of leaving the condition without a figure; the mean
+  // distance over the runs that have one.
+  static constexpr double mission::RelativeSummary::* kTimes[] = {
+      &mission::RelativeSummary::beside_s,        &mission::RelativeSummary::behind_s,
+      &mission::RelativeSummary::front_s,         &mission::RelativeSummary::region_beside_s,
+      &mission::RelativeSummary::region_behind_s, &mission::RelativeSummary::region_front_s};
   AccompanyMeans m;
-  for (auto f : kFields) m.summary.*f = 0.0;  // sums (a share a run has no figure for stays NaN)
-  double tau = 0.0;
+  for (auto f : kTimes) m.summary.*f = 0.0;
+  double tau = 0.0, distance = 0.0;
+  std::size_t with_distance = 0;
   for (const auto& a : runs) {
     if (a.condition != condition) continue;
     ++m.runs;
     m.successes += a.success ? 1 : 0;
     tau += a.tau_s;
-    for (auto f : kFields) m.summary.*f += a.summary.*f;
+    for (auto f : kTimes) m.summary.*f += a.summary.*f;
+    if (std::isfinite(a.summary.mean_distance_m)) {  // NaN: an empty series
+      distance += a.summary.mean_distance_m;
+      ++with_distance;
+    }
   }
-  const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : std::numeric_limits<double>::quiet_NaN();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : nan;
   m.success_rate = static_cast<double>(m.successes) * k;
   m.tau_s = tau * k;
-  for (auto f : kFields) m.summary.*f *= k;
+  for (auto f : kTimes) m.summary.*f *= k;
+  auto& s = m.summary;
+  const double open = s.beside_s + s.behind_s + s.front_s;
+  const double inside = s.region_beside_s + s.region_behind_s + s.region_front_s;
+  s.beside_share_open = open > 0 ? s.beside_s / open : nan;
+  s.behind_share_open = open > 0 ? s.behind_s / open : nan;
+  s.behind_share_region = inside > 0 ? s.region_behind_s / inside : nan;
+  s.mean_distance_m = with_distance > 0 ? distance / static_cast<double>(with_distance) : nan;
   return m;
 }
 
@@ -674,7 +700,7 @@ std::vector<fs::path> write_accompany_outputs(const ExperimentResult& result,
   o.title = info.name + ": robot paths per condition, " + config.person + "'s path dashed, doorway box" + suffix;
   out.image(dir / "paths.png", map_overlay(base.static_map, o));
   out.text(dir / "summary.json", json_text(accompany_summary_json(runs, result, info, config)) + "\n");
-  return out.write_all(dir, {"series.csv", "distance.png", "paths.png"});
+  return out.write_all(dir, experiment_output_names());
 }
 
 std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const ExperimentInfo& info) {
@@ -688,7 +714,7 @@ std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const 
       out += "\n";
       continue;
     }
-    out += ", " + info.name + " τ " + fmt("%.1f s", m.tau_s) + ", mean distance " +
+    out += ", " + info.name + " τ " + fmt("%.2f s", m.tau_s) + ", mean distance " +
            fmt("%.2f m", s.mean_distance_m) + "\n";
     out += "  open space: beside " + fmt("%.1f s", s.beside_s) + ", behind " + fmt("%.1f s", s.behind_s) +
            ", front " + fmt("%.1f s", s.front_s) + "  (beside share " +

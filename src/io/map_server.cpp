@@ -223,6 +223,10 @@ struct PngDecoder {
   png_structp png = nullptr;
   png_infop info = nullptr;
 
+  explicit PngDecoder(const std::string& b) : bytes(b) {}
+  PngDecoder(const PngDecoder&) = delete;  // owns libpng's handles
+  PngDecoder& operator=(const PngDecoder&) = delete;
+
   static void read(png_structp p, png_bytep out, png_size_t n) {
     auto* self = static_cast<PngDecoder*>(png_get_io_ptr(p));
     if (n > self->bytes.size() - self->offset) png_error(p, "unexpected end of file");
@@ -268,7 +272,7 @@ struct PngDecoder {
 };
 
 MapImage read_png(const std::string& bytes, const std::string& shown) {
-  PngDecoder d{bytes};
+  PngDecoder d(bytes);
   png_uint_32 w = 0, h = 0;
   if (!d.header(w, h)) throw LoadError(shown, 0, 0, std::string("invalid PNG: ") + d.error);
   check_size(shown, w, h);

@@ -178,7 +178,8 @@ RelativeSummary summarise_relative(const std::vector<RelativeSample>& series, do
     *slot += dt_s;
     (q.in_region ? inside : open) += dt_s;
   }
-  if (!series.empty()) s.mean_distance_m = dist / static_cast<double>(series.size());
+  s.mean_distance_m = series.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                     : dist / static_cast<double>(series.size());
   if (open > 0) s.beside_share_open = s.beside_s / open;
   if (open > 0) s.behind_share_open = s.behind_s / open;
   if (inside > 0) s.behind_share_region = s.region_behind_s / inside;

@@ -84,8 +84,17 @@ TEST(ExperimentCli, RerunIntoADirectoryReplacesTheEarlierRunsOutputsAsOneResult)
   EXPECT_EQ(blocked.exit_code, 1);
   EXPECT_NE(blocked.err.find("table.md: cannot write: it exists and is not a regular file"), std::string::npos)
       << blocked.err;
+  EXPECT_EQ(blocked.out.find("simulated s per wall s"), std::string::npos);  // refused before the runs
   EXPECT_EQ(pt::read_text(out / "iterations.csv"), csv);
   EXPECT_EQ(pt::read_text(out / "summary.json"), summary);
+  // Another experiment into the same directory removes the approach's files too.
+  std::filesystem::remove(out / "table.md");
+  const auto escort = pt::run_command(exe() + " experiment escort --quiet --out " + out.string() + " --mission " +
+                                      mission("escort"));
+  ASSERT_EQ(escort.exit_code, 0) << escort.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "series.csv"));
+  for (const char* stale : {"iterations.csv", "paths_proposed.png", "dist_psi_personal.png"})
+    EXPECT_FALSE(std::filesystem::exists(out / stale)) << stale;
 }
 
 TEST(ExperimentCli, InputErrorsExitTwo) {
@@ -136,16 +145,16 @@ TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {
   const std::string table = pt::read_text(tmp / "p" / "table.md");
   EXPECT_NE(table.find("INCOMPLETE"), std::string::npos);
   EXPECT_EQ(table.find("nan"), std::string::npos) << table;
-  // Runs go iteration by iteration: the conditions' finished runs are within one iteration of
-  // each other (with two jobs, one run in flight may be cancelled), and once every condition
-  // has a run every claim is judged on them (none "not run"). How many finish in 2 s depends
-  // on the machine's load.
+  // Runs go iteration by iteration: the started runs are a prefix of that order (counts within
+  // one of each other), and the stop cancels those in flight, at most one per job (2), so the
+  // conditions' finished runs are within 3; once every condition has a run every claim is
+  // judged on them (none "not run"). How many finish in 2 s depends on the machine's load.
   int fewest = 1 << 30, most = 0;
   for (const char* c : {"default", "concentric", "proposed"}) {
     fewest = std::min(fewest, j[c]["runs"].get<int>());
     most = std::max(most, j[c]["runs"].get<int>());
   }
-  EXPECT_LE(most - fewest, 1);
+  EXPECT_LE(most - fewest, 3);
   if (fewest > 0) {
     for (const auto& c : j["claims"]) EXPECT_FALSE(c["held"].is_null()) << c.dump();
   }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -328,6 +330,22 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   EXPECT_TRUE(j["claims"][2]["held"].is_null());
   EXPECT_TRUE(j["claims"][3]["held"].is_null());
 
+  // Shares pool the runs' times: a second run that never entered the doorway (no share of its
+  // own) adds nothing there and half its open time to the open-space shares.
+  auto two = runs;
+  two.push_back(runs[0]);
+  auto& dry = two.back().summary;
+  dry.region_behind_s = dry.region_beside_s = dry.region_front_s = 0.0;
+  dry.behind_share_region = std::numeric_limits<double>::quiet_NaN();
+  dry.beside_s = 3.0;
+  dry.behind_s = 0.0;
+  const auto pooled = accompany_means(two, Condition::kProposed);
+  EXPECT_EQ(pooled.runs, 2u);
+  EXPECT_DOUBLE_EQ(pooled.summary.behind_share_region, 1.0);
+  EXPECT_DOUBLE_EQ(pooled.summary.region_behind_s, 0.75);
+  EXPECT_DOUBLE_EQ(pooled.summary.beside_share_open, (1.0 + 3.0) / (1.5 + 3.0));
+  EXPECT_DOUBLE_EQ(pooled.summary.mean_distance_m, runs[0].summary.mean_distance_m);
+
   pt::TempDir tmp;
   auto base = small_base();
   base.static_map = costmap::Costmap2D(120, 60, 0.05, -1.0, -1.5, 0);
@@ -366,7 +384,7 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
   EXPECT_DOUBLE_EQ(p.summary.behind_s, 15.0);
   EXPECT_DOUBLE_EQ(p.summary.region_behind_s, 7.0);
   EXPECT_DOUBLE_EQ(p.summary.mean_distance_m, 0.8);
-  EXPECT_DOUBLE_EQ(p.summary.beside_share_open, (0.75 + 0.5) / 2);
+  EXPECT_DOUBLE_EQ(p.summary.beside_share_open, (30.0 + 20.0) / (40.0 + 40.0));  // pooled times
   const auto none = accompany_means(runs, Condition::kDefault);
   EXPECT_EQ(none.runs, 0u);
   EXPECT_TRUE(std::isnan(none.tau_s));
@@ -375,10 +393,10 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
   in.name = "escort";
   in.conditions = {Condition::kProposed, Condition::kConcentric, Condition::kDefault};
   EXPECT_EQ(accompany_summary_text(runs, in),
-            "proposed: 2 run(s), success 1/2, escort τ 45.0 s, mean distance 0.80 m\n"
+            "proposed: 2 run(s), success 1/2, escort τ 45.00 s, mean distance 0.80 m\n"
             "  open space: beside 25.0 s, behind 15.0 s, front 0.0 s  (beside share 62%)\n"
             "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
-            "concentric: 1 run(s), success 1/1, escort τ 44.0 s, mean distance 1.00 m\n"
+            "concentric: 1 run(s), success 1/1, escort τ 44.00 s, mean distance 1.00 m\n"
             "  open space: beside 0.0 s, behind 42.0 s, front 0.0 s  (beside share 0%)\n"
             "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
             "default: 0 run(s), success 0/0\n"

@@ -91,12 +91,21 @@ const std::vector<MetricPlot>& approach_metric_plots();
 std::optional<RgbImage> psi_by_heading_plot(const mission::ExperimentResult& result,
                                             const mission::MissionSpec& base, const ExperimentInfo& info);
 
+/// Every file name an experiment (approach, escort or follow) writes into its directory. Each
+/// writer removes those it does not write this time, so a directory never mixes two runs.
+std::vector<std::string> experiment_output_names();
+/// Throws std::runtime_error ("D/summary.json: cannot write: it exists and is not a regular
+/// file") when one of experiment_output_names() in `dir` is a directory, a symlink, a device:
+/// checked before the runs, so they are not run for nothing.
+void check_experiment_targets(const std::filesystem::path& dir);
+
 /// Writes iterations.csv, summary.json, table.md, dist_<metric>.png for every approach_metric_plots()
 /// entry, psi_by_heading.png (when psi_by_heading_plot draws one) and paths_<condition>.png
 /// (every robot path of the condition over `base`'s static map, the people at their start
 /// marked) into `dir` (created), every file atomically, all targets checked before the first is
-/// written; summary.json comes last, and an earlier run's summary.json and the outputs above
-/// this run does not write (other conditions' paths, psi_by_heading.png) are removed first.
+/// written; summary.json comes last, and an earlier run's summary.json and the
+/// experiment_output_names() this run does not write (other conditions' paths, an escort's
+/// series.csv) are removed first.
 /// Returns the paths written, in that order.
 std::vector<std::filesystem::path> write_approach_outputs(const mission::ExperimentResult& result,
                                                           const mission::MissionSpec& base,
