@@ -517,7 +517,9 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
   spec.name = scenario.name;
   spec.world = scenario.world;
   if (!spec.world.robot.start_given) throw std::invalid_argument("the scenario gives no robot start pose");
-  if (scenario.map_yaml) {
+  if (scenario.static_map) {
+    spec.static_map = *scenario.static_map;
+  } else if (scenario.map_yaml) {
     spec.static_map = load_map_server(*scenario.map_yaml);
   } else {
     if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
@@ -563,8 +565,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
     scenario = load_scenario(r.existing_file(sc, "scenario"), seed);
   } else if (sc.IsMap()) {
     scenario = parse_scenario_yaml(isolate_block(text, root, sc), file, base_dir, "scenario");
-    if (scenario.map_yaml && scenario.world.walls.empty())
-      scenario.world.walls = segments_from_occupied_cells(load_map_server(*scenario.map_yaml));
+    read_scenario_map(scenario);
   } else {
     r.fail(sc, "scenario", "expected a scenario file name or an inline scenario mapping");
   }

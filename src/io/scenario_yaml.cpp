@@ -155,11 +155,14 @@ void read_walls(const Reader& r, const YAML::Node& n, Scenario& s) {
   if (n["boxes"]) read_boxes(r, n["boxes"], "walls.boxes", s.world.walls);
 }
 
-void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot) {
+void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot,
+                std::vector<Scenario::PlaceMention>& places) {
   r.only_keys(n, "robot", {"start", "radius", "max_v", "max_reverse", "max_w", "acc_v", "acc_w"});
   if (n["start"]) {
     robot.start = r.pose(n["start"], "robot.start");
     robot.start_given = true;
+    const auto [line, col] = Reader::where(n["start"]);
+    places.push_back({robot.start.x, robot.start.y, line, col, r.key("robot.start")});
   }
   if (n["radius"]) robot.radius_m = r.body_radius(n["radius"], "robot.radius");
   if (n["max_v"]) robot.max_v_mps = r.positive(n["max_v"], "robot.max_v");
@@ -233,7 +236,8 @@ void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForcePar
   if (p.speed_max_mps < p.speed_min_mps) r.fail(n, "social_force", "speed_max must be >= speed_min");
 }
 
-void read_waypoints(const Reader& r, const YAML::Node& n, std::vector<sim::Waypoint>& out) {
+void read_waypoints(const Reader& r, const YAML::Node& n, std::vector<sim::Waypoint>& out,
+                    std::vector<Scenario::PlaceMention>& places) {
   r.sequence(n, "waypoints", kMaxScenarioWaypoints);
   std::set<std::string> ids;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -248,6 +252,8 @@ void read_waypoints(const Reader& r, const YAML::Node& n, std::vector<sim::Waypo
     wp.x = r.number(w["x"], path + ".x");
     wp.y = r.number(w["y"], path + ".y");
     if (w["r"]) wp.radius_m = r.positive(w["r"], path + ".r");
+    const auto [line, col] = Reader::where(w);
+    places.push_back({wp.x, wp.y, line, col, r.key(path)});
     out.push_back(wp);
   }
 }
@@ -299,7 +305,8 @@ sim::PersonType person_type(const Reader& r, const YAML::Node& n, const std::str
 }
 
 void read_people(const Reader& r, const YAML::Node& n, const std::set<std::string>& waypoint_ids,
-                 std::vector<sim::PersonSpec>& out, std::vector<Scenario::ActivityMention>& mentions) {
+                 std::vector<sim::PersonSpec>& out, std::vector<Scenario::ActivityMention>& mentions,
+                 std::vector<Scenario::PlaceMention>& places) {
   r.sequence(n, "people", kMaxScenarioPeople);
   std::set<std::string> ids;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -372,6 +379,10 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
       if (p[k] && std::find(own.begin(), own.end(), std::string_view(k)) == own.end())
         r.fail(p[k], path + "." + k, "not used by behaviour '" + kind + "'");
     }
+    if (s.active) {  // an inactive person may wait off the map until an event brings her in
+      const auto [line, col] = Reader::where(p["pose"]);
+      places.push_back({s.pose.x, s.pose.y, line, col, r.key(path + ".pose")});
+    }
     out.push_back(std::move(s));
   }
 }
@@ -384,6 +395,25 @@ void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog&
     throw LoadError(scenario.source.string(), m.line, m.column,
                     m.key_path + ": unknown activity '" + m.activity + "' (profiles: " + join(catalog.names()) + ")");
   }
+}
+
+void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map) {
+  for (const auto& m : scenario.place_mentions) {
+    if (map.world_to_map(m.x, m.y)) continue;
+    std::ostringstream msg;
+    msg << m.key_path << ": (" << m.x << ", " << m.y << ") is off the map, which covers x " << map.origin_x()
+        << ".." << map.origin_x() + map.size_x_m() << ", y " << map.origin_y() << ".."
+        << map.origin_y() + map.size_y_m() << " m";
+    if (scenario.map_yaml) msg << " (" << scenario.map_yaml->string() << ")";
+    throw LoadError(scenario.source.string(), m.line, m.column, msg.str());
+  }
+}
+
+void read_scenario_map(Scenario& s) {
+  if (!s.map_yaml) return;
+  s.static_map = load_map_server(*s.map_yaml);
+  if (s.world.walls.empty()) s.world.walls = segments_from_occupied_cells(*s.static_map);
+  check_on_map(s, *s.static_map);
 }
 
 namespace {
@@ -431,15 +461,15 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
   if (root["walls"]) read_walls(r, root["walls"], s);
   if (root["boxes"]) read_boxes(r, root["boxes"], "boxes", s.world.walls);
   if (s.world.walls.size() > kMaxScenarioWalls) r.fail(root, "walls", "too many wall segments");
-  if (root["robot"]) read_robot(r, root["robot"], s.world.robot);
+  if (root["robot"]) read_robot(r, root["robot"], s.world.robot, s.place_mentions);
   if (root["laser"]) read_laser(r, root["laser"], s.world.laser);
   if (root["rates"]) read_rates(r, root["rates"], s.world.rates, s.planner_hz);
   if (root["social_force"]) read_social_force(r, root["social_force"], s.world.social_force);
-  if (root["waypoints"]) read_waypoints(r, root["waypoints"], s.world.waypoints);
+  if (root["waypoints"]) read_waypoints(r, root["waypoints"], s.world.waypoints, s.place_mentions);
   if (root["regions"]) read_regions(r, root["regions"], s.world.regions, s.activity_mentions);
   std::set<std::string> waypoint_ids;
   for (const auto& w : s.world.waypoints) waypoint_ids.insert(w.id);
-  if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people, s.activity_mentions);
+  if (root["people"]) read_people(r, root["people"], waypoint_ids, s.world.people, s.activity_mentions, s.place_mentions);
   if (!s.map_yaml) check_walls_map_extent(r, root, s.world);
   // The layers' robot-size parameters follow the robot (a radius of 0.35 m kept the social
   // layer's 0.22 m ring, and the approach stalled short of its goal).
@@ -456,10 +486,7 @@ Scenario load_scenario(const fs::path& path, std::uint64_t seed) {
   if (ext == ".xml") return parse_pedsim_xml(text, path.string(), seed);
   Scenario s = parse_scenario_yaml(text, path.string(), path.parent_path());
   s.source = path;
-  if (s.map_yaml && s.world.walls.empty()) {
-    const costmap::Costmap2D grid = load_map_server(*s.map_yaml);
-    s.world.walls = segments_from_occupied_cells(grid);
-  }
+  read_scenario_map(s);
   return s;
 }
 

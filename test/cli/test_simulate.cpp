@@ -69,18 +69,14 @@ TEST(SimulateCommand, AGivenYawIsReachedAtTheGoal) {
   EXPECT_NEAR(jb["metrics"]["d_t_m"].get<double>(), ja["metrics"]["d_t_m"].get<double>(), 0.05);
 }
 
-TEST(SimulateCommand, UnreachableGoalFailsWithTheReason) {
+TEST(SimulateCommand, AGoalOffTheMapIsAnInputErrorBeforeTheRun) {
   TempDir dir;
-  // (20, 20) lies outside the house map.
-  const auto r = run_command(simulate("--goal 20 20 --max-time 60 --out " + dir.path().string()));
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.err.find("not reached"), std::string::npos) << r.err;
-  EXPECT_TRUE(fs::is_regular_file(dir / "metrics.json"));
-  const auto j = nlohmann::json::parse(read_text(dir / "metrics.json"));
-  EXPECT_EQ(j["success"], false);
-  // The navigation's reason alone: a goal pose has no plan to repair, so no replan is tried (the
-  // reason went on "; replan 1: no plan: a goal pose has no plan to repair").
-  EXPECT_EQ(j["reason"], "move robot __goal: navigation to __goal failed: no_path (goal_off_map: goal is off the map)");
+  // (20, 20) lies outside the house map (x -6..14, y -8..7): refused before anything runs (it
+  // ran 60 s to "no_path (goal_off_map: goal is off the map)" until session 21).
+  const auto r = run_command(simulate("--goal 20 20 --max-time 60 --out " + (dir / "out").string()));
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err, "error: --goal: (20, 20) is off the map, which covers x -6..14, y -8..7 m\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(SimulateCommand, GoalInsideAWallFails) {

@@ -96,6 +96,10 @@ TEST(ScenarioYaml, ErrorsAreLocated) {
   EXPECT_EQ(error_of("robot: {max_v: , radius: 0.2}\n"), "s.yaml:1:15: robot.max_v: expected a number");
   EXPECT_EQ(error_of("robot:\n  radius:\n"), "s.yaml:2:10: robot.radius: expected a number");  // at the end
   EXPECT_EQ(error_of("robot:\n  radius: ~\n"), "s.yaml:2:11: robot.radius: expected a number");  // explicit null
+  // A byte-order mark takes no column: line 1 is placed as without it (it was 3 columns off).
+  EXPECT_EQ(error_of("\xEF\xBB\xBFrobot: {max_v: , radius: 0.2}\n"), "s.yaml:1:15: robot.max_v: expected a number");
+  EXPECT_EQ(error_of("\xEF\xBB\xBFname:\nrobot: {radius: 0.2}\n"), error_of("name:\nrobot: {radius: 0.2}\n"));
+  EXPECT_EQ(error_of("name:\nrobot: {radius: 0.2}\n").substr(0, 11), "s.yaml:1:6:");
 }
 
 // Values that loaded and then broke the run without a word (a hostile-input audit): a robot that
@@ -203,6 +207,46 @@ TEST(ScenarioYaml, MapOnlyScenarioDerivesWallsFromTheMap) {
   const auto scan = w.scan();
   EXPECT_NEAR(scan.ranges[90], 3.95, 0.051);   // the 0.10 m thick y = -7 wall's inner face
   EXPECT_NEAR(scan.ranges[270], 2.95, 0.051);  // the y = 0 wall's lower face
+}
+
+TEST(ScenarioYaml, APlaceOffTheMapIsALocatedError) {
+  // scenarios/maps/house.yaml: 400 x 300 cells of 0.05 m from (-6, -8), so x -6..14, y -8..7.
+  proxnav::testing::TempDir tmp;
+  const std::string map = (proxnav::testing::source_dir() / "scenarios/maps/house.yaml").string();
+  auto error_in = [&](const std::string& body) {
+    proxnav::testing::write_text(tmp / "s.yaml", "map: " + map + "\n" + body);
+    try {
+      load_scenario(tmp / "s.yaml");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string where = (tmp / "s.yaml").string();
+  EXPECT_EQ(error_in("robot: {start: [14.5, -3, 0]}\n"),
+            where + ":2:16: robot.start: (14.5, -3) is off the map, which covers x -6..14, y -8..7 m (" + map + ")");
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\nwaypoints:\n  - {id: a, x: 1, y: 1}\n  - {id: b, x: 1, y: -9}\n"),
+            where + ":5:5: waypoints[1]: (1, -9) is off the map, which covers x -6..14, y -8..7 m (" + map + ")");
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: p1, pose: [-7, 0, 0]}\n"),
+            where + ":4:20: people[0].pose: (-7, 0) is off the map, which covers x -6..14, y -8..7 m (" + map + ")");
+  // A person who is not active yet may wait off the map (an event brings her in).
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: p1, pose: [-7, 0, 0], active: false}\n"),
+            "no error");
+  // The map's far edges are off it, its origin on it (cells [origin, origin + size)).
+  EXPECT_EQ(error_in("robot: {start: [-6, -8, 0]}\n"), "no error");
+  EXPECT_NE(error_in("robot: {start: [-1, 7, 0]}\n").find("robot.start: (-1, 7) is off the map"), std::string::npos);
+
+  // The map is read once, into the scenario, and the mission uses it.
+  proxnav::testing::write_text(tmp / "s.yaml", "map: " + map + "\nrobot: {start: [-1, -3, 0]}\n");
+  const Scenario s = load_scenario(tmp / "s.yaml");
+  ASSERT_TRUE(s.static_map);
+  EXPECT_EQ(s.static_map->size_x(), 400);
+  EXPECT_EQ(s.static_map->size_y(), 300);
+  // parse_scenario_yaml alone reads no map and checks nothing against one.
+  const Scenario p = parse_scenario_yaml("map: " + map + "\nrobot: {start: [40, -3, 0]}\n", "s.yaml", tmp.path());
+  EXPECT_FALSE(p.static_map);
+  ASSERT_EQ(p.place_mentions.size(), 1u);
+  EXPECT_EQ(p.place_mentions[0].key_path, "robot.start");
 }
 
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {

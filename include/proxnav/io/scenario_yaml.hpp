@@ -35,20 +35,40 @@ struct Scenario {
     std::string key_path;      ///< e.g. "people[0].activity"
   };
   std::vector<ActivityMention> activity_mentions;  ///< located in `source`
+  /// Where the file places what must lie on the map (robot start, waypoints, active people):
+  /// checked by check_on_map once the map is read.
+  struct PlaceMention {
+    double x = 0.0, y = 0.0;  ///< [m]
+    int line = 0, column = 0;  ///< 1-based, in `source`
+    std::string key_path;      ///< e.g. "waypoints[3]"
+  };
+  std::vector<PlaceMention> place_mentions;
+  /// The grid of `map_yaml`, once read (load_scenario, a mission's inline scenario; absent after
+  /// parse_scenario_yaml alone, and mission_from_scenario then reads it).
+  std::optional<costmap::Costmap2D> static_map;
 };
 
 /// Throws LoadError at the first activity the scenario names that `catalog` has no profile for
 /// ("unknown activity 'x' (profiles: ...)"): the social layer would silently draw "default".
 void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog& catalog);
 
+/// Throws LoadError at the first place the scenario puts off `map` ("robot.start: (x, y) is off
+/// the map, which covers x a..b, y c..d m"): the run would fail at its first plan, or never see
+/// the person.
+void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map);
+
+/// Reads the map_server map a scenario names into static_map, derives the walls from its occupied
+/// cells when the scenario gives none, and runs check_on_map. Nothing to do without `map_yaml`.
+void read_scenario_map(Scenario& scenario);
+
 /// Loads a scenario by extension: ".xml" is PedSim XML (agents spread with `seed`), anything
-/// else scenario YAML. Throws LoadError (file:line:col, key path) on any problem. When the
-/// scenario names a map but no walls, the walls are derived from the map's occupied cells.
+/// else scenario YAML. Throws LoadError (file:line:col, key path) on any problem. A map the
+/// scenario names is read (read_scenario_map).
 Scenario load_scenario(const std::filesystem::path& path, std::uint64_t seed = 0);
 
 /// Parses scenario YAML text; `file` labels errors, relative paths resolve against base_dir.
 /// map: and walls: files are checked to exist, and a walls file is read; the map itself is read
-/// only by load_scenario (to derive walls when none are given). `key_root` is the key path of
+/// only by read_scenario_map (load_scenario calls it). `key_root` is the key path of
 /// the scenario inside a larger file ("scenario" in a mission): messages name keys below it.
 Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const std::filesystem::path& base_dir, const std::string& key_root = "");
