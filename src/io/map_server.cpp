@@ -253,12 +253,19 @@ struct PngDecoder {
     h = png_get_image_height(png, info);
     return true;
   }
-  /// Decodes into `rows` (height pointers, each of rowbytes()); palette and grey of 1, 2 or 4
-  /// bits expand to 8 bits, tRNS to an alpha channel; 16-bit samples stay 16-bit (big-endian).
-  /// No gamma or colour conversion: the samples as stored, like GraphicsMagick's pixel quanta.
+  bool palette() const { return png_get_color_type(png, info) == PNG_COLOR_TYPE_PALETTE; }
+  /// Decodes into `rows` (height pointers, each of rowbytes()); grey of 1, 2 or 4 bits expands to
+  /// 8 bits, tRNS to an alpha channel; 16-bit samples stay 16-bit (big-endian). A palette image
+  /// gives one byte per pixel, its index: libpng's expansion would draw an index beyond the
+  /// palette black without a word. No gamma or colour conversion: the samples as stored, like
+  /// GraphicsMagick's pixel quanta.
   bool transform() {
     if (setjmp(png_jmpbuf(png))) return false;
-    png_set_expand(png);
+    if (palette()) {
+      png_set_packing(png);
+    } else {
+      png_set_expand(png);
+    }
     png_set_interlace_handling(png);
     png_read_update_info(png, info);
     return true;
@@ -289,6 +296,31 @@ MapImage read_png(const std::string& bytes, const std::string& shown) {
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
   const std::size_t n = static_cast<std::size_t>(w) * h;
+  if (d.palette()) {
+    // Indices through PLTE, and tRNS as an alpha channel, as libpng's expansion would map them.
+    png_colorp colours = nullptr;
+    int entries = 0;
+    png_get_PLTE(d.png, d.info, &colours, &entries);
+    png_bytep trans = nullptr;
+    int n_trans = 0;
+    png_color_16p trans_colour = nullptr;
+    if (png_get_valid(d.png, d.info, PNG_INFO_tRNS)) png_get_tRNS(d.png, d.info, &trans, &n_trans, &trans_colour);
+    img.rgb_sum.resize(n);
+    if (n_trans > 0) img.alpha.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int index = buf[i];
+      if (index >= entries) {
+        // libpng's expansion pads the palette with black: a wall the image never drew.
+        throw LoadError(shown, 0, 0, "invalid PNG: palette index " + std::to_string(index) + " (pixel " +
+                                         std::to_string(i % w) + ", " + std::to_string(i / w) +
+                                         ") is beyond its " + std::to_string(entries) + " palette entries");
+      }
+      const png_color& c = colours[index];
+      img.rgb_sum[i] = (static_cast<std::uint32_t>(c.red) + c.green + c.blue) * 257u;
+      if (n_trans > 0) img.alpha[i] = static_cast<std::uint16_t>((index < n_trans ? trans[index] : 255) * 257u);
+    }
+    return img;
+  }
   const bool has_alpha = channels == 2 || channels == 4;
   const bool colour = channels >= 3;
   img.rgb_sum.resize(n);

@@ -340,6 +340,26 @@ TEST(MapServer, PngSamplesAreReadAsStoredLikeNav2) {
   EXPECT_EQ(png_costs(make_png(1, 2, 8, {90, 89, 89})), (std::vector<std::uint8_t>{255}));
 }
 
+TEST(MapServer, PaletteImagesAreReadAndAnIndexBeyondThePaletteIsRefused) {
+  const std::string palette("\xff\xff\xff\x00\x00\x00", 6);  // white, black
+  EXPECT_EQ(png_costs(make_png(3, 3, 8, {0, 1, 0}, {{"PLTE", palette}})), (std::vector<std::uint8_t>{0, 254, 0}));
+  // 1 bit per index (0b010 packed into one byte), and tRNS: index 1 fully transparent, so
+  // unknown in scale mode; in trinary its alpha joins the mean, (0 + 0 + 0 + 0) / 4: occupied.
+  const std::vector<std::pair<std::string, std::string>> with_trns{{"PLTE", palette}, {"tRNS", std::string("\xff\x00", 2)}};
+  EXPECT_EQ(png_costs(make_png(3, 3, 1, {0x40}, with_trns), "mode: scale\n"), (std::vector<std::uint8_t>{0, 255, 0}));
+  EXPECT_EQ(png_costs(make_png(3, 3, 1, {0x40}, with_trns)), (std::vector<std::uint8_t>{0, 254, 0}));
+  // Index 5 of a 2-entry palette: libpng draws it black, an occupied cell nobody drew.
+  TempDir d;
+  write_text(d / "m.png", make_png(3, 3, 8, {0, 5, 1}, {{"PLTE", palette}}));
+  write_text(d / "m.yaml", "image: m.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  try {
+    load_map_server(d / "m.yaml");
+    ADD_FAILURE() << "an index beyond the palette loaded";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.message(), "invalid PNG: palette index 5 (pixel 1, 0) is beyond its 2 palette entries");
+  }
+}
+
 TEST(MapServer, AlphaIsAveragedInUnderTrinaryAndMakesScaleUnknown) {
   // Nav2 map_io, trinary: alpha joins the mean as a fourth channel. Opaque grey 205 ->
   // (3 * 205 + 255) / 4 = 217.5, occupancy 0.147: free; transparent white -> 191.25,
