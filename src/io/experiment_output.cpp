@@ -484,9 +484,16 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
   for (auto f : kTimes) m.summary.*f = 0.0;
   double tau = 0.0, distance = 0.0;
   std::size_t with_distance = 0;
+  std::vector<const AccompanyRun*> distinct;
+  auto same = [](const AccompanyRun& a, const AccompanyRun& b) {
+    return a.success == b.success && a.window_start_s == b.window_start_s && a.window_end_s == b.window_end_s &&
+           a.series == b.series;
+  };
   for (const auto& a : runs) {
     if (a.condition != condition) continue;
     ++m.runs;
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const AccompanyRun* d) { return same(*d, a); }))
+      distinct.push_back(&a);
     m.successes += a.success ? 1 : 0;
     tau += a.tau_s;
     for (auto f : kTimes) m.summary.*f += a.summary.*f;
@@ -495,6 +502,7 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
       ++with_distance;
     }
   }
+  m.distinct_runs = distinct.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : nan;
   m.success_rate = static_cast<double>(m.successes) * k;
@@ -546,6 +554,7 @@ Json accompany_summary_json(const std::vector<AccompanyRun>& runs, const Experim
     const auto& s = m.summary;
     Json o;
     o["runs"] = m.runs;
+    o["distinct_runs"] = m.distinct_runs;
     o["success_rate"] = num(m.success_rate);
     o["tau_s"] = num(m.tau_s);
     o["open"] = {{"beside_s", num(s.beside_s)}, {"behind_s", num(s.behind_s)}, {"front_s", num(s.front_s)}};
@@ -708,8 +717,13 @@ std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const 
   for (Condition c : info.conditions) {
     const AccompanyMeans m = accompany_means(runs, c);
     const auto& s = m.summary;
-    out += std::string(mission::to_string(c)) + ": " + std::to_string(m.runs) + " run(s), success " +
-           std::to_string(m.successes) + "/" + std::to_string(m.runs);
+    out += std::string(mission::to_string(c)) + ": " + std::to_string(m.runs) + " run(s)";
+    if (m.runs > 1 && m.distinct_runs == 1) {
+      out += " (all identical: the mission draws nothing from the seed)";
+    } else if (m.runs > 1) {
+      out += " (" + std::to_string(m.distinct_runs) + " distinct)";
+    }
+    out += ", success " + std::to_string(m.successes) + "/" + std::to_string(m.runs);
     if (m.runs == 0) {
       out += "\n";
       continue;

@@ -341,6 +341,7 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   dry.behind_s = 0.0;
   const auto pooled = accompany_means(two, Condition::kProposed);
   EXPECT_EQ(pooled.runs, 2u);
+  EXPECT_EQ(j["proposed"]["distinct_runs"], 1);
   EXPECT_DOUBLE_EQ(pooled.summary.behind_share_region, 1.0);
   EXPECT_DOUBLE_EQ(pooled.summary.region_behind_s, 0.75);
   EXPECT_DOUBLE_EQ(pooled.summary.beside_share_open, (1.0 + 3.0) / (1.5 + 3.0));
@@ -385,15 +386,17 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
   EXPECT_DOUBLE_EQ(p.summary.region_behind_s, 7.0);
   EXPECT_DOUBLE_EQ(p.summary.mean_distance_m, 0.8);
   EXPECT_DOUBLE_EQ(p.summary.beside_share_open, (30.0 + 20.0) / (40.0 + 40.0));  // pooled times
+  EXPECT_EQ(p.distinct_runs, 2u);  // one succeeded, one failed
   const auto none = accompany_means(runs, Condition::kDefault);
   EXPECT_EQ(none.runs, 0u);
+  EXPECT_EQ(none.distinct_runs, 0u);
   EXPECT_TRUE(std::isnan(none.tau_s));
 
   ExperimentInfo in;
   in.name = "escort";
   in.conditions = {Condition::kProposed, Condition::kConcentric, Condition::kDefault};
   EXPECT_EQ(accompany_summary_text(runs, in),
-            "proposed: 2 run(s), success 1/2, escort τ 45.00 s, mean distance 0.80 m\n"
+            "proposed: 2 run(s) (2 distinct), success 1/2, escort τ 45.00 s, mean distance 0.80 m\n"
             "  open space: beside 25.0 s, behind 15.0 s, front 0.0 s  (beside share 62%)\n"
             "  doorway:    beside 0.0 s, behind 7.0 s, front 0.0 s  (behind share 100%)\n"
             "concentric: 1 run(s), success 1/1, escort τ 44.00 s, mean distance 1.00 m\n"
@@ -406,6 +409,15 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
             "- **yes** — proposed drops behind in the doorway (most of the doorway time): 100 % behind\n"
             "- **yes** — concentric stays behind (most of the open-space time): 100 % behind\n"
             "- **yes** — concentric stays farther away than proposed (mean distance): 1.00 m vs 0.80 m\n");
+  // Runs that repeat each other (a scripted person: nothing drawn from the seed) are said to.
+  std::vector<AccompanyRun> repeated{runs[1], runs[1], runs[1]};
+  for (auto& a : repeated) a.series = {{0.0, 1.0, 3.1, mission::RelativeSample::Zone::kBehind, false}};
+  EXPECT_EQ(accompany_means(repeated, Condition::kConcentric).distinct_runs, 1u);
+  EXPECT_EQ(accompany_summary_text(repeated, in).substr(0, 109),
+            "proposed: 0 run(s), success 0/0\n"
+            "concentric: 3 run(s) (all identical: the mission draws nothing from the seed)");
+  repeated[2].series[0].distance_m = 1.0 + 1e-12;  // one sample a picometre off: a run of its own
+  EXPECT_EQ(accompany_means(repeated, Condition::kConcentric).distinct_runs, 2u);
   // Follow: the paper claims nothing, so no claims.
   in.name = "follow";
   EXPECT_TRUE(accompany_claims(runs, in).empty());

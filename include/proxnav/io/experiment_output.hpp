@@ -143,6 +143,9 @@ std::vector<AccompanyRun> accompany_runs(const mission::ExperimentResult& result
 struct AccompanyMeans {
   std::size_t runs = 0;       ///< runs of the condition
   std::size_t successes = 0;  ///< of which the mission succeeded
+  /// Runs that differ from each other (same outcome, window and series count once): 1 of N when
+  /// the mission draws nothing from the iteration's seed (a scripted person, no walkers).
+  std::size_t distinct_runs = 0;
   /// Means over the runs (NaN when there are none): success rate, the action's duration, and
   /// each field of the runs' summaries.
   double success_rate = 0.0, tau_s = 0.0;
@@ -160,7 +163,7 @@ std::string series_csv(const std::vector<AccompanyRun>& runs);
 
 /// summary.json of escort/follow: top-level experiment, conditions, iterations, seed,
 /// wall_seconds, sim_seconds, sim_per_wall, complete, person, action, doorway polygon, zones
-/// (the bearing rule), then per condition the mean over its runs of: runs, success_rate, tau_s,
+/// (the bearing rule), then per condition the mean over its runs of: runs, distinct_runs (the count, not a mean), success_rate, tau_s,
 /// open {beside_s, behind_s, front_s}, doorway {beside_s, behind_s, front_s}, beside_share_open,
 /// behind_share_open, behind_share_doorway, mean_distance_m; for escort also "claims"
 /// (accompany_claims, as in the approach summary).

@@ -74,6 +74,7 @@ struct RelativeSample {
   double bearing_rad = 0.0;          ///< robot direction in the person's frame (0 = ahead)
   enum class Zone { kFront, kBeside, kBehind } zone = Zone::kBehind;
   bool in_region = false;            ///< the person is inside the named region (e.g. doorway)
+  bool operator==(const RelativeSample&) const = default;
 };
 const char* to_string(RelativeSample::Zone z);
 
