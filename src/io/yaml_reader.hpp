@@ -71,8 +71,10 @@ struct YamlReader {
     const auto [line, col] = where(n);
     if (source == nullptr || line == 0 || !n.IsNull()) return {line, col};
     const std::string& t = *source;
-    // Offsets of the start of every line up to the mark's.
-    std::vector<std::size_t> starts{0};
+    // Offsets of the start of every line up to the mark's; yaml-cpp's columns on line 1 start
+    // after a byte-order mark.
+    const std::size_t bom = t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+    std::vector<std::size_t> starts{bom};
     for (std::size_t i = 0; i < t.size() && static_cast<int>(starts.size()) < line; ++i)
       if (t[i] == '\n') starts.push_back(i + 1);
     if (static_cast<int>(starts.size()) < line) return {line, col};

@@ -202,3 +202,25 @@ TEST(RunCommand, StatusLinesOnStderr) {
 }
 
 }  // namespace
+
+// An action label wider than its column (34 characters) still gets a space before the outcome,
+// so the columns never run together.
+TEST(RunCommand, ALongActionLabelKeepsItsColumnsApart) {
+  TempDir dir;
+  const std::string place = "the_living_room_next_to_the_window";  // 34 characters
+  std::string problem = read_text(source_dir() / "domains/problems/mission_approach_and_return.pddl");
+  for (std::size_t at = 0; (at = problem.find("living_room", at)) != std::string::npos; at += place.size())
+    problem.replace(at, std::string("living_room").size(), place);
+  write_text(dir / "long.pddl", problem);
+  write_text(dir / "long.yaml",
+             "scenario: " + (source_dir() / "scenarios/house.yaml").string() + "\n" +
+                 "domain: " + (source_dir() / "domains/social_nav.pddl").string() + "\n" +
+                 "problem: " + (dir / "long.pddl").string() + "\n" +
+                 "bindings: {r1: robot, p1: {person: p1}, home: {waypoint: home}, " + place +
+                 ": {waypoint: home}}\nlimits: {max_time_s: 300}\n");
+  const auto r = run_command(exe() + " run " + (dir / "long.yaml").string() + " --quiet --out " +
+                             (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("\n1  approach r1 p1 " + place + " succeeded  0.0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n2  return_home r1 " + place + " home succeeded  "), std::string::npos) << r.out;
+}
