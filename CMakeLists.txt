@@ -12,9 +12,11 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Tests and benchmarks are built only when proxnav is the top-level project (not when another
-# project pulls it in with add_subdirectory); install rules are there in both cases.
-option(PROXNAV_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+# The tool, tests and benchmarks are built only when proxnav is the top-level project (not when
+# another project pulls it in with add_subdirectory, which then needs neither CLI11 nor spdlog);
+# install rules are there in both cases.
+option(PROXNAV_BUILD_CLI "Build the proxnav command-line tool (CLI11, spdlog)" ${PROJECT_IS_TOP_LEVEL})
+option(PROXNAV_BUILD_TESTS "Build the GoogleTest suite (needs the tool)" ${PROJECT_IS_TOP_LEVEL})
 option(PROXNAV_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(PROXNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PROXNAV_TSAN "Build with ThreadSanitizer (scripts/tsan.sh; not with PROXNAV_SANITIZE)" OFF)
@@ -22,8 +24,13 @@ option(PROXNAV_FUZZ "Build the libFuzzer targets test/fuzz/fuzz_*.cpp (clang onl
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ompl 1.5 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(spdlog REQUIRED)
+if(PROXNAV_BUILD_TESTS AND NOT PROXNAV_BUILD_CLI)
+  message(FATAL_ERROR "PROXNAV_BUILD_TESTS=ON needs PROXNAV_BUILD_CLI=ON: the end-to-end tests run the tool")
+endif()
+if(PROXNAV_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  find_package(spdlog REQUIRED)
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -137,10 +144,13 @@ proxnav_module(io proxnav_mission ${PROXNAV_YAML} PNG::PNG PkgConfig::CAIRO PkgC
                nlohmann_json::nlohmann_json)
 
 # The thin command-line front end. Each src/cli/cmd_*.cpp registers its subcommands itself.
-file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(proxnav ${cli_srcs})
-target_link_libraries(proxnav PRIVATE proxnav_io CLI11::CLI11 spdlog::spdlog proxnav_warnings)
-target_compile_definitions(proxnav PRIVATE PROXNAV_VERSION="${PROJECT_VERSION}")
+if(PROXNAV_BUILD_CLI)
+  file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+  add_executable(proxnav ${cli_srcs})
+  target_link_libraries(proxnav PRIVATE proxnav_io CLI11::CLI11 spdlog::spdlog proxnav_warnings)
+  target_compile_definitions(proxnav PRIVATE PROXNAV_VERSION="${PROJECT_VERSION}")
+  install(TARGETS proxnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 # Using proxnav from another CMake project (README "Using the library"): proxnav::proxnav links every
 # module; proxnav::<module> links one floor and those below. The same names work after
@@ -157,7 +167,6 @@ set(PROXNAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/proxnav)
 get_property(proxnav_libraries GLOBAL PROPERTY PROXNAV_LIBRARIES)
 install(TARGETS ${proxnav_libraries} proxnav_all proxnav_warnings proxnav_ompl EXPORT proxnavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS proxnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/proxnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY domains scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/proxnav)
 install(EXPORT proxnavTargets NAMESPACE proxnav:: DESTINATION ${PROXNAV_CMAKE_DIR})

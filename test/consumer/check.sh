@@ -12,4 +12,9 @@ cmake --build "$work/build"
 "$work/build/goal_selection_test"
 cmake -S "$here" -B "$work/subdirectory" -DPROXNAV_SOURCE="$here/../.." >/dev/null
 grep -q 'PROXNAV_BUILD_TESTS:BOOL=OFF' "$work/subdirectory/CMakeCache.txt"
-echo "add_subdirectory: configured, proxnav's own tests off"
+grep -q 'PROXNAV_BUILD_CLI:BOOL=OFF' "$work/subdirectory/CMakeCache.txt"
+if grep -q '^CLI11_DIR:\|^spdlog_DIR:' "$work/subdirectory/CMakeCache.txt"; then
+  echo "add_subdirectory looked for CLI11 or spdlog, which only the tool needs" >&2
+  exit 1
+fi
+echo "add_subdirectory: configured, proxnav's own tool and tests off (no CLI11, no spdlog)"
