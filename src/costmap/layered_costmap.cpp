@@ -96,7 +96,7 @@ void LayeredCostmap::reset() {
   full_update_pending_ = true;
 }
 
-Layer* LayeredCostmap::find(std::string_view name) const {
+const Layer* LayeredCostmap::find(std::string_view name) const {
   for (const auto& l : layers_) {
     if (l->name() == name) return l.get();
   }

@@ -212,7 +212,7 @@ const Costmap2D* ObstacleLayer::lethal_mask() const {
   // lethal in the master when this layer combines.
   const Costmap2D* mask = nullptr;
   for (const auto& l : lc->layers()) {
-    if (l.get() == this) break;
+    if (l == this) break;
     if (!l->enabled()) continue;
     if (mask || l->type() != "static" || !l->own_grid() || !l->own_grid()->same_geometry(grid_))
       return nullptr;

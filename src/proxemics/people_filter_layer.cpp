@@ -32,7 +32,7 @@ void PeopleFilterLayer::update_costs(costmap::Costmap2D& master, const costmap::
   const costmap::Costmap2D* stat = nullptr;
   if (const auto* lc = parent()) {
     for (const auto& l : lc->layers()) {
-      if (l.get() == this) break;  // only layers that ran before this one
+      if (l == this) break;  // only layers that ran before this one
       if (l->enabled() && l->type() == "static" && l->own_grid() &&
           l->own_grid()->same_geometry(master)) {
         stat = l->own_grid();

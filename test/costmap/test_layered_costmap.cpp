@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 #include "costmap/paint_layer.hpp"
 #include "proxnav/costmap/inflation_layer.hpp"
@@ -62,6 +63,28 @@ TEST(LayeredCostmap, InflationGrowsWindowByRadius) {
   EXPECT_LE(w.min_x, 14);
   EXPECT_GE(w.max_x, 27);
   EXPECT_EQ(lc.master().cost(25, 20), 108);  // d = 0.5 m
+}
+
+// A const costmap hands out const layers only (find, find_as and layers() gave mutable ones, so
+// a caller holding MissionRunner::costmap() could change a layer's parameters mid-run).
+TEST(LayeredCostmap, AConstCostmapGivesConstLayers) {
+  LayeredCostmap lc(Costmap2D(10, 10, 0.1, 0.0, 0.0));
+  lc.add_layer(std::make_unique<InflationLayer>("inflation"));
+  const LayeredCostmap& view = lc;
+  static_assert(std::is_same_v<decltype(view.find("inflation")), const Layer*>);
+  static_assert(std::is_same_v<decltype(view.find_as<InflationLayer>()), const InflationLayer*>);
+  static_assert(std::is_same_v<decltype(*view.layers().begin()), const Layer*>);
+  static_assert(std::is_same_v<decltype(lc.find("inflation")), Layer*>);
+  static_assert(std::is_same_v<decltype(lc.find_as<InflationLayer>()), InflationLayer*>);
+  EXPECT_EQ(view.find("inflation"), lc.find_as<InflationLayer>("inflation"));
+  EXPECT_EQ(view.find("static"), nullptr);
+  EXPECT_EQ(view.find_as<StaticLayer>(), nullptr);
+  int n = 0;
+  for (const Layer* l : view.layers()) {
+    EXPECT_EQ(l->name(), "inflation");
+    ++n;
+  }
+  EXPECT_EQ(n, 1);
 }
 
 // A layer that may run beside the others: it takes the painted grid in update_bounds (its own

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <memory>
+#include <ranges>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "proxnav/common/helper_thread.hpp"
@@ -37,15 +39,23 @@ class LayeredCostmap {
   const CellWindow& last_window() const { return last_window_; }
   /// The disjoint windows written by the last update, in the order they were drawn.
   const std::vector<CellWindow>& last_windows() const { return last_windows_; }
-  const std::vector<std::unique_ptr<Layer>>& layers() const { return layers_; }
+  /// The layers in order, as `const Layer*` (a const costmap hands out no layer to change).
+  auto layers() const {
+    return layers_ | std::views::transform([](const std::unique_ptr<Layer>& l) -> const Layer* { return l.get(); });
+  }
   /// Layer by name, or nullptr.
-  Layer* find(std::string_view name) const;
+  Layer* find(std::string_view name) { return const_cast<Layer*>(std::as_const(*this).find(name)); }
+  const Layer* find(std::string_view name) const;
   /// First layer of dynamic type T (by name when given), or nullptr.
   template <class T>
-  T* find_as(std::string_view name = {}) const {
+  T* find_as(std::string_view name = {}) {
+    return const_cast<T*>(std::as_const(*this).template find_as<T>(name));
+  }
+  template <class T>
+  const T* find_as(std::string_view name = {}) const {
     for (const auto& l : layers_) {
       if (!name.empty() && l->name() != name) continue;
-      if (auto* t = dynamic_cast<T*>(l.get())) return t;
+      if (const auto* t = dynamic_cast<const T*>(l.get())) return t;
     }
     return nullptr;
   }
