@@ -48,11 +48,8 @@ int simulate(const SimulateArgs& a) {
   spec.name = "simulate_" + scenario.name;
   spec.condition = *mission::condition_from_string(a.condition);
   spec.limits.max_time_s = a.max_time_s;
-  if (!spec.static_map.world_to_map(a.goal[0], a.goal[1])) {
-    const auto& m = spec.static_map;
-    std::cerr << "error: --goal: (" << a.goal[0] << ", " << a.goal[1] << ") is off the map, which covers x "
-              << m.origin_x() << ".." << m.origin_x() + m.size_x_m() << ", y " << m.origin_y() << ".."
-              << m.origin_y() + m.size_y_m() << " m\n";
+  if (const std::string off = io::off_map_text(a.goal[0], a.goal[1], spec.static_map); !off.empty()) {
+    std::cerr << "error: --goal: " << off << "\n";
     return kExitInputError;
   }
   spec.goto_goal = geometry::Pose2D{a.goal[0], a.goal[1], a.goal.size() > 2 ? geometry::normalize_angle(a.goal[2]) : 0.0};

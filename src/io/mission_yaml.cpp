@@ -59,7 +59,10 @@ std::string isolate_block(const std::string& text, const YAML::Node& root, const
   out.reserve(text.size());
   int line = 0;
   std::size_t col = 0;
-  for (char c : text) {
+  // A byte-order mark stays: yaml-cpp skips it and counts line 1's columns after it.
+  const std::size_t bom = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  out.append(text, 0, bom);
+  for (char c : std::string_view(text).substr(bom)) {
     if (c == '\n') {
       out.push_back('\n');
       ++line;
@@ -245,6 +248,7 @@ proxemics::ProfileCatalog read_profiles(const Reader& r, const YAML::Node& n) {
 
 struct World {
   const sim::WorldSpec& w;
+  const costmap::Costmap2D& map;
   bool has_person(const std::string& id) const {
     return std::any_of(w.people.begin(), w.people.end(), [&](const auto& p) { return p.id == id; });
   }
@@ -453,6 +457,9 @@ void read_event(const Reader& r, const YAML::Node& e, const std::string& path, c
     if (!c["pose"]) r.fail(c, cp, "missing key 'pose'");
     const auto v = r.numbers(c["pose"], cp + ".pose", 2, 3);
     ev.pose = {v[0], v[1], v.size() > 2 ? geometry::normalize_angle(v[2]) : 0.0};
+    // To take a person away, set_active false; a pose off the map is a person nobody sees.
+    if (const std::string off = off_map_text(v[0], v[1], world.map); !off.empty())
+      r.fail(c["pose"], cp + ".pose", off + " (to take her away: set_active false)");
   } else if (change == "set_active") {
     ev.kind = K::kSetActive;
     r.only_keys(c, cp, {"person", "active"});
@@ -519,8 +526,9 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
   if (!spec.world.robot.start_given) throw std::invalid_argument("the scenario gives no robot start pose");
   if (scenario.static_map) {
     spec.static_map = *scenario.static_map;
-  } else if (scenario.map_yaml) {
+  } else if (scenario.map_yaml) {  // a scenario from parse_scenario_yaml alone: read and check here
     spec.static_map = load_map_server(*scenario.map_yaml);
+    check_on_map(scenario, spec.static_map);
   } else {
     if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
     spec.static_map = rasterise_walls(spec.world);
@@ -575,7 +583,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
     r.fail(sc, "scenario", e.what());
   }
   spec.name = root["name"] ? r.text(root["name"], "name") : fs::path(file).stem().string();
-  const World world{spec.world};
+  const World world{spec.world, spec.static_map};
 
   if (root["condition"]) spec.condition = read_condition(r, root["condition"]);
   if (root["profiles"]) spec.profiles = read_profiles(r, root["profiles"]);
@@ -611,6 +619,25 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
       read_event(r, ev[i], Reader::index("events", i), world, spec.profiles, spec.domain.get(),
                  spec.problem.get(), e);
       spec.events.push_back(std::move(e));
+    }
+    // A person switched on where the scenario left her, off the map, is a person nobody sees.
+    for (std::size_t i = 0; i < spec.events.size(); ++i) {
+      const mi::MissionEvent& e = spec.events[i];
+      if (e.kind != mi::MissionEvent::Kind::kSetActive || !e.active) continue;
+      const bool moved = std::any_of(spec.events.begin(), spec.events.end(), [&](const mi::MissionEvent& o) {
+        return o.kind == mi::MissionEvent::Kind::kSetPose && o.person == e.person;
+      });
+      const auto person = std::find_if(spec.world.people.begin(), spec.world.people.end(),
+                                       [&](const sim::PersonSpec& p) { return p.id == e.person; });
+      if (moved || person == spec.world.people.end()) continue;
+      const geometry::Pose2D at = person->behaviour.kind == sim::BehaviourKind::kScripted && !person->behaviour.script.empty()
+                                      ? person->behaviour.script.front().pose
+                                      : person->pose;
+      if (const std::string off = off_map_text(at.x, at.y, spec.static_map); !off.empty()) {
+        const std::string path = Reader::index("events", i);
+        r.fail(ev[i], path, "set_active switches " + e.person + " on where the scenario puts her, but " + off +
+                                "; no set_pose event brings her onto it");
+      }
     }
   }
   if (root["limits"]) read_limits(r, root["limits"], spec.limits);

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -379,7 +380,11 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
       if (p[k] && std::find(own.begin(), own.end(), std::string_view(k)) == own.end())
         r.fail(p[k], path + "." + k, "not used by behaviour '" + kind + "'");
     }
-    if (s.active) {  // an inactive person may wait off the map until an event brings her in
+    if (s.active && b.kind == sim::BehaviourKind::kScripted) {
+      // From the first tick she is where her script's first row puts her, whatever `pose` says.
+      const auto [line, col] = Reader::where(p["script"][0]);
+      places.push_back({b.script[0].pose.x, b.script[0].pose.y, line, col, r.key(path + ".script[0]")});
+    } else if (s.active) {  // an inactive person may wait off the map until set_pose brings her in
       const auto [line, col] = Reader::where(p["pose"]);
       places.push_back({s.pose.x, s.pose.y, line, col, r.key(path + ".pose")});
     }
@@ -397,15 +402,25 @@ void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog&
   }
 }
 
+std::string off_map_text(double x, double y, const costmap::Costmap2D& map) {
+  if (map.world_to_map(x, y)) return {};
+  auto num = [](double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v == 0.0 ? 0.0 : v);  // -0 as 0
+    return std::string(buf, r.ptr);
+  };
+  return "(" + num(x) + ", " + num(y) + ") is off the map, which covers x " + num(map.origin_x()) + ".." +
+         num(map.origin_x() + map.size_x_m()) + ", y " + num(map.origin_y()) + ".." +
+         num(map.origin_y() + map.size_y_m()) + " m";
+}
+
 void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map) {
   for (const auto& m : scenario.place_mentions) {
-    if (map.world_to_map(m.x, m.y)) continue;
-    std::ostringstream msg;
-    msg << m.key_path << ": (" << m.x << ", " << m.y << ") is off the map, which covers x " << map.origin_x()
-        << ".." << map.origin_x() + map.size_x_m() << ", y " << map.origin_y() << ".."
-        << map.origin_y() + map.size_y_m() << " m";
-    if (scenario.map_yaml) msg << " (" << scenario.map_yaml->string() << ")";
-    throw LoadError(scenario.source.string(), m.line, m.column, msg.str());
+    const std::string off = off_map_text(m.x, m.y, map);
+    if (off.empty()) continue;
+    std::string msg = m.key_path + ": " + off;
+    if (scenario.map_yaml) msg += " (" + scenario.map_yaml->string() + ")";
+    throw LoadError(scenario.source.string(), m.line, m.column, msg);
   }
 }
 

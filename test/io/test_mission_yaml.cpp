@@ -262,6 +262,32 @@ TEST(MissionYaml, AStartRouteSpeedIsAPersonsSpeed) {
       << what;
 }
 
+// Events that would put a person off the house map (x -6..14, y -8..7) are refused at load: a
+// set_pose there, or a set_active that switches on a person the scenario left off it.
+TEST(MissionYaml, EventsThatPutAPersonOffTheMapAreLocated) {
+  const std::string task = "domain: ../../domains/social_nav.pddl\n"
+                           "problem: ../../domains/problems/mission_approach_and_return.pddl\n"
+                           "bindings: {living_room: {waypoint: home}}\n";
+  const std::string scenario = "scenario:\n  map: ../maps/house.yaml\n  robot: {start: [-1, -3, 0]}\n"
+                               "  waypoints: [{id: home, x: -1, y: -3}]\n"
+                               "  people: [{id: p1, pose: [2.5, -3, 3.14]}, {id: p2, pose: [50, 50, 0], active: false}]\n";
+  auto [line, what] = error_of(task + scenario + "events:\n  - at: 1.0\n    set_pose: {person: p1, pose: [80, 80]}\n");
+  EXPECT_EQ(what, "m.yaml:11:34: events[0].set_pose.pose: (80, 80) is off the map, which covers x -6..14, y -8..7 m "
+                  "(to take her away: set_active false)");
+  std::tie(line, what) = error_of(task + scenario + "events:\n  - at: 1.0\n    set_active: {person: p2, active: true}\n");
+  EXPECT_EQ(what, "m.yaml:10:5: events[0]: set_active switches p2 on where the scenario puts her, but (50, 50) is off "
+                  "the map, which covers x -6..14, y -8..7 m; no set_pose event brings her onto it");
+  // With a set_pose that brings her in (at any time: the order is the mission's business), it loads.
+  const auto spec = parse(task + scenario + "events:\n  - at: 1.0\n    set_pose: {person: p2, pose: [0, -3]}\n"
+                                     "  - at: 1.0\n    set_active: {person: p2, active: true}\n");
+  EXPECT_EQ(spec.events.size(), 2u);
+  // A UTF-8 byte-order mark before an inline scenario on line 1 keeps its keys whole (the block
+  // was cut 3 columns early: "scenario.o: unknown key").
+  std::tie(line, what) = error_of("\xEF\xBB\xBFscenario: {map: ../maps/house.yaml, robot: {start: [50, 0, 0]}}\n" + task);
+  EXPECT_EQ(what, "m.yaml:1:52: scenario.robot.start: (50, 0) is off the map, which covers x -6..14, y -8..7 m (" +
+                      (missions_dir() / "../maps/house.yaml").string() + ")");
+}
+
 TEST(MissionYaml, GoalsReplaceTheProblemGoal) {
   const auto spec = parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
                           "goals: [\"(approached p1)\"]\n");

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "proxnav/common/load_error.hpp"
+#include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/costmap/inflation_layer.hpp"
 #include "proxnav/costmap/obstacle_layer.hpp"
@@ -232,6 +233,18 @@ TEST(ScenarioYaml, APlaceOffTheMapIsALocatedError) {
   // A person who is not active yet may wait off the map (an event brings her in).
   EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: p1, pose: [-7, 0, 0], active: false}\n"),
             "no error");
+  // A scripted person stands where her script's first row puts her from the first tick: that
+  // row is checked, not `pose`.
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: s, pose: [2.5, -3, 0], behaviour: scripted,"
+                     " script: [[0, 50, 50, 0], [10, 2, -3, 0]]}\n"),
+            where + ":4:63: people[0].script[0]: (50, 50) is off the map, which covers x -6..14, y -8..7 m (" + map + ")");
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: s, pose: [50, 50, 0], behaviour: scripted,"
+                     " script: [[0, 2.5, -3, 0]]}\n"),
+            "no error");
+  // Coordinates as given (shortest round trip), so a point just past an edge does not print as
+  // the edge itself; -0 prints as 0.
+  EXPECT_EQ(error_in("robot: {start: [-6.0000000001, -0.0, 0]}\n"),
+            where + ":2:16: robot.start: (-6.0000000001, 0) is off the map, which covers x -6..14, y -8..7 m (" + map + ")");
   // The map's far edges are off it, its origin on it (cells [origin, origin + size)).
   EXPECT_EQ(error_in("robot: {start: [-6, -8, 0]}\n"), "no error");
   EXPECT_NE(error_in("robot: {start: [-1, 7, 0]}\n").find("robot.start: (-1, 7) is off the map"), std::string::npos);
@@ -242,11 +255,19 @@ TEST(ScenarioYaml, APlaceOffTheMapIsALocatedError) {
   ASSERT_TRUE(s.static_map);
   EXPECT_EQ(s.static_map->size_x(), 400);
   EXPECT_EQ(s.static_map->size_y(), 300);
-  // parse_scenario_yaml alone reads no map and checks nothing against one.
+  // parse_scenario_yaml alone reads no map and checks nothing against one; mission_from_scenario
+  // then reads the map and checks.
   const Scenario p = parse_scenario_yaml("map: " + map + "\nrobot: {start: [40, -3, 0]}\n", "s.yaml", tmp.path());
   EXPECT_FALSE(p.static_map);
   ASSERT_EQ(p.place_mentions.size(), 1u);
   EXPECT_EQ(p.place_mentions[0].key_path, "robot.start");
+  try {
+    mission_from_scenario(p);
+    ADD_FAILURE() << "a robot start off the map was assembled into a mission";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "s.yaml:2:16: robot.start: (40, -3) is off the map, which covers x -6..14, y -8..7 m (" +
+                                         map + ")");
+  }
 }
 
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {

@@ -35,8 +35,9 @@ struct Scenario {
     std::string key_path;      ///< e.g. "people[0].activity"
   };
   std::vector<ActivityMention> activity_mentions;  ///< located in `source`
-  /// Where the file places what must lie on the map (robot start, waypoints, active people):
-  /// checked by check_on_map once the map is read.
+  /// Where the file places what must lie on the map (robot start, waypoints, active people: a
+  /// scripted person's first script row, where the script puts her from the first tick): checked
+  /// by check_on_map once the map is read.
   struct PlaceMention {
     double x = 0.0, y = 0.0;  ///< [m]
     int line = 0, column = 0;  ///< 1-based, in `source`
@@ -52,9 +53,12 @@ struct Scenario {
 /// ("unknown activity 'x' (profiles: ...)"): the social layer would silently draw "default".
 void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog& catalog);
 
-/// Throws LoadError at the first place the scenario puts off `map` ("robot.start: (x, y) is off
-/// the map, which covers x a..b, y c..d m"): the run would fail at its first plan, or never see
-/// the person.
+/// "(x, y) is off the map, which covers x a..b, y c..d m", numbers in shortest round-trip form
+/// (-0 as 0), or "" when the point lies on `map` (its cells span [origin, origin + size)).
+std::string off_map_text(double x, double y, const costmap::Costmap2D& map);
+
+/// Throws LoadError at the first place the scenario puts off `map` ("robot.start: " +
+/// off_map_text): the run would fail at its first plan, or never see the person.
 void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map);
 
 /// Reads the map_server map a scenario names into static_map, derives the walls from its occupied
