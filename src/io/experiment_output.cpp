@@ -719,7 +719,7 @@ std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const 
     const auto& s = m.summary;
     out += std::string(mission::to_string(c)) + ": " + std::to_string(m.runs) + " run(s)";
     if (m.runs > 1 && m.distinct_runs == 1) {
-      out += " (all identical: the mission draws nothing from the seed)";
+      out += " (all identical)";
     } else if (m.runs > 1) {
       out += " (" + std::to_string(m.distinct_runs) + " distinct)";
     }

@@ -413,9 +413,9 @@ TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
   std::vector<AccompanyRun> repeated{runs[1], runs[1], runs[1]};
   for (auto& a : repeated) a.series = {{0.0, 1.0, 3.1, mission::RelativeSample::Zone::kBehind, false}};
   EXPECT_EQ(accompany_means(repeated, Condition::kConcentric).distinct_runs, 1u);
-  EXPECT_EQ(accompany_summary_text(repeated, in).substr(0, 109),
+  EXPECT_EQ(accompany_summary_text(repeated, in).substr(0, 81),
             "proposed: 0 run(s), success 0/0\n"
-            "concentric: 3 run(s) (all identical: the mission draws nothing from the seed)");
+            "concentric: 3 run(s) (all identical), success 3/3");
   repeated[2].series[0].distance_m = 1.0 + 1e-12;  // one sample a picometre off: a run of its own
   EXPECT_EQ(accompany_means(repeated, Condition::kConcentric).distinct_runs, 2u);
   // Follow: the paper claims nothing, so no claims.

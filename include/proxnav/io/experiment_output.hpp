@@ -144,7 +144,7 @@ struct AccompanyMeans {
   std::size_t runs = 0;       ///< runs of the condition
   std::size_t successes = 0;  ///< of which the mission succeeded
   /// Runs that differ from each other (same outcome, window and series count once): 1 of N when
-  /// the mission draws nothing from the iteration's seed (a scripted person, no walkers).
+  /// nothing the seed draws reaches the robot and the measured person (a scripted walk).
   std::size_t distinct_runs = 0;
   /// Means over the runs (NaN when there are none): success rate, the action's duration, and
   /// each field of the runs' summaries.
