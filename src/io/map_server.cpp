@@ -19,6 +19,7 @@
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 
+#include "yaml_reader.hpp"
 #include "yaml_text.hpp"
 
 namespace proxnav::io {
@@ -347,14 +348,19 @@ MapImage read_image_bytes(const std::string& bytes, const std::string& shown) {
 
 // ---- YAML helpers ----
 
-int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-int col_of(const YAML::Node& n) { return n.Mark().column >= 0 ? n.Mark().column + 1 : 0; }
 
-LoadError error_at(const std::string& file, const YAML::Node& n, const std::string& msg) {
-  return LoadError(file, line_of(n), col_of(n), msg);
+/// A map YAML's name and text: an empty value is located after its key (locate_value).
+struct MapYaml {
+  const std::string& file;
+  const std::string& text;
+};
+
+LoadError error_at(const MapYaml& y, const YAML::Node& n, const std::string& msg) {
+  const auto [line, col] = locate_value(&y.text, n);
+  return LoadError(y.file, line, col, msg);
 }
 
-double as_number(const std::string& file, const YAML::Node& n, const std::string& key) {
+double as_number(const MapYaml& file, const YAML::Node& n, const std::string& key) {
   if (!n.IsScalar()) throw error_at(file, n, "'" + key + "': expected a number");
   double v = 0.0;
   try {
@@ -367,7 +373,7 @@ double as_number(const std::string& file, const YAML::Node& n, const std::string
 }
 
 /// Nav2 reads `negate` as an integer, any value but 0 meaning true; true and false are kept.
-bool as_flag(const std::string& file, const YAML::Node& n, const std::string& key) {
+bool as_flag(const MapYaml& file, const YAML::Node& n, const std::string& key) {
   if (n.IsScalar()) {
     int i = 0;
     if (YAML::convert<int>::decode(n, i)) return i != 0;
@@ -429,7 +435,8 @@ std::string number_text(double v) {
 /// The YAML's keys into `meta` (meta.image = the image name as written); returns the image node.
 YAML::Node parse_metadata(const std::string& text, const std::string& file, MapMetadata& meta) {
   const YAML::Node root = load_yaml_single_document(text, file, "a map YAML");
-  if (!root.IsMap()) throw error_at(file, root, "expected a mapping with keys image, resolution, origin, ...");
+  const MapYaml y{file, text};
+  if (!root.IsMap()) throw error_at(y, root, "expected a mapping with keys image, resolution, origin, ...");
 
   YAML::Node image_node, free_node, occupied_node;
   bool have_image = false, have_res = false, have_origin = false, have_free = false, have_occupied = false;
@@ -437,27 +444,27 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
     const YAML::Node& v = kv.second;
     if (key == "image") {
-      if (!v.IsScalar() || v.Scalar().empty()) throw error_at(file, v, "'image': expected a file name");
+      if (!v.IsScalar() || v.Scalar().empty()) throw error_at(y, v, "'image': expected a file name");
       image_node = v;
       have_image = true;
     } else if (key == "resolution") {
-      meta.resolution = as_number(file, v, key);
+      meta.resolution = as_number(y, v, key);
       if (!(meta.resolution >= kMinResolution && meta.resolution <= kMaxResolution))
-        throw error_at(file, v, "'resolution': expected a number from 0.001 to 100 [m/cell]");
+        throw error_at(y, v, "'resolution': expected a number from 0.001 to 100 [m/cell]");
       have_res = true;
     } else if (key == "origin") {
       if (!v.IsSequence() || v.size() != 3) {
-        throw error_at(file, v, "'origin': expected a list of 3 numbers [x, y, yaw]");
+        throw error_at(y, v, "'origin': expected a list of 3 numbers [x, y, yaw]");
       }
-      meta.origin_x = as_number(file, v[0], "origin[0]");
-      meta.origin_y = as_number(file, v[1], "origin[1]");
-      meta.origin_yaw = as_number(file, v[2], "origin[2]");
+      meta.origin_x = as_number(y, v[0], "origin[0]");
+      meta.origin_y = as_number(y, v[1], "origin[1]");
+      meta.origin_yaw = as_number(y, v[2], "origin[2]");
       have_origin = true;
     } else if (key == "negate") {
-      meta.negate = as_flag(file, v, key);
+      meta.negate = as_flag(y, v, key);
     } else if (key == "occupied_thresh" || key == "free_thresh") {
-      const double t = as_number(file, v, key);
-      if (t < 0.0 || t > 1.0) throw error_at(file, v, "'" + key + "': expected a number in [0, 1]");
+      const double t = as_number(y, v, key);
+      if (t < 0.0 || t > 1.0) throw error_at(y, v, "'" + key + "': expected a number in [0, 1]");
       (key == "occupied_thresh" ? meta.occupied_thresh : meta.free_thresh) = t;
       (key == "occupied_thresh" ? occupied_node : free_node).reset(v);
       (key == "occupied_thresh" ? have_occupied : have_free) = true;
@@ -469,9 +476,9 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
       if (s == "trinary") meta.mode = MapMode::kTrinary;
       else if (s == "scale") meta.mode = MapMode::kScale;
       else if (s == "raw") meta.mode = MapMode::kRaw;
-      else throw error_at(file, v, "'mode': expected trinary, scale or raw (any case), found '" + given + "'");
+      else throw error_at(y, v, "'mode': expected trinary, scale or raw (any case), found '" + given + "'");
     } else {
-      throw error_at(file, kv.first,
+      throw error_at(y, kv.first,
                      "unknown key '" + key +
                          "' (expected image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
     }
@@ -484,8 +491,8 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
   if (!(meta.free_thresh < meta.occupied_thresh)) {
     const std::string what = "expected free_thresh < occupied_thresh (" + number_text(meta.free_thresh) +
                              " >= " + number_text(meta.occupied_thresh) + ")";
-    if (have_free) throw error_at(file, free_node, "'free_thresh': " + what);
-    if (have_occupied) throw error_at(file, occupied_node, "'occupied_thresh': " + what);
+    if (have_free) throw error_at(y, free_node, "'free_thresh': " + what);
+    if (have_occupied) throw error_at(y, occupied_node, "'occupied_thresh': " + what);
     throw LoadError::at_key(file, "free_thresh", what);
   }
 
@@ -535,7 +542,7 @@ LoadedMap load_map_server_file(const fs::path& yaml_path) {
   if (image.is_relative()) image = yaml_path.parent_path() / image;
   meta.image = image;
   if (const std::string why = unreadable_reason(image); !why.empty())
-    throw error_at(file, image_node, "'image': file '" + image.string() + "' " + (why == "not found" ? why : "is a directory"));
+    throw error_at(MapYaml{file, text}, image_node, "'image': file '" + image.string() + "' " + (why == "not found" ? why : "is a directory"));
   return build_map(meta, read_image_bytes(read_file_limited(image, kMaxImageFileBytes, "image file"), image.string()));
 }
 

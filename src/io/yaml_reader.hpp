@@ -22,6 +22,58 @@
 
 namespace proxnav::io {
 
+/// 1-based line and column of a node (0, 0 when unknown).
+inline std::pair<int, int> yaml_where(const YAML::Node& n) {
+  int line = 0, col = 0;
+  if (n.IsDefined()) {
+    const YAML::Mark m = n.Mark();
+    if (m.line >= 0) line = m.line + 1;
+    if (m.column >= 0) col = m.column + 1;
+  }
+  return {line, col};
+}
+/// yaml_where(), except for a value left empty (`radius:` with nothing after it): yaml-cpp marks
+/// that null at the next token, often the next line's key; this places it just after the
+/// key's ':' (or the list's '-'), where the value is missing. An explicit `~` or `null` keeps
+/// its own mark. `source` is the text the node came from (null: marks as yaml-cpp gives them).
+inline std::pair<int, int> locate_value(const std::string* source, const YAML::Node& n) {
+  const auto [line, col] = yaml_where(n);
+  if (source == nullptr || line == 0 || !n.IsNull()) return {line, col};
+  const std::string& t = *source;
+  // Offsets of the start of every line up to the mark's; yaml-cpp's columns on line 1 start
+  // after a byte-order mark.
+  const std::size_t bom = t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  std::vector<std::size_t> starts{bom};
+  for (std::size_t i = 0; i < t.size() && static_cast<int>(starts.size()) < line; ++i)
+    if (t[i] == '\n') starts.push_back(i + 1);
+  if (static_cast<int>(starts.size()) < line) return {line, col};
+  const std::size_t at = std::min(t.size(), starts[line - 1] + static_cast<std::size_t>(col - 1));
+  const std::string_view rest = std::string_view(t).substr(at);
+  for (std::string_view word : {"~", "null", "Null", "NULL"})
+    if (rest.substr(0, word.size()) == word) return {line, col};
+  // Back over blanks and comments to the indicator before the missing value.
+  for (int l = line; l >= 1; --l) {
+    const std::size_t begin = starts[l - 1];
+    std::size_t end = l == line ? at : starts[l] - 1;  // the mark's line: only what precedes it
+    std::string_view text = std::string_view(t).substr(begin, end - begin);
+    if (l != line) {
+      // A comment starts at a '#' at the line's start or after a blank (quotes aside: an
+      // indicator line has none after its ':').
+      for (std::size_t k = 0; k < text.size(); ++k)
+        if (text[k] == '#' && (k == 0 || text[k - 1] == ' ' || text[k - 1] == '\t')) {
+          text = text.substr(0, k);
+          break;
+        }
+    }
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.remove_suffix(1);
+    if (text.empty()) continue;
+    const char last = text.back();
+    if (last == ':' || last == '-') return {l, static_cast<int>(text.size()) + 1};
+    return {line, col};
+  }
+  return {line, col};
+}
+
 struct YamlReader {
   std::string file;
   std::filesystem::path base;
@@ -54,56 +106,9 @@ struct YamlReader {
   }
 
   /// 1-based line and column of a node (0, 0 when unknown).
-  static std::pair<int, int> where(const YAML::Node& n) {
-    int line = 0, col = 0;
-    if (n.IsDefined()) {
-      const YAML::Mark m = n.Mark();
-      if (m.line >= 0) line = m.line + 1;
-      if (m.column >= 0) col = m.column + 1;
-    }
-    return {line, col};
-  }
-  /// where(), except for a value left empty (`radius:` with nothing after it): yaml-cpp marks
-  /// that null at the next token, often the next line's key; this places it just after the
-  /// key's ':' (or the list's '-'), where the value is missing. An explicit `~` or `null` keeps
-  /// its own mark.
-  std::pair<int, int> locate(const YAML::Node& n) const {
-    const auto [line, col] = where(n);
-    if (source == nullptr || line == 0 || !n.IsNull()) return {line, col};
-    const std::string& t = *source;
-    // Offsets of the start of every line up to the mark's; yaml-cpp's columns on line 1 start
-    // after a byte-order mark.
-    const std::size_t bom = t.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-    std::vector<std::size_t> starts{bom};
-    for (std::size_t i = 0; i < t.size() && static_cast<int>(starts.size()) < line; ++i)
-      if (t[i] == '\n') starts.push_back(i + 1);
-    if (static_cast<int>(starts.size()) < line) return {line, col};
-    const std::size_t at = std::min(t.size(), starts[line - 1] + static_cast<std::size_t>(col - 1));
-    const std::string_view rest = std::string_view(t).substr(at);
-    for (std::string_view word : {"~", "null", "Null", "NULL"})
-      if (rest.substr(0, word.size()) == word) return {line, col};
-    // Back over blanks and comments to the indicator before the missing value.
-    for (int l = line; l >= 1; --l) {
-      const std::size_t begin = starts[l - 1];
-      std::size_t end = l == line ? at : starts[l] - 1;  // the mark's line: only what precedes it
-      std::string_view text = std::string_view(t).substr(begin, end - begin);
-      if (l != line) {
-        // A comment starts at a '#' at the line's start or after a blank (quotes aside: an
-        // indicator line has none after its ':').
-        for (std::size_t k = 0; k < text.size(); ++k)
-          if (text[k] == '#' && (k == 0 || text[k - 1] == ' ' || text[k - 1] == '\t')) {
-            text = text.substr(0, k);
-            break;
-          }
-      }
-      while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) text.remove_suffix(1);
-      if (text.empty()) continue;
-      const char last = text.back();
-      if (last == ':' || last == '-') return {l, static_cast<int>(text.size()) + 1};
-      return {line, col};
-    }
-    return {line, col};
-  }
+  static std::pair<int, int> where(const YAML::Node& n) { return yaml_where(n); }
+  /// locate_value() in this reader's text.
+  std::pair<int, int> locate(const YAML::Node& n) const { return locate_value(source, n); }
   /// The full key path of `path` (relative to `root`).
   std::string key(const std::string& path) const {
     if (root.empty() || path.empty()) return root.empty() ? path : root;

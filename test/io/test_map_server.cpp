@@ -214,6 +214,12 @@ TEST(MapServer, MalformedYaml) {
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: maybe\n"),
             f + ":4:9: 'negate': expected an integer (0 false, any other true), true or false");
   EXPECT_EQ(error_of(d / "nope.yaml"), (d / "nope.yaml").string() + ": cannot open map YAML file");
+  // A value left empty is placed after its key's ':' (it was at the next line's key, as yaml-cpp
+  // marks the null), as the scenario and mission loaders place it.
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution:\norigin: [0, 0, 0]\n"), f + ":2:12: 'resolution': expected a number");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate:   # none\n\n"),
+            f + ":4:8: 'negate': expected an integer (0 false, any other true), true or false");
+  EXPECT_EQ(yaml("image:\nresolution: 0.05\norigin: [0, 0, 0]\n"), f + ":1:7: 'image': expected a file name");
 }
 
 TEST(MapServer, MalformedPgm) {
