@@ -3,7 +3,6 @@
 #pragma once
 
 #include <memory>
-#include <ranges>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -40,9 +39,31 @@ class LayeredCostmap {
   /// The disjoint windows written by the last update, in the order they were drawn.
   const std::vector<CellWindow>& last_windows() const { return last_windows_; }
   /// The layers in order, as `const Layer*` (a const costmap hands out no layer to change).
-  auto layers() const {
-    return layers_ | std::views::transform([](const std::unique_ptr<Layer>& l) -> const Layer* { return l.get(); });
-  }
+  class ConstLayers {
+   public:
+    using Base = std::vector<std::unique_ptr<Layer>>::const_iterator;
+    class iterator {
+     public:
+      explicit iterator(Base it) : it_(it) {}
+      const Layer* operator*() const { return it_->get(); }
+      iterator& operator++() {
+        ++it_;
+        return *this;
+      }
+      bool operator==(const iterator& o) const { return it_ == o.it_; }
+
+     private:
+      Base it_;
+    };
+    explicit ConstLayers(const std::vector<std::unique_ptr<Layer>>& v) : v_(v) {}
+    iterator begin() const { return iterator(v_.begin()); }
+    iterator end() const { return iterator(v_.end()); }
+    std::size_t size() const { return v_.size(); }
+
+   private:
+    const std::vector<std::unique_ptr<Layer>>& v_;
+  };
+  ConstLayers layers() const { return ConstLayers(layers_); }
   /// Layer by name, or nullptr.
   Layer* find(std::string_view name) { return const_cast<Layer*>(std::as_const(*this).find(name)); }
   const Layer* find(std::string_view name) const;
