@@ -630,9 +630,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
       const auto person = std::find_if(spec.world.people.begin(), spec.world.people.end(),
                                        [&](const sim::PersonSpec& p) { return p.id == e.person; });
       if (moved || person == spec.world.people.end()) continue;
-      const geometry::Pose2D at = person->behaviour.kind == sim::BehaviourKind::kScripted && !person->behaviour.script.empty()
-                                      ? person->behaviour.script.front().pose
-                                      : person->pose;
+      const geometry::Pose2D& at = sim::first_pose(*person);
       if (const std::string off = off_map_text(at.x, at.y, spec.static_map); !off.empty()) {
         const std::string path = Reader::index("events", i);
         r.fail(ev[i], path, "set_active switches " + e.person + " on where the scenario puts her, but " + off +

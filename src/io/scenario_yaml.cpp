@@ -6,7 +6,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -16,6 +15,7 @@
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
+#include "proxnav/io/csv.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/pedsim_xml.hpp"
 #include "proxnav/io/walls_yaml.hpp"
@@ -156,14 +156,20 @@ void read_walls(const Reader& r, const YAML::Node& n, Scenario& s) {
   if (n["boxes"]) read_boxes(r, n["boxes"], "walls.boxes", s.world.walls);
 }
 
+/// Records that `at`, given by node `n` (key `path`), must lie on the map (check_on_map).
+void add_place(const Reader& r, const YAML::Node& n, const geometry::Pose2D& at, const std::string& path,
+               std::vector<Scenario::PlaceMention>& places) {
+  const auto [line, col] = Reader::where(n);
+  places.push_back({at.x, at.y, line, col, r.key(path)});
+}
+
 void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot,
                 std::vector<Scenario::PlaceMention>& places) {
   r.only_keys(n, "robot", {"start", "radius", "max_v", "max_reverse", "max_w", "acc_v", "acc_w"});
   if (n["start"]) {
     robot.start = r.pose(n["start"], "robot.start");
     robot.start_given = true;
-    const auto [line, col] = Reader::where(n["start"]);
-    places.push_back({robot.start.x, robot.start.y, line, col, r.key("robot.start")});
+    add_place(r, n["start"], robot.start, "robot.start", places);
   }
   if (n["radius"]) robot.radius_m = r.body_radius(n["radius"], "robot.radius");
   if (n["max_v"]) robot.max_v_mps = r.positive(n["max_v"], "robot.max_v");
@@ -253,8 +259,7 @@ void read_waypoints(const Reader& r, const YAML::Node& n, std::vector<sim::Waypo
     wp.x = r.number(w["x"], path + ".x");
     wp.y = r.number(w["y"], path + ".y");
     if (w["r"]) wp.radius_m = r.positive(w["r"], path + ".r");
-    const auto [line, col] = Reader::where(w);
-    places.push_back({wp.x, wp.y, line, col, r.key(path)});
+    add_place(r, w, {wp.x, wp.y, 0.0}, path, places);
     out.push_back(wp);
   }
 }
@@ -380,13 +385,10 @@ void read_people(const Reader& r, const YAML::Node& n, const std::set<std::strin
       if (p[k] && std::find(own.begin(), own.end(), std::string_view(k)) == own.end())
         r.fail(p[k], path + "." + k, "not used by behaviour '" + kind + "'");
     }
-    if (s.active && b.kind == sim::BehaviourKind::kScripted) {
-      // From the first tick she is where her script's first row puts her, whatever `pose` says.
-      const auto [line, col] = Reader::where(p["script"][0]);
-      places.push_back({b.script[0].pose.x, b.script[0].pose.y, line, col, r.key(path + ".script[0]")});
-    } else if (s.active) {  // an inactive person may wait off the map until set_pose brings her in
-      const auto [line, col] = Reader::where(p["pose"]);
-      places.push_back({s.pose.x, s.pose.y, line, col, r.key(path + ".pose")});
+    if (s.active) {  // an inactive person may wait off the map until set_pose brings her in
+      const bool scripted = b.kind == sim::BehaviourKind::kScripted;
+      add_place(r, scripted ? p["script"][0] : p["pose"], sim::first_pose(s), path + (scripted ? ".script[0]" : ".pose"),
+                places);
     }
     out.push_back(std::move(s));
   }
@@ -404,11 +406,7 @@ void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog&
 
 std::string off_map_text(double x, double y, const costmap::Costmap2D& map) {
   if (map.world_to_map(x, y)) return {};
-  auto num = [](double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v == 0.0 ? 0.0 : v);  // -0 as 0
-    return std::string(buf, r.ptr);
-  };
+  auto num = [](double v) { return format_double(v == 0.0 ? 0.0 : v); };  // -0 as 0
   return "(" + num(x) + ", " + num(y) + ") is off the map, which covers x " + num(map.origin_x()) + ".." +
          num(map.origin_x() + map.size_x_m()) + ", y " + num(map.origin_y()) + ".." +
          num(map.origin_y() + map.size_y_m()) + " m";

@@ -93,6 +93,13 @@ struct PersonSpec {
   Behaviour behaviour;
 };
 
+/// Where a person stands from the first tick: a scripted person's first script row (the script
+/// places her there whatever `pose` says), anyone else's `pose`.
+inline const geometry::Pose2D& first_pose(const PersonSpec& p) {
+  return p.behaviour.kind == BehaviourKind::kScripted && !p.behaviour.script.empty() ? p.behaviour.script.front().pose
+                                                                                     : p.pose;
+}
+
 /// A named area that sets the activity of anyone inside (e.g. a bathroom: activity "bathroom",
 /// heading unknown); the person's own activity comes back when they leave.
 struct Region {
