@@ -72,6 +72,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
   std::vector<PlanLine> out;
   if (text.size() > (16u << 20)) throw LoadError(file, 0, 0, "plan file too large");
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
+  const std::string too_long = "times are kept to the microsecond, which doubles hold exactly only that far";
   int line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
@@ -90,6 +91,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
     auto fail = [&](const std::string& msg) { fail_at(i, msg); };
     skip_ws();
     if (i == line.size()) continue;
+    const std::size_t first = i;  // the start time, or the '(' of a step without one
     PlanLine pl;
     pl.line = line_no;
     if (line[i] != '(') {
@@ -106,6 +108,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
       ++i;
       skip_ws();
       if (t < 0) fail_at(time_at, "expected a non-negative start time");
+      if (t > kMaxPlanTime) fail_at(time_at, "expected a start time of at most 1e9 s (" + too_long + ")");
       pl.start_s = t;
     }
     if (i >= line.size() || line[i] != '(') fail("expected '(' to start an action such as (move r1 a b)");
@@ -137,12 +140,27 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
       const double d = std::strtod(rest.c_str(), &end);
       if (end == rest.c_str()) fail("expected a duration number");
       if (!std::isfinite(d)) fail("expected a finite duration");
+      if (d > kMaxPlanTime) fail("expected a duration of at most 1e9 s (" + too_long + ")");
+      const std::string_view written(rest.c_str(), static_cast<std::size_t>(end - rest.c_str()));
+      if (const auto dot = written.find('.'); dot != std::string_view::npos &&
+                                              written.find_first_of("eE") == std::string_view::npos)
+        pl.duration_decimals = static_cast<int>(written.size() - dot - 1);
       i += static_cast<std::size_t>(end - rest.c_str());
       if (i >= line.size() || line[i] != ']') fail("expected ']' after the duration");
       ++i;
       skip_ws();
       if (i < line.size()) fail("expected end of line");
       pl.duration_s = d;
+    }
+    // A plan is timed (every step has its start) or sequential (none has): a start written on
+    // some lines only would be dropped or made up.
+    if (!out.empty() && pl.start_s.has_value() != out.front().start_s.has_value()) {
+      const bool timed = out.front().start_s.has_value();
+      fail_at(first, timed ? "expected a start time such as '0.000:' before the action, as line " +
+                                         std::to_string(out.front().line) +
+                                         " has: a plan gives start times for all its steps or for none"
+                                   : "expected no start time, as line " + std::to_string(out.front().line) +
+                                         " has none: a plan gives start times for all its steps or for none");
     }
     out.push_back(std::move(pl));
   }

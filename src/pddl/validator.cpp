@@ -78,17 +78,22 @@ class Checker {
   }
 
   /// Why `f` fails: the first false conjunct, as text.
-  std::string explain(const Formula& f, std::vector<int>& b, const std::vector<TypedVar>& vars) const {
+  /// `file` is where `f` is written (the domain for an action's conditions, the problem for the
+  /// goal): a condition that is not one literal is named by its place there.
+  std::string explain(const Formula& f, std::vector<int>& b, const std::vector<TypedVar>& vars,
+                      const std::string& file) const {
     if (f.kind == FormulaKind::And) {
       for (const auto& c : f.children)
-        if (!eval(c, b, vars)) return explain(c, b, vars);
+        if (!eval(c, b, vars)) return explain(c, b, vars, file);
     }
+    const std::string at = (file.empty() ? "line " : file + ":") + std::to_string(f.loc.line) + ":" +
+                           std::to_string(f.loc.column);
     if (f.kind == FormulaKind::Atom) return atom_name(atom(f.predicate, f.terms, b)) + " is false";
     if (f.kind == FormulaKind::Not && f.children[0].kind == FormulaKind::Atom)
       return atom_name(atom(f.children[0].predicate, f.children[0].terms, b)) + " is true, must be false";
     if (f.kind == FormulaKind::Equal || (f.kind == FormulaKind::Not && f.children[0].kind == FormulaKind::Equal))
-      return "equality condition at line " + std::to_string(f.loc.line) + ":" + std::to_string(f.loc.column) + " is false";
-    return "condition at line " + std::to_string(f.loc.line) + ":" + std::to_string(f.loc.column) + " is not satisfied";
+      return "equality condition at " + at + " is false";
+    return "condition at " + at + " is not satisfied";
   }
 
   void collect(const Effect& e, std::vector<int>& b, const std::vector<TypedVar>& vars,
@@ -309,6 +314,14 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
     return r;
   };
 
+  for (std::size_t k = 1; !timed && k < steps.size(); ++k)
+    if (steps[k].start_s.has_value() != steps[0].start_s.has_value())
+      return failed(k, std::string(steps[0].start_s ? "has no start time, but step 1 has one"
+                                                    : "has a start time, but step 1 has none") +
+                           ": a plan gives start times for all its steps or for none");
+  if (timed && !steps.empty() && steps.back().start_s && *steps.back().start_s > kMaxPlanTime)
+    return failed(steps.size() - 1, "starts after 1e9 s, beyond the microsecond grid plan times are kept on");
+
   // Static checks first: every step names a known action with objects of the right types.
   std::vector<Resolved> res(steps.size());
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -327,9 +340,15 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
         return failed(k, "object '" + s.args[i] + "' does not have the type of parameter " + a.variables[i].name);
       b[i] = oit->second;
     }
-    if (s.duration_s && std::fabs(*s.duration_s - a.duration_s) > 1e-6)
-      return failed(k, "duration " + plan_time_text(*s.duration_s) + " differs from the domain's " +
-                           plan_time_text(a.duration_s));
+    // A plain action takes no time: the duration popf prints for it ([0.001]) is not checked.
+    // A durative one's is compared to the precision it is written with ("[0.333]" for 1/3 s), at
+    // least to the microsecond.
+    if (s.duration_s && a.durative) {
+      const double unit = s.duration_decimals >= 0 ? std::pow(10.0, -s.duration_decimals) : 0.0;
+      if (std::fabs(*s.duration_s - a.duration_s) > std::max(1e-6, 0.5 * unit * (1.0 + 1e-9)))
+        return failed(k, "duration " + plan_time_text(*s.duration_s) + " differs from the domain's " +
+                             plan_time_text(a.duration_s));
+    }
     res[k].action = &a;
     res[k].binding = std::move(b);
     res[k].start_s = timed ? *s.start_s : static_cast<double>(k);
@@ -418,7 +437,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
       Resolved& o = res[j];
       if (c.eval(o.action->over_all, o.binding, o.action->variables)) continue;
       out = failed(static_cast<std::size_t>(j),
-                   "over all: " + c.explain(o.action->over_all, o.binding, o.action->variables) + " after step " +
+                   "over all: " + c.explain(o.action->over_all, o.binding, o.action->variables, domain.file) + " after step " +
                        std::to_string(by + 1) + " " + call_text(steps[by]) + (by_end ? " ends" : " starts") +
                        " at " + plan_time_text(by_end ? res[by].end_s : res[by].start_s));
       return false;
@@ -429,11 +448,11 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
     Resolved& s = res[k];
     const Action& a = *s.action;
     if (!c.eval(a.over_all, s.binding, a.variables)) {
-      failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables));
+      failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables, domain.file));
       return false;
     }
     if (!c.eval(a.at_end, s.binding, a.variables)) {
-      failed(k, "at end: " + c.explain(a.at_end, s.binding, a.variables));
+      failed(k, "at end: " + c.explain(a.at_end, s.binding, a.variables, domain.file));
       return false;
     }
     cost[k] += c.apply(a.end_effect, s.binding, a.variables);
@@ -459,12 +478,12 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
       continue;
     }
     const char* start = a.durative ? "at start: " : "precondition: ";
-    if (!c.eval(a.at_start, s.binding, a.variables)) return failed(k, start + c.explain(a.at_start, s.binding, a.variables));
+    if (!c.eval(a.at_start, s.binding, a.variables)) return failed(k, start + c.explain(a.at_start, s.binding, a.variables, domain.file));
     if (!c.eval(a.over_all, s.binding, a.variables))
-      return failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables));
+      return failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables, domain.file));
     cost[k] += c.apply(a.start_effect, s.binding, a.variables);
     if (!c.eval(a.over_all, s.binding, a.variables))
-      return failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables));
+      return failed(k, "over all: " + c.explain(a.over_all, s.binding, a.variables, domain.file));
     if (!invariants_hold(k, false, r)) return r;
     if (a.over_all.kind != FormulaKind::True) active.push_back(h.step);
     if (s.instant && !finish(k)) return r;
@@ -474,7 +493,7 @@ ValidationResult validate_plan(const Domain& domain, const Problem& problem, std
   if (!c.eval(problem.goal, gb, problem.goal_variables)) {
     r.valid = false;
     r.step = -1;
-    r.reason = "goal not reached: " + c.explain(problem.goal, gb, problem.goal_variables);
+    r.reason = "goal not reached: " + c.explain(problem.goal, gb, problem.goal_variables, problem.file);
     return r;
   }
   r.valid = true;

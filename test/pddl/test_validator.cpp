@@ -35,15 +35,60 @@ std::string plan_with_second_move_at(const std::string& second_move) {
 }
 
 TEST(PddlPlanText, ReadsBothFormats) {
-  const auto lines = parse_plan_text(";;;; Solution Found\n\n0.000: (Move r1 home hall)  [10.000]\n(approach r1 p1 hall) ; note\n");
+  auto lines = parse_plan_text(";;;; Solution Found\n\n0.000: (Move r1 home hall)  [10.000]\n1e1: (approach r1 p1 hall) [5]\n");
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].action, "move");
   EXPECT_EQ(lines[0].args, (std::vector<std::string>{"r1", "home", "hall"}));
   EXPECT_DOUBLE_EQ(*lines[0].start_s, 0.0);
   EXPECT_DOUBLE_EQ(*lines[0].duration_s, 10.0);
+  EXPECT_EQ(lines[0].duration_decimals, 3);
   EXPECT_EQ(lines[0].line, 3);
+  EXPECT_DOUBLE_EQ(*lines[1].start_s, 10.0);
+  EXPECT_EQ(lines[1].duration_decimals, -1);  // no decimal point: compared exactly
+  lines = parse_plan_text("(move r1 home hall)\n(approach r1 p1 hall) ; note\n");
+  ASSERT_EQ(lines.size(), 2u);
   EXPECT_FALSE(lines[1].start_s.has_value());
-  EXPECT_EQ(lines[1].line, 4);
+  EXPECT_FALSE(lines[1].duration_s.has_value());
+  EXPECT_EQ(lines[1].line, 2);
+  EXPECT_EQ(parse_plan_text("0: (a) [1.5e-3]")[0].duration_decimals, -1);
+}
+
+// A start time on some lines only: the validator checked such a plan as a sequence and dropped
+// the times written (a plan that overlaps two moves passed as valid).
+TEST(PddlPlanText, StartTimesOnSomeLinesOnlyAreRefused) {
+  auto what = [](const std::string& t) {
+    try {
+      parse_plan_text(t, "plan.txt");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what("0.000: (move r1 home hall)  [10.000]\n5.000: (move r1 hall living_room)  [10.000]\n"
+                 "  (approach r1 p1 living_room)\n"),
+            "plan.txt:3:3: expected a start time such as '0.000:' before the action, as line 1 has: a plan gives "
+            "start times for all its steps or for none");
+  EXPECT_EQ(what("; sequential\n(move r1 home hall)\n\n 5.000: (move r1 hall living_room)\n"),
+            "plan.txt:4:2: expected no start time, as line 2 has none: a plan gives start times for all its steps "
+            "or for none");
+}
+
+TEST(PddlPlanText, TimesBeyondTheMicrosecondGridAreRefused) {
+  auto what = [](const std::string& t) {
+    try {
+      parse_plan_text(t, "plan.txt");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(what("1000000000: (a) [1]"), "no error");
+  EXPECT_EQ(what("1000000000.5: (a) [1]"),
+            "plan.txt:1:1: expected a start time of at most 1e9 s (times are kept to the microsecond, which doubles "
+            "hold exactly only that far)");
+  EXPECT_EQ(what("0: (a) [2e9]"),
+            "plan.txt:1:9: expected a duration of at most 1e9 s (times are kept to the microsecond, which doubles "
+            "hold exactly only that far)");
 }
 
 TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
@@ -106,6 +151,79 @@ TEST(PddlValidator, RejectsWrongPlans) {
   // Negative at-start condition: return_home while already home.
   r = check("(return_home r1 home home)\n");
   EXPECT_EQ(r.reason, "step 1 (return_home r1 home home): at start: (robot_at r1 home) is true, must be false");
+}
+
+// Lines built in code may mix the forms the reader refuses; the validator refuses them too.
+TEST(PddlValidator, StepsWithAndWithoutStartTimesAreInvalid) {
+  const auto l = load_files(domains("social_nav.pddl"), domains("problems/approach_return_home.pddl"));
+  auto lines = parse_plan_text("0.000: (move r1 home hall)  [10.000]\n5.000: (move r1 hall living_room)  [10.000]\n");
+  lines[1].start_s.reset();
+  auto r = validate_plan(*l.domain, *l.problem, lines);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.step, 1);
+  EXPECT_EQ(r.reason, "step 2 (move r1 hall living_room): has no start time, but step 1 has one: a plan gives start "
+                      "times for all its steps or for none");
+  lines[1].start_s = 5.0;
+  lines[0].start_s.reset();
+  r = validate_plan(*l.domain, *l.problem, lines);
+  EXPECT_EQ(r.reason, "step 2 (move r1 hall living_room): has a start time, but step 1 has none: a plan gives start "
+                      "times for all its steps or for none");
+}
+
+// popf prints every plain :action step with [0.001] (as OPTIC does); a plain action takes no
+// time, so its written duration is not compared (it failed: "duration 0.001 differs from the
+// domain's 0.000").
+TEST(PddlValidator, PopfDurationsOfPlainActionsAreNotChecked) {
+  const auto l = testing::load_text(data("gripper.pddl"), testing::gripper_problem(2));
+  const auto r = validate_plan(*l.domain, *l.problem,
+                               parse_plan_text("0.000: (pick ball1 a left)  [0.001]\n"
+                                               "0.000: (pick ball2 a right)  [0.001]\n"
+                                               "0.001: (move a b)  [0.001]\n"
+                                               "0.002: (drop ball1 b left)  [0.001]\n"
+                                               "0.002: (drop ball2 b right)  [7]\n"));
+  EXPECT_TRUE(r.valid) << r.reason;
+  EXPECT_DOUBLE_EQ(r.cost, 5.0);
+}
+
+// popf prints three decimals: [0.333] for a duration of 1/3 s is that duration, rounded as
+// written; [0.334] is not. A duration written with more digits is held to them.
+TEST(PddlValidator, DurationsAreComparedToTheirWrittenPrecision) {
+  const auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain third) (:requirements :durative-actions)"
+      " (:predicates (done))"
+      " (:durative-action s :parameters () :duration (= ?duration 0.3333333)"
+      "  :condition () :effect (at end (done))))",
+      "third.pddl"));
+  const auto p = std::make_shared<Problem>(
+      parse_problem(*d, "(define (problem t) (:domain third) (:init) (:goal (done)))", "t.pddl"));
+  auto verdict = [&](const std::string& plan) {
+    const auto r = validate_plan(*d, *p, parse_plan_text(plan));
+    return r.valid ? std::string("valid") : r.reason;
+  };
+  EXPECT_EQ(verdict("0.000: (s)  [0.333]"), "valid");
+  EXPECT_EQ(verdict("0.000: (s)  [0.33]"), "valid");
+  EXPECT_EQ(verdict("0.000: (s)  [0.333333]"), "valid");
+  EXPECT_EQ(verdict("0.000: (s)  [0.334]"), "step 1 (s): duration 0.334 differs from the domain's 0.333333");
+  EXPECT_EQ(verdict("0.000: (s)  [0.3333]"), "valid");
+  EXPECT_EQ(verdict("0.000: (s)  [0.3334]"), "step 1 (s): duration 0.3334 differs from the domain's 0.333333");
+  EXPECT_EQ(verdict("0.000: (s)  [0]"), "step 1 (s): duration 0.000 differs from the domain's 0.333333");
+}
+
+// A condition that is not one literal is named by its place in the file it is written in: the
+// domain for an action's, the problem for the goal (both were given as "line L:C" beside the
+// plan file's name, as if in the plan).
+TEST(PddlValidator, ConditionsAreLocatedInTheirOwnFile) {
+  const auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain ex) (:requirements :adl)\n"
+      " (:predicates (p) (q))\n"
+      " (:action a :parameters () :precondition (or (p) (q)) :effect (p)))",
+      "ex-domain.pddl"));
+  const auto p = std::make_shared<Problem>(parse_problem(
+      *d, "(define (problem e) (:domain ex) (:init)\n (:goal (or (p) (q))))", "ex-problem.pddl"));
+  auto r = validate_plan(*d, *p, parse_plan_text("(a)\n"));
+  EXPECT_EQ(r.reason, "step 1 (a): precondition: condition at ex-domain.pddl:3:42 is not satisfied");
+  r = validate_plan(*d, *p, {});
+  EXPECT_EQ(r.reason, "goal not reached: condition at ex-problem.pddl:2:9 is not satisfied");
 }
 
 TEST(PddlValidator, TimedLinesAreOrderedByStart) {

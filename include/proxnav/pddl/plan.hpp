@@ -14,6 +14,11 @@ namespace proxnav::pddl {
 /// Gap between the end of one action and the start of the next [s] (popf's epsilon).
 inline constexpr double kPlanEpsilon = 0.001;
 
+/// Longest duration, latest start and longest makespan a plan may hold [s] (about 31.7 years).
+/// Times are kept on a microsecond grid in doubles, which stays exact up to about 2.2e9 s; beyond
+/// it a printed time no longer reads back as the time scheduled.
+inline constexpr double kMaxPlanTime = 1e9;
+
 /// One scheduled step. `op` indexes Task::actions(); its GroundAction holds the at-start /
 /// over-all / at-end conditions and at-start / at-end effects as ground facts.
 struct PlanStep {
@@ -52,12 +57,16 @@ struct PlanLine {
   std::vector<std::string> args;
   std::optional<double> start_s;
   std::optional<double> duration_s;
+  /// Digits after the duration's decimal point as written ("[0.333]" 3), or -1 (none written, or
+  /// an exponent form such as "[1e-3]"): a popf plan rounds durations to three decimals.
+  int duration_decimals = -1;
   int line = 0;    ///< 1-based line in the file
   int column = 0;  ///< 1-based column of '('
 };
 
 /// Reads plan text (';' comments and blank lines ignored; names lower-cased). Throws LoadError
-/// with file:line:col on a malformed line.
+/// with file:line:col on a malformed line, on a plan that gives start times for some steps but
+/// not for others, and on a time or duration beyond kMaxPlanTime.
 std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& file = "<plan>");
 
 }  // namespace proxnav::pddl

@@ -19,9 +19,12 @@ struct ValidationResult {
 };
 
 /// Checks `steps` against `problem`. Each step's action must exist with the right arity, objects
-/// and types, and a given duration must equal the action's (these static checks come first, in
-/// plan order). Then the plan runs: a classical plan step by step; a timed plan (every line has a
-/// start time) as happenings in time order, so overlapping steps see each other's effects. At a
+/// and types, and a durative step's given duration must equal the action's to the precision it is
+/// written with (`PlanLine::duration_decimals`, at least 1e-6; a plain action's is not checked, as
+/// popf prints [0.001] for it); these static checks come first, in plan order. Then the plan runs:
+/// a classical plan step by step; a timed plan (every line has a start time; a plan where only
+/// some have one is invalid) as happenings in time order, so overlapping steps see each other's
+/// effects. At a
 /// step's start its at-start and over-all conditions must hold, then its at-start effects apply;
 /// at its end over-all and at-end must hold, then its at-end effects apply; after every
 /// happening each running step's over-all condition must still hold. Finally the goal must hold.
