@@ -1,7 +1,9 @@
 // Grounding: type-filtered parameter enumeration with early static checks, static-predicate
 // folding, DNF of conditions, durative-to-classical compilation, relaxed-reachability pruning.
 #include <algorithm>
+#include <chrono>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "proxnav/pddl/plan.hpp"
@@ -30,6 +32,10 @@ using Dnf = std::vector<Lits>;  // no term = false; one empty term = true
 struct LimitExceeded : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+/// The grounding deadline passed inside one condition's or effect's quantifiers.
+struct DeadlineReached : std::runtime_error {
+  DeadlineReached() : std::runtime_error("the grounding deadline passed") {}
+};
 
 /// Sorts and dedups; false when the term holds a fact and its negation.
 bool normalize(Lits& c) {
@@ -51,6 +57,9 @@ class Grounder {
   Grounder(Task& t, std::size_t max_dnf) : t_(t), max_dnf_(max_dnf) {}
 
   bool intern_ = true;
+  /// Checked every 1024 quantifier bindings: one forall over many objects can take longer than
+  /// the whole search is allowed (throws DeadlineReached).
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
 
   int fact_id(int pred, const std::vector<int>& args) {
     key_.assign(1, pred);
@@ -164,7 +173,11 @@ class Grounder {
   template <class F>
   void quantify(const std::vector<int>& slots, std::size_t k, std::vector<int>& b,
                 const std::vector<TypedVar>& vars, F&& f) {
-    if (k == slots.size()) return f();
+    if (k == slots.size()) {
+      if ((++bindings_ & 1023) == 0 && deadline_ && std::chrono::steady_clock::now() > *deadline_)
+        throw DeadlineReached{};
+      return f();
+    }
     for (int o : candidates(vars[slots[k]])) {
       b[slots[k]] = o;
       quantify(slots, k + 1, b, vars, f);
@@ -274,6 +287,7 @@ class Grounder {
 
   Task& t_;
   std::size_t max_dnf_;
+  std::size_t bindings_ = 0;
   std::vector<int> key_;
   std::map<std::vector<int>, std::vector<int>> cand_cache_;
 };
@@ -342,6 +356,7 @@ GroundResult ground(std::shared_ptr<const Domain> domain, std::shared_ptr<const 
       if (d.has_type(p.objects[o].types, {static_cast<int>(ty)})) t.objects_of_type_[ty].push_back(static_cast<int>(o));
 
   detail::Grounder g(t, options.max_dnf_terms);
+  g.deadline_ = options.deadline;
   std::vector<FactId> init_facts;
   for (const auto& a : p.init) {
     if (t.static_pred_[a.predicate]) {
@@ -397,6 +412,8 @@ GroundResult ground(std::shared_ptr<const Domain> domain, std::shared_ptr<const 
     }
   } catch (const detail::LimitExceeded& e) {
     result.error = e.what();
+  } catch (const detail::DeadlineReached&) {
+    result.timed_out = true;
   }
   if (result.timed_out || !result.error.empty()) return result;
 
@@ -473,14 +490,24 @@ GroundResult ground(std::shared_ptr<const Domain> domain, std::shared_ptr<const 
   t.init_ = State(t.facts_.size());
   for (FactId f : init_facts)
     if (remap[f] >= 0) t.init_.set(remap[f], true);
-  t.goal_ = t.ground_goal(p.goal, p.goal_variables);
+  try {
+    t.goal_ = t.ground_goal(p.goal, p.goal_variables, options.deadline);
+  } catch (const detail::LimitExceeded& e) {
+    result.error = std::string("goal: ") + e.what();
+    return result;
+  } catch (const detail::DeadlineReached&) {
+    result.timed_out = true;
+    return result;
+  }
   result.task = std::move(task);
   return result;
 }
 
-Goal Task::ground_goal(const Formula& goal, const std::vector<TypedVar>& variables) const {
-  detail::Grounder g(const_cast<Task&>(*this), 100'000);
+Goal Task::ground_goal(const Formula& goal, const std::vector<TypedVar>& variables,
+                       std::optional<std::chrono::steady_clock::time_point> deadline) const {
+  detail::Grounder g(const_cast<Task&>(*this), kMaxGoalDisjuncts);
   g.intern_ = false;  // lookup only: the task is not modified
+  g.deadline_ = deadline;
   std::vector<int> b(variables.size(), -1);
   Goal out;
   for (const auto& l : g.dnf(goal, b, variables, false)) out.disjuncts.push_back(detail::Grounder::to_conj(l));

@@ -1,11 +1,13 @@
 // PDDL reader: s-expressions (sexpr.hpp) to the lifted model, with a location on every error.
 #include "proxnav/pddl/reader.hpp"
 #include "proxnav/common/read_file.hpp"
+#include "proxnav/pddl/plan.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
+#include <type_traits>
 
 namespace proxnav::pddl {
 namespace {
@@ -255,6 +257,8 @@ class Reader {
       if (!f.is_list || f.items.empty() || f.items[0].is_list)
         fail(f, "expected a function declaration such as (total-cost), found " + describe(f));
       m().functions.push_back(f.items[0].atom);
+      auto& params = m().function_params.emplace_back();
+      typed_list(f, 1, true, [&](const SExpr& v, const std::vector<int>& types) { params.push_back({v.atom, types}); });
     }
   }
 
@@ -459,31 +463,75 @@ class Reader {
     into.children.push_back(std::move(f));
   }
 
-  void timed_condition(const SExpr& e, Scope& s, Action& a) const {
+  /// A `(forall (VARS) ...)` around timed conditions or effects, outermost first: PDDL 2.1's
+  /// `(forall (?x) (at start (p ?x)))` is stored as `(at start (forall (?x) (p ?x)))`, which means
+  /// the same (forall distributes over the conjunction of the timed parts).
+  struct Binder {
+    std::vector<int> bound;
+    SourceLoc loc;
+  };
+
+  template <class T>
+  static T quantified(T inner, const std::vector<Binder>& binders) {
+    for (auto it = binders.rbegin(); it != binders.rend(); ++it) {
+      T q;
+      if constexpr (std::is_same_v<T, Formula>) {
+        q.kind = FormulaKind::Forall;
+      } else {
+        q.kind = EffectKind::Forall;
+      }
+      q.bound = it->bound;
+      q.loc = it->loc;
+      q.children.push_back(std::move(inner));
+      inner = std::move(q);
+    }
+    return inner;
+  }
+
+  /// Reads the variables of a `(forall (VARS) BODY)` that holds timed parts, calls `body` with
+  /// them in scope, then closes the scope.
+  template <class F>
+  void timed_forall(const SExpr& e, Scope& s, std::vector<Binder>& binders, F&& body) const {
+    if (e.items.size() != 3) fail(e, "expected (forall (VARIABLES) BODY)");
+    const std::size_t mark = s.visible.size();
+    binders.push_back({{}, {e.line, e.column}});
+    bind_vars(e.items[1], s, binders.back().bound);
+    body(e.items[2]);
+    binders.pop_back();
+    s.visible.resize(mark);
+  }
+
+  void timed_condition(const SExpr& e, Scope& s, Action& a, std::vector<Binder>& binders) const {
     if (!e.is_list) fail(e, "expected a durative condition, found " + describe(e));
     if (e.items.empty()) return;
     if (e.has_head("and")) {
-      for (std::size_t k = 1; k < e.items.size(); ++k) timed_condition(e.items[k], s, a);
+      for (std::size_t k = 1; k < e.items.size(); ++k) timed_condition(e.items[k], s, a, binders);
       return;
     }
-    if (e.items.size() == 3 && is_timed(e, "at", "start")) return append(a.at_start, formula(e.items[2], s));
-    if (e.items.size() == 3 && is_timed(e, "at", "end")) return append(a.at_end, formula(e.items[2], s));
-    if (e.items.size() == 3 && is_timed(e, "over", "all")) return append(a.over_all, formula(e.items[2], s));
-    fail(e, "expected (at start ...), (over all ...) or (at end ...), found " + describe(e));
+    if (e.has_head("forall"))
+      return timed_forall(e, s, binders, [&](const SExpr& body) { timed_condition(body, s, a, binders); });
+    Formula* into = nullptr;
+    if (e.items.size() == 3 && is_timed(e, "at", "start")) into = &a.at_start;
+    if (e.items.size() == 3 && is_timed(e, "at", "end")) into = &a.at_end;
+    if (e.items.size() == 3 && is_timed(e, "over", "all")) into = &a.over_all;
+    if (!into) fail(e, "expected (at start ...), (over all ...) or (at end ...), found " + describe(e));
+    append(*into, quantified(formula(e.items[2], s), binders));
   }
 
-  void timed_effect(const SExpr& e, Scope& s, Action& a) {
+  void timed_effect(const SExpr& e, Scope& s, Action& a, std::vector<Binder>& binders) {
     if (!e.is_list) fail(e, "expected a durative effect, found " + describe(e));
     if (e.items.empty()) return;
     if (e.has_head("and")) {
-      for (std::size_t k = 1; k < e.items.size(); ++k) timed_effect(e.items[k], s, a);
+      for (std::size_t k = 1; k < e.items.size(); ++k) timed_effect(e.items[k], s, a, binders);
       return;
     }
-    if (is_timed(e, "at", "start")) return a.start_effect.children.push_back(effect(e.items[2], s));
-    if (is_timed(e, "at", "end")) return a.end_effect.children.push_back(effect(e.items[2], s));
-    if (e.has_head("increase")) return a.end_effect.children.push_back(effect(e, s));
+    if (e.has_head("forall"))
+      return timed_forall(e, s, binders, [&](const SExpr& body) { timed_effect(body, s, a, binders); });
+    if (is_timed(e, "at", "start"))
+      return a.start_effect.children.push_back(quantified(effect(e.items[2], s), binders));
+    if (is_timed(e, "at", "end")) return a.end_effect.children.push_back(quantified(effect(e.items[2], s), binders));
+    if (e.has_head("increase")) return a.end_effect.children.push_back(quantified(effect(e, s), binders));
     if (e.has_head("when")) unsupported(e, "conditional effect 'when'");
-    if (e.has_head("forall")) unsupported(e, "untimed forall in a durative effect");
     if (e.items.size() >= 2 && (e.items[1].is_atom("#t") || e.items[1].is_atom("?duration")))
       unsupported(e, "continuous effects");
     fail(e, "expected (at start EFFECT) or (at end EFFECT), found " + describe(e));
@@ -523,6 +571,9 @@ class Reader {
       unsupported(d->items[2], "non-constant duration", "expected a number");
     if (!std::isfinite(v)) fail(d->items[2], "expected a finite duration, found " + d->items[2].atom);
     if (v < 0) fail(d->items[2], "expected a non-negative duration");
+    if (v > kMaxPlanTime)
+      fail(d->items[2], "expected a duration of at most 1e9 s, found " + d->items[2].atom +
+                            " (plan times are kept to the microsecond, which doubles hold exactly only that far)");
     a.duration_s = v;
   }
 
@@ -552,12 +603,14 @@ class Reader {
         duration(val, a);
         seen_duration = true;
       } else if (durative && key.atom == ":condition") {
-        timed_condition(val, s, a);
+        std::vector<Binder> binders;
+        timed_condition(val, s, a, binders);
       } else if (!durative && key.atom == ":precondition") {
         a.at_start = formula(val, s);
       } else if (key.atom == ":effect") {
         if (durative) {
-          timed_effect(val, s, a);
+          std::vector<Binder> binders;
+          timed_effect(val, s, a, binders);
         } else {
           a.end_effect = effect(val, s);
         }
@@ -613,9 +666,23 @@ class Reader {
       if (h == "=") {
         if (e.items.size() != 3 || !e.items[1].is_list || e.items[1].items.empty() || e.items[1].items[0].is_list)
           fail(e, "expected (= (FUNCTION ARGS) NUMBER)");
-        const std::string& fn = e.items[1].items[0].atom;
-        if (std::find(d_.functions.begin(), d_.functions.end(), fn) == d_.functions.end())
-          fail(e.items[1], "unknown function '" + fn + "'");
+        const SExpr& call = e.items[1];
+        const std::string& fn = call.items[0].atom;
+        const auto fit = std::find(d_.functions.begin(), d_.functions.end(), fn);
+        if (fit == d_.functions.end()) fail(call, "unknown function '" + fn + "'");
+        // Its arguments are checked as an atom's are, though the value is not used.
+        const auto& want = d_.function_params[static_cast<std::size_t>(fit - d_.functions.begin())];
+        if (call.items.size() - 1 != want.size())
+          fail(call, "function '" + fn + "' takes " + std::to_string(want.size()) + " argument" +
+                         (want.size() == 1 ? "" : "s") + ", got " + std::to_string(call.items.size() - 1));
+        for (std::size_t a = 0; a < want.size(); ++a) {
+          std::vector<int> types;
+          (void)term(call.items[a + 1], s, &types);
+          if (!d_.has_type(types, want[a].types))
+            fail(call.items[a + 1], "object '" + call.items[a + 1].atom + "' of type " + type_list_name(types) +
+                                        " does not fit argument " + std::to_string(a + 1) + " of '" + fn +
+                                        "' (type " + type_list_name(want[a].types) + ")");
+        }
         double v = 0;
         if (e.items[2].is_list || !is_number(e.items[2].atom, &v) || !std::isfinite(v))
           fail(e.items[2], "expected a finite number");

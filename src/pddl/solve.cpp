@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "proxnav/pddl/validator.hpp"
 
@@ -66,6 +67,12 @@ SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Pr
   const SearchResult s = search(*g.task, g.task->initial_state(), g.task->goal(), so);
   r.status = s.status;
   r.reason = s.reason;
+  if (s.status == SearchStatus::Timeout) {
+    // The search had what grounding left of the limit; name the limit the caller gave.
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%g", options.timeout_s);
+    r.reason = std::string("timeout after ") + buf + " s";
+  }
   if (s.status == SearchStatus::Unsolvable) {
     // The verdict is about sequential plans; say so where the domain may need overlap.
     if (const std::string w = window_fact(*domain); !w.empty())
@@ -76,6 +83,16 @@ SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Pr
   r.generated = s.generated;
   if (s.status == SearchStatus::Solved) {
     r.plan = schedule(*g.task, s.plan);
+    if (r.plan.makespan_s > kMaxPlanTime) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%g", r.plan.makespan_s);
+      r.status = SearchStatus::LimitReached;
+      r.reason = std::string("the plan found ends at ") + buf +
+                 " s, after 1e9 s: plan times are kept to the microsecond, which doubles hold exactly only that far";
+      r.plan = {};
+      r.time_s = elapsed();
+      return r;
+    }
     std::vector<PlanLine> lines;
     for (const auto& st : r.plan.steps) {
       PlanLine l;

@@ -181,6 +181,34 @@ TEST(CliValidate, RejectsWrongPlans) {
   r = run_command(base + (tmp / "p4.txt").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "error: " + (tmp / "p4.txt").string() + ":2:5: expected ':' after the start time\n");
+  // Start times on some lines only: a parse error (the times were dropped and this overlap passed).
+  write_text(tmp / "p5.txt", "0.000: (move r1 home hall)  [10.000]\n5.000: (move r1 hall living_room)  [10.000]\n"
+                             "(approach r1 p1 living_room)\n(return_home r1 living_room home)\n");
+  r = run_command(base + (tmp / "p5.txt").string() + " --json");
+  EXPECT_EQ(r.exit_code, 2);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "parse_error");
+  EXPECT_EQ(j["reason"], (tmp / "p5.txt").string() +
+                             ":3:1: expected a start time such as '0.000:' before the action, as line 1 has: a plan "
+                             "gives start times for all its steps or for none");
+}
+
+// A goal that grounds to more disjuncts than its limit is a limit (exit 4, JSON "limit"), as a
+// precondition's is; it escaped as a bare "error:" with exit 1, the code for unsolvable.
+TEST(CliPlan, AGoalOverItsDisjunctLimitExitsFour) {
+  TempDir tmp;
+  write_text(tmp / "d.pddl", "(define (domain eo) (:requirements :typing :adl) (:types o) (:predicates (p ?x - o) (q ?x - o))\n"
+                             " (:action mp :parameters (?x - o) :precondition () :effect (p ?x))\n"
+                             " (:action mq :parameters (?x - o) :precondition () :effect (q ?x)))\n");
+  std::string objs;
+  for (int i = 0; i < 20; ++i) objs += " o" + std::to_string(i);
+  write_text(tmp / "p.pddl", "(define (problem e) (:domain eo) (:objects" + objs +
+                                 " - o) (:init) (:goal (forall (?x - o) (or (p ?x) (q ?x)))))\n");
+  const auto r = run_command(exe() + " plan " + (tmp / "d.pddl").string() + " " + (tmp / "p.pddl").string() + " --json");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "limit");
+  EXPECT_EQ(j["reason"], "grounding: goal: condition has more than 100000 disjuncts after grounding");
 }
 
 TEST(CliPlan, EveryBundledProblemPlansToAValidPlan) {

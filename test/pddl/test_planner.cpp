@@ -129,6 +129,76 @@ TEST(PddlPlanner, UnsolvableAndTimeout) {
   EXPECT_EQ(plan(l, SearchMode::Optimal, 0.05).status, SearchStatus::Timeout);
 }
 
+/// `n` objects of type o and actions that make (p ?x) or (q ?x) true, for the grounding limits.
+testing::Loaded either_or(int n, const std::string& goal, const std::string& extra_action = "") {
+  std::string objs;
+  for (int i = 0; i < n; ++i) objs += " o" + std::to_string(i);
+  auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain eo) (:requirements :typing :adl) (:types o) (:predicates (p ?x - o) (q ?x - o) (done))\n"
+      " (:action mp :parameters (?x - o) :precondition () :effect (p ?x))\n"
+      " (:action mq :parameters (?x - o) :precondition () :effect (q ?x))" + extra_action + ")",
+      "eo.pddl"));
+  auto p = std::make_shared<Problem>(
+      parse_problem(*d, "(define (problem e) (:domain eo) (:objects" + objs + " - o) (:init) (:goal " + goal + "))", "e.pddl"));
+  return {d, p};
+}
+
+// A goal whose DNF outgrows its limit is a limit (exit 4 in `plan`), as a precondition's is.
+// The goal's grounding ran outside the limit's handler, so the exception escaped solve(): `plan`
+// printed a bare "error:" with exit 1 (unsolvable) and no JSON, and `run` wrote no outputs.
+TEST(PddlPlanner, AGoalOverItsDisjunctLimitIsALimit) {
+  auto l = either_or(20, "(forall (?x - o) (or (p ?x) (q ?x)))");
+  SolveResult r = plan(l);
+  EXPECT_EQ(r.status, SearchStatus::LimitReached);
+  EXPECT_EQ(r.reason, "grounding: goal: condition has more than 100000 disjuncts after grounding");
+  l = either_or(12, "(forall (?x - o) (or (p ?x) (q ?x)))");  // 4 096 disjuncts: within it
+  r = plan(l);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  EXPECT_EQ(r.plan.steps.size(), 12u);
+}
+
+// The deadline is checked inside one condition's quantifiers (every 1024 bindings): a forall
+// over 40^6 bindings ran on for minutes past --timeout, in an action's precondition or in the
+// goal. Both now end as timeouts; the reason names the caller's limit, not what the search had
+// left of it after grounding.
+TEST(PddlPlanner, TheTimeoutHoldsInsideQuantifiers) {
+  const std::string six = "(forall (?a ?b ?c ?d ?e ?f - o) (p ?a))";
+  auto l = either_or(40, "(done)", "\n (:action fin :parameters () :precondition " + six + " :effect (done))");
+  SolveResult r = plan(l, SearchMode::Greedy, 0.2);
+  EXPECT_EQ(r.status, SearchStatus::Timeout);
+  EXPECT_EQ(r.reason, "timeout while grounding");
+  l = either_or(40, six);
+  r = plan(l, SearchMode::Greedy, 0.2);
+  EXPECT_EQ(r.status, SearchStatus::Timeout);
+  EXPECT_EQ(r.reason, "timeout while grounding");
+
+  l = load_files(data("counter.pddl"), data("counter-30.pddl"));
+  r = plan(l, SearchMode::Greedy, 0.05);
+  ASSERT_EQ(r.status, SearchStatus::Timeout);
+  EXPECT_EQ(r.reason, "timeout after 0.05 s");
+}
+
+// A plan whose makespan passes 1e9 s (each action within the bound) is a limit with its reason;
+// it was printed off the microsecond grid (10000000000.000999) or failed its own validation.
+TEST(PddlPlanner, AMakespanBeyondTheMicrosecondGridIsALimit) {
+  auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain long) (:requirements :durative-actions) (:predicates (a) (b))\n"
+      " (:durative-action s1 :parameters () :duration (= ?duration 6e8) :condition () :effect (at end (a)))\n"
+      " (:durative-action s2 :parameters () :duration (= ?duration 6e8) :condition (at start (a))"
+      " :effect (at end (b))))",
+      "long.pddl"));
+  auto p = std::make_shared<Problem>(parse_problem(*d, "(define (problem l) (:domain long) (:init) (:goal (b)))", "l.pddl"));
+  SolveResult r = plan({d, p});
+  EXPECT_EQ(r.status, SearchStatus::LimitReached);
+  EXPECT_EQ(r.reason, "the plan found ends at 1.2e+09 s, after 1e9 s: plan times are kept to the microsecond, which "
+                      "doubles hold exactly only that far");
+  EXPECT_TRUE(r.plan.steps.empty());
+  p = std::make_shared<Problem>(parse_problem(*d, "(define (problem l) (:domain long) (:init) (:goal (a)))", "l.pddl"));
+  r = plan({d, p});
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  EXPECT_EQ(format_popf(r.plan), ";;;; Solution Found\n0.000: (s1)  [600000000.000]\n");
+}
+
 // A problem that needs two durative actions to overlap: the planner's plans are sequential, so
 // it has none, and the verdict says so and names the fact that holds only while an action runs
 // (it said only "goal can never be reached", which overlapping plans contradict: validate

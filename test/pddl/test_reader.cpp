@@ -217,6 +217,94 @@ TEST(PddlReader, UnsupportedFeaturesAreNamed) {
   EXPECT_EQ(c.what, "d.pddl:3:12: unsupported feature: duration inequalities");
 }
 
+// PDDL 2.1's (forall (VARS) DA-GD) around timed conditions and effects. A condition in that
+// form was a parse error ("expected (at start ...)"), its effect twin "unsupported".
+TEST(PddlReader, ForallAroundTimedConditionsAndEffects) {
+  const Domain d = parse_domain(
+      "(define (domain f) (:requirements :typing :durative-actions :adl)\n"
+      " (:types place) (:predicates (lit) (at ?p - place) (seen ?p - place))\n"
+      " (:durative-action go :parameters () :duration (= ?duration 2)\n"
+      "  :condition (and (at start (lit)) (forall (?x - place) (and (at start (at ?x)) (over all (lit)))))\n"
+      "  :effect (forall (?y - place) (and (at end (seen ?y)) (at start (not (at ?y)))))))",
+      "f.pddl");
+  const Action& a = d.actions[0];
+  ASSERT_EQ(a.at_start.kind, FormulaKind::And);
+  ASSERT_EQ(a.at_start.children.size(), 2u);
+  const Formula& q = a.at_start.children[1];
+  EXPECT_EQ(q.kind, FormulaKind::Forall);
+  EXPECT_EQ(q.loc.line, 4);
+  EXPECT_EQ(q.loc.column, 36);
+  ASSERT_EQ(q.bound.size(), 1u);
+  EXPECT_EQ(a.variables[q.bound[0]].name, "?x");
+  EXPECT_EQ(q.children[0].kind, FormulaKind::Atom);
+  ASSERT_EQ(a.over_all.kind, FormulaKind::And);
+  EXPECT_EQ(a.over_all.children[0].kind, FormulaKind::Forall);  // over ?x, though (lit) does not use it
+  ASSERT_EQ(a.end_effect.children.size(), 1u);
+  EXPECT_EQ(a.end_effect.children[0].kind, EffectKind::Forall);
+  ASSERT_EQ(a.start_effect.children.size(), 1u);
+  EXPECT_EQ(a.start_effect.children[0].kind, EffectKind::Forall);
+  EXPECT_FALSE(a.start_effect.children[0].children[0].positive);
+
+  // Planned and validated: go needs every place visited at its start, and marks them all seen.
+  const auto dp = std::make_shared<Domain>(d);
+  const auto p = std::make_shared<Problem>(parse_problem(
+      *dp, "(define (problem f1) (:domain f) (:objects a b - place) (:init (lit) (at a) (at b))"
+           " (:goal (and (seen a) (seen b) (not (at a)))))", "f1.pddl"));
+  SearchOptions o;
+  const SolveResult r = solve(dp, p, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  ASSERT_EQ(r.plan.steps.size(), 1u);
+  EXPECT_EQ(format_popf(r.plan), ";;;; Solution Found\n0.000: (go)  [2.000]\n");
+  const auto p2 = std::make_shared<Problem>(parse_problem(
+      *dp, "(define (problem f2) (:domain f) (:objects a b - place) (:init (lit) (at a))"
+           " (:goal (seen a)))", "f2.pddl"));
+  EXPECT_EQ(solve(dp, p2, o).status, SearchStatus::Unsolvable);  // (at b) is false at the start
+
+  // An untimed part inside such a forall is still an error, at the part.
+  Caught c = domain_error(
+      "(define (domain f) (:requirements :durative-actions :adl) (:predicates (p))\n"
+      "(:durative-action a :parameters () :duration (= ?duration 1) :condition ()\n"
+      " :effect (forall (?x) (p))))");
+  EXPECT_FALSE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:3:23: expected (at start EFFECT) or (at end EFFECT), found '(p)'");
+}
+
+// Durations are bounded where plan times stay exact on the microsecond grid (a 1e11 s action
+// was planned, then failed the planner's own validation as "internal error").
+TEST(PddlReader, DurationsBeyondTheMicrosecondGridAreRefused) {
+  Caught c = domain_error(
+      "(define (domain d) (:requirements :durative-actions) (:predicates (p))\n"
+      "(:durative-action a :parameters () :duration (= ?duration 1e11) :condition () :effect (at end (p))))");
+  EXPECT_FALSE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:2:59: expected a duration of at most 1e9 s, found 1e11 (plan times are kept to the "
+                    "microsecond, which doubles hold exactly only that far)");
+  c = domain_error(
+      "(define (domain d) (:requirements :durative-actions) (:predicates (p))\n"
+      "(:durative-action a :parameters () :duration (= ?duration 1e9) :condition () :effect (at end (p))))");
+  EXPECT_FALSE(c.thrown);
+}
+
+// Initial function values: the function's arguments are checked as an atom's (an unknown object
+// or a wrong count passed without a word).
+TEST(PddlReader, InitialFunctionValuesAreChecked) {
+  const Domain d = parse_domain(
+      "(define (domain g) (:requirements :typing :fluents) (:types place) (:predicates (p))\n"
+      " (:functions (dist ?a ?b - place) (total-cost) - number)\n"
+      " (:action a :parameters () :precondition () :effect (p)))",
+      "g.pddl");
+  ASSERT_EQ(d.function_params.size(), 2u);
+  EXPECT_EQ(d.function_params[0].size(), 2u);
+  const std::string head = "(define (problem q) (:domain g) (:objects a b - place)\n (:init ";
+  Caught c = problem_error(d, head + "(= (dist a b) 3) (= (total-cost) 0)) (:goal (p)))");
+  EXPECT_FALSE(c.thrown) << c.what;
+  c = problem_error(d, head + "(= (dist a c) 3)) (:goal (p)))");
+  EXPECT_EQ(c.what, "p.pddl:2:20: unknown object 'c'");
+  c = problem_error(d, head + "(= (dist a) 3)) (:goal (p)))");
+  EXPECT_EQ(c.what, "p.pddl:2:12: function 'dist' takes 2 arguments, got 1");
+  c = problem_error(d, head + "(= (total-cost a) 3)) (:goal (p)))");
+  EXPECT_EQ(c.what, "p.pddl:2:12: function 'total-cost' takes 0 arguments, got 1");
+}
+
 TEST(PddlReader, ProblemErrors) {
   const Domain d = read_domain_file(domains("reference/social_navigation.pddl"));
   Caught c = problem_error(d, "(define (problem p) (:domain social_navigation)\n(:objects r - robot)\n(:init (robot_at r kitchen))\n(:goal (and)))");

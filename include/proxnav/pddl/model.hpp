@@ -91,6 +91,7 @@ struct Domain {
   std::vector<Object> constants;
   std::vector<Predicate> predicates;
   std::vector<std::string> functions;         ///< declared function names (only total-cost is used)
+  std::vector<std::vector<TypedVar>> function_params;  ///< the parameters of functions[k]
   std::vector<Action> actions;
   bool uses_action_costs = false;             ///< some effect increases total-cost
   std::unordered_map<std::string, int> type_index, predicate_index, action_index, constant_index;

@@ -88,6 +88,9 @@ struct GroundAction {
   GroundEffect effect;
 };
 
+/// Limit on the disjuncts of a ground goal (a condition's limit is GroundingOptions::max_dnf_terms).
+inline constexpr std::size_t kMaxGoalDisjuncts = 100'000;
+
 /// Options of ground().
 struct GroundingOptions {
   /// Drop actions and facts not relaxed-reachable from the initial state. Replanning from a state
@@ -147,8 +150,10 @@ class Task {
   std::vector<std::string> fact_names(const State& s) const;
 
   /// Grounds a goal formula (e.g. from parse_goal) against this task; static atoms are folded
-  /// with the initial state, facts outside the task count as false.
-  Goal ground_goal(const Formula& goal, const std::vector<TypedVar>& variables) const;
+  /// with the initial state, facts outside the task count as false. Throws std::runtime_error
+  /// when the goal's DNF has more than kMaxGoalDisjuncts disjuncts or `deadline` passes.
+  Goal ground_goal(const Formula& goal, const std::vector<TypedVar>& variables,
+                   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) const;
   /// True when some literal in `goal` refers to a static predicate (folded, never changes).
   bool is_static_predicate(int predicate) const { return static_pred_[predicate]; }
 
