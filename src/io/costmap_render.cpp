@@ -42,11 +42,15 @@ namespace {
 
 void set_rgb(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0); }
 
-void text_with_halo(cairo_t* cr, double x, double y, const std::string& s, double size) {
+/// Text centred on x with its baseline at y, kept inside the map's w x h pixels (a label of a
+/// person by the top edge or a side was cut off).
+void text_with_halo(cairo_t* cr, double x, double y, const std::string& s, double size, double w, double h) {
   cairo_set_font_size(cr, size);
   cairo_text_extents_t ext;
   cairo_text_extents(cr, s.c_str(), &ext);
-  const double tx = x - ext.width / 2 - ext.x_bearing;
+  constexpr double m = 3.0;  // margin: the halo reaches 1.5 px beyond the glyphs
+  const double tx = std::clamp(x - ext.width / 2, m, std::max(m, w - ext.width - m)) - ext.x_bearing;
+  y = std::clamp(y, m - ext.y_bearing, std::max(m - ext.y_bearing, h - m - (ext.height + ext.y_bearing)));
   cairo_move_to(cr, tx, y);
   cairo_text_path(cr, s.c_str());
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -57,14 +61,82 @@ void text_with_halo(cairo_t* cr, double x, double y, const std::string& s, doubl
   cairo_show_text(cr, s.c_str());
 }
 
+constexpr int kLegendHeight = 46;
+
+/// The legend strip below the map at y0: the title, then the colour keys. Draws when `draw`,
+/// else only measures; returns the width it needs [px].
+double legend_strip(cairo_t* cr, double y0, const std::string& title, bool draw) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11);
+  double x = 8;
+  auto advance = [&](const char* text) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text, &e);
+    return e.x_advance;
+  };
+  auto swatch = [&](Rgb c, const char* label) {
+    if (draw) {
+      set_rgb(cr, c);
+      cairo_rectangle(cr, x, y0 + 24, 14, 14);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+      cairo_set_line_width(cr, 1);
+      cairo_stroke(cr);
+      cairo_move_to(cr, x + 18, y0 + 35);
+      cairo_show_text(cr, label);
+    }
+    x += 18 + advance(label) + 12;
+  };
+  swatch(cost_colour(0), "free 0");
+  // Ramp 1..252.
+  if (draw) {
+    for (int i = 0; i < 120; ++i) {
+      set_rgb(cr, cost_colour(static_cast<std::uint8_t>(1 + i * 251 / 119)));
+      cairo_rectangle(cr, x + i, y0 + 24, 1, 14);
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_move_to(cr, x + 124, y0 + 35);
+    cairo_show_text(cr, "graded 1-252");
+  }
+  x += 124 + advance("graded 1-252") + 12;
+  swatch(cost_colour(253), "inscribed 253");
+  swatch(cost_colour(254), "lethal 254");
+  swatch(cost_colour(255), "unknown 255");
+  double width = x - 4;
+  if (!title.empty()) {
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 12);
+    if (draw) {
+      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+      cairo_move_to(cr, 8, y0 + 15);
+      cairo_show_text(cr, title.c_str());
+    }
+    width = std::max(width, 8 + advance(title.c_str()) + 8);
+  }
+  return width;
+}
+
+/// The legend's width for `title`, measured on a scratch surface.
+int legend_width(const std::string& title) {
+  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+  cairo_t* cr = cairo_create(surf);
+  const double w = legend_strip(cr, 0, title, false);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surf);
+  return static_cast<int>(std::ceil(w));
+}
+
 }  // namespace
 
 RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costmap::TrackedPerson>& people,
                         const RenderOptions& opt) {
   const int s = std::clamp(opt.scale, 1, 16);
   const int mw = grid.size_x() * s, mh = grid.size_y() * s;
-  const int legend_h = opt.legend ? 46 : 0;
-  const int w = std::max(mw, opt.legend ? 520 : 1), h = mh + legend_h;
+  const int legend_h = opt.legend ? kLegendHeight : 0;
+  // The legend (and its title) is never cut: the picture is as wide as it needs.
+  const int w = std::max(mw, opt.legend && mw > 0 ? std::min(legend_width(opt.title), kMaxImageSide) : 1);
+  const int h = mh + legend_h;
   if (w > kMaxImageSide || h > kMaxImageSide || mw <= 0 || mh <= 0) {
     throw std::invalid_argument("image would be " + std::to_string(w) + " x " + std::to_string(h) +
                                 " pixels (limit " + std::to_string(kMaxImageSide) + "); lower the scale");
@@ -72,7 +144,8 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   cairo_t* cr = cairo_create(surf);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_source_rgb(cr, 1, 1, 1);
+  // Beside a map narrower than the legend: grey, not the white of free cells.
+  cairo_set_source_rgb(cr, 0.80, 0.80, 0.80);
   cairo_paint(cr);
   // Cells: write pixels directly (exact colours, no antialiasing).
   cairo_surface_flush(surf);
@@ -124,11 +197,11 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
       cairo_close_path(cr);
       cairo_fill(cr);
     } else {
-      text_with_halo(cr, cx, cy + font * 0.35, "?", font);
+      text_with_halo(cr, cx, cy + font * 0.35, "?", font, mw, mh);
     }
     if (opt.labels) {
       const std::string label = p.activity.empty() ? p.id : p.activity;
-      text_with_halo(cr, cx, cy - r - opt.label_offset * ppm, label, font);
+      text_with_halo(cr, cx, cy - r - opt.label_offset * ppm, label, font, mw, mh);
     }
   }
   if (opt.robot) {
@@ -142,54 +215,14 @@ RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costma
     cairo_move_to(cr, cx, cy);
     cairo_line_to(cr, cx + r * std::cos(opt.robot->yaw), cy - r * std::sin(opt.robot->yaw));
     cairo_stroke(cr);
-    if (opt.labels) text_with_halo(cr, cx, cy + r + font, "robot", font);
+    if (opt.labels) text_with_halo(cr, cx, cy + r + font, "robot", font, mw, mh);
   }
   if (opt.legend) {
     const double y0 = mh;
     cairo_set_source_rgb(cr, 0.96, 0.96, 0.96);
     cairo_rectangle(cr, 0, y0, w, legend_h);
     cairo_fill(cr);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 11);
-    double x = 8;
-    auto swatch = [&](Rgb c, const std::string& label) {
-      set_rgb(cr, c);
-      cairo_rectangle(cr, x, y0 + 24, 14, 14);
-      cairo_fill_preserve(cr);
-      cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-      cairo_set_line_width(cr, 1);
-      cairo_stroke(cr);
-      cairo_move_to(cr, x + 18, y0 + 35);
-      cairo_show_text(cr, label.c_str());
-      cairo_text_extents_t e;
-      cairo_text_extents(cr, label.c_str(), &e);
-      x += 18 + e.x_advance + 12;
-    };
-    swatch(cost_colour(0), "free 0");
-    // Ramp 1..252.
-    for (int i = 0; i < 120; ++i) {
-      set_rgb(cr, cost_colour(static_cast<std::uint8_t>(1 + i * 251 / 119)));
-      cairo_rectangle(cr, x + i, y0 + 24, 1, 14);
-      cairo_fill(cr);
-    }
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_move_to(cr, x + 124, y0 + 35);
-    cairo_show_text(cr, "graded 1-252");
-    {
-      cairo_text_extents_t e;
-      cairo_text_extents(cr, "graded 1-252", &e);
-      x += 124 + e.x_advance + 12;
-    }
-    swatch(cost_colour(253), "inscribed 253");
-    swatch(cost_colour(254), "lethal 254");
-    swatch(cost_colour(255), "unknown 255");
-    if (!opt.title.empty()) {
-      cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-      cairo_set_font_size(cr, 12);
-      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      cairo_move_to(cr, 8, y0 + 15);
-      cairo_show_text(cr, opt.title.c_str());
-    }
+    legend_strip(cr, y0, opt.title, true);
   }
   cairo_destroy(cr);
   cairo_surface_flush(surf);
