@@ -4,7 +4,9 @@
 #include <set>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
+#include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/angles.hpp"
@@ -28,8 +30,23 @@ constexpr long kMaxMappingsVisited = 20000;
 /// searched at: an alias names the same node, whose subtree is not searched again (so a file of
 /// nested aliases costs one visit per distinct mapping). Nodes without a position (built in code)
 /// are searched every time, within the budget.
+/// Why Nav2 would not load the layer block `b`, the key `name` of `parent`, or "": its own
+/// `enabled` is false, or `parent` lists `plugins` without it (a stale block beside the real one).
+std::string not_loaded(const YAML::Node& parent, const std::string& name, const YAML::Node& b) {
+  if (const YAML::Node e = b["enabled"]; e && e.IsScalar()) {
+    bool on = true;
+    if (YAML::convert<bool>::decode(e, on) && !on) return "has enabled: false";
+  }
+  if (const YAML::Node plugins = parent["plugins"]; plugins && plugins.IsSequence()) {
+    for (const auto& x : plugins)
+      if (x.IsScalar() && x.Scalar() == name) return "";
+    return "is not in the plugins list beside it";
+  }
+  return "";
+}
+
 bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int depth, long& budget,
-                std::unordered_map<int, int>& searched) {
+                std::unordered_map<int, int>& searched, std::vector<std::string>& skipped) {
   if (depth > 64 || !n.IsMap()) return false;
   if (const int pos = n.Mark().pos; pos >= 0) {
     const auto [it, fresh] = searched.emplace(pos, depth);
@@ -47,11 +64,40 @@ bool find_block(const YAML::Node& n, std::string& path, YAML::Node& out, int dep
     if (!kv.second.IsMap()) continue;
     const std::string saved = path;
     path += (path.empty() ? "" : ".") + kv.first.Scalar();
-    if (find_block(kv.second, path, out, depth + 1, budget, searched)) return true;
+    const YAML::Node child = kv.second;
+    if (child["action_names"]) {
+      if (const std::string why = not_loaded(n, kv.first.Scalar(), child); !why.empty()) {
+        skipped.push_back(path + " " + why);
+        path = saved;
+        continue;
+      }
+    }
+    if (find_block(kv.second, path, out, depth + 1, budget, searched, skipped)) return true;
     if (budget < 0) return false;
     path = saved;
   }
   return false;
+}
+
+/// A ROS 2 parameter file's number or bool: a plain scalar. A quoted one ("0.3") is a string
+/// parameter in ROS 2 (rcl_yaml_param_parser), which the reference's layer, declaring a double
+/// or a bool, refuses at launch.
+void plain_scalar(const YAML::Node& n, const std::string& file, const std::string& key, const char* what) {
+  if (n.IsScalar() && n.Tag() == "!")
+    fail(n, file, key + ": expected " + what + ", found the string \"" + n.Scalar() +
+                      "\" (quoted, ROS 2 reads it as a string parameter; write it without quotes)");
+}
+double ros_double(const YAML::Node& n, const std::string& file, const std::string& key) {
+  plain_scalar(n, file, key, "a number");
+  return to_double(n, file, key);
+}
+int ros_int(const YAML::Node& n, const std::string& file, const std::string& key) {
+  plain_scalar(n, file, key, "an integer");
+  return to_int(n, file, key);
+}
+bool ros_bool(const YAML::Node& n, const std::string& file, const std::string& key) {
+  plain_scalar(n, file, key, "true or false");
+  return to_bool(n, file, key);
 }
 
 }  // namespace
@@ -90,7 +136,8 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
       YAML::Node ignored;
       long budget = kMaxMappingsVisited;
       std::unordered_map<int, int> searched;
-      const bool has = find_block(root, found, ignored, 0, budget, searched);
+      std::vector<std::string> skipped;
+      const bool has = find_block(root, found, ignored, 0, budget, searched, skipped);
       fail(cur, file, key_path + ": not a social layer block (no 'action_names'); " +
                           (has ? "the file has one at " + found : std::string("no mapping in the file has one")));
     }
@@ -100,11 +147,15 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
     std::string path;
     long budget = kMaxMappingsVisited;
     std::unordered_map<int, int> searched;
-    if (!find_block(root, path, block, 0, budget, searched)) {
+    std::vector<std::string> skipped;
+    if (!find_block(root, path, block, 0, budget, searched, skipped)) {
       if (budget < 0)
         throw LoadError(file, 0, 0, "no social layer block found in the first " +
                                         std::to_string(kMaxMappingsVisited) +
                                         " mappings (aliases repeating parts of the file?); name it with --key");
+      if (!skipped.empty())
+        throw LoadError(file, 0, 0, "no social layer block Nav2 would load: " + join(skipped, "; ") +
+                                        " (name one with --key to use it anyway)");
       throw LoadError(file, 0, 0, "no social layer block found (no mapping has 'action_names')");
     }
     out.key_path = path;
@@ -139,9 +190,9 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
                              "use_proxemics, which are ignored)");
   }
 
-  if (auto n = block["intimate_z_radius"]) out.intimate_radius = to_double(n, file, "intimate_z_radius");
-  if (auto n = block["personal_z_radius"]) out.personal_radius = to_double(n, file, "personal_z_radius");
-  if (auto n = block["orientation_info"]) out.orientation_info = to_bool(n, file, "orientation_info");
+  if (auto n = block["intimate_z_radius"]) out.intimate_radius = ros_double(n, file, "intimate_z_radius");
+  if (auto n = block["personal_z_radius"]) out.personal_radius = ros_double(n, file, "personal_z_radius");
+  if (auto n = block["orientation_info"]) out.orientation_info = ros_bool(n, file, "orientation_info");
   if (out.intimate_radius < 0.0) fail(block["intimate_z_radius"], file, "intimate_z_radius must be >= 0");
   if (out.personal_radius <= 0.0) fail(block["personal_z_radius"], file, "personal_z_radius must be > 0");
   if (out.personal_radius <= out.intimate_radius)
@@ -154,23 +205,33 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
   auto make = [&](const std::string& name, const YAML::Node& b) {
     double vh = def_h, vs = def_s, vr = def_r, alpha = 0.0, phi = 0.0;
     int n_zones = 0;
-    bool have_alpha = false;
+    YAML::Node alpha_node, zones_node;
     if (b && !b.IsNull()) {
       if (!b.IsMap()) fail(b, file, name + ": expected a mapping of var_h, var_s, var_r, ...");
       for (const auto& kv : b) {
         const std::string k = kv.first.Scalar();
         const std::string key = name + "." + k;
-        if (k == "var_h") vh = to_double(kv.second, file, key);
-        else if (k == "var_s") vs = to_double(kv.second, file, key);
-        else if (k == "var_r") vr = to_double(kv.second, file, key);
-        else if (k == "n_activity_zones") n_zones = to_int(kv.second, file, key);
-        else if (k == "activity_zone_alpha") { alpha = to_double(kv.second, file, key); have_alpha = alpha > 0.0; }
-        else if (k == "activity_zone_phi") phi = to_double(kv.second, file, key);
+        // A var is the reference's 2 sigma; sigma is at most 100 m, so var at most 200.
+        auto var = [&] {
+          const double v = ros_double(kv.second, file, key);
+          if (v <= 0.0 || v > 200.0)
+            fail(kv.second, file, key + ": expected a number in (0, 200] (sigma = var / 2, at most 100 m), got " +
+                                      kv.second.Scalar());
+          return v;
+        };
+        if (k == "var_h") vh = var();
+        else if (k == "var_s") vs = var();
+        else if (k == "var_r") vr = var();
+        else if (k == "n_activity_zones") { n_zones = ros_int(kv.second, file, key); zones_node = kv.second; }
+        else if (k == "activity_zone_alpha") {
+          alpha = ros_double(kv.second, file, key);
+          alpha_node = kv.second;
+          if (alpha < 0.0 || alpha > 2.0 * kPi + 1e-9)
+            fail(kv.second, file, key + ": expected a sector width in [0, 2 pi] rad, got " + kv.second.Scalar());
+        }
+        else if (k == "activity_zone_phi") phi = ros_double(kv.second, file, key);
         else fail(kv.first, file, key + ": unknown key (var_h|var_s|var_r|n_activity_zones|activity_zone_alpha|activity_zone_phi)");
       }
-    }
-    for (double v : {vh, vs, vr}) {
-      if (v <= 0.0) fail(b, file, name + ": var_h, var_s and var_r must be > 0");
     }
     proxemics::ActivityProfile p;
     p.name = name;
@@ -179,24 +240,20 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
     p.sigma_rear = vr / 2.0;
     p.max_radius = out.personal_radius;
     p.heading_known = out.orientation_info;
-    if (n_zones < 0 || n_zones > 2) {
-      fail(b["n_activity_zones"], file, name + ".n_activity_zones: expected 0, 1 or 2");
-    }
+    if (n_zones < 0 || n_zones > 2) fail(zones_node, file, name + ".n_activity_zones: expected 0, 1 or 2");
     if (n_zones == 1) {
-      if (!have_alpha) fail(b, file, name + ": n_activity_zones 1 needs activity_zone_alpha > 0");
+      if (alpha <= 0.0) fail(alpha_node ? alpha_node : b, file, name + ": n_activity_zones 1 needs activity_zone_alpha > 0");
       p.cooperation_zones.push_back({geometry::normalize_angle(phi), alpha});
     } else if (n_zones == 2) {
-      if (have_alpha) {
-        p.cooperation_zones.push_back({geometry::normalize_angle(phi), alpha});
-        p.cooperation_zones.push_back({geometry::normalize_angle(-phi), alpha});
-      } else {
-        const double gap = kPi - phi;
-        if (gap <= 0.0 || phi < 0.0) {
-          fail(b["activity_zone_phi"], file, name + ".activity_zone_phi: expected a lobe width in [0, pi)");
-        }
-        p.cooperation_zones.push_back({kPi / 2, gap});
-        p.cooperation_zones.push_back({-kPi / 2, gap});
-      }
+      // The reference's escort shape: two cost lobes of fixed width, front and back when phi is
+      // pi/2, turned by phi - pi/2 otherwise (phi 0: at the sides); it never reads alpha. The
+      // free gaps between them are pi/2 wide and centred on phi and phi + pi.
+      if (alpha != 0.0)
+        fail(alpha_node, file, name + ".activity_zone_alpha: not used with n_activity_zones 2 (the reference's two "
+                                      "lobes have a fixed width, turned by activity_zone_phi); remove it, or give "
+                                      "other widths in a proxnav profile file");
+      p.cooperation_zones.push_back({geometry::normalize_angle(phi), kPi / 2});
+      p.cooperation_zones.push_back({geometry::normalize_angle(phi + kPi), kPi / 2});
     }
     if (auto r = out.catalog.set(p); !r) fail(b ? b : names, file, r.reason);
   };

@@ -30,9 +30,11 @@ TEST(Nav2Params, ReferenceFileGivesReferenceSigmas) {
   const auto& e = *p.catalog.find("escorting");
   EXPECT_DOUBLE_EQ(e.sigma_front, 0.5);
   ASSERT_EQ(e.cooperation_zones.size(), 2u);
-  EXPECT_DOUBLE_EQ(e.cooperation_zones[0].direction, kPi / 2);
-  EXPECT_DOUBLE_EQ(e.cooperation_zones[1].direction, -kPi / 2);
-  EXPECT_NEAR(e.cooperation_zones[0].width, kPi - 1.5707, 1e-12);
+  // The free gaps between the reference's two lobes: centred on phi and phi + pi, pi/2 wide.
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[0].direction, 1.5707);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[1].direction, 1.5707 + kPi - 2 * kPi);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[0].width, kPi / 2);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[1].width, kPi / 2);
   const auto& d = *p.catalog.find("default");
   EXPECT_DOUBLE_EQ(d.sigma_front, 0.45);
   EXPECT_DOUBLE_EQ(d.sigma_rear, 0.6);
@@ -157,4 +159,101 @@ TEST(Nav2Params, UnknownBlockKeysAndUnlistedActionsAreLocated) {
                                             "p.yaml");
   EXPECT_EQ(p.catalog.names(), (std::vector<std::string>{"reading", "default"}));
   EXPECT_DOUBLE_EQ(p.catalog.find("reading")->sigma_side, 0.8);
+}
+
+namespace {
+std::string import_error(const std::string& text) {
+  try {
+    io::parse_nav2_social_text(text, "p.yaml");
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+// The reference's escort lobes turn with activity_zone_phi (makeEscortFootprint starts them at
+// pi/4 + phi and pi/4 + phi + pi); phi was read as a lobe width, so phi 0 made the whole zone
+// free, where the reference puts its lobes at the sides and leaves front and back free.
+TEST(Nav2Params, TwoZonesTurnWithPhiAndTakeNoAlpha) {
+  const auto p = io::parse_nav2_social_text(
+      "s:\n  orientation_info: true\n  action_names: [e]\n  e: {n_activity_zones: 2, activity_zone_phi: 0.0}\n", "p.yaml");
+  const auto& e = *p.catalog.find("e");
+  ASSERT_EQ(e.cooperation_zones.size(), 2u);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[0].direction, 0.0);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[1].direction, kPi);
+  EXPECT_DOUBLE_EQ(e.cooperation_zones[0].width, kPi / 2);
+  // alpha is not read by the reference with two zones: a non-zero one is refused where written,
+  // 0 (its declared default) is accepted.
+  EXPECT_EQ(import_error("s:\n  action_names: [e]\n  e:\n    n_activity_zones: 2\n    activity_zone_alpha: 0.5\n"),
+            "p.yaml:5:26: e.activity_zone_alpha: not used with n_activity_zones 2 (the reference's two lobes have a "
+            "fixed width, turned by activity_zone_phi); remove it, or give other widths in a proxnav profile file");
+  EXPECT_EQ(import_error("s:\n  action_names: [e]\n  e: {n_activity_zones: 2, activity_zone_alpha: 0.0}\n"), "no error");
+  // A negative width was taken as "no alpha" with two zones; it is refused for any count.
+  EXPECT_EQ(import_error("s:\n  action_names: [e]\n  e: {n_activity_zones: 2, activity_zone_alpha: -0.5}\n"),
+            "p.yaml:3:49: e.activity_zone_alpha: expected a sector width in [0, 2 pi] rad, got -0.5");
+  EXPECT_EQ(import_error("s:\n  action_names: [e]\n  e: {n_activity_zones: 1, activity_zone_alpha: 7.0}\n"),
+            "p.yaml:3:49: e.activity_zone_alpha: expected a sector width in [0, 2 pi] rad, got 7.0");
+}
+
+// A block that leaves a key out gets what the reference declares for it: intimate_z_radius
+// 0.32, personal_z_radius 0.7, orientation_info false (the import assumed 0.45, 1.2 and true).
+TEST(Nav2Params, MissingKeysTakeTheReferencesDeclaredDefaults) {
+  const auto p = io::parse_nav2_social_text("s:\n  action_names: [a]\n", "p.yaml");
+  EXPECT_DOUBLE_EQ(p.intimate_radius, 0.32);
+  EXPECT_DOUBLE_EQ(p.personal_radius, 0.7);
+  EXPECT_FALSE(p.orientation_info);
+  const auto& a = *p.catalog.find("a");
+  EXPECT_DOUBLE_EQ(a.sigma_front, 0.6);  // var 1.2 with the orientation off
+  EXPECT_FALSE(a.heading_known);
+  EXPECT_DOUBLE_EQ(*a.max_radius, 0.7);
+}
+
+// Range errors are located at the value and speak of var, the key written (they were at the
+// block, in proxnav's sigma: "approaching: sigma_front must be in (0, 100] m").
+TEST(Nav2Params, VarErrorsAreLocatedAtTheValue) {
+  EXPECT_EQ(import_error("s:\n  action_names: [a]\n  a:\n    var_h: 0.8\n    var_s: -1.0\n"),
+            "p.yaml:5:12: a.var_s: expected a number in (0, 200] (sigma = var / 2, at most 100 m), got -1.0");
+  EXPECT_EQ(import_error("s:\n  action_names: [a]\n  a: {var_h: 250}\n"),
+            "p.yaml:3:14: a.var_h: expected a number in (0, 200] (sigma = var / 2, at most 100 m), got 250");
+  EXPECT_EQ(import_error("s:\n  action_names: [a]\n  a: {var_h: 200}\n"), "no error");
+}
+
+// ROS 2 reads a quoted scalar as a string parameter, which the reference's layer refuses for a
+// double or a bool; the import took "0.3" for 0.3.
+TEST(Nav2Params, QuotedNumbersAndBoolsAreStringsAsInRos2) {
+  EXPECT_EQ(import_error("s:\n  intimate_z_radius: \"0.3\"\n  action_names: [a]\n"),
+            "p.yaml:2:22: intimate_z_radius: expected a number, found the string \"0.3\" (quoted, ROS 2 reads it "
+            "as a string parameter; write it without quotes)");
+  EXPECT_EQ(import_error("s:\n  orientation_info: 'True'\n  action_names: [a]\n"),
+            "p.yaml:2:21: orientation_info: expected true or false, found the string \"True\" (quoted, ROS 2 reads "
+            "it as a string parameter; write it without quotes)");
+  EXPECT_EQ(import_error("s:\n  action_names: [a]\n  a: {var_s: \"1.0\"}\n"),
+            "p.yaml:3:14: a.var_s: expected a number, found the string \"1.0\" (quoted, ROS 2 reads it as a string "
+            "parameter; write it without quotes)");
+  EXPECT_EQ(import_error("s:\n  orientation_info: True\n  intimate_z_radius: 0.3\n  action_names: [\"a\"]\n"),
+            "no error");  // names may be quoted: they are strings
+}
+
+// Nav2 loads the layers its costmap lists in `plugins`, each unless `enabled: false`; the search
+// took the first block with action_names, a stale one included.
+TEST(Nav2Params, TheSearchTakesOnlyABlockNav2WouldLoad) {
+  const std::string text =
+      "global_costmap:\n  global_costmap:\n    ros__parameters:\n"
+      "      plugins: [\"static_layer\", \"social_layer\"]\n"
+      "      old_social_layer:\n        action_names: [a]\n        a: {var_h: 4.0}\n"
+      "      social_layer:\n        action_names: [a]\n        a: {var_h: 1.0}\n";
+  auto p = io::parse_nav2_social_text(text, "p.yaml");
+  EXPECT_EQ(p.key_path, "global_costmap.global_costmap.ros__parameters.social_layer");
+  EXPECT_DOUBLE_EQ(p.catalog.find("a")->sigma_front, 0.5);
+  // Named with --key, the stale block is read anyway.
+  p = io::parse_nav2_social_text(text, "p.yaml", "global_costmap.global_costmap.ros__parameters.old_social_layer");
+  EXPECT_DOUBLE_EQ(p.catalog.find("a")->sigma_front, 2.0);
+  // enabled: false, with no plugins list.
+  p = io::parse_nav2_social_text("c:\n  s1: {enabled: false, action_names: [a]}\n  s2: {enabled: true, action_names: [b]}\n",
+                                 "p.yaml");
+  EXPECT_EQ(p.key_path, "c.s2");
+  EXPECT_EQ(import_error("c:\n  plugins: [x]\n  s1: {action_names: [a]}\n  s2: {enabled: false, action_names: [b]}\n"),
+            "p.yaml: no social layer block Nav2 would load: c.s1 is not in the plugins list beside it; c.s2 has "
+            "enabled: false (name one with --key to use it anyway)");
 }
