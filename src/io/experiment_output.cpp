@@ -9,7 +9,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "proxnav/common/atomic_file.hpp"
+#include "proxnav/common/output_set.hpp"
 #include "proxnav/io/csv.hpp"
 #include "proxnav/io/json_text.hpp"
 #include "proxnav/geometry/angles.hpp"
@@ -95,37 +95,17 @@ int scale_for(const costmap::Costmap2D& map, const std::array<double, 4>& view, 
 
 /// One experiment's output files, made in memory, then written as one result (write_all).
 struct OutputFiles {
-  std::vector<std::pair<fs::path, std::string>> files;
+  std::vector<OutputFile> files;
   void text(const fs::path& path, std::string bytes) { files.emplace_back(path, std::move(bytes)); }
   void image(const fs::path& path, const RgbImage& img) { files.emplace_back(path, encode_png(img)); }
 
-  /// Every target is checked before the first is written. Then the outputs of an earlier run in
-  /// `dir` go: its summary.json first (so a run that fails half way leaves no summary vouching
-  /// for a mix of files), and every file named in `owned` that this run does not write (say
+  /// write_output_set: every target checked before the first is written; then an earlier run's
+  /// summary.json (the last file) goes, so a run that fails half way leaves no summary vouching
+  /// for a mix of files, and every file named in `owned` that this run does not write (say
   /// paths_default.png of a run with more conditions). The files follow in order; the last,
   /// summary.json, means on disk that the others were written.
   std::vector<fs::path> write_all(const fs::path& dir, const std::vector<std::string>& owned) const {
-    for (const auto& [path, bytes] : files) {
-      if (exists_not_regular(path))
-        throw std::runtime_error(path.string() + ": cannot write: it exists and is not a regular file");
-    }
-    auto remove_stale = [&](const fs::path& path) {
-      std::error_code ec;
-      if (fs::is_regular_file(fs::symlink_status(path, ec)) && !fs::remove(path, ec) && ec)
-        throw std::runtime_error(path.string() + ": cannot remove the earlier run's file: " + ec.message());
-    };
-    remove_stale(dir / "summary.json");
-    for (const auto& name : owned) {
-      const fs::path path = dir / name;
-      if (std::none_of(files.begin(), files.end(), [&](const auto& f) { return f.first == path; }))
-        remove_stale(path);
-    }
-    std::vector<fs::path> written;
-    for (const auto& [path, bytes] : files) {
-      write_file_atomic(path, bytes);
-      written.push_back(path);
-    }
-    return written;
+    return write_output_set(files, dir, owned);
   }
 };
 

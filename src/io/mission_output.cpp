@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "proxnav/common/atomic_file.hpp"
+#include "proxnav/common/output_set.hpp"
 #include "proxnav/costmap/cost_values.hpp"
 #include "proxnav/io/json_text.hpp"
 #include "proxnav/io/metrics_json.hpp"
@@ -336,15 +336,21 @@ std::string render_mission_png(const mission::MissionResult& result, const missi
   return png;
 }
 
+std::vector<std::string> mission_output_names() {
+  return {"plan.txt", "events.jsonl", "trajectory.csv", "mission.png", "metrics.json"};
+}
+
 std::vector<fs::path> write_mission_outputs(const mission::MissionResult& result,
                                             const mission::MissionRunner& runner, const fs::path& dir,
                                             const MissionOutputOptions& options) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
-  // Every file is made in memory and every target checked before the first is written, and
-  // metrics.json comes last: a metrics.json on disk means the other outputs were written too.
-  std::vector<std::pair<fs::path, std::string>> files;
+  // Every file is made in memory and every target checked before the first is written; an
+  // earlier run's metrics.json goes first and the new one comes last, and an earlier run's
+  // outputs this one does not write (simulate writes no plan.txt) are removed: a metrics.json on
+  // disk means the other outputs beside it are its run's.
+  std::vector<OutputFile> files;
   if (options.plan) files.emplace_back(dir / "plan.txt", mission_plan_text(result));
   if (options.events) files.emplace_back(dir / "events.jsonl", mission_events_jsonl(result));
   if (options.trajectory) {
@@ -356,16 +362,7 @@ std::vector<fs::path> write_mission_outputs(const mission::MissionResult& result
     files.emplace_back(dir / "metrics.json",
                        json_text(mission_metrics_json(result, runner.spec(), options.seed)) + "\n");
   }
-  for (const auto& [path, bytes] : files) {
-    if (exists_not_regular(path))
-      throw std::runtime_error(path.string() + ": cannot write: it exists and is not a regular file");
-  }
-  std::vector<fs::path> written;
-  for (const auto& [path, bytes] : files) {
-    write_file_atomic(path, bytes);
-    written.push_back(path);
-  }
-  return written;
+  return write_output_set(files, dir, mission_output_names());
 }
 
 }  // namespace proxnav::io

@@ -134,6 +134,26 @@ TEST(RunCommand, AnOutputNameTakenByADirectoryWritesNoFile) {
   for (const char* f : kRunOutputs) EXPECT_FALSE(fs::is_regular_file(dir / "out" / f)) << f;
 }
 
+// A run into a directory that holds an earlier run's outputs removes that run's metrics.json
+// before it writes: a write that fails half way (here the file size limit) leaves no
+// metrics.json of the earlier mission beside the new plan.txt.
+TEST(RunCommand, AWriteThatFailsLeavesNoEarlierMetricsJson) {
+  TempDir dir;
+  const fs::path missions = source_dir() / "scenarios" / "missions";
+  const auto first = run_command(exe() + " run " + (missions / "approach_and_return.yaml").string() + " --quiet --out " +
+                                 (dir / "out").string());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_TRUE(fs::is_regular_file(dir / "out" / "metrics.json"));
+  // 250 blocks: plan.txt fits, events.jsonl and trajectory.csv of combined (200+ kB) do not.
+  const auto second = run_command("(trap '' XFSZ; ulimit -f 250; " + exe() + " run " +
+                                  (missions / "combined.yaml").string() + " --quiet --out " + (dir / "out").string() +
+                                  ")");
+  EXPECT_EQ(second.exit_code, 1) << second.err;
+  EXPECT_NE(second.err.find(": cannot write: File too large"), std::string::npos) << second.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "metrics.json"));
+  EXPECT_NE(read_text(dir / "out" / "plan.txt").find("(escort r1 p1"), std::string::npos);  // combined's
+}
+
 // The default output directory is out/NAME with NAME made one plain directory name: a mission
 // named "../../escaped" writes inside out/, not two levels up.
 TEST(RunCommand, TheDefaultOutputDirectoryStaysInsideOut) {

@@ -116,6 +116,25 @@ TEST(SimulateCommand, UnusableOutputDirectoryIsAnInputErrorBeforeTheRun) {
   EXPECT_EQ(read_text(dir / "file"), "not a directory\n");
 }
 
+// simulate into a directory a run used: the run's plan.txt and events.jsonl, which simulate does
+// not write, are removed, so the new metrics.json stands beside its own outputs only.
+TEST(SimulateCommand, AnEarlierRunsPlanAndEventsAreRemoved) {
+  TempDir dir;
+  const auto run = run_command(std::string(PROXNAV_EXE) + " run " +
+                               (source_dir() / "scenarios/missions/approach_and_return.yaml").string() +
+                               " --quiet --out " + dir.path().string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_TRUE(fs::is_regular_file(dir / "plan.txt"));
+  ASSERT_TRUE(fs::is_regular_file(dir / "events.jsonl"));
+  const auto r = run_command(simulate("--goal -1 -5.5 --out " + dir.path().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "plan.txt"));
+  EXPECT_FALSE(fs::exists(dir / "events.jsonl"));
+  for (const char* f : {"metrics.json", "trajectory.csv", "mission.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "metrics.json"))["mission"], "simulate_house");
+}
+
 // An activity with no profile is an input error at its place in the scenario, before the run.
 TEST(SimulateCommand, AnUnknownActivityIsAnInputError) {
   TempDir dir;

@@ -23,8 +23,15 @@ struct MissionOutputOptions {
   bool picture = true;     ///< DIR/mission.png
 };
 
-/// Writes the selected files into `dir` (created if missing), each atomically, metrics.json last;
-/// a target that exists and is not a regular file fails the call before any file is written.
+/// Every file name `run` and `simulate` write into their directory.
+std::vector<std::string> mission_output_names();
+
+/// Writes the selected files into `dir` (created if missing), each atomically, as one result
+/// (write_output_set): a target that exists and is not a regular file fails the call before any
+/// file is written or removed; then an earlier run's metrics.json is removed, and every
+/// mission_output_names() file this call does not write (a run's plan.txt and events.jsonl
+/// under simulate's outputs), and metrics.json is written last. So a write that fails leaves no
+/// metrics.json, and a metrics.json on disk vouches for the files beside it.
 /// Returns the paths written. Throws std::runtime_error on I/O failure.
 std::vector<std::filesystem::path> write_mission_outputs(const mission::MissionResult& result,
                                                          const mission::MissionRunner& runner,
