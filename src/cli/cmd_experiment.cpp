@@ -24,6 +24,7 @@
 #include "number_options.hpp"
 #include "path_options.hpp"
 #include "stop_signals.hpp"
+#include "proxnav/common/join.hpp"
 #include "proxnav/io/experiment_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/metrics/experiment_table.hpp"
@@ -175,11 +176,26 @@ int run_experiment_command(const ExperimentArgs& a) {
     std::cerr << "error: --person: no person '" << person << "' in " << mission_file.string() << "\n";
     return kExitInputError;
   }
-  // A spec that cannot run is an input error, found before any worker thread starts.
+  // What the experiment measures: approach the whole run of an approach and the return home
+  // after it, escort and follow that action's window.
+  const std::vector<std::string> measured =
+      approach ? std::vector<std::string>{"approach", "return_home"} : std::vector<std::string>{a.name};
+  // A spec that cannot run is an input error, found before any worker thread starts; so is a
+  // plan without the measured actions (planned here as every run plans: the plan depends on
+  // neither the condition nor the seed). Without a plan the runs fail, and count as failures.
   try {
     mission::MissionSpec probe = base;
     probe.condition = conditions.front();
     mission::MissionRunner check(std::move(probe), 0);
+    if (check.start()) {
+      const std::vector<std::string> steps = check.plan_steps();
+      if (const std::string missing = mission::missing_actions_text(steps, measured); !missing.empty()) {
+        std::cerr << "error: " << mission_file.string() << ": experiment " << a.name << " measures the mission's "
+                  << join(measured, " and then ") << ", and its plan has " << missing << ": "
+                  << join(steps, ", ", [](const std::string& s) { return "(" + s + ")"; }) << "\n";
+        return kExitInputError;
+      }
+    }
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << mission_file.string() << ": " << e.what() << "\n";
     return kExitInputError;
@@ -197,6 +213,7 @@ int run_experiment_command(const ExperimentArgs& a) {
     plan.parameter_name = "";
   }
   plan.conditions = conditions;
+  plan.measured_actions = measured;
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   plan.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
 

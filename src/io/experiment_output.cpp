@@ -418,19 +418,22 @@ std::vector<AccompanyRun> accompany_runs(const ExperimentResult& result, const A
     AccompanyRun a;
     a.condition = r.condition;
     a.iteration = r.iteration;
-    a.success = r.result.success;
-    a.window_start_s = 0.0;
-    a.window_end_s = r.result.sim_time_s;
     for (const auto& act : r.result.actions) {
-      if (act.label == config.action || act.label.rfind(config.action + " ", 0) == 0) {
+      if (mission::is_action(act.label, config.action)) {
+        a.started = true;
         a.window_start_s = act.start_s;
         a.window_end_s = act.end_s;
         break;
       }
     }
+    // A run that never started the action (its plan failed, say) is a failure of the action,
+    // with no series, not a measure of the whole run.
+    a.success = r.result.success && a.started;
     a.tau_s = a.window_end_s - a.window_start_s;
-    a.series = mission::relative_series(r.result, config.person, config.doorway, a.window_start_s,
-                                        a.window_end_s);
+    if (a.started) {
+      a.series = mission::relative_series(r.result, config.person, config.doorway, a.window_start_s,
+                                          a.window_end_s);
+    }
     for (auto& q : a.series) q.time_s -= a.window_start_s;
     a.summary = mission::summarise_relative(a.series, dt_s);
     out.push_back(std::move(a));
@@ -463,7 +466,7 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
   AccompanyMeans m;
   for (auto f : kTimes) m.summary.*f = 0.0;
   double tau = 0.0, distance = 0.0;
-  std::size_t with_distance = 0;
+  std::size_t with_distance = 0, started = 0;
   std::vector<const AccompanyRun*> distinct;
   auto same = [](const AccompanyRun& a, const AccompanyRun& b) {
     return a.success == b.success && a.window_start_s == b.window_start_s && a.window_end_s == b.window_end_s &&
@@ -475,7 +478,10 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
     if (std::none_of(distinct.begin(), distinct.end(), [&](const AccompanyRun* d) { return same(*d, a); }))
       distinct.push_back(&a);
     m.successes += a.success ? 1 : 0;
-    tau += a.tau_s;
+    if (a.started) {
+      tau += a.tau_s;
+      ++started;
+    }
     for (auto f : kTimes) m.summary.*f += a.summary.*f;
     if (std::isfinite(a.summary.mean_distance_m)) {  // NaN: an empty series
       distance += a.summary.mean_distance_m;
@@ -486,7 +492,8 @@ AccompanyMeans accompany_means(const std::vector<AccompanyRun>& runs, Condition 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double k = m.runs > 0 ? 1.0 / static_cast<double>(m.runs) : nan;
   m.success_rate = static_cast<double>(m.successes) * k;
-  m.tau_s = tau * k;
+  m.started = started;
+  m.tau_s = started > 0 ? tau / static_cast<double>(started) : nan;
   for (auto f : kTimes) m.summary.*f *= k;
   auto& s = m.summary;
   const double open = s.beside_s + s.behind_s + s.front_s;

@@ -1,10 +1,14 @@
 #include "proxnav/mission/experiment.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <mutex>
 #include <random>
 #include <thread>
+
+#include "proxnav/common/join.hpp"
 
 namespace proxnav::mission {
 
@@ -47,6 +51,25 @@ ExperimentPlan approach_protocol(MissionSpec base, const std::string& person, in
   return plan;
 }
 
+bool is_action(const std::string& label, const std::string& action) {
+  const std::string name = label.substr(0, label.find(' '));
+  if (name.size() != action.size()) return false;
+  auto canon = [](char c) { return c == '-' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if (canon(name[i]) != canon(action[i])) return false;
+  return true;
+}
+
+std::string missing_actions_text(const std::vector<std::string>& steps, const std::vector<std::string>& measured) {
+  auto from = steps.begin();
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    from = std::find_if(from, steps.end(), [&](const std::string& s) { return is_action(s, measured[k]); });
+    if (from == steps.end()) return "no " + measured[k] + (k == 0 ? "" : " after its " + measured[k - 1]);
+    ++from;
+  }
+  return "";
+}
+
 ExperimentResult run_experiment(const ExperimentPlan& plan,
                                 const std::function<void(std::size_t, std::size_t)>& progress,
                                 const std::atomic<bool>* stop) {
@@ -81,6 +104,18 @@ ExperimentResult run_experiment(const ExperimentPlan& plan,
       rec.seed = iteration_seed(plan.seed, it);
       MissionRunner runner(std::move(spec), rec.seed);
       rec.result = runner.run(stop);
+      if (rec.result.success && !plan.measured_actions.empty()) {
+        // A run that never started what the experiment measures fails it, whatever its goals.
+        std::vector<std::string> started;
+        for (const auto& a : rec.result.actions) started.push_back(a.label);
+        if (const std::string missing = missing_actions_text(started, plan.measured_actions); !missing.empty()) {
+          rec.result.success = false;
+          rec.result.reason = "the experiment measures " + join(plan.measured_actions, ", then ") +
+                              ", and the run started " + missing;
+          rec.result.metrics.success = false;
+          rec.result.metrics.failure_reason = rec.result.reason;
+        }
+      }
       const int stride = std::max(1, plan.path_stride);
       for (std::size_t s = 0; s < rec.result.samples.size(); s += static_cast<std::size_t>(stride)) {
         rec.robot_path.push_back(rec.result.samples[s].robot);

@@ -256,6 +256,12 @@ class MissionRunner::Impl final : public actions::ActionContext {
     return r;
   }
 
+  std::vector<std::string> plan_steps() const {
+    std::vector<std::string> out;
+    for (const auto& st : executor_->steps()) out.push_back(st.step.label());
+    return out;
+  }
+
   std::string status_line() const {
     std::string s = "t=" + fmt("%.1fs", clock_.time_s());
     bool any = false;
@@ -809,6 +815,7 @@ MissionResult MissionRunner::run(const std::atomic<bool>* stop,
 
 MissionResult MissionRunner::result() const { return impl_->result(); }
 std::string MissionRunner::status_line() const { return impl_->status_line(); }
+std::vector<std::string> MissionRunner::plan_steps() const { return impl_->plan_steps(); }
 const MissionSpec& MissionRunner::spec() const { return impl_->spec(); }
 const simulation::World& MissionRunner::world() const { return impl_->world(); }
 const costmap::LayeredCostmap& MissionRunner::costmap() const { return impl_->layered(); }

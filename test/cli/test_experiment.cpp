@@ -131,6 +131,35 @@ TEST(ExperimentCli, InputErrorsExitTwo) {
   EXPECT_EQ(r.out, "");
 }
 
+// A mission whose plan lacks the action the experiment measures is an input error before any
+// run (it measured the whole run and judged the paper's claims on it), naming the plan's steps.
+TEST(ExperimentCli, AMissionWithoutTheMeasuredActionIsAnInputError) {
+  pt::TempDir tmp;
+  auto r = pt::run_command(exe() + " experiment escort --iterations 1 --quiet --out " + (tmp / "e").string() +
+                           " --mission " + mission("approach"));
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_EQ(r.err, "error: " + mission("approach") +
+                       ": experiment escort measures the mission's escort, and its plan has no escort: "
+                       "(approach r1 p1 living_room), (return_home r1 living_room home)\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "e"));
+  r = pt::run_command(exe() + " experiment follow --quiet --out " + (tmp / "f").string() + " --mission " +
+                      mission("escort"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(": experiment follow measures the mission's follow, and its plan has no follow: "
+                       "(escort r1 p1 living_room kitchen)\n"),
+            std::string::npos)
+      << r.err;
+  // approach needs an approach and a return home after it: the reference mission has no return.
+  r = pt::run_command(exe() + " experiment approach --iterations 1 --quiet --out " + (tmp / "a").string() +
+                      " --mission " + (pt::source_dir() / "scenarios/missions/reference_approach.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(": experiment approach measures the mission's approach and then return_home, and its plan "
+                       "has no return_home after its approach: (approach r2d2 person1)\n"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {
   pt::TempDir tmp;
   // A long experiment interrupted after 2 s: partial outputs, "complete": false, exit 130.

@@ -357,11 +357,32 @@ TEST(ExperimentOutput, AccompanySeriesAndSummary) {
   EXPECT_GT(png_size(tmp / "paths.png")[0], 0);
 }
 
+// A run whose action never started (its plan failed) is a failure of the action with no series:
+// not the whole run measured as if it were the action.
+TEST(ExperimentOutput, ARunThatNeverStartedTheActionIsItsFailure) {
+  auto res = walking_run();
+  res.runs[0].result.actions.clear();
+  const auto runs = accompany_runs(res, AccompanyConfig{}, 0.5);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_FALSE(runs[0].started);
+  EXPECT_FALSE(runs[0].success);
+  EXPECT_TRUE(runs[0].series.empty());
+  EXPECT_EQ(runs[0].tau_s, 0.0);
+  const auto m = accompany_means(runs, Condition::kProposed);
+  EXPECT_EQ(m.runs, 1u);
+  EXPECT_EQ(m.started, 0u);
+  EXPECT_EQ(m.successes, 0u);
+  EXPECT_TRUE(std::isnan(m.tau_s));  // no duration of an action that never ran
+  EXPECT_EQ(m.summary.beside_s, 0.0);
+  EXPECT_TRUE(std::isnan(m.summary.beside_share_open));
+}
+
 TEST(ExperimentOutput, AccompanyMeansAndTextReport) {
   // Three runs: two proposed (one failed), one concentric; the means are per condition.
   auto run = [](Condition c, bool ok, double tau, double beside, double behind, double rbehind, double dist) {
     AccompanyRun a;
     a.condition = c;
+    a.started = true;
     a.success = ok;
     a.tau_s = tau;
     a.summary.beside_s = beside;

@@ -149,3 +149,36 @@ TEST(Experiment, RunsGoIterationByIterationSoAStoppedRunStaysPaired) {
     EXPECT_EQ(r.runs[i].iteration, want[i].second) << i;
   }
 }
+
+TEST(Experiment, MeasuredActionsAreMatchedByNameInOrder) {
+  EXPECT_TRUE(is_action("escort r1 p1 kitchen", "escort"));
+  EXPECT_TRUE(is_action("return-home r1 home", "return_home"));
+  EXPECT_TRUE(is_action("Approach r1 p1", "approach"));
+  EXPECT_FALSE(is_action("escorting r1 p1", "escort"));
+  EXPECT_FALSE(is_action("move r1 escort", "escort"));
+  const std::vector<std::string> plan{"move r1 home hall", "approach r1 p1 hall", "return_home r1 hall home"};
+  EXPECT_EQ(missing_actions_text(plan, {"approach", "return_home"}), "");
+  EXPECT_EQ(missing_actions_text(plan, {"escort"}), "no escort");
+  EXPECT_EQ(missing_actions_text({"return_home r1 hall home", "approach r1 p1 hall"}, {"approach", "return_home"}),
+            "no return_home after its approach");
+  EXPECT_EQ(missing_actions_text({}, {"follow"}), "no follow");
+}
+
+// A run that never starts what the experiment measures fails, though its mission succeeded (a
+// goal without the approach: the robot only drives home).
+TEST(Experiment, ARunWithoutTheMeasuredActionsFails) {
+  auto plan = approach_protocol(proxnav::testing::room_mission(0.0, "(robot_at r1 home)"), "p1", 1, 5);
+  plan.conditions = {Condition::kProposed};
+  plan.measured_actions = {"approach", "return_home"};
+  const auto r = run_experiment(plan);
+  ASSERT_EQ(r.runs.size(), 1u);
+  const auto& m = r.runs[0].result;
+  ASSERT_FALSE(m.actions.empty());
+  for (const auto& a : m.actions) EXPECT_FALSE(is_action(a.label, "approach")) << a.label;
+  EXPECT_FALSE(m.success);
+  EXPECT_FALSE(m.metrics.success);
+  EXPECT_EQ(m.reason, "the experiment measures approach, then return_home, and the run started no approach");
+  EXPECT_EQ(m.metrics.failure_reason, m.reason);
+  plan.measured_actions.clear();  // nothing measured: the mission's own verdict
+  EXPECT_TRUE(run_experiment(plan).runs[0].result.success);
+}

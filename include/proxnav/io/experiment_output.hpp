@@ -117,7 +117,7 @@ std::vector<std::filesystem::path> write_approach_outputs(const mission::Experim
 /// How the robot-person relation of an escort or follow run is measured.
 struct AccompanyConfig {
   std::string person = "p1";
-  std::string action = "escort";  ///< the series covers this action's run (first one), if any
+  std::string action = "escort";  ///< the series covers this action's run (first one; mission::is_action)
   /// Where "in the doorway" is (the person inside it); default: the house doorway
   /// x in [4.3, 5.7], y in [-3.6, -2.4].
   std::vector<geometry::Vec2> doorway{{4.3, -3.6}, {5.7, -3.6}, {5.7, -2.4}, {4.3, -2.4}};
@@ -127,8 +127,11 @@ struct AccompanyConfig {
 struct AccompanyRun {
   mission::Condition condition = mission::Condition::kProposed;
   int iteration = 0;
-  bool success = false;        ///< the mission succeeded
-  double window_start_s = 0.0; ///< sim time the action started (0 when not found)
+  /// The action started. A run where it never did (its plan failed, a mission without it) is a
+  /// failure of the action: success false, an empty window and no series.
+  bool started = false;
+  bool success = false;        ///< the mission succeeded and the action started
+  double window_start_s = 0.0; ///< sim time the action started (0 when it never did)
   double window_end_s = 0.0;
   double tau_s = 0.0;          ///< the action's duration (window length) [s]
   std::vector<mission::RelativeSample> series;  ///< time_s since window_start_s
@@ -142,12 +145,14 @@ std::vector<AccompanyRun> accompany_runs(const mission::ExperimentResult& result
 /// The means over the runs of one condition (the JSON summary and the text report share them).
 struct AccompanyMeans {
   std::size_t runs = 0;       ///< runs of the condition
-  std::size_t successes = 0;  ///< of which the mission succeeded
+  std::size_t successes = 0;  ///< of which the mission succeeded and the action started
+  std::size_t started = 0;    ///< of which the action started
   /// Runs that differ from each other (same outcome, window and series count once): 1 of N when
   /// nothing the seed draws reaches the robot and the measured person (a scripted walk).
   std::size_t distinct_runs = 0;
-  /// Means over the runs (NaN when there are none): success rate, the action's duration, and
-  /// each field of the runs' summaries.
+  /// Means over the runs (NaN when there are none): success rate, the action's duration (over
+  /// the runs where it started; NaN when it started in none), and each field of the runs'
+  /// summaries.
   double success_rate = 0.0, tau_s = 0.0;
   mission::RelativeSummary summary;
 };

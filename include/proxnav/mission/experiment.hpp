@@ -27,6 +27,10 @@ struct ExperimentPlan {
   SpecModifier modify;               ///< may be empty
   std::vector<double> parameters;    ///< per iteration (e.g. heading [rad]), reported in CSV
   std::string parameter_name = "";   ///< e.g. "heading_rad"
+  /// The actions the experiment measures, in order (approach: approach, then return_home;
+  /// escort: escort). A run that does not start each of them, after the one before, fails
+  /// whatever its mission did (RunMetrics::success false, the reason missing_actions_text's).
+  std::vector<std::string> measured_actions;
   bool keep_samples = false;         ///< keep every tick's sample (series plots); else paths only
   int path_stride = 5;               ///< keep every n-th robot pose for path overlays
 };
@@ -47,6 +51,15 @@ struct ExperimentResult {
   bool complete = true;              ///< false when stopped early (runs holds the finished ones)
   std::size_t planned_runs = 0;
 };
+
+/// True when `label` ("escort r1 p1 kitchen", or a bare action name) is a step of `action`: its
+/// first word is the action's name, in any case and with '-' and '_' alike (return-home is
+/// return_home), as the executor registry takes them.
+bool is_action(const std::string& label, const std::string& action);
+
+/// "" when `steps` (labels, in their order) hold every action of `measured`, each after the one
+/// before; else which is missing: "no escort", "no return_home after its approach".
+std::string missing_actions_text(const std::vector<std::string>& steps, const std::vector<std::string>& measured);
 
 /// Runs every (condition, iteration), iteration by iteration (every condition of iteration i
 /// starts before any of i + 1, so a stopped run still pairs its conditions);

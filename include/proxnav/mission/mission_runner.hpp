@@ -88,6 +88,9 @@ class MissionRunner {
 
   /// "t=12.3s  approach r1 p1  running 45%  approaching p1 (1.20 m left)".
   std::string status_line() const;
+  /// The steps of the plan being executed, in plan order, as "approach r1 p1 living_room"
+  /// (ActionRecord::label); empty before start() and when there is no plan.
+  std::vector<std::string> plan_steps() const;
   const MissionSpec& spec() const;
   const simulation::World& world() const;
   const costmap::LayeredCostmap& costmap() const;
