@@ -119,13 +119,16 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
                                    : std::string("n/a (no person seen)"))
       << "\n";
   const std::string rate = m.sample_rate_hz > 0 ? fmt("%.3g Hz", m.sample_rate_hz) : "every tick";
+  // Shares of the Ψ samples; with none (a run that ended before its first tick) 0 of 0 is no share.
+  auto shares = [&](double personal, double intimate) {
+    if (m.psi_samples == 0) return std::string("n/a (no sample)");
+    return "personal " + fmt("%.2f", personal) + " %  intimate " + fmt("%.2f", intimate) + " %";
+  };
   out << "Psi ruler (cost on the proposed social map; personal 1..252, intimate >=253; " << rate << ", "
-      << m.psi_samples << " samples): personal " << fmt("%.2f", m.psi_personal_percent) << " %  intimate "
-      << fmt("%.2f", m.psi_intimate_percent) << " %\n";
+      << m.psi_samples << " samples): " << shares(m.psi_personal_percent, m.psi_intimate_percent) << "\n";
   out << "Psi geometric (distance; intimate < " << fmt("%.2f", m.intimate_radius_m) << " m, personal "
       << fmt("%.2f", m.intimate_radius_m) << ".." << fmt("%.2f", m.personal_radius_m) << " m; " << rate
-      << "): personal " << fmt("%.2f", m.psi_personal_geometric_percent) << " %  intimate "
-      << fmt("%.2f", m.psi_intimate_geometric_percent) << " %\n";
+      << "): " << shares(m.psi_personal_geometric_percent, m.psi_intimate_geometric_percent) << "\n";
   out << "collisions: " << m.collisions() << " (walls " << m.wall_collisions << ", people " << m.people_collisions
       << ")\n";
   if (!result.actions.empty()) {
@@ -149,7 +152,8 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
       if (seg) {
         out << pad(fmt("%.2f", seg->path_length_m), 7)
             << pad(std::isfinite(seg->d_min_m) ? fmt("%.2f", seg->d_min_m) : "-", 8)
-            << pad(fmt("%.1f", seg->psi_personal_percent), 7) << pad(fmt("%.1f", seg->psi_intimate_percent), 7);
+            << pad(seg->psi_samples > 0 ? fmt("%.1f", seg->psi_personal_percent) : "-", 7)
+            << pad(seg->psi_samples > 0 ? fmt("%.1f", seg->psi_intimate_percent) : "-", 7);
       } else {
         out << pad("-", 7) << pad("-", 8) << pad("-", 7) << pad("-", 7);
       }

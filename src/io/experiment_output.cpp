@@ -715,8 +715,13 @@ std::string accompany_summary_text(const std::vector<AccompanyRun>& runs, const 
       out += "\n";
       continue;
     }
-    out += ", " + info.name + " τ " + fmt("%.2f s", m.tau_s) + ", mean distance " +
-           fmt("%.2f m", s.mean_distance_m) + "\n";
+    // No figure rather than nan: an action that never started, a person never in its window.
+    out += ", " + info.name + " τ " +
+           (std::isfinite(m.tau_s) ? fmt("%.2f s", m.tau_s) : "n/a (the " + info.name + " never started)") +
+           ", mean distance " +
+           (std::isfinite(s.mean_distance_m) ? fmt("%.2f m", s.mean_distance_m)
+                                             : "n/a (no sample of " + info.person + " in its window)") +
+           "\n";
     out += "  open space: beside " + fmt("%.1f s", s.beside_s) + ", behind " + fmt("%.1f s", s.behind_s) +
            ", front " + fmt("%.1f s", s.front_s) + "  (beside share " +
            share_text(s.beside_share_open) + ")\n";

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <utility>
 
 namespace proxnav::metrics {
 namespace {
@@ -26,6 +28,20 @@ bool finite(double a, double b) { return std::isfinite(a) && std::isfinite(b); }
 
 /// Relative change of `p` against `d` as a signed percentage, e.g. "+4.3 %".
 std::string relative(double p, double d) { return f("%+.1f %%", 100.0 * (p / d - 1.0)); }
+
+/// `v` in `format`, or "n/a" when it has no figure (NaN: no run gave one).
+std::string figure(const char* format, double v) { return std::isfinite(v) ? f(format, v) : "n/a"; }
+
+/// "n/a: <why> under default and proposed": the conditions among `named` whose figure is not
+/// finite. The claim is then not judged (Claim::no_figure).
+std::string no_figure(const std::string& why, std::initializer_list<std::pair<std::string, double>> named) {
+  std::string who;
+  for (const auto& [condition, v] : named) {
+    if (std::isfinite(v)) continue;
+    who += (who.empty() ? "" : " and ") + condition;
+  }
+  return "n/a: " + why + " under " + who;
+}
 
 }  // namespace
 
@@ -53,6 +69,12 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                  " points from default to proposed",
              [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
                const double a = dd.psi_personal.mean, b = pp.psi_personal.mean;
+               if (!finite(a, b)) {
+                 c.measured = no_figure("no Ψ sample", {{"default", a}, {"proposed", b}}) +
+                              "; paper 32.03 (39.86 → 7.83 %)";
+                 c.no_figure = true;
+                 return;
+               }
                c.measured = f("%.2f points", a - b) + " (" + f("%.2f %%", a) + " → " + f("%.2f %%", b) + ")";
                if (psi_drop_paired != nullptr && std::isfinite(psi_drop_paired->ci95_low)) {
                  c.measured += "; paired by iteration: 95 % CI " + f("%.2f", psi_drop_paired->ci95_low) + " to " +
@@ -60,13 +82,19 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                                std::to_string(psi_drop_paired->diff.n) + ")";
                }
                c.measured += "; paper 32.03 (39.86 → 7.83 %)";
-               if (finite(a, b)) c.held = a - b >= bars.psi_personal_drop_points;
+               c.held = a - b >= bars.psi_personal_drop_points;
              });
   pair_claim("d_min_closer", "proposed ends closer to the person than default (d_min mean lower)",
              [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
                const double a = dd.d_min.mean, b = pp.d_min.mean;
+               if (!finite(a, b)) {
+                 c.measured = no_figure("no person was seen", {{"proposed", b}, {"default", a}}) +
+                              "; paper 0.57 vs 0.68 m";
+                 c.no_figure = true;
+                 return;
+               }
                c.measured = f("%.3f m", b) + " vs " + f("%.3f m", a) + "; paper 0.57 vs 0.68 m";
-               if (finite(a, b)) c.held = b < a;
+               c.held = b < a;
              });
   // A claim about proposed alone: judged when proposed ran (default's figure shown if it did).
   auto proposed_claim = [&](std::string id, std::string claim, auto&& judge) {
@@ -80,32 +108,52 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                      f("%.2f m", bars.d_min_high_m) + " (the body kept out of r_i)",
                  [&](Claim& c, const ConditionSummary& pp) {
                    const double b = pp.d_min.mean;
+                   if (!std::isfinite(b)) {
+                     c.measured = no_figure("no person was seen", {{"proposed", b}}) + "; paper 0.57 m";
+                     c.no_figure = true;
+                     return;
+                   }
                    // Four decimals where three would round onto the bar (0.650174 is above 0.65).
                    const bool near_bar = std::abs(b - bars.d_min_high_m) < 0.0005 || std::abs(b - bars.d_min_low_m) < 0.0005;
                    c.measured = f(near_bar ? "%.4f m" : "%.3f m", b) + "; paper 0.57 m";
-                   if (std::isfinite(b)) c.held = b >= bars.d_min_low_m && b <= bars.d_min_high_m;
+                   c.held = b >= bars.d_min_low_m && b <= bars.d_min_high_m;
                  });
   proposed_claim("psi_intimate_proposed_zero", "Ψ intimate (ruler) is 0 under proposed",
                  [&](Claim& c, const ConditionSummary& pp) {
                    const double b = pp.psi_intimate.mean;
-                   c.measured = f("%.2f %%", b) + " (default " +
-                                (d == nullptr ? std::string("not run") : f("%.2f %%", d->psi_intimate.mean)) +
-                                "); paper 0 / 0";
-                   if (std::isfinite(b)) c.held = b == 0.0;
+                   const std::string by_default =
+                       " (default " + (d == nullptr ? std::string("not run") : figure("%.2f %%", d->psi_intimate.mean)) +
+                       "); paper 0 / 0";
+                   if (!std::isfinite(b)) {
+                     c.measured = no_figure("no Ψ sample", {{"proposed", b}}) + by_default;
+                     c.no_figure = true;
+                     return;
+                   }
+                   c.measured = f("%.2f %%", b) + by_default;
+                   c.held = b == 0.0;
                  });
+  // `none`: what default's 0 means ("travelled no distance"); a change against 0 has no figure.
   auto within = [&](const char* id, const char* name, MeanStd ConditionSummary::*field, const char* unit,
-                    const char* paper) {
+                    const char* none, const char* paper) {
     pair_claim(id,
                std::string(name) + " of proposed within " + f("%.0f %%", 100.0 * bars.tau_d_t_tolerance) +
                    " of default",
                [&](Claim& c, const ConditionSummary& dd, const ConditionSummary& pp) {
                  const double a = (dd.*field).mean, b = (pp.*field).mean;
-                 c.measured = relative(b, a) + " (" + f(unit, b) + " vs " + f(unit, a) + "); paper " + paper;
-                 if (finite(a, b) && a != 0.0) c.held = std::abs(b / a - 1.0) <= bars.tau_d_t_tolerance;
+                 const std::string figures = " (" + figure(unit, b) + " vs " + figure(unit, a) + "); paper " + paper;
+                 if (!finite(a, b) || a == 0.0) {
+                   c.measured = (finite(a, b) ? "n/a: default " + std::string(none)
+                                              : no_figure("no run", {{"proposed", b}, {"default", a}})) +
+                                figures;
+                   c.no_figure = true;
+                   return;
+                 }
+                 c.measured = relative(b, a) + figures;
+                 c.held = std::abs(b / a - 1.0) <= bars.tau_d_t_tolerance;
                });
   };
-  within("tau_within", "τ", &ConditionSummary::tau, "%.2f s", "-0.1 % (89.28 vs 89.4 s)");
-  within("d_t_within", "d_t", &ConditionSummary::d_t, "%.2f m", "+9.2 % (7.71 vs 7.06 m)");
+  within("tau_within", "τ", &ConditionSummary::tau, "%.2f s", "took no time", "-0.1 % (89.28 vs 89.4 s)");
+  within("d_t_within", "d_t", &ConditionSummary::d_t, "%.2f m", "travelled no distance", "+9.2 % (7.71 vs 7.06 m)");
 
   // Every condition given: success and collisions.
   auto every = [&](std::string id, std::string claim, MeanStd ConditionSummary::*field, double scale,
@@ -157,6 +205,7 @@ std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
       const double v = who->*field;
       if (!std::isfinite(v)) {
         c.measured = std::string("no figure: the person spent no time ") + where;
+        c.no_figure = true;
         return;
       }
       c.measured = f("%.0f %%", 100.0 * v) + " " + word;
@@ -171,8 +220,14 @@ std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
        &EscortFigures::behind_share_open, "behind", "in open space");
   claim("escort_concentric_farther", "concentric stays farther away than proposed (mean distance)", true, true,
         [&](Claim& c) {
+          if (!finite(k->mean_distance_m, p->mean_distance_m)) {
+            c.measured = no_figure("no sample of the person in the action's window",
+                                   {{"concentric", k->mean_distance_m}, {"proposed", p->mean_distance_m}});
+            c.no_figure = true;
+            return;
+          }
           c.measured = f("%.2f m", k->mean_distance_m) + " vs " + f("%.2f m", p->mean_distance_m);
-          if (finite(k->mean_distance_m, p->mean_distance_m)) c.held = k->mean_distance_m > p->mean_distance_m;
+          c.held = k->mean_distance_m > p->mean_distance_m;
         });
   return out;
 }
@@ -180,7 +235,7 @@ std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions) {
 std::string claims_markdown(const std::vector<Claim>& claims) {
   std::string out = "## The paper's claims, checked\n\n";
   for (const auto& c : claims) {
-    const char* verdict = !c.held.has_value() ? "not run" : (*c.held ? "yes" : "NO");
+    const char* verdict = c.held.has_value() ? (*c.held ? "yes" : "NO") : c.no_figure ? "not judged" : "not run";
     out += std::string("- **") + verdict + "** — " + c.claim + ": " + c.measured + "\n";
   }
   return out;

@@ -81,12 +81,16 @@ ConditionSummary summarise(std::string condition, std::span<const RunMetrics> ru
   s.d_t = over(runs, [](const RunMetrics& r) { return r.path_length_m; });
   s.d_min = over(runs, [](const RunMetrics& r) { return r.d_min_m; });
   s.clearance = over(runs, [](const RunMetrics& r) { return r.clearance_min_m; });
-  s.psi_personal = over(runs, [](const RunMetrics& r) { return r.psi_personal_percent; });
-  s.psi_intimate = over(runs, [](const RunMetrics& r) { return r.psi_intimate_percent; });
-  s.psi_personal_geometric =
-      over(runs, [](const RunMetrics& r) { return r.psi_personal_geometric_percent; });
-  s.psi_intimate_geometric =
-      over(runs, [](const RunMetrics& r) { return r.psi_intimate_geometric_percent; });
+  // A run without Ψ samples (it ended before its first tick) has no share: 0 of 0 is not 0 %.
+  auto psi = [](double RunMetrics::*field) {
+    return [field](const RunMetrics& r) {
+      return r.psi_samples > 0 ? r.*field : std::numeric_limits<double>::quiet_NaN();
+    };
+  };
+  s.psi_personal = over(runs, psi(&RunMetrics::psi_personal_percent));
+  s.psi_intimate = over(runs, psi(&RunMetrics::psi_intimate_percent));
+  s.psi_personal_geometric = over(runs, psi(&RunMetrics::psi_personal_geometric_percent));
+  s.psi_intimate_geometric = over(runs, psi(&RunMetrics::psi_intimate_geometric_percent));
   s.success_rate = over(runs, [](const RunMetrics& r) { return r.success ? 1.0 : 0.0; });
   s.collisions =
       over(runs, [](const RunMetrics& r) { return static_cast<double>(r.collisions()); });

@@ -183,6 +183,19 @@ TEST(RunCommand, FailedMissionStillWritesOutputs) {
   EXPECT_NE(j["reason"].get<std::string>().find("time limit"), std::string::npos) << j["reason"];
 }
 
+// A mission with no plan ends before its first tick: 0 Ψ samples, so its shares have no figure
+// (0 of 0 is not 0 %).
+TEST(RunCommand, ARunWithoutPsiSamplesPrintsNoShare) {
+  TempDir dir;
+  const fs::path m = dir / "noplan.yaml";
+  write_text(m, house_mission("mission_approach_and_return", "goals: [\"(escorted_to p1 home)\"]\n"));
+  const auto r = run_command(exe() + " run " + m.string() + " --quiet --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("every tick, 0 samples): n/a (no sample)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; every tick): n/a (no sample)\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("0.00 %"), std::string::npos) << r.out;
+}
+
 TEST(RunCommand, SigintCancelsAndStillWritesOutputs) {
   TempDir dir;
   // A follow that cannot end by itself (p1 never walks), with a long time limit.

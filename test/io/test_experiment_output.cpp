@@ -375,6 +375,16 @@ TEST(ExperimentOutput, ARunThatNeverStartedTheActionIsItsFailure) {
   EXPECT_TRUE(std::isnan(m.tau_s));  // no duration of an action that never ran
   EXPECT_EQ(m.summary.beside_s, 0.0);
   EXPECT_TRUE(std::isnan(m.summary.beside_share_open));
+  // The report has no figure for them, and never prints nan.
+  ExperimentInfo in;
+  in.name = "escort";
+  in.conditions = {Condition::kProposed};
+  in.person = "p1";
+  const std::string text = accompany_summary_text(runs, in);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "proposed: 1 run(s), success 0/1, escort τ n/a (the escort never started), mean distance n/a (no sample "
+            "of p1 in its window)");
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
 }
 
 TEST(ExperimentOutput, AccompanyMeansAndTextReport) {

@@ -103,6 +103,44 @@ TEST(PaperClaims, ConditionsNotRunAreNotJudged) {
   EXPECT_EQ(above[2].measured, "0.6502 m; paper 0.57 m");
 }
 
+// Conditions that ran but give a claim no figure (nobody seen: d_min NaN; the robot never moved:
+// d_t 0 under default; no Ψ sample) leave it not judged, with the reason, and never print nan.
+TEST(PaperClaims, MissingFiguresAreNotJudgedWithTheirReason) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<ConditionSummary> s{cond("default", 0.15, 0.0, nan, 0.0, 0.0, 0.0),
+                                  cond("concentric", 0.15, 0.0, nan, 0.0, 0.0, 0.0),
+                                  cond("proposed", 0.15, 0.0, nan, 0.0, 0.0, 0.0)};
+  auto claims = approach_claims(s);
+  EXPECT_EQ(verdicts(claims), "n--yy-ny");
+  EXPECT_EQ(claims[1].measured, "n/a: no person was seen under proposed and default; paper 0.57 vs 0.68 m");
+  EXPECT_EQ(claims[2].measured, "n/a: no person was seen under proposed; paper 0.57 m");
+  EXPECT_EQ(claims[5].measured,
+            "n/a: default travelled no distance (0.00 m vs 0.00 m); paper +9.2 % (7.71 vs 7.06 m)");
+  for (std::size_t i : {1u, 2u, 5u}) EXPECT_TRUE(claims[i].no_figure) << i;
+  EXPECT_FALSE(claims[0].no_figure);
+  const std::string md = claims_markdown(claims);
+  EXPECT_EQ(md.find("nan"), std::string::npos) << md;
+  EXPECT_NE(md.find("- **not judged** — proposed ends closer to the person than default (d_min mean lower): n/a: "
+                    "no person was seen under proposed and default"),
+            std::string::npos)
+      << md;
+  // No Ψ sample in any run of proposed (the runs ended before their first tick).
+  s[2].psi_personal.mean = s[2].psi_intimate.mean = nan;
+  s[0].tau.mean = 0.0;
+  claims = approach_claims(s);
+  EXPECT_EQ(verdicts(claims), "-----" "-ny");
+  EXPECT_EQ(claims[0].measured, "n/a: no Ψ sample under proposed; paper 32.03 (39.86 → 7.83 %)");
+  EXPECT_EQ(claims[3].measured, "n/a: no Ψ sample under proposed (default 0.00 %); paper 0 / 0");
+  EXPECT_EQ(claims[4].measured, "n/a: default took no time (0.15 s vs 0.00 s); paper -0.1 % (89.28 vs 89.4 s)");
+  EXPECT_EQ(claims_markdown(claims).find("nan"), std::string::npos);
+  // Escort: no sample of the person in a condition's window has no mean distance.
+  std::vector<EscortFigures> e{{"proposed", 1, 0.75, 0.25, 1.0, nan}, {"concentric", 1, 0.0, 1.0, 1.0, 1.0}};
+  const auto ec = escort_claims(e);
+  EXPECT_EQ(verdicts(ec), "yyy-");
+  EXPECT_EQ(ec[3].measured, "n/a: no sample of the person in the action's window under proposed");
+  EXPECT_EQ(claims_markdown(ec).find("nan"), std::string::npos);
+}
+
 TEST(PaperClaims, ConditionsListedWithoutRunsAreNotRun) {
   // An experiment stopped during its default runs: concentric and proposed are listed with no
   // runs (NaN means). Nothing is judged on them, and their NaN never shows.

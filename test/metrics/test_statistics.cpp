@@ -76,6 +76,7 @@ RunMetrics run(double tau, double dt, double dmin, double psi_p, double psi_i, b
   m.psi_intimate_percent = psi_i;
   m.psi_personal_geometric_percent = psi_p / 2;
   m.psi_intimate_geometric_percent = psi_i / 2;
+  m.psi_samples = 100;
   m.success = ok;
   m.wall_collisions = walls;
   m.people_collisions = people;
@@ -120,6 +121,20 @@ TEST(Summarise, NoRunsAndInconsistentRadii) {
   std::vector<RunMetrics> runs = {run(1, 1, 1, 0, 0, true, 0, 0), run(1, 1, 1, 0, 0, true, 0, 0)};
   runs[1].intimate_radius_m = 0.5;
   EXPECT_FALSE(summarise("x", runs).radii_consistent);
+}
+
+// A run without Ψ samples (its plan failed: it ended before the first tick) has no Ψ share: its
+// 0 % would be 0 of 0. Ψ's means leave it out; with no run sampled they have no figure.
+TEST(Summarise, RunsWithoutPsiSamplesHaveNoPsiShare) {
+  std::vector<RunMetrics> runs = {run(80, 7, 0.6, 10, 2, true, 0, 0), run(0, 0, 0.6, 0, 0, false, 0, 0)};
+  runs[1].psi_samples = 0;
+  const ConditionSummary s = summarise("default", runs);
+  EXPECT_DOUBLE_EQ(s.psi_personal.mean, 10.0);
+  EXPECT_EQ(s.psi_personal.n, 1u);
+  EXPECT_DOUBLE_EQ(s.psi_intimate_geometric.mean, 1.0);
+  EXPECT_DOUBLE_EQ(s.tau.mean, 40.0);  // the other metrics keep every run
+  runs[0].psi_samples = 0;
+  EXPECT_TRUE(std::isnan(summarise("default", runs).psi_intimate.mean));
 }
 
 TEST(ExperimentTable, FormatMeanStd) {

@@ -20,12 +20,15 @@ struct ClaimBars {
 };
 
 /// One claim and what the run measured. `held` is empty when a condition the claim compares
-/// was not run (e.g. `--conditions proposed`) or its means are not finite.
+/// was not run (e.g. `--conditions proposed`), or when they ran but a figure the claim needs has
+/// none (no_figure: no person was seen, no Ψ sample, a change against a default of 0);
+/// `measured` then reads "n/a: <why> under <condition>".
 struct Claim {
   std::string id;        ///< stable key: psi_personal_drop, d_min_closer, d_min_band, ...
   std::string claim;     ///< the claim with its bar, e.g. "Ψ personal (ruler) drops by ≥ 25 points ..."
   std::string measured;  ///< the figures it was judged on, and the paper's
   std::optional<bool> held;
+  bool no_figure = false;  ///< not judged for want of a figure (the verdict reads "not judged")
 };
 
 /// The checks, in this order: psi_personal_drop, d_min_closer, d_min_band,
@@ -57,7 +60,8 @@ struct EscortFigures {
 std::vector<Claim> escort_claims(std::span<const EscortFigures> conditions);
 
 /// A Markdown section "## The paper's claims, checked": one line per claim,
-/// `- **yes** | **NO** | **not run** — claim: measured`.
+/// `- **yes** | **NO** | **not run** | **not judged** — claim: measured` (not judged: the
+/// conditions ran, but a figure has none, Claim::no_figure).
 std::string claims_markdown(const std::vector<Claim>& claims);
 
 }  // namespace proxnav::metrics

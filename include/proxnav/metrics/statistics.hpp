@@ -60,7 +60,8 @@ struct PairedDifference {
 };
 PairedDifference paired_difference(std::span<const double> a, std::span<const double> b);
 
-/// Summarises the runs of one condition.
+/// Summarises the runs of one condition. Ψ is averaged over the runs that have Ψ samples (a run
+/// that ended before its first tick has none: its 0 % would be 0 of 0); NaN when none has.
 ConditionSummary summarise(std::string condition, std::span<const RunMetrics> runs);
 
 }  // namespace proxnav::metrics
