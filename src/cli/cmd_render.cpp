@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
+#include "input_outputs.hpp"
 #include "number_options.hpp"
 #include "path_options.hpp"
 #include "proxnav/io/costmap_render.hpp"
@@ -28,6 +29,11 @@ void register_render(CLI::App& app, Context& ctx) {
   sub->add_flag("--no-legend", o->no_legend, "omit the legend strip");
   sub->callback([o, &ctx] {
     io::RenderJob job = io::load_render_config(o->config);
+    if (const auto what = overwritten_input(o->out, job.inputs)) {
+      std::cerr << "error: --out " << o->out << " is " << *what << "\n";
+      ctx.exit_code = kExitInputError;
+      return;
+    }
     if (o->scale > 0) job.options.scale = o->scale;
     if (o->no_legend) job.options.legend = false;
     const auto r = io::render_job(job, o->layer);

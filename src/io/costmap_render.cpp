@@ -279,6 +279,7 @@ RenderJob load_render_config(const std::filesystem::path& path) {
   const auto base = path.parent_path();
   RenderJob job;
   job.file = file;
+  job.inputs.emplace_back(path, "the input file");
   job.catalog = proxemics::ProfileCatalog::builtin();
   std::optional<proxemics::SocialLayer::Params> nav2_social;
   static const char* kKeys[] = {"title", "map", "area", "robot", "people", "profiles", "profiles_file",
@@ -293,7 +294,11 @@ RenderJob load_render_config(const std::filesystem::path& path) {
   if (root["title"]) job.title = to_string(root["title"], file, "title");
   if (root["map"] && root["area"]) fail(root["area"], file, "give either 'map' or 'area', not both");
   if (root["map"]) {
-    job.map = load_map_server(existing_file(root["map"], file, base, "map"));
+    const std::filesystem::path map_yaml = existing_file(root["map"], file, base, "map");
+    LoadedMap loaded = load_map_server_file(map_yaml);
+    job.map = std::move(loaded.map);
+    job.inputs.emplace_back(map_yaml, "the map YAML " + file + " reads");
+    job.inputs.emplace_back(loaded.meta.image, "the map image " + file + " reads");
   } else if (const auto a = root["area"]) {
     if (!a.IsMap()) fail(a, file, "area: expected {size: [w, h], origin: [x, y], resolution}");
     double res = 0.05, ox = 0, oy = 0, sw = 0, sh = 0;
@@ -327,12 +332,16 @@ RenderJob load_render_config(const std::filesystem::path& path) {
   }
   if (root["nav2_params"]) {
     const std::string key = root["nav2_key"] ? to_string(root["nav2_key"], file, "nav2_key") : "";
-    const auto n2 = load_nav2_social(existing_file(root["nav2_params"], file, base, "nav2_params"), key);
+    const std::filesystem::path params = existing_file(root["nav2_params"], file, base, "nav2_params");
+    const auto n2 = load_nav2_social(params, key);
+    job.inputs.emplace_back(params, "the Nav2 parameters file " + file + " reads");
     job.catalog = n2.catalog;
     nav2_social = apply_to(n2);
   }
   if (root["profiles_file"]) {
-    job.catalog = load_profiles(existing_file(root["profiles_file"], file, base, "profiles_file"), job.catalog);
+    const std::filesystem::path profiles = existing_file(root["profiles_file"], file, base, "profiles_file");
+    job.catalog = load_profiles(profiles, job.catalog);
+    job.inputs.emplace_back(profiles, "the profile file " + file + " reads");
   }
   if (root["profiles"]) job.catalog = parse_profiles(root["profiles"], file, job.catalog);
   job.costmap = parse_costmap_config(root["costmap"], file, "costmap");

@@ -556,6 +556,12 @@ LoadedMap parse_map_server(const std::string& yaml_text, const std::string& file
 
 costmap::Costmap2D load_map_server(const fs::path& yaml) { return load_map_server_file(yaml).map; }
 
+fs::path map_image_path(const fs::path& yaml, MapMode mode) {
+  fs::path image = yaml;
+  image.replace_extension(mode == MapMode::kScale ? ".png" : ".pgm");
+  return image;
+}
+
 void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const SaveOptions& o) {
   if (!(o.free_thresh >= 0.0 && o.occupied_thresh <= 1.0 && o.free_thresh < o.occupied_thresh)) {
     throw std::invalid_argument("save_map_server: expected 0 <= free_thresh < occupied_thresh <= 1");
@@ -617,8 +623,7 @@ void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const 
     }
   }
 
-  fs::path image = yaml;
-  image.replace_extension(o.mode == MapMode::kScale ? ".png" : ".pgm");
+  const fs::path image = map_image_path(yaml, o.mode);
   // Refused before anything is written: a YAML path that is the image's own (it would overwrite
   // it; a usage error), and a YAML or image path that exists and is not a regular file (a write
   // failure, as write_file_atomic reports it; the other file would be left alone).

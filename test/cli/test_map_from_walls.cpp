@@ -68,4 +68,33 @@ TEST(MapFromWalls, AnOutThatIsADirectoryLeavesNoImageBehind) {
   EXPECT_EQ(entries(other.path()), 1);
 }
 
+// An --out that is the walls file itself, or whose image is (walls.pgm beside walls.yaml), would
+// replace the input without a word: an input error before anything is written, whatever the
+// spelling (std::filesystem::equivalent: ./, a symlink).
+TEST(MapFromWalls, AnOutThatOverwritesTheInputIsRefused) {
+  pt::TempDir dir;
+  const std::string walls = pt::read_text(pt::source_dir() / "scenarios/maps/house_walls.yaml");
+  pt::write_text(dir / "w.yaml", walls);
+  const std::string exe = std::string(PROXNAV_EXE) + " map-from-walls ";
+  auto r = pt::run_command(exe + (dir / "w.yaml").string() + " --out " + (dir / "w.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(r.err, "error: --out " + (dir / "w.yaml").string() + " is the input file\n");
+  r = pt::run_command(exe + (dir / "w.yaml").string() + " --out " + (dir / "." / "w.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  fs::create_symlink(dir / "w.yaml", dir / "link.yaml");
+  r = pt::run_command(exe + (dir / "w.yaml").string() + " --out " + (dir / "link.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(pt::read_text(dir / "w.yaml"), walls);
+  EXPECT_FALSE(fs::exists(dir / "w.pgm"));
+  EXPECT_FALSE(fs::exists(dir / "link.pgm"));
+  // The image written beside the YAML: a walls file named w2.pgm and --out w2.yaml.
+  pt::write_text(dir / "w2.pgm", walls);
+  r = pt::run_command(exe + (dir / "w2.pgm").string() + " --out " + (dir / "w2.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(r.err, "error: --out " + (dir / "w2.yaml").string() + ": its image " + (dir / "w2.pgm").string() +
+                       " would be the input file\n");
+  EXPECT_EQ(pt::read_text(dir / "w2.pgm"), walls);
+  EXPECT_FALSE(fs::exists(dir / "w2.yaml"));
+}
+
 }  // namespace

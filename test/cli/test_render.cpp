@@ -118,3 +118,26 @@ TEST(CliRender, UnknownLayerIsLocatedAndListsTheLayers) {
                   (tmp / "x.png").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
+
+// An --out that is one of the render's inputs (the config itself, the map's YAML or image) would
+// replace it without a word: an input error before anything is written.
+TEST(CliRender, AnOutThatOverwritesAnInputIsRefused) {
+  TempDir tmp;
+  for (const char* f : {"house.yaml", "house.pgm"})  // a copy: a regression overwrites only it
+    std::filesystem::copy_file(source_dir() / "scenarios/maps" / f, tmp / f);
+  const std::string config = "map: house.yaml\npeople:\n  - {id: a, x: 0, y: -3, activity: standing}\n";
+  proxnav::testing::write_text(tmp / "r.yaml", config);
+  const std::string render = std::string(PROXNAV_EXE) + " render " + (tmp / "r.yaml").string() + " --out ";
+  auto r = run_command(render + (tmp / "r.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(r.err, "error: --out " + (tmp / "r.yaml").string() + " is the input file\n");
+  EXPECT_EQ(proxnav::testing::read_text(tmp / "r.yaml"), config);
+  const std::string pgm = (tmp / "house.pgm").string();
+  const std::string before = proxnav::testing::read_text(pgm);
+  r = run_command(render + pgm);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(r.err, "error: --out " + pgm + " is the map image " + (tmp / "r.yaml").string() + " reads\n");
+  EXPECT_EQ(proxnav::testing::read_text(pgm), before);
+  r = run_command(render + (tmp / "r.png").string());  // any other file is written
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "proxnav/costmap/costmap_2d.hpp"
@@ -58,6 +59,9 @@ struct RenderJob {
   RenderOptions options;
   std::string layer = "master";
   int layer_line = 0, layer_column = 0;  ///< where `render.layer` is written in `file` (0: it is not)
+  /// Every file the job was read from, with what it is: the config ("the input file"), its map
+  /// YAML and image, nav2_params, profiles_file; an output must not overwrite one of them.
+  std::vector<std::pair<std::filesystem::path, std::string>> inputs;
 };
 
 /// Reads a render config. Throws LoadError.

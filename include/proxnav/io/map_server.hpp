@@ -78,6 +78,10 @@ struct SaveOptions {
   double origin_yaw = 0.0;  ///< [rad] written into the YAML
 };
 
+/// The image save_map_server writes beside `yaml`: the same stem, .png in scale mode (grey +
+/// alpha), else .pgm.
+std::filesystem::path map_image_path(const std::filesystem::path& yaml, MapMode mode);
+
 /// Writes `<yaml>` and its image beside it (same stem; .pgm P5 for trinary and raw, .png grey +
 /// alpha for scale, since PGM cannot hold unknown cells), both atomically.
 /// Pixels are chosen so that loading the result gives back the same grid wherever the mode can

@@ -1,0 +1,21 @@
+// An output file checked against the command's inputs before anything is written: an `--out`
+// that names an input (`render r.yaml --out r.yaml`, the image `map-from-walls` writes beside its
+// YAML over the walls file) would replace it without a word.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace proxnav::cli {
+
+/// What `target` overwrites among `inputs` (each a file and what it is, "the input file"): the
+/// description of the first one that is the same file (std::filesystem::equivalent, so another
+/// spelling, a hard link or a symlink counts; a target that does not exist yet is none), or
+/// nullopt.
+std::optional<std::string> overwritten_input(const std::filesystem::path& target,
+                                             const std::vector<std::pair<std::filesystem::path, std::string>>& inputs);
+
+}  // namespace proxnav::cli
