@@ -1,11 +1,15 @@
 // `proxnav render CONFIG.yaml --out FILE.png [--layer NAME|master] [--scale N]`: renders the
 // costmap a render config describes (map or empty area, people, costmap layers, profiles).
+#include <filesystem>
 #include <iostream>
+#include <string>
+#include <utility>
 
 #include "command_registry.hpp"
 #include "input_outputs.hpp"
 #include "number_options.hpp"
 #include "path_options.hpp"
+#include "proxnav/io/costmap_csv.hpp"
 #include "proxnav/io/costmap_render.hpp"
 
 namespace proxnav::cli {
@@ -14,6 +18,7 @@ namespace {
 struct RenderOptionsCli {
   std::string config;
   std::string out;
+  std::string costs;
   std::string layer;
   int scale = 0;
   bool no_legend = false;
@@ -24,13 +29,26 @@ void register_render(CLI::App& app, Context& ctx) {
   auto* sub = app.add_subcommand("render", "Render a costmap with people and their zones to PNG");
   sub->add_option("config", o->config, "render config YAML")->required();
   sub->add_option("--out", o->out, "PNG file to write")->required()->check(kNonEmptyPath);
+  sub->add_option("--costs", o->costs, "also write the drawn grid's cell costs as CSV (mx,my,x_m,y_m,cost)")
+      ->check(kNonEmptyPath);
   sub->add_option("--layer", o->layer, "master (default) or a layer name, e.g. social_layer");
   sub->add_option("--scale", o->scale, "pixels per cell (overrides the config)")->check(whole_number(1, 16));
   sub->add_flag("--no-legend", o->no_legend, "omit the legend strip");
   sub->callback([o, &ctx] {
     io::RenderJob job = io::load_render_config(o->config);
-    if (const auto what = overwritten_input(o->out, job.inputs)) {
-      std::cerr << "error: --out " << o->out << " is " << *what << "\n";
+    for (const auto& [flag, path] : {std::pair<const char*, std::string>{"--out", o->out}, {"--costs", o->costs}}) {
+      if (path.empty()) continue;
+      if (const auto what = overwritten_input(path, job.inputs)) {
+        std::cerr << "error: " << flag << " " << path << " is " << *what << "\n";
+        ctx.exit_code = kExitInputError;
+        return;
+      }
+    }
+    // Neither need exist yet: the same path by spelling, or the same file.
+    const auto spelled = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal(); };
+    if (!o->costs.empty() &&
+        (spelled(o->costs) == spelled(o->out) || overwritten_input(o->costs, {{o->out, "the --out file"}}))) {
+      std::cerr << "error: --costs " << o->costs << " is the --out file\n";
       ctx.exit_code = kExitInputError;
       return;
     }
@@ -45,6 +63,11 @@ void register_render(CLI::App& app, Context& ctx) {
     io::write_png(r.image, o->out);
     std::cout << "wrote " << o->out << " (" << r.image.width << " x " << r.image.height << " px, layer "
               << (o->layer.empty() ? job.layer : o->layer) << ", " << job.people.size() << " people)\n";
+    if (!o->costs.empty()) {
+      const io::CsvWriter csv = io::costmap_csv(r.grid);
+      csv.write(o->costs);
+      std::cout << "wrote " << o->costs << " (" << csv.rows() << " cells)\n";
+    }
   });
 }
 const RegisterCommand kReg(&register_render);

@@ -12,6 +12,7 @@
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
+#include "proxnav/io/csv.hpp"
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/nav2_params.hpp"
 #include "proxnav/io/profile_yaml.hpp"
@@ -330,6 +331,8 @@ RenderJob load_render_config(const std::filesystem::path& path) {
     job.options.robot = geometry::Pose2D{req_double(r, "x", file, "robot"), req_double(r, "y", file, "robot"),
                                          r["yaw"] ? to_double(r["yaw"], file, "robot.yaw") : 0.0};
   }
+  if (root["nav2_key"] && !root["nav2_params"])
+    fail(root["nav2_key"], file, "nav2_key: needs nav2_params (the Nav2 parameters file to read the block from)");
   if (root["nav2_params"]) {
     const std::string key = root["nav2_key"] ? to_string(root["nav2_key"], file, "nav2_key") : "";
     const std::filesystem::path params = existing_file(root["nav2_params"], file, base, "nav2_params");
@@ -346,10 +349,20 @@ RenderJob load_render_config(const std::filesystem::path& path) {
   if (root["profiles"]) job.catalog = parse_profiles(root["profiles"], file, job.catalog);
   job.costmap = parse_costmap_config(root["costmap"], file, "costmap");
   if (nav2_social) {
+    // The imported radii fill in what the config's own social layer block leaves out; a radius
+    // written there wins, as `profiles:` wins over the imported profiles (it was overwritten).
+    const YAML::Node blocks = root["costmap"];
     for (auto& l : job.costmap.layers) {
       if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) {
-        sp->intimate_radius = nav2_social->intimate_radius;
-        sp->personal_radius = nav2_social->personal_radius;
+        const YAML::Node own = blocks && blocks.IsMap() ? blocks[l.name] : YAML::Node();
+        const bool map = own && own.IsMap();
+        if (!map || !(own["intimate_radius"] || own["intimate_z_radius"])) sp->intimate_radius = nav2_social->intimate_radius;
+        if (!map || !(own["personal_radius"] || own["personal_z_radius"])) sp->personal_radius = nav2_social->personal_radius;
+        if (sp->personal_radius <= sp->intimate_radius)
+          fail(map ? own : root["nav2_params"], file,
+               "costmap." + l.name + ": personal radius " + format_double(sp->personal_radius) +
+                   " m is not beyond the intimate radius " + format_double(sp->intimate_radius) +
+                   " m (one from nav2_params, one from the block)");
       }
     }
   }
@@ -388,6 +401,8 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       }
       if (pn["speed"]) {
         const double v = to_double(pn["speed"], file, ctx + ".speed");
+        if (!(v >= 0.0 && v <= 10.0))
+          fail(pn["speed"], file, ctx + ".speed: expected a speed from 0 to 10 m/s (along yaw), got " + pn["speed"].Scalar());
         p.velocity = {v * std::cos(p.pose.yaw), v * std::sin(p.pose.yaw)};
       }
       job.people.push_back(p);
@@ -444,6 +459,7 @@ RenderResult render_job(const RenderJob& job, const std::string& layer_in) {
   RenderOptions opt = job.options;
   if (layer != "master") opt.title = (opt.title.empty() ? "" : opt.title + " - ") + "layer " + layer;
   res.image = render_costmap(*grid, job.people, opt);
+  res.grid = *grid;
   res.ok = true;
   return res;
 }

@@ -141,3 +141,31 @@ TEST(CliRender, AnOutThatOverwritesAnInputIsRefused) {
   r = run_command(render + (tmp / "r.png").string());  // any other file is written
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
+
+// --costs writes the drawn grid's costs as numbers: a researcher checks cells without decoding
+// colours (a person's disc and arrow cover the cells under them in the picture).
+TEST(CliRender, CostsCsvHoldsTheDrawnGridsCells) {
+  TempDir tmp;
+  proxnav::testing::write_text(tmp / "r.yaml", "area: {size: [3, 3], origin: [0, 0], resolution: 0.05}\n"
+                                               "people:\n  - {id: p1, x: 1.5, y: 1.5, yaw: 0, activity: standing}\n");
+  const std::string base = std::string(PROXNAV_EXE) + " render " + (tmp / "r.yaml").string() + " --out " +
+                           (tmp / "r.png").string();
+  auto r = run_command(base + " --layer social_layer --costs " + (tmp / "c.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(3600 cells)"), std::string::npos) << r.out;
+  const std::string csv = proxnav::testing::read_text(tmp / "c.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "mx,my,x_m,y_m,cost");
+  // The cell holding her centre is lethal (the intimate disc). The corner cell, 2.086 m behind
+  // her on the diagonal: standing's sigma 1.0 m behind and at the side, so
+  // 254 exp(-(1.475^2 + 1.475^2) / 2) = 28.8, truncated to 28.
+  EXPECT_NE(csv.find("\n30,30,1.525,1.525,254\n"), std::string::npos);
+  EXPECT_NE(csv.find("\n0,0,0.025,0.025,28\n"), std::string::npos);
+  EXPECT_NE(csv.find("\n1,0,0.075,0.025,"), std::string::npos);  // centres to the nanometre
+  // The same path for both outputs, or an input, is refused before anything is written.
+  r = run_command(base + " --costs " + (tmp / "r.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --costs " + (tmp / "r.png").string() + " is the --out file\n");
+  r = run_command(base + " --costs " + (tmp / "r.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --costs " + (tmp / "r.yaml").string() + " is the input file\n");
+}

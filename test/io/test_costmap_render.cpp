@@ -4,7 +4,11 @@
 
 #include <algorithm>
 
+#include "proxnav/common/load_error.hpp"
+#include "proxnav/io/costmap_csv.hpp"
 #include "proxnav/io/costmap_render.hpp"
+#include "proxnav/proxemics/social_layer.hpp"
+#include "proxnav_test/helpers.hpp"
 
 namespace proxnav::io {
 namespace {
@@ -98,6 +102,80 @@ TEST(CostmapRender, LabelsStayInsideTheMap) {
     for (int x = 0; x < side.width; ++x)
       if (side.at(x, y) != side_without.at(x, y)) side_left = std::min(side_left, x);
   EXPECT_GE(side_left, 1);
+}
+
+std::string config_error(const std::filesystem::path& path) {
+  try {
+    load_render_config(path);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const proxemics::SocialLayer::Params& social_params(const RenderJob& job) {
+  for (const auto& l : job.costmap.layers)
+    if (const auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) return *sp;
+  throw std::logic_error("no social layer");
+}
+
+// nav2_params gives the radii a config's own social layer block leaves out; one written in the
+// block wins (both were overwritten by the import, its defaults included).
+TEST(CostmapRender, AConfigsOwnSocialRadiiWinOverNav2Params) {
+  proxnav::testing::TempDir tmp;
+  proxnav::testing::write_text(tmp / "p.yaml", "s:\n  intimate_z_radius: 0.45\n  personal_z_radius: 1.2\n"
+                                               "  action_names: [approaching]\n");
+  proxnav::testing::write_text(tmp / "r.yaml", "area: {size: [4, 4]}\nnav2_params: p.yaml\n"
+                                               "costmap: {plugins: [social_layer], social_layer: {plugin: social,"
+                                               " intimate_radius: 0.2, personal_radius: 2.0}}\n");
+  auto sp = social_params(load_render_config(tmp / "r.yaml"));
+  EXPECT_DOUBLE_EQ(sp.intimate_radius, 0.2);
+  EXPECT_DOUBLE_EQ(sp.personal_radius, 2.0);
+  proxnav::testing::write_text(tmp / "r2.yaml", "area: {size: [4, 4]}\nnav2_params: p.yaml\n"
+                                                "costmap: {plugins: [social_layer], social_layer: {plugin: social,"
+                                                " personal_radius: 2.0}}\n");
+  sp = social_params(load_render_config(tmp / "r2.yaml"));
+  EXPECT_DOUBLE_EQ(sp.intimate_radius, 0.45);  // from the import
+  EXPECT_DOUBLE_EQ(sp.personal_radius, 2.0);
+  // The two together must still leave a personal band.
+  proxnav::testing::write_text(tmp / "p3.yaml", "s:\n  intimate_z_radius: 0.6\n  personal_z_radius: 1.2\n"
+                                                "  action_names: [approaching]\n");
+  proxnav::testing::write_text(tmp / "r3.yaml", "area: {size: [4, 4]}\nnav2_params: p3.yaml\n"
+                                                "costmap: {plugins: [social_layer], social_layer: {plugin: social,"
+                                                " personal_radius: 0.5}}\n");
+  EXPECT_EQ(config_error(tmp / "r3.yaml"),
+            (tmp / "r3.yaml").string() + ":3:50: costmap.social_layer: personal radius 0.5 m is not beyond the "
+                                         "intimate radius 0.6 m (one from nav2_params, one from the block)");
+}
+
+// nav2_key alone was ignored (the CLI refuses --key without --params); a person's speed is a
+// speed along her yaw, 0..10 m/s like a scenario's (-1 and 1e300 rendered).
+TEST(CostmapRender, ConfigChecksNav2KeyAndSpeeds) {
+  proxnav::testing::TempDir tmp;
+  proxnav::testing::write_text(tmp / "k.yaml", "area: {size: [4, 4]}\nnav2_key: a.b\n");
+  EXPECT_EQ(config_error(tmp / "k.yaml"), (tmp / "k.yaml").string() +
+                                              ":2:11: nav2_key: needs nav2_params (the Nav2 parameters file to read "
+                                              "the block from)");
+  for (const char* bad : {"-1", "1e300", "10.5"}) {
+    proxnav::testing::write_text(tmp / "s.yaml", std::string("area: {size: [4, 4]}\npeople:\n  - {x: 1, y: 1, speed: ") +
+                                                     bad + "}\n");
+    EXPECT_EQ(config_error(tmp / "s.yaml"), (tmp / "s.yaml").string() + ":3:25: people[0].speed: expected a speed "
+                                                                         "from 0 to 10 m/s (along yaw), got " + bad);
+  }
+  proxnav::testing::write_text(tmp / "s.yaml", "area: {size: [4, 4]}\npeople:\n  - {x: 1, y: 1, speed: 0}\n");
+  EXPECT_EQ(config_error(tmp / "s.yaml"), "no error");
+}
+
+TEST(CostmapCsv, OneRowPerCellFromTheOrigin) {
+  costmap::Costmap2D grid(2, 2, 0.5, -1.0, 2.0, 0);
+  grid.set_cost(1, 0, 254);
+  grid.set_cost(0, 1, 37);
+  EXPECT_EQ(costmap_csv(grid).text(),
+            "mx,my,x_m,y_m,cost\n"
+            "0,0,-0.75,2.25,0\n"
+            "1,0,-0.25,2.25,254\n"
+            "0,1,-0.75,2.75,37\n"
+            "1,1,-0.25,2.75,0\n");
 }
 
 }  // namespace

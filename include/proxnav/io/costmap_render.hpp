@@ -72,6 +72,7 @@ struct RenderResult {
   bool ok = false;
   std::string reason;
   RgbImage image;
+  costmap::Costmap2D grid;  ///< the grid drawn (the master or the layer's own), its costs as numbers
 };
 
 /// Builds the job's costmap, runs one update with its people, and renders `layer` ("master" or a
