@@ -529,6 +529,7 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
   } else if (scenario.map_yaml) {  // a scenario from parse_scenario_yaml alone: read and check here
     spec.static_map = load_map_server(*scenario.map_yaml);
     check_on_map(scenario, spec.static_map);
+    check_robot_start(scenario, spec.static_map);
   } else {
     if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
     spec.static_map = rasterise_walls(spec.world);

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -14,6 +16,8 @@
 #include "proxnav/common/join.hpp"
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/common/read_file.hpp"
+#include "proxnav/costmap/cost_values.hpp"
+#include "proxnav/geometry/ray_cast.hpp"
 #include "proxnav/io/costmap_config_yaml.hpp"
 #include "proxnav/io/csv.hpp"
 #include "proxnav/io/map_server.hpp"
@@ -170,6 +174,7 @@ void read_robot(const Reader& r, const YAML::Node& n, sim::RobotSpec& robot,
     robot.start = r.pose(n["start"], "robot.start");
     robot.start_given = true;
     add_place(r, n["start"], robot.start, "robot.start", places);
+    places.back().robot_start = true;
   }
   if (n["radius"]) robot.radius_m = r.body_radius(n["radius"], "robot.radius");
   if (n["max_v"]) robot.max_v_mps = r.positive(n["max_v"], "robot.max_v");
@@ -422,11 +427,80 @@ void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map) {
   }
 }
 
+std::string robot_start_blocked_text(const sim::WorldSpec& world, const costmap::Costmap2D& map) {
+  const Vec2 c = world.robot.start.position();
+  const double r = world.robot.radius_m;
+  auto f3 = [](double v) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.3f", v == 0.0 ? 0.0 : v);
+    return std::string(b);
+  };
+  const std::string robot = "puts the robot (radius " + format_double(r) + " m) ";
+  // A lethal cell whose square the disc overlaps (closest point nearer than r); the nearest one.
+  const double res = map.resolution();
+  const costmap::CellWindow w = map.window_for({c.x() - r, c.y() - r, c.x() + r, c.y() + r});
+  double best = r;
+  std::optional<costmap::Cell> hit;
+  for (int y = w.min_y; y < w.max_y; ++y) {
+    for (int x = w.min_x; x < w.max_x; ++x) {
+      if (map.cost(x, y) != costmap::kLethalObstacle) continue;
+      const double x0 = map.origin_x() + x * res, y0 = map.origin_y() + y * res;
+      const double dx = std::max({x0 - c.x(), 0.0, c.x() - (x0 + res)});
+      const double dy = std::max({y0 - c.y(), 0.0, c.y() - (y0 + res)});
+      const double d = std::hypot(dx, dy);
+      if (d < best) {
+        best = d;
+        hit = costmap::Cell{x, y};
+      }
+    }
+  }
+  if (hit) {
+    const Vec2 m = map.map_to_world(hit->x, hit->y);
+    return robot + "on an occupied map cell at (" + f3(m.x()) + ", " + f3(m.y()) + ")";
+  }
+  // The simulation's contacts: a wall segment nearer than r (the nearest), a person's disc.
+  const Segment* wall = nullptr;
+  best = r;
+  for (const Segment& seg : world.walls) {
+    const double d = geometry::point_segment_distance(c, seg);
+    if (d < best) {
+      best = d;
+      wall = &seg;
+    }
+  }
+  if (wall) {
+    return robot + "on the wall segment (" + format_double(wall->a.x()) + ", " + format_double(wall->a.y()) + ")..(" +
+           format_double(wall->b.x()) + ", " + format_double(wall->b.y()) + "), " + f3(best) + " m from its centre";
+  }
+  for (const sim::PersonSpec& p : world.people) {
+    if (!p.active) continue;
+    const geometry::Pose2D& at = sim::first_pose(p);
+    const double d = (c - at.position()).norm();
+    if (d < r + p.radius_m) {
+      return robot + "on person " + p.id + " (radius " + format_double(p.radius_m) + " m at (" + format_double(at.x) +
+             ", " + format_double(at.y) + ")), " + f3(d) + " m centre to centre";
+    }
+  }
+  return "";
+}
+
+void check_robot_start(const Scenario& scenario, const costmap::Costmap2D& map) {
+  for (const auto& m : scenario.place_mentions) {
+    if (!m.robot_start) continue;
+    const std::string blocked = robot_start_blocked_text(scenario.world, map);
+    if (blocked.empty()) return;
+    auto num = [](double v) { return format_double(v == 0.0 ? 0.0 : v); };
+    throw LoadError(scenario.source.string(), m.line, m.column,
+                    m.key_path + ": (" + num(m.x) + ", " + num(m.y) + ") " + blocked);
+  }
+}
+
 void read_scenario_map(Scenario& s) {
   if (!s.map_yaml) return;
   s.static_map = load_map_server(*s.map_yaml);
   if (s.world.walls.empty()) s.world.walls = segments_from_occupied_cells(*s.static_map);
   check_on_map(s, *s.static_map);
+  check_robot_start(s, *s.static_map);
 }
 
 namespace {

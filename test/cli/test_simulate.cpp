@@ -149,6 +149,22 @@ TEST(SimulateCommand, AnUnknownActivityIsAnInputError) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+// A robot start inside a wall is an input error at its place, before the run (it failed at
+// 0.10 s with a collision the robot never made).
+TEST(SimulateCommand, ARobotStartInsideAWallIsAnInputError) {
+  TempDir dir;
+  const fs::path maps = source_dir() / "scenarios/maps";
+  write_text(dir / "s.yaml", "map: " + (maps / "house.yaml").string() + "\nwalls: " + (maps / "house_walls.yaml").string() +
+                                 "\nrobot: {start: [5.0, -5.0, 0], radius: 0.22}\n");
+  const auto r = run_command(std::string(PROXNAV_EXE) + " simulate " + (dir / "s.yaml").string() +
+                             " --quiet --goal 9 -3 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err, "error: " + (dir / "s.yaml").string() +
+                       ":3:16: robot.start: (5, -5) puts the robot (radius 0.22 m) on an occupied map cell at "
+                       "(4.975, -5.025)\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(SimulateCommand, MissingGoalIsAUsageError) {
   const auto r = run_command(simulate(""));
   EXPECT_EQ(r.exit_code, 2) << r.err;

@@ -270,6 +270,62 @@ TEST(ScenarioYaml, APlaceOffTheMapIsALocatedError) {
   }
 }
 
+// A robot start whose disc overlaps a lethal map cell, a wall segment or an active person's disc
+// is a located error when the scenario is loaded with its map: the run recorded a collision at
+// 0.10 s the robot never made. A start merely near a wall (an inflated cost) loads.
+TEST(ScenarioYaml, ARobotStartOnSomethingIsALocatedError) {
+  proxnav::testing::TempDir tmp;
+  const auto maps = proxnav::testing::source_dir() / "scenarios/maps";
+  const std::string head = "map: " + (maps / "house.yaml").string() + "\nwalls: " + (maps / "house_walls.yaml").string() + "\n";
+  auto error_in = [&](const std::string& body) {
+    proxnav::testing::write_text(tmp / "s.yaml", head + body);
+    try {
+      load_scenario(tmp / "s.yaml");
+    } catch (const LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string where = (tmp / "s.yaml").string();
+  // On the doorway wall x = 5 (a wall 0.1 m thick), inside the table box [-4.2, -6.2, -3, -5.2].
+  EXPECT_EQ(error_in("robot: {start: [5.0, -5.0, 0], radius: 0.22}\n"),
+            where + ":3:16: robot.start: (5, -5) puts the robot (radius 0.22 m) on an occupied map cell at "
+                    "(4.975, -5.025)");
+  EXPECT_EQ(error_in("robot: {start: [-3.6, -5.7, 0]}\n"),
+            where + ":3:16: robot.start: (-3.6, -5.7) puts the robot (radius 0.22 m) on an occupied map cell at "
+                    "(-3.625, -5.725)");
+  // 0.25 m from the wall's centre line: its cells reach 0.05 m from it, the disc 0.22 m; 0.26 m
+  // clears them (within the inflated band, where a start is allowed).
+  EXPECT_NE(error_in("robot: {start: [4.75, -5.0, 0], radius: 0.22}\n").find("on an occupied map cell at (4.975, "),
+            std::string::npos);
+  EXPECT_EQ(error_in("robot: {start: [4.72, -5.0, 0], radius: 0.22}\n"), "no error");
+  // On a person where she stands from the first tick; one not active yet may stand there.
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: p1, pose: [-0.7, -3, 0], radius: 0.25}\n"),
+            where + ":3:16: robot.start: (-1, -3) puts the robot (radius 0.22 m) on person p1 (radius 0.25 m at "
+                    "(-0.7, -3)), 0.300 m centre to centre");
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: p1, pose: [-0.7, -3, 0], active: false}\n"),
+            "no error");
+  EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: p1, pose: [-0.5, -3, 0], radius: 0.25}\n"),
+            "no error");  // 0.50 m: the discs (0.47 m) do not touch
+  EXPECT_NE(error_in("robot: {start: [-1, -3, 0]}\npeople:\n  - {id: s, pose: [5, 5, 0], behaviour: scripted,"
+                     " script: [[0, -1.2, -3, 0], [5, 5, 5, 0]]}\n")
+                .find("on person s (radius 0.25 m at (-1.2, -3))"),
+            std::string::npos);
+  // A wall of walls: that the map does not hold (a free stretch of the living room).
+  EXPECT_EQ(error_in("robot: {start: [0, -5, 0]}\nboxes: [[0.1, -5.5, 0.5, -4.5]]\n"),
+            where + ":3:16: robot.start: (0, -5) puts the robot (radius 0.22 m) on the wall segment (0.1, -4.5)..(0.1, "
+                    "-5.5), 0.100 m from its centre");
+
+  // A mission's scenario is held to it too, also when mission_from_scenario reads the map.
+  const Scenario p = parse_scenario_yaml(head + "robot: {start: [5, -5, 0]}\n", "s.yaml", tmp.path());
+  try {
+    mission_from_scenario(p);
+    ADD_FAILURE() << "a robot start in a wall was assembled into a mission";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, 43), "s.yaml:3:16: robot.start: (5, -5) puts the ");
+  }
+}
+
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {
   const Scenario s = parse_scenario_yaml("costmap: {}\n", "s.yaml", proxnav::testing::source_dir());
   ASSERT_TRUE(s.costmap);

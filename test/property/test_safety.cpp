@@ -29,6 +29,7 @@
 #include "proxnav/io/csv.hpp"
 #include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/mission/mission_runner.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
 #include "proxnav_test/helpers.hpp"
@@ -648,6 +649,25 @@ TEST(SafetyProperty, OutputsOfSampledRunsParse) {
   EXPECT_GT(checked, 0u);
   const std::string listing = offending(kOutputs, &n);
   EXPECT_EQ(n, 0u) << "runs whose outputs do not parse:" << listing;
+}
+
+// The generator builds its missions in code, past the scenario loader, so it is held to the
+// loader's rule here: no drawn robot start overlaps a lethal map cell, a wall or the person (the
+// run would record a collision the robot never made). Every seed of the full campaign (1000
+// from PROXNAV_PROPERTY_SEED) and of a larger sample, without running them.
+TEST(SafetyProperty, DrawnRobotStartsAreFreeAsTheScenarioLoaderRequires) {
+  const std::uint64_t base_seed = env_u64("PROXNAV_PROPERTY_SEED", 1000);
+  const std::uint64_t runs = std::max<std::uint64_t>(env_u64("PROXNAV_PROPERTY_RUNS", 100), 1000);
+  std::size_t blocked = 0;
+  for (std::uint64_t seed = base_seed; seed < base_seed + runs; ++seed) {
+    const sf::Setup s = generator().draw(seed);
+    const mission::MissionSpec spec = sf::build_spec(bases().at(s.kind), s);
+    const std::string why = io::robot_start_blocked_text(spec.world, spec.static_map);
+    if (why.empty()) continue;
+    ++blocked;
+    ADD_FAILURE() << s.describe() << ": " << why;
+  }
+  EXPECT_EQ(blocked, 0u);
 }
 
 // Reproducers of the violations the campaign found over seeds 1000..1999 (build of 13:54 UTC,

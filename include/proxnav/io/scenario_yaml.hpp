@@ -42,6 +42,7 @@ struct Scenario {
     double x = 0.0, y = 0.0;  ///< [m]
     int line = 0, column = 0;  ///< 1-based, in `source`
     std::string key_path;      ///< e.g. "waypoints[3]"
+    bool robot_start = false;  ///< the robot's start (check_robot_start checks its disc too)
   };
   std::vector<PlaceMention> place_mentions;
   /// The grid of `map_yaml`, once read (load_scenario, a mission's inline scenario; absent after
@@ -61,8 +62,20 @@ std::string off_map_text(double x, double y, const costmap::Costmap2D& map);
 /// off_map_text): the run would fail at its first plan, or never see the person.
 void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map);
 
+/// "puts the robot (radius 0.22 m) on an occupied map cell at (4.975, -4.975)" (or "on the wall
+/// segment ...", "on person p1 ..."), or "" when the robot's disc at its start overlaps nothing:
+/// no lethal cell of `map` (cost 254, the costmap's occupied cells; an inflated cost near a wall
+/// is not one), no segment of the world's walls, no active person's disc where she stands from
+/// the first tick. A start that does overlap one would record a collision the robot never made.
+std::string robot_start_blocked_text(const simulation::WorldSpec& world, const costmap::Costmap2D& map);
+
+/// Throws LoadError at the scenario's robot start when robot_start_blocked_text finds it blocked
+/// ("robot.start: (5, -5) puts the robot (radius 0.22 m) on ..."); nothing without a given start.
+void check_robot_start(const Scenario& scenario, const costmap::Costmap2D& map);
+
 /// Reads the map_server map a scenario names into static_map, derives the walls from its occupied
-/// cells when the scenario gives none, and runs check_on_map. Nothing to do without `map_yaml`.
+/// cells when the scenario gives none, and runs check_on_map and check_robot_start. Nothing to do
+/// without `map_yaml`.
 void read_scenario_map(Scenario& scenario);
 
 /// Loads a scenario by extension: ".xml" is PedSim XML (agents spread with `seed`), anything
