@@ -105,12 +105,7 @@ TEST(CostmapRender, LabelsStayInsideTheMap) {
 }
 
 std::string config_error(const std::filesystem::path& path) {
-  try {
-    load_render_config(path);
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "no error";
+  return proxnav::testing::load_error_of([&] { load_render_config(path); });
 }
 
 const proxemics::SocialLayer::Params& social_params(const RenderJob& job) {

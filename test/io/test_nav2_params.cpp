@@ -163,12 +163,7 @@ TEST(Nav2Params, UnknownBlockKeysAndUnlistedActionsAreLocated) {
 
 namespace {
 std::string import_error(const std::string& text) {
-  try {
-    io::parse_nav2_social_text(text, "p.yaml");
-  } catch (const LoadError& e) {
-    return e.what();
-  }
-  return "no error";
+  return proxnav::testing::load_error_of([&] { io::parse_nav2_social_text(text, "p.yaml"); });
 }
 }  // namespace
 

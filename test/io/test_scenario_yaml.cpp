@@ -216,12 +216,7 @@ TEST(ScenarioYaml, APlaceOffTheMapIsALocatedError) {
   const std::string map = (proxnav::testing::source_dir() / "scenarios/maps/house.yaml").string();
   auto error_in = [&](const std::string& body) {
     proxnav::testing::write_text(tmp / "s.yaml", "map: " + map + "\n" + body);
-    try {
-      load_scenario(tmp / "s.yaml");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return proxnav::testing::load_error_of([&] { load_scenario(tmp / "s.yaml"); });
   };
   const std::string where = (tmp / "s.yaml").string();
   EXPECT_EQ(error_in("robot: {start: [14.5, -3, 0]}\n"),
@@ -279,12 +274,7 @@ TEST(ScenarioYaml, ARobotStartOnSomethingIsALocatedError) {
   const std::string head = "map: " + (maps / "house.yaml").string() + "\nwalls: " + (maps / "house_walls.yaml").string() + "\n";
   auto error_in = [&](const std::string& body) {
     proxnav::testing::write_text(tmp / "s.yaml", head + body);
-    try {
-      load_scenario(tmp / "s.yaml");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return proxnav::testing::load_error_of([&] { load_scenario(tmp / "s.yaml"); });
   };
   const std::string where = (tmp / "s.yaml").string();
   // On the doorway wall x = 5 (a wall 0.1 m thick), inside the table box [-4.2, -6.2, -3, -5.2].

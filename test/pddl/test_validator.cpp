@@ -10,6 +10,16 @@ using testing::data;
 using testing::domains;
 using testing::load_files;
 
+/// The reader's error for plan text read as "plan.txt", or "no error".
+std::string what(const std::string& plan_text) {
+  try {
+    parse_plan_text(plan_text, "plan.txt");
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 ValidationResult check(const std::string& plan_text, double epsilon_s = kPlanEpsilon) {
   const auto l = load_files(domains("social_nav.pddl"), domains("problems/approach_return_home.pddl"));
   return validate_plan(*l.domain, *l.problem, parse_plan_text(plan_text, "plan.txt"), epsilon_s);
@@ -56,14 +66,6 @@ TEST(PddlPlanText, ReadsBothFormats) {
 // A start time on some lines only: the validator checked such a plan as a sequence and dropped
 // the times written (a plan that overlaps two moves passed as valid).
 TEST(PddlPlanText, StartTimesOnSomeLinesOnlyAreRefused) {
-  auto what = [](const std::string& t) {
-    try {
-      parse_plan_text(t, "plan.txt");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(what("0.000: (move r1 home hall)  [10.000]\n5.000: (move r1 hall living_room)  [10.000]\n"
                  "  (approach r1 p1 living_room)\n"),
             "plan.txt:3:3: expected a start time such as '0.000:' before the action, as line 1 has: a plan gives "
@@ -74,14 +76,6 @@ TEST(PddlPlanText, StartTimesOnSomeLinesOnlyAreRefused) {
 }
 
 TEST(PddlPlanText, TimesBeyondTheMicrosecondGridAreRefused) {
-  auto what = [](const std::string& t) {
-    try {
-      parse_plan_text(t, "plan.txt");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(what("1000000000: (a) [1]"), "no error");
   EXPECT_EQ(what("1000000000.5: (a) [1]"),
             "plan.txt:1:1: expected a start time of at most 1e9 s (times are kept to the microsecond, which doubles "
@@ -92,14 +86,6 @@ TEST(PddlPlanText, TimesBeyondTheMicrosecondGridAreRefused) {
 }
 
 TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
-  auto what = [](const std::string& t) {
-    try {
-      parse_plan_text(t, "plan.txt");
-    } catch (const LoadError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(what("(a b)\nmove r1 a b\n"), "plan.txt:2:1: expected '(' or a start time such as '0.000:'");
   EXPECT_EQ(what("0.0 (a b)"), "plan.txt:1:5: expected ':' after the start time");
   EXPECT_EQ(what("0.0: (a b"), "plan.txt:1:10: expected ')' to close the action");
