@@ -10,6 +10,7 @@
 #include "proxnav/execution/pddl_bridge.hpp"
 #include "proxnav/execution/plan_executor.hpp"
 #include "proxnav/navigation/planner_factory.hpp"
+#include "proxnav/pddl/reader.hpp"
 #include "proxnav/proxemics/social_cost.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
 #include "proxnav/simulation/clock.hpp"
@@ -549,19 +550,26 @@ class MissionRunner::Impl final : public actions::ActionContext {
         break;
       }
       case MissionEvent::Kind::kNewGoal: {
-        std::string err;
-        const bool negated = e.goal.rfind("(not ", 0) == 0;
-        std::string text = e.goal;
-        if (negated) text = text.substr(5, text.size() - 6);
-        const auto fact = execution::Fact::parse(text, &err);
-        if (!fact) {
+        // The goal is read as the loader checked it: any PDDL goal (case-insensitive keywords,
+        // and/or/not/quantifiers), grounded on the mission's problem. Only a bare literal or
+        // "(not " was understood here, so "(NOT ...)" or "(and ...)" loaded, failed and was
+        // dropped while the mission went on to report success.
+        if (!spec_.domain || !spec_.problem) {
           ok = false;
-          detail = err;
+          detail = "the mission has no PDDL task";
           break;
         }
-        auto literal = execution::Condition::fact(*fact);
-        if (negated) literal = execution::Condition::negation(std::move(literal));
-        kb_.set_goal(execution::Condition::all({kb_.goal(), std::move(literal)}));
+        try {
+          std::vector<pddl::TypedVar> vars;
+          const pddl::Formula f = pddl::parse_goal(*spec_.domain, *spec_.problem, e.goal, vars, "new_goal");
+          auto goal = execution::ground_condition(*spec_.domain, *spec_.problem, f, vars,
+                                                  std::vector<int>(vars.size(), -1));
+          kb_.set_goal(execution::Condition::all({kb_.goal(), std::move(goal)}));
+        } catch (const std::exception& ex) {
+          ok = false;
+          detail = ex.what();
+          break;
+        }
         executor_->replan(now, "new goal " + e.goal);
         break;
       }
@@ -632,13 +640,11 @@ class MissionRunner::Impl final : public actions::ActionContext {
         }
         case EventKind::PlanStarted:
           if (e.plan_index > 0) {
-            std::string text = ";;;; Solution Found\n";
-            for (const auto& st : executor_->steps()) {
-              char buf[32];
-              std::snprintf(buf, sizeof buf, "%.3f: ", st.step.start_s);
-              text += buf + st.step.to_string() + "  [" + fmt("%.3f", st.step.duration_s) + "]\n";
-            }
-            plans_.push_back(std::move(text));
+            // Written as the first plan is (TimedPlan::to_string: times to the microsecond where
+            // needed), so every plan in plan.txt validates ("[0.333]" for 0.3333333 s did not).
+            execution::TimedPlan replanned;
+            for (const auto& st : executor_->steps()) replanned.steps.push_back(st.step);
+            plans_.push_back(";;;; Solution Found\n" + replanned.to_string());
           }
           break;
         default:

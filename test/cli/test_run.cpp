@@ -257,3 +257,49 @@ TEST(RunCommand, ALongActionLabelKeepsItsColumnsApart) {
   EXPECT_NE(r.out.find("\n1  approach r1 p1 " + place + " succeeded  0.0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n2  return_home r1 " + place + " home succeeded  "), std::string::npos) << r.out;
 }
+
+// A new_goal is read as the loader checks it, as any PDDL goal: "(NOT ...)" and "(and ...)"
+// loaded, then failed to parse at run time ("unexpected '('"), were dropped, and the mission
+// reported SUCCESS with the goal never added.
+TEST(RunCommand, NewGoalEventsTakeAnyPddlGoal) {
+  TempDir dir;
+  auto run_with = [&](const std::string& goal) {
+    write_text(dir / "m.yaml", house_mission("mission_approach_and_return",
+                                             "events: [{at: 2.0, new_goal: \"" + goal + "\"}]\n"
+                                             "limits: {max_time_s: 60, max_replans: 2}\n"));
+    return run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --out " + (dir / "o").string());
+  };
+  for (const char* g : {"(not (robot_at r1 home))", "(NOT (robot_at r1 home))", "(and (not(robot_at r1 home)))"}) {
+    const auto r = run_with(g);
+    EXPECT_EQ(r.exit_code, 1) << g;
+    EXPECT_NE(r.out.find("result: FAILED (replan 1: no plan: unsolvable: goal can never be reached"),
+              std::string::npos) << g << "\n" << r.out;
+    const std::string events = read_text(dir / "o" / "events.jsonl");
+    EXPECT_EQ(events.find("event_failed"), std::string::npos) << g;
+    EXPECT_NE(events.find("new_goal " + std::string(g)), std::string::npos) << g;
+  }
+  const auto r = run_with("(AND (approached p1) (robot_at r1 home))");  // already the goal: still reached
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(read_text(dir / "o" / "events.jsonl").find("event_failed"), std::string::npos);
+}
+
+// A replan is written to plan.txt as the first plan is: durations and starts to the microsecond
+// where needed ("[0.333]" and "0.334:" for a 0.3333333 s approach did not validate).
+TEST(RunCommand, ReplansInPlanTxtKeepTheirPrecision) {
+  TempDir dir;
+  std::string domain = read_text(source_dir() / "domains/social_nav.pddl");
+  const std::string five = "(= ?duration 5)";
+  ASSERT_NE(domain.find(five), std::string::npos);
+  domain.replace(domain.find(five), five.size(), "(= ?duration 0.3333333)");
+  write_text(dir / "d.pddl", domain);
+  write_text(dir / "m.yaml", "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                                 "\ndomain: d.pddl\nproblem: " +
+                                 (source_dir() / "domains/problems/mission_approach_and_return.pddl").string() +
+                                 "\nbindings: {living_room: {waypoint: home}}\n"
+                                 "events: [{at: 2, new_goal: \"(approached p1)\"}]\nlimits: {max_time_s: 60}\n");
+  const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --out " + (dir / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const std::string plans = read_text(dir / "o" / "plan.txt");
+  const std::string first = "0.000: (approach r1 p1 living_room)  [0.333333]\n0.334333: (return_home r1 living_room home)  [15.000]\n";
+  EXPECT_EQ(plans, ";;;; Solution Found\n" + first + "; replan 1\n;;;; Solution Found\n" + first);
+}
