@@ -305,6 +305,10 @@ void read_bindings(const Reader& r, const YAML::Node& n, const World& world, con
       } else {
         r.fail(v, path, "expected robot, {person: ID} or {waypoint: ID}");
       }
+      // PDDL names are case-insensitive: HOME and home are one object (the second won).
+      if (out.count(obj))
+        r.fail(kv.first, path, "binds the PDDL object '" + obj + "' again (PDDL names are case-insensitive; it is bound at " +
+                                   sources[obj] + ")");
       out[obj] = b;
       const auto [line, col] = Reader::where(kv.first);
       sources[obj] = r.file + ":" + std::to_string(line) + ":" + std::to_string(col);
@@ -317,12 +321,24 @@ void read_bindings(const Reader& r, const YAML::Node& n, const World& world, con
     if (out.count(o.name)) continue;
     if (robot_type != domain->type_index.end() && domain->has_type(o.types, {robot_type->second})) {
       out[o.name] = {actions::EntityKind::kRobot, "robot"};
+      sources[o.name] = "its type robot";
     } else if (world.has_person(o.name)) {
       out[o.name] = {actions::EntityKind::kPerson, o.name};
     } else if (world.has_waypoint(o.name)) {
       out[o.name] = {actions::EntityKind::kWaypoint, o.name};
     }
   }
+  // The simulation has one robot: two PDDL robots on it would let a plan move "r2" while r1's
+  // body drives, and the mission report facts about a robot that is not where they say.
+  std::vector<std::string> robots;
+  for (const auto& o : problem->objects)
+    if (const auto it = out.find(o.name); it != out.end() && it->second.kind == actions::EntityKind::kRobot)
+      robots.push_back(o.name + " (" + sources[o.name] + ")");
+  if (robots.size() > 1)
+    r.fail(n ? n : YAML::Node(), "bindings",
+           "more than one PDDL object is the robot: " + join(robots) +
+               "; the simulation has one robot, so a plan for two cannot run. Bind one object to robot and "
+               "leave the others out of the problem");
 }
 
 std::shared_ptr<const pddl::Problem> replace_goal(const Reader& r, const YAML::Node& n,
@@ -592,7 +608,17 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
   // On top of the scenario's (its rates.planner is the replan rate until replan_frequency says otherwise).
   if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation", spec.navigation);
 
-  if (root["actions"]) read_actions(r, root["actions"], spec.actions);
+  if (const YAML::Node an = root["actions"]) {
+    read_actions(r, an, spec.actions);
+    // The names the actions use, checked where they are written: a profile typo changed the
+    // zones without a word, an unknown home waypoint failed every return_home at run time.
+    for (const char* act : {"approach", "escort", "follow"}) {
+      if (an[act] && an[act]["profile"])
+        (void)known_profile(r, an[act]["profile"], std::string("actions.") + act + ".profile", spec.profiles);
+    }
+    if (an["move"] && an["move"]["home_waypoint"])
+      require_waypoint(r, world, an["move"]["home_waypoint"], "actions.move.home_waypoint", spec.actions.move.home_waypoint);
+  }
   if (root["metrics"]) read_metrics(r, root["metrics"], spec.profiles, spec.metrics, spec.ruler_profiles);
 
   // PDDL task.

@@ -89,7 +89,12 @@ class MissionRunner::Impl final : public actions::ActionContext {
         std::optional<execution::TimedPlan> plan = pddl_replanner(kb, why);
         if (!plan) return plan;
         for (std::size_t i = 0; i < plan->steps.size(); ++i) {
-          const std::string bad = actions::unbindable(*this, plan->steps[i]);
+          // A step no executor performs (a domain action proxnav has no behaviour for) fails the
+          // plan here too: it was started after the steps before it had moved the robot.
+          const execution::PlanStep& st = plan->steps[i];
+          std::string bad;
+          if (!registry_.contains(st.action, st.args.size())) (void)registry_.create(st.action, st.args.size(), &bad);
+          if (bad.empty()) bad = actions::unbindable(*this, st);
           if (bad.empty()) continue;
           if (why) {
             *why = "the planner's plan cannot run with the mission's bindings: step " + std::to_string(i + 1) +

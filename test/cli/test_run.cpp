@@ -303,3 +303,32 @@ TEST(RunCommand, ReplansInPlanTxtKeepTheirPrecision) {
   const std::string first = "0.000: (approach r1 p1 living_room)  [0.333333]\n0.334333: (return_home r1 living_room home)  [15.000]\n";
   EXPECT_EQ(plans, ";;;; Solution Found\n" + first + "; replan 1\n;;;; Solution Found\n" + first);
 }
+
+// A plan step that no executor performs fails the plan before it runs, as an unbindable one
+// does: the robot approached first (2.81 m) and the wave then failed, three times over.
+TEST(RunCommand, APlanStepWithoutAnExecutorFailsBeforeTheRobotMoves) {
+  TempDir dir;
+  std::string domain = read_text(source_dir() / "domains/social_nav.pddl");
+  const std::string pred = "(followed ?p - person)";
+  ASSERT_NE(domain.find(pred), std::string::npos);
+  domain.replace(domain.find(pred), pred.size(), pred + " (waved ?p - person)");
+  domain.insert(domain.rfind(')'), "(:durative-action wave :parameters (?r - robot ?p - person)\n"
+                                   " :duration (= ?duration 2) :condition (at start (approached ?p))\n"
+                                   " :effect (at end (waved ?p)))\n");
+  write_text(dir / "d.pddl", domain);
+  write_text(dir / "p.pddl", "(define (problem pw) (:domain social_nav)\n"
+                             " (:objects r1 - robot p1 - person home living_room - waypoint)\n"
+                             " (:init (robot_at r1 living_room) (home r1 home) (person_at p1 living_room))\n"
+                             " (:goal (waved p1)))\n");
+  write_text(dir / "m.yaml", "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                                 "\ndomain: d.pddl\nproblem: p.pddl\nbindings: {living_room: {waypoint: home}}\n"
+                                 "limits: {max_time_s: 60, max_replans: 2}\n");
+  const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --json --out " + (dir / "o").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(read_text(dir / "o" / "metrics.json"));
+  EXPECT_EQ(j["reason"], "no plan: the planner's plan cannot run with the mission's bindings: step 2: no executor for "
+                         "action 'wave' with 2 arguments");
+  EXPECT_EQ(j["sim_time_s"], 0.0);  // the mission ends at t = 0: the robot never moved
+  EXPECT_EQ(j["metrics"]["d_t_m"], 0.0);
+  EXPECT_TRUE(j["actions"].empty());
+}

@@ -322,6 +322,21 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownWaypoint", "bindings:\n  living_room: {waypoint: attic}\n", 5,
                 "unknown waypoint 'attic'"},
         BadCase{"UnknownObject", "bindings:\n  r7: robot\n", 5, "no object 'r7'"},
+        // PDDL names are case-insensitive: HOME after home rebound the same object.
+        BadCase{"BindingKeysDifferingInCase", "bindings:\n  home: {waypoint: home}\n  HOME: {waypoint: kitchen}\n", 6,
+                "bindings.HOME: binds the PDDL object 'home' again (PDDL names are case-insensitive; it is bound at "
+                "m.yaml:5:3)"},
+        // The simulation has one robot; a second PDDL object bound to it made a false SUCCESS.
+        BadCase{"TwoObjectsBoundToTheRobot", "bindings:\n  r1: robot\n  home: robot\n", 5,
+                "bindings: more than one PDDL object is the robot: r1 (m.yaml:5:3), home (m.yaml:6:3)"},
+        // The names the actions use: a profile typo changed the zones, an unknown home waypoint
+        // failed every return_home at run time.
+        BadCase{"UnknownApproachProfile", "actions:\n  approach: {profile: aproaching}\n", 5,
+                "actions.approach.profile: unknown profile 'aproaching' (known: "},
+        BadCase{"UnknownFollowProfile", "actions:\n  follow: {profile: folowing}\n", 5,
+                "actions.follow.profile: unknown profile 'folowing'"},
+        BadCase{"UnknownHomeWaypoint", "actions:\n  move: {home_waypoint: nowhere}\n", 5,
+                "actions.move.home_waypoint: unknown waypoint 'nowhere' (the scenario has: home, "},
         BadCase{"BadBindingValue", "bindings:\n  p1: human\n", 5, "expected robot, {person: ID}"},
         BadCase{"UnknownActionKey", "actions:\n  approach: {cost_treshold: 20}\n", 5, "unknown key"},
         BadCase{"BadThreshold", "actions:\n  approach: {cost_threshold: 300}\n", 5, "integer in 1..255"},
