@@ -148,7 +148,7 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
           if (s.label == a.label) seg = &s;
       }
       out << pad(std::to_string(i + 1), 3) << pad(a.label, 34) << pad(a.outcome, 11)
-          << pad(fmt("%.1f", a.start_s), 9) << pad(fmt("%.1f", a.end_s - a.start_s), 8);
+          << pad(fmt("%.2f", a.start_s), 9) << pad(fmt("%.2f", a.end_s - a.start_s), 8);  // ticks are 0.05 s
       if (seg) {
         out << pad(fmt("%.2f", seg->path_length_m), 7)
             << pad(std::isfinite(seg->d_min_m) ? fmt("%.2f", seg->d_min_m) : "-", 8)

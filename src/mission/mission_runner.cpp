@@ -227,7 +227,9 @@ class MissionRunner::Impl final : public actions::ActionContext {
     for (std::size_t i = before; i < world_.collisions().size(); ++i) {
       const auto& c = world_.collisions()[i];
       navigator_.report_collision();
-      log(c.time_s, "world", "collision", "", 0.0,
+      // At the end of this tick on the clock (ticks · dt, as trajectory.csv's times), not the
+      // world's summed dt, which drifts (2.0500000000000007 against 2.05).
+      log(static_cast<double>(clock_.ticks() + 1) / clock_.rate_hz(), "world", "collision", "", 0.0,
           std::string(simulation::to_string(c.kind)) + " " + c.what);
     }
     clock_.tick();

@@ -332,3 +332,28 @@ TEST(RunCommand, APlanStepWithoutAnExecutorFailsBeforeTheRobotMoves) {
   EXPECT_EQ(j["metrics"]["d_t_m"], 0.0);
   EXPECT_TRUE(j["actions"].empty());
 }
+
+// A collision is logged at its tick on the clock, as trajectory.csv's rows are (it had the world's
+// summed dt: 2.0500000000000007 against 2.05, so joining the two files on time failed).
+TEST(RunCommand, CollisionEventsAreTimedOnTheClock) {
+  TempDir dir;
+  write_text(dir / "m.yaml", house_mission("mission_approach_and_return",
+                                           "events: [{at: 2, add_wall: [-0.6, -4, -0.6, -2]}]\n"
+                                           "limits: {max_time_s: 60, max_replans: 2}\n"));
+  const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --out " + (dir / "o").string());
+  ASSERT_NE(r.exit_code, 2) << r.err;
+  const std::string events = read_text(dir / "o" / "events.jsonl");
+  EXPECT_NE(events.find("{\"time_s\":2.05,\"source\":\"world\",\"kind\":\"collision\""), std::string::npos) << events;
+  EXPECT_NE(read_text(dir / "o" / "trajectory.csv").find("\n2.05,"), std::string::npos);
+}
+
+// The action table gives start and duration to the tick (0.05 s): one decimal printed 12.65 as
+// 12.7, so a step that started at 5.05 read 5.0, where the one before it ended.
+TEST(RunCommand, TheActionTableGivesTimesToTheTick) {
+  TempDir dir;
+  const auto r = run_command(exe() + " run " + (source_dir() / "scenarios/missions/approach_and_return.yaml").string() +
+                             " --quiet --out " + dir.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1  approach r1 p1 living_room        succeeded  0.00     12.65   2.81"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2  return_home r1 living_room home   succeeded  12.65    12.05   2.68"), std::string::npos) << r.out;
+}
