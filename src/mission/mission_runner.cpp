@@ -201,7 +201,14 @@ class MissionRunner::Impl final : public actions::ActionContext {
 
     record_sample(now);
 
-    const ExecutionStatus st = executor_->status();
+    ExecutionStatus st = executor_->status();
+    if (st == ExecutionStatus::Succeeded) {
+      // An event the last action's end armed for now (delay 0) fires before the mission ends
+      // (it waited for the next tick, which never came): a new_goal there extends the mission.
+      fire_events(now);
+      drain_executor_events();
+      st = executor_->status();
+    }
     if (st == ExecutionStatus::Succeeded) {
       finish(true, "");
     } else if (st == ExecutionStatus::Failed) {
@@ -215,6 +222,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
       }
     }
     if (finished_) {
+      log_unfired_events(now);
       log(now, "mission", success_ ? "mission_succeeded" : (cancelled_ ? "mission_cancelled"
                                                                         : "mission_failed"),
           "", success_ ? 1.0 : 0.0, reason_);
@@ -521,6 +529,23 @@ class MissionRunner::Impl final : public actions::ActionContext {
       if (fired_[i] || due_at_[i] < 0 || due_at_[i] > now + 1e-9) continue;
       fired_[i] = true;
       apply_event(spec_.events[i], now);
+    }
+  }
+
+  /// Each event that never fired, with why, so a trigger that never came (an action the plan
+  /// did not run) or came too late (the mission ended first) is on record, not silently dropped.
+  void log_unfired_events(double now) {
+    for (std::size_t i = 0; i < spec_.events.size(); ++i) {
+      if (fired_[i]) continue;
+      const Trigger& t = spec_.events[i].trigger;
+      std::string why;
+      if (due_at_[i] >= 0) {
+        why = "due at " + fmt("%g", due_at_[i]) + " s, after the mission ended at " + fmt("%g", now) + " s";
+      } else {
+        why = std::string("no ") + (t.kind == Trigger::Kind::kActionStart ? "start" : "end") + " of " + t.action +
+              " in this run";
+      }
+      log(now, "mission", "event_not_fired", "", 0.0, spec_.events[i].description() + ": " + why);
     }
   }
 

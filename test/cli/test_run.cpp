@@ -357,3 +357,33 @@ TEST(RunCommand, TheActionTableGivesTimesToTheTick) {
   EXPECT_NE(r.out.find("1  approach r1 p1 living_room        succeeded  0.00     12.65   2.81"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("2  return_home r1 living_room home   succeeded  12.65    12.05   2.68"), std::string::npos) << r.out;
 }
+
+// An event on the last action's end fires before the mission ends (it waited for a tick that
+// never came, so a new_goal there was dropped while the mission reported SUCCESS), and an event
+// that never fires is on record with why.
+TEST(RunCommand, EventsOnTheLastActionsEndFireAndUnfiredOnesAreLogged) {
+  TempDir dir;
+  write_text(dir / "p.pddl", "(define (problem pg) (:domain social_nav)\n"
+                             " (:objects r1 - robot p1 - person home living_room - waypoint)\n"
+                             " (:init (robot_at r1 home) (home r1 home) (person_at p1 home)"
+                             " (connected home living_room) (connected living_room home))\n"
+                             " (:goal (approached p1)))\n");
+  write_text(dir / "m.yaml", "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                                 "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                                 "\nproblem: p.pddl\nbindings: {home: {waypoint: home}, living_room: {waypoint: living}}\n"
+                                 "events:\n  - on: {end: approach}\n    new_goal: \"(robot_at r1 living_room)\"\n"
+                                 "  - on: {end: follow}\n    set_activity: {person: p1, activity: cooking}\n"
+                                 "  - at: 500\n    set_activity: {person: p1, activity: standing}\n"
+                                 "limits: {max_time_s: 100}\n");
+  const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --out " + (dir / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("plans: 2 (1 replans)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("move r1 home living_room"), std::string::npos) << r.out;  // the new goal was planned for
+  const std::string events = read_text(dir / "o" / "events.jsonl");
+  EXPECT_NE(events.find("\"kind\":\"event\",\"action\":\"\",\"progress\":0.0,\"text\":\"new_goal (robot_at r1 living_room)\""),
+            std::string::npos) << events;
+  EXPECT_NE(events.find("\"kind\":\"event_not_fired\",\"action\":\"\",\"progress\":0.0,\"text\":\"set_activity p1 cooking: "
+                        "no end of follow in this run\""), std::string::npos) << events;
+  EXPECT_NE(events.find("\"text\":\"set_activity p1 standing: due at 500 s, after the mission ended at "),
+            std::string::npos) << events;
+}
