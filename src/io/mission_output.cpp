@@ -37,6 +37,7 @@ constexpr Rgb kPalette[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63,
                             {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}, {0.74, 0.74, 0.13},
                             {0.09, 0.75, 0.81}};
 constexpr Rgb kPeopleColour{0.35, 0.20, 0.55};
+constexpr Rgb kAddedWallColour{0.80, 0.00, 0.80};  // magenta, in no action's colour: not on the static map
 
 cairo_status_t append_png(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
@@ -127,6 +128,18 @@ std::vector<metrics::Mark> marks_from_segments(const mission::MissionResult& res
   return marks;
 }
 
+std::vector<geometry::Segment> walls_added_during_run(const mission::MissionRunner& runner) {
+  const auto& start_walls = runner.spec().world.walls;
+  std::vector<geometry::Segment> added;
+  for (const auto& w : runner.world().walls()) {
+    const bool initial = std::any_of(start_walls.begin(), start_walls.end(), [&](const geometry::Segment& o) {
+      return o.a == w.a && o.b == w.b;
+    });
+    if (!initial) added.push_back(w);
+  }
+  return added;
+}
+
 std::string render_mission_png(const mission::MissionResult& result, const mission::MissionRunner& runner) {
   const costmap::Costmap2D& map = runner.spec().static_map;
   const int nx = std::max(1, map.size_x()), ny = std::max(1, map.size_y());
@@ -134,8 +147,33 @@ std::string render_mission_png(const mission::MissionResult& result, const missi
   const double cell_px = std::clamp(std::floor(1000.0 / std::max(nx, ny)), 1.0, 16.0);
   const int map_w = static_cast<int>(nx * cell_px), map_h = static_cast<int>(ny * cell_px);
   const int line_h = 18;
-  const int legend_lines = static_cast<int>(result.actions.size()) + 4;
-  const int width = std::max(map_w, 640);
+  // Walls an add_wall event put up during the run (a door that closed): not on the static map.
+  const std::vector<geometry::Segment> added_walls = walls_added_during_run(runner);
+  // The legend's lines, measured first: the canvas is as wide as the longest (a long failure
+  // reason was cut at a 640 px canvas).
+  std::vector<std::string> action_lines;
+  for (std::size_t k = 0; k < result.actions.size(); ++k) {
+    const auto& a = result.actions[k];
+    char line[512];
+    std::snprintf(line, sizeof line, "%zu  %s  %.2f-%.2f s  %s%s", k + 1, a.label.c_str(), a.start_s, a.end_s,
+                  a.outcome.c_str(), a.reason.empty() ? "" : ": ");
+    action_lines.push_back(line + a.reason);
+  }
+  const int legend_lines = static_cast<int>(result.actions.size()) + 4 + (added_walls.empty() ? 0 : 1);
+  double text_w = 0;
+  {
+    cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+    cairo_t* m = cairo_create(scratch);
+    cairo_set_font_size(m, 13);
+    for (const auto& l : action_lines) {
+      cairo_text_extents_t e;
+      cairo_text_extents(m, l.c_str(), &e);
+      text_w = std::max(text_w, e.x_advance);
+    }
+    cairo_destroy(m);
+    cairo_surface_destroy(scratch);
+  }
+  const int width = std::min(std::max({map_w, 640, static_cast<int>(std::ceil(40 + text_w + 8))}), 16384);
   const int height = map_h + 10 + legend_lines * line_h;
 
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
@@ -197,6 +235,16 @@ std::string render_mission_png(const mission::MissionResult& result, const missi
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   const auto& samples = result.samples;
+
+  for (const auto& w : added_walls) {
+    const auto [x0, y0] = to_px(w.a.x(), w.a.y());
+    const auto [x1, y1] = to_px(w.b.x(), w.b.y());
+    cairo_set_source_rgb(cr, kAddedWallColour.r, kAddedWallColour.g, kAddedWallColour.b);
+    cairo_set_line_width(cr, std::max(3.0, 0.1 * px_per_m));
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+    cairo_stroke(cr);
+  }
 
   // People's paths (dashed) and final positions.
   std::map<std::string, std::vector<geometry::Pose2D>> people_paths;
@@ -298,17 +346,22 @@ std::string render_mission_png(const mission::MissionResult& result, const missi
   cairo_show_text(cr, head);
   ly += line_h;
   for (std::size_t k = 0; k < result.actions.size(); ++k) {
-    const auto& a = result.actions[k];
     const Rgb c = kPalette[k % std::size(kPalette)];
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     cairo_rectangle(cr, 8, ly - 10, 24, 8);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    char line[512];
-    std::snprintf(line, sizeof line, "%zu  %s  %.1f-%.1f s  %s%s%s", k + 1, a.label.c_str(), a.start_s,
-                  a.end_s, a.outcome.c_str(), a.reason.empty() ? "" : ": ", a.reason.c_str());
     cairo_move_to(cr, 40, ly);
-    cairo_show_text(cr, line);
+    cairo_show_text(cr, action_lines[k].c_str());
+    ly += line_h;
+  }
+  if (!added_walls.empty()) {
+    cairo_set_source_rgb(cr, kAddedWallColour.r, kAddedWallColour.g, kAddedWallColour.b);
+    cairo_rectangle(cr, 8, ly - 10, 24, 8);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, 40, ly);
+    cairo_show_text(cr, "walls added during the run (add_wall events)");
     ly += line_h;
   }
   cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <map>
 
+#include "proxnav/io/image.hpp"
+#include "proxnav/io/mission_output.hpp"
 #include "proxnav/io/mission_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/mission/mission_runner.hpp"
@@ -157,4 +159,23 @@ TEST(BundledScenario, CookBehindAWallIsHiddenUnderLineOfSight) {
     ASSERT_EQ(helped.samples[i].robot.x, hidden.samples[i].robot.x) << "sample " << i;
     ASSERT_EQ(helped.samples[i].master_cost, hidden.samples[i].master_cost) << "sample " << i;
   }
+}
+
+// mission.png shows a wall an add_wall event put up (the closed door was drawn open, so the robot
+// seemed to give up in open space), and its legend is as wide as its longest line (a long failure
+// reason was cut at the 640 px canvas; the house map is 800 px wide).
+TEST(BundledMissions, TheMissionPictureShowsAddedWallsAndWholeReasons) {
+  mission::MissionSpec spec = io::load_mission(pt::source_dir() / "scenarios/faults/door_closes.yaml");
+  mission::MissionRunner runner(spec, 1);
+  const auto r = runner.run();
+  ASSERT_FALSE(r.success);
+  const auto added = io::walls_added_during_run(runner);
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_EQ(added[0].a, geometry::Vec2(5.0, -3.6));
+  EXPECT_EQ(added[0].b, geometry::Vec2(5.0, -2.4));
+  pt::TempDir dir;
+  pt::write_text(dir / "m.png", io::render_mission_png(r, runner));
+  const auto size = io::png_size(dir / "m.png");
+  EXPECT_GT(size[0], 1000);  // the "no free candidate: ..." reasons are about 1 150 px long
+  EXPECT_EQ(size[1], 754);   // map, then 1 + 3 actions + added walls + 2 key lines of legend
 }

@@ -54,8 +54,13 @@ nlohmann::ordered_json mission_metrics_json(const mission::MissionResult& result
 /// sample time and tick count), so trajectory.csv labels every sample with its action.
 std::vector<metrics::Mark> marks_from_segments(const mission::MissionResult& result);
 
-/// PNG bytes of the mission picture: static map, social zones at the end, the robot's path (one
-/// colour per action), people's paths, action start/end markers with numbers, a legend.
+/// The walls add_wall events put up during the run (the world's walls beyond the mission's
+/// own), which the static map does not show.
+std::vector<geometry::Segment> walls_added_during_run(const mission::MissionRunner& runner);
+
+/// PNG bytes of the mission picture: static map, social zones at the end, walls added during the
+/// run (magenta), the robot's path (one colour per action), people's paths, action start/end
+/// markers with numbers, a legend as wide as its longest line.
 std::string render_mission_png(const mission::MissionResult& result,
                                const mission::MissionRunner& runner);
 
