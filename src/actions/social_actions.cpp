@@ -88,7 +88,7 @@ class PersonAction : public execution::ActionExecutor {
   ActionFeedback tick(double now_s) override {
     const auto p = ctx_.person(person_);
     if (!p) return end(ActionFeedback::failed("person lost: " + person_));
-    if (timeout_s_ > 0 && now_s - start_s_ > timeout_s_) {
+    if (timeout_s_ > 0 && now_s - start_s_ >= timeout_s_ - 1e-9) {  // at the limit, not a tick after
       return end(ActionFeedback::failed("timeout after " + fmt("%.1f s", timeout_s_)));
     }
     // The social layer must have drawn the new profile before goals are chosen on it.

@@ -170,7 +170,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
 
     if (cancel_requested_) {
       executor_->cancel(now, cancel_reason_);
-    } else if (now > spec_.limits.max_time_s) {
+    } else if (now >= spec_.limits.max_time_s - 1e-9) {  // at the limit, not a tick after
       timed_out_ = true;
       executor_->cancel(now, "time limit of " + fmt("%g s", spec_.limits.max_time_s) +
                                  " reached");

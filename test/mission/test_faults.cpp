@@ -2,6 +2,7 @@
 // nothing lost (result and reason, the log, the robot stopped, finite samples and metrics).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -346,7 +347,23 @@ TEST(Faults, ActionTimeLimitFailsWithTimeoutThenReplansAsTheLimitsSay) {
   EXPECT_EQ(r.plans.size(), 2u);
   ASSERT_EQ(r.actions.size(), 2u);
   EXPECT_EQ(r.actions[0].reason, "timeout after 3.0 s");
-  EXPECT_NEAR(r.actions[0].end_s - r.actions[0].start_s, 3.05, 1e-9);
+  // It fails at its limit, 3.0 s after it started (it was a tick later, 3.05 s).
+  EXPECT_NEAR(r.actions[0].end_s - r.actions[0].start_s, 3.0, 1e-9);
+}
+
+// The mission's time limit ends it at the limit: max_time_s 5 stopped at 5.05 s, the robot driving
+// on at 0.3 m/s for the extra tick.
+TEST(Faults, TheMissionTimeLimitEndsItAtTheLimit) {
+  auto spec = room_mission(kPi);
+  spec.limits.max_time_s = 5.0;
+  MissionRunner runner(std::move(spec), 1);
+  const auto r = runner.run();
+  ASSERT_FALSE(r.success);
+  EXPECT_EQ(r.reason, "time limit of 5 s reached");
+  const auto end = std::find_if(r.events.begin(), r.events.end(),
+                                [](const LogEvent& e) { return e.kind == "mission_failed"; });
+  ASSERT_NE(end, r.events.end());
+  EXPECT_NEAR(end->time_s, 5.0, 1e-9);  // then the robot brakes to a stop
 }
 
 TEST(Faults, ActionTimeLimitWithoutReplansFailsTheMissionAtOnce) {
