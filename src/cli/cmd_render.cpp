@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "command_registry.hpp"
@@ -36,21 +37,16 @@ void register_render(CLI::App& app, Context& ctx) {
   sub->add_flag("--no-legend", o->no_legend, "omit the legend strip");
   sub->callback([o, &ctx] {
     io::RenderJob job = io::load_render_config(o->config);
-    for (const auto& [flag, path] : {std::pair<const char*, std::string>{"--out", o->out}, {"--costs", o->costs}}) {
+    // --costs may be neither an input nor the --out file.
+    auto costs_not_to = job.inputs;
+    costs_not_to.emplace_back(o->out, "the --out file");
+    for (const auto& [flag, path, not_to] : {std::tuple{"--out", o->out, &job.inputs}, {"--costs", o->costs, &costs_not_to}}) {
       if (path.empty()) continue;
-      if (const auto what = overwritten_input(path, job.inputs)) {
+      if (const auto what = overwritten_input(path, *not_to)) {
         std::cerr << "error: " << flag << " " << path << " is " << *what << "\n";
         ctx.exit_code = kExitInputError;
         return;
       }
-    }
-    // Neither need exist yet: the same path by spelling, or the same file.
-    const auto spelled = [](const std::string& p) { return std::filesystem::absolute(p).lexically_normal(); };
-    if (!o->costs.empty() &&
-        (spelled(o->costs) == spelled(o->out) || overwritten_input(o->costs, {{o->out, "the --out file"}}))) {
-      std::cerr << "error: --costs " << o->costs << " is the --out file\n";
-      ctx.exit_code = kExitInputError;
-      return;
     }
     if (o->scale > 0) job.options.scale = o->scale;
     if (o->no_legend) job.options.legend = false;

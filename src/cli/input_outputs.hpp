@@ -12,9 +12,9 @@
 namespace proxnav::cli {
 
 /// What `target` overwrites among `inputs` (each a file and what it is, "the input file"): the
-/// description of the first one that is the same file (std::filesystem::equivalent, so another
-/// spelling, a hard link or a symlink counts; a target that does not exist yet is none), or
-/// nullopt.
+/// description of the first one that is the same path once made absolute and normal (so two
+/// outputs that do not exist yet are caught too) or the same file (std::filesystem::equivalent,
+/// so another spelling, a hard link or a symlink counts), or nullopt.
 std::optional<std::string> overwritten_input(const std::filesystem::path& target,
                                              const std::vector<std::pair<std::filesystem::path, std::string>>& inputs);
 

@@ -19,23 +19,26 @@ bool ExecutorRegistry::contains(const std::string& action, std::size_t arity) co
   return it != factories_.end() && it->second;
 }
 
+std::string ExecutorRegistry::missing(const std::string& action, std::size_t arity) const {
+  if (contains(action, arity)) return "";
+  const std::string name = registry_name(action);
+  std::string why = "no executor for action '" + action + "' with " + std::to_string(arity) +
+                    (arity == 1 ? " argument" : " arguments");
+  std::string others;
+  for (const auto& [key, f] : factories_)
+    if (key.first == name && f) others += (others.empty() ? "" : ", ") + std::to_string(key.second);
+  if (!others.empty()) why += " (registered with " + others + ")";
+  return why;
+}
+
 std::unique_ptr<ActionExecutor> ExecutorRegistry::create(const std::string& action,
                                                          std::size_t arity,
                                                          std::string* why_not) const {
-  const std::string name = registry_name(action);
-  auto it = factories_.find({name, arity});
-  if (it == factories_.end() || !it->second) {
-    if (why_not) {
-      *why_not = "no executor for action '" + action + "' with " + std::to_string(arity) +
-                 (arity == 1 ? " argument" : " arguments");
-      std::string others;
-      for (const auto& [key, f] : factories_)
-        if (key.first == name && f) others += (others.empty() ? "" : ", ") + std::to_string(key.second);
-      if (!others.empty()) *why_not += " (registered with " + others + ")";
-    }
+  if (std::string why = missing(action, arity); !why.empty()) {
+    if (why_not) *why_not = std::move(why);
     return nullptr;
   }
-  auto exec = it->second();
+  auto exec = factories_.find({registry_name(action), arity})->second();
   if (!exec && why_not) *why_not = "the executor factory for action '" + action + "' returned none";
   return exec;
 }

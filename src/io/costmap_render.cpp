@@ -17,6 +17,7 @@
 #include "proxnav/io/nav2_params.hpp"
 #include "proxnav/io/profile_yaml.hpp"
 #include "proxnav/simulation/world_spec.hpp"
+#include "cairo_scratch.hpp"
 #include "social_yaml_util.hpp"
 
 namespace proxnav::io {
@@ -120,12 +121,7 @@ double legend_strip(cairo_t* cr, double y0, const std::string& title, bool draw)
 
 /// The legend's width for `title`, measured on a scratch surface.
 int legend_width(const std::string& title) {
-  cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
-  cairo_t* cr = cairo_create(surf);
-  const double w = legend_strip(cr, 0, title, false);
-  cairo_destroy(cr);
-  cairo_surface_destroy(surf);
-  return static_cast<int>(std::ceil(w));
+  return static_cast<int>(std::ceil(on_scratch_surface([&](cairo_t* cr) { return legend_strip(cr, 0, title, false); })));
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 #include "proxnav/io/trajectory_csv.hpp"
 #include "proxnav/proxemics/social_layer.hpp"
 
+#include "cairo_scratch.hpp"
+
 namespace proxnav::io {
 
 namespace fs = std::filesystem;
@@ -160,19 +162,16 @@ std::string render_mission_png(const mission::MissionResult& result, const missi
     action_lines.push_back(line + a.reason);
   }
   const int legend_lines = static_cast<int>(result.actions.size()) + 4 + (added_walls.empty() ? 0 : 1);
-  double text_w = 0;
-  {
-    cairo_surface_t* scratch = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
-    cairo_t* m = cairo_create(scratch);
+  const double text_w = on_scratch_surface([&](cairo_t* m) {
     cairo_set_font_size(m, 13);
+    double w = 0;
     for (const auto& l : action_lines) {
       cairo_text_extents_t e;
       cairo_text_extents(m, l.c_str(), &e);
-      text_w = std::max(text_w, e.x_advance);
+      w = std::max(w, e.x_advance);
     }
-    cairo_destroy(m);
-    cairo_surface_destroy(scratch);
-  }
+    return w;
+  });
   const int width = std::min(std::max({map_w, 640, static_cast<int>(std::ceil(40 + text_w + 8))}), 16384);
   const int height = map_h + 10 + legend_lines * line_h;
 

@@ -92,8 +92,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
           // A step no executor performs (a domain action proxnav has no behaviour for) fails the
           // plan here too: it was started after the steps before it had moved the robot.
           const execution::PlanStep& st = plan->steps[i];
-          std::string bad;
-          if (!registry_.contains(st.action, st.args.size())) (void)registry_.create(st.action, st.args.size(), &bad);
+          std::string bad = registry_.missing(st.action, st.args.size());
           if (bad.empty()) bad = actions::unbindable(*this, st);
           if (bad.empty()) continue;
           if (why) {

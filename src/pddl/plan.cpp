@@ -72,7 +72,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
   std::vector<PlanLine> out;
   if (text.size() > (16u << 20)) throw LoadError(file, 0, 0, "plan file too large");
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
-  const std::string too_long = "times are kept to the microsecond, which doubles hold exactly only that far";
+  const std::string too_long = kMaxPlanTimeWhy;
   int line_no = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {

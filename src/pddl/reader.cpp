@@ -573,7 +573,7 @@ class Reader {
     if (v < 0) fail(d->items[2], "expected a non-negative duration");
     if (v > kMaxPlanTime)
       fail(d->items[2], "expected a duration of at most 1e9 s, found " + d->items[2].atom +
-                            " (plan times are kept to the microsecond, which doubles hold exactly only that far)");
+                            " (plan " + kMaxPlanTimeWhy + ")");
     a.duration_s = v;
   }
 

@@ -88,7 +88,7 @@ SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Pr
       std::snprintf(buf, sizeof buf, "%g", r.plan.makespan_s);
       r.status = SearchStatus::LimitReached;
       r.reason = std::string("the plan found ends at ") + buf +
-                 " s, after 1e9 s: plan times are kept to the microsecond, which doubles hold exactly only that far";
+                 " s, after 1e9 s: plan " + kMaxPlanTimeWhy;
       r.plan = {};
       r.time_s = elapsed();
       return r;

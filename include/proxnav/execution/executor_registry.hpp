@@ -24,9 +24,11 @@ class ExecutorRegistry {
   /// Registers (or replaces) the factory for `action` with `arity` arguments.
   void add(const std::string& action, std::size_t arity, ExecutorFactory factory);
   bool contains(const std::string& action, std::size_t arity) const;
-  /// A new executor, or nullptr with `why_not` set, e.g.
+  /// "" when `action` with `arity` arguments has an executor, else why not, e.g.
   /// "no executor for action 'dance' with 2 arguments" (plus " (registered with 1)" when the
   /// name is known with other arities).
+  std::string missing(const std::string& action, std::size_t arity) const;
+  /// A new executor, or nullptr with `why_not` set (missing()'s text).
   std::unique_ptr<ActionExecutor> create(const std::string& action, std::size_t arity,
                                          std::string* why_not = nullptr) const;
   /// Registered (lower-case name, arity) pairs, sorted.

@@ -18,6 +18,8 @@ inline constexpr double kPlanEpsilon = 0.001;
 /// Times are kept on a microsecond grid in doubles, which stays exact up to about 2.2e9 s; beyond
 /// it a printed time no longer reads back as the time scheduled.
 inline constexpr double kMaxPlanTime = 1e9;
+/// Why kMaxPlanTime, as the messages that refuse a time beyond it say.
+inline constexpr const char* kMaxPlanTimeWhy = "times are kept to the microsecond, which doubles hold exactly only that far";
 
 /// One scheduled step. `op` indexes Task::actions(); its GroundAction holds the at-start /
 /// over-all / at-end conditions and at-start / at-end effects as ground facts.
