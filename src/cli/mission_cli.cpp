@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -110,8 +111,14 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
   out << "result: " << (result.success ? "SUCCESS" : result.cancelled ? "CANCELLED" : "FAILED");
   if (!result.reason.empty()) out << " (" << result.reason << ")";
   out << "\n";
-  out << "plans: " << result.plans.size() << " (" << (result.plans.empty() ? 0 : result.plans.size() - 1)
-      << " replans)  simulated " << fmt("%.2f", result.sim_time_s) << " s in " << result.ticks << " ticks\n";
+  // Replans tried, not plans run less one: a replan that found no plan is in the reason chain
+  // ("replan 1: no plan: ...") and was printed as "plans: 1 (0 replans)" beside it.
+  const std::size_t executed = result.plans.size();
+  const std::size_t tried = static_cast<std::size_t>(std::max(result.replans, 0));
+  const std::size_t found = executed > 0 ? executed - 1 : 0;
+  out << "plans: " << executed << " (" << tried << (tried == 1 ? " replan" : " replans");
+  if (tried > found) out << ", " << (tried - found) << " of them found no plan";
+  out << ")  simulated " << fmt("%.2f", result.sim_time_s) << " s in " << result.ticks << " ticks\n";
   out << "tau " << fmt("%.2f", m.tau_s) << " s   d_t " << fmt("%.2f", m.path_length_m) << " m   d_min "
       << (std::isfinite(m.d_min_m) ? fmt("%.3f", m.d_min_m) + " m (centre-centre, " + m.closest_person_id +
                                          " at " + fmt("%.1f", m.d_min_time_s) + " s), clearance " +

@@ -331,6 +331,9 @@ void PlanExecutor::replan(double now_s, const std::string& why) {
   if (status_ != ExecutionStatus::Running) return;
   replan_at_.reset();
   cancel_active(now_s, "replanning: " + why);
+  // Named in the chain, so a later "replan N: ..." says why there was a replan N at all
+  // ("new goal (at r1 k); replan 1: no plan: ..." instead of a bare "replan 1" after no failure).
+  reasons_.push_back("replan " + std::to_string(plan_index_ + 1) + " requested: " + why);
   do_replan(now_s, why);
 }
 

@@ -94,6 +94,7 @@ ordered_json mission_metrics_json(const mission::MissionResult& result, const mi
   j["sim_time_s"] = num(result.sim_time_s);
   j["ticks"] = result.ticks;
   j["plans"] = result.plans.size();
+  j["replans"] = result.replans;
   j["actions"] = ordered_json::array();
   for (const auto& a : result.actions) {
     ordered_json r;

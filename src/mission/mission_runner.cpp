@@ -260,6 +260,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     r.cancelled = cancelled_;
     r.reason = reason_;
     r.plans = plans_;
+    r.replans = executor_ ? executor_->plan_index() : 0;
     r.metrics = metrics::compute_run_metrics(recorder_.samples(), recorder_.marks(),
                                              recorder_.params(), success_, reason_);
     r.actions = actions_;

@@ -272,8 +272,15 @@ TEST(RunCommand, NewGoalEventsTakeAnyPddlGoal) {
   for (const char* g : {"(not (robot_at r1 home))", "(NOT (robot_at r1 home))", "(and (not(robot_at r1 home)))"}) {
     const auto r = run_with(g);
     EXPECT_EQ(r.exit_code, 1) << g;
-    EXPECT_NE(r.out.find("result: FAILED (replan 1: no plan: unsolvable: goal can never be reached"),
+    // The chain names the requested replan and the summary counts it (it printed
+    // "plans: 1 (0 replans)" beside a bare "replan 1: no plan: ...").
+    EXPECT_NE(r.out.find("result: FAILED (replan 1 requested: new goal " + std::string(g) +
+                         "; replan 1: no plan: unsolvable: goal can never be reached"),
               std::string::npos) << g << "\n" << r.out;
+    EXPECT_NE(r.out.find("plans: 1 (1 replan, 1 of them found no plan)"), std::string::npos) << r.out;
+    const auto m = nlohmann::json::parse(read_text(dir / "o" / "metrics.json"));
+    EXPECT_EQ(m["plans"], 1);
+    EXPECT_EQ(m["replans"], 1);
     const std::string events = read_text(dir / "o" / "events.jsonl");
     EXPECT_EQ(events.find("event_failed"), std::string::npos) << g;
     EXPECT_NE(events.find("new_goal " + std::string(g)), std::string::npos) << g;
@@ -377,7 +384,7 @@ TEST(RunCommand, EventsOnTheLastActionsEndFireAndUnfiredOnesAreLogged) {
                                  "limits: {max_time_s: 100}\n");
   const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --out " + (dir / "o").string());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("plans: 2 (1 replans)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plans: 2 (1 replan)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("move r1 home living_room"), std::string::npos) << r.out;  // the new goal was planned for
   const std::string events = read_text(dir / "o" / "events.jsonl");
   EXPECT_NE(events.find("\"kind\":\"event\",\"action\":\"\",\"progress\":0.0,\"text\":\"new_goal (robot_at r1 living_room)\""),

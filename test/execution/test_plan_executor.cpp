@@ -601,6 +601,24 @@ TEST(PlanExecutor, RequestedReplanDoesNotCountAsAFailure) {
             }));
 }
 
+// A requested replan is in the reason chain, so "replan 1" is explained when no step failed.
+TEST(PlanExecutor, RequestedReplanWithoutAPlanNamesTheRequest) {
+  Fixture fx;
+  fx.world.behaviours["approach r1 p1"] = {{Behaviour::Never}};
+  Replanner replanner = [](const KnowledgeBase&, std::string* why) -> std::optional<TimedPlan> {
+    *why = "goal unreachable";
+    return std::nullopt;
+  };
+  PlanExecutor ex(fx.reg, fx.kb, replanner);
+  ex.start(TimedPlan{{approach(0, "p1", 0.0)}}, T(0));
+  fx.run(ex, 0, 2);
+  ex.replan(T(2), "new goal (followed p2)");
+  EXPECT_EQ(ex.status(), ExecutionStatus::Failed);
+  EXPECT_EQ(ex.replans(), 0);
+  EXPECT_EQ(ex.plan_index(), 1);
+  EXPECT_EQ(ex.failure_reason(), "replan 1 requested: new goal (followed p2); replan 1: no plan: goal unreachable");
+}
+
 TEST(PlanExecutor, NewGoalAfterSuccessResumesExecution) {
   Fixture fx;
   fx.world.behaviours["follow r1 p2"] = {{Behaviour::SucceedAfter, 1}};

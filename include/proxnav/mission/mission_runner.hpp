@@ -45,6 +45,9 @@ struct MissionResult {
   bool cancelled = false;
   std::string reason;                 ///< why it failed or was cancelled ("" on success)
   std::vector<std::string> plans;     ///< every plan executed, popf text
+  /// Replans tried, after failures and requested (a new goal); one that found no plan is
+  /// counted here and has no entry in `plans`.
+  int replans = 0;
   metrics::RunMetrics metrics;        ///< whole mission + one segment per action
   std::vector<ActionRecord> actions;
   std::vector<LogEvent> events;
