@@ -239,7 +239,7 @@ int run_experiment_command(const ExperimentArgs& a) {
                    {a.doorway[2], a.doorway[3]}, {a.doorway[0], a.doorway[3]}};
   }
   const fs::path out = a.out.empty() ? fs::path("out") / ("experiment_" + a.name) : fs::path(a.out);
-  if (!prepare_output_dir(out)) return kExitInputError;
+  if (!prepare_output_dir(out, io::experiment_output_names(), base.inputs)) return kExitInputError;
   io::check_experiment_targets(out);  // a target in the way: exit 1 now, not after the runs
 
   if (!a.quiet) {

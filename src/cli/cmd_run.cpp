@@ -41,6 +41,7 @@ int run_mission(const RunArgs& a) {
     spec.condition = *c;
   }
   const std::filesystem::path out = a.out.empty() ? default_output_dir(spec.name) : std::filesystem::path(a.out);
+  const auto inputs = spec.inputs;
   std::unique_ptr<mission::MissionRunner> runner;
   try {
     runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed, run_options(a.threads));
@@ -48,7 +49,7 @@ int run_mission(const RunArgs& a) {
     std::cerr << "error: " << a.mission << ": " << e.what() << "\n";
     return kExitInputError;
   }
-  if (!prepare_output_dir(out)) return kExitInputError;
+  if (!prepare_output_dir(out, io::mission_output_names(), inputs)) return kExitInputError;
   const mission::MissionResult result = run_with_status(*runner, a.quiet);
   io::MissionOutputOptions options;
   options.seed = a.seed;

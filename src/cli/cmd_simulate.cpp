@@ -57,6 +57,7 @@ int simulate(const SimulateArgs& a) {
   // tolerance; without one the goal is a position.
   spec.actions.move.tolerance.check_yaw = a.goal.size() > 2;
   const std::filesystem::path out = a.out.empty() ? default_output_dir(spec.name) : std::filesystem::path(a.out);
+  const auto inputs = spec.inputs;
   std::unique_ptr<mission::MissionRunner> runner;
   try {
     runner = std::make_unique<mission::MissionRunner>(std::move(spec), a.seed, run_options(a.threads));
@@ -64,7 +65,7 @@ int simulate(const SimulateArgs& a) {
     std::cerr << "error: " << a.scenario << ": " << e.what() << "\n";
     return kExitInputError;
   }
-  if (!prepare_output_dir(out)) return kExitInputError;
+  if (!prepare_output_dir(out, io::mission_output_names(), inputs)) return kExitInputError;
   const mission::MissionResult result = run_with_status(*runner, a.quiet);
   io::MissionOutputOptions options;
   options.seed = a.seed;

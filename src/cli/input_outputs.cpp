@@ -13,4 +13,12 @@ std::optional<std::string> overwritten_input(const std::filesystem::path& target
   return std::nullopt;
 }
 
+std::optional<std::string> output_over_input(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                                             const std::vector<std::pair<std::filesystem::path, std::string>>& inputs) {
+  for (const auto& name : names) {
+    if (const auto what = overwritten_input(dir / name, inputs)) return (dir / name).string() + " is " + *what;
+  }
+  return std::nullopt;
+}
+
 }  // namespace proxnav::cli

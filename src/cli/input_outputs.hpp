@@ -18,4 +18,10 @@ namespace proxnav::cli {
 std::optional<std::string> overwritten_input(const std::filesystem::path& target,
                                              const std::vector<std::pair<std::filesystem::path, std::string>>& inputs);
 
+/// For a command that writes a fixed set of `names` into `dir` (run, simulate, experiment, which
+/// also remove an earlier run's copies of them): "DIR/NAME is WHAT" for the first name that is
+/// one of `inputs` (a map image called mission.png beside `--out .`), or nullopt.
+std::optional<std::string> output_over_input(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                                             const std::vector<std::pair<std::filesystem::path, std::string>>& inputs);
+
 }  // namespace proxnav::cli

@@ -17,6 +17,7 @@
 #include <ostream>
 #include <thread>
 
+#include "input_outputs.hpp"
 #include "number_options.hpp"
 #include "stop_signals.hpp"
 
@@ -172,7 +173,12 @@ void print_mission_summary(std::ostream& out, const mission::MissionResult& resu
   if (!out_dir.empty()) out << "\noutputs in " << out_dir << "\n";
 }
 
-bool prepare_output_dir(const std::filesystem::path& dir) {
+bool prepare_output_dir(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                        const std::vector<std::pair<std::filesystem::path, std::string>>& inputs) {
+  if (const auto clash = output_over_input(dir, names, inputs)) {
+    std::cerr << "error: " << *clash << "; the run would replace it (give another --out)\n";
+    return false;
+  }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (!ec && !std::filesystem::is_directory(dir, ec)) ec = std::make_error_code(std::errc::not_a_directory);

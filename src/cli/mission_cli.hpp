@@ -40,7 +40,11 @@ void add_threads_option(CLI::App& command, int& threads);
 /// directory: REASON" on stderr and returns false (the command then exits 2, an input error).
 /// A directory that exists but takes no files is refused the same way ("cannot write into the
 /// output directory: REASON").
-bool prepare_output_dir(const std::filesystem::path& dir);
+/// First refuses a directory where one of the command's output `names` is one of its `inputs`
+/// (the run removes or replaces every name it owns): "error: DIR/NAME is the map image s.yaml
+/// reads; the run would replace it (give another --out)".
+bool prepare_output_dir(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                        const std::vector<std::pair<std::filesystem::path, std::string>>& inputs);
 
 /// out/NAME for a mission's or scenario's name, as one plain directory: characters other than
 /// letters, digits, '_', '-' and '.' become '_', and a leading '.' gets a '_' before it, so a name

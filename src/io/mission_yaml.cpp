@@ -543,13 +543,16 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
   if (scenario.static_map) {
     spec.static_map = *scenario.static_map;
   } else if (scenario.map_yaml) {  // a scenario from parse_scenario_yaml alone: read and check here
-    spec.static_map = load_map_server(*scenario.map_yaml);
+    LoadedMap loaded = load_map_server_file(*scenario.map_yaml);
+    spec.static_map = std::move(loaded.map);
+    spec.inputs.emplace_back(loaded.meta.image, "the map image " + scenario.map_yaml->filename().string() + " reads");
     check_on_map(scenario, spec.static_map);
     check_robot_start(scenario, spec.static_map);
   } else {
     if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
     spec.static_map = rasterise_walls(spec.world);
   }
+  for (auto& in : scenario_inputs(scenario)) spec.inputs.push_back(std::move(in));
   spec.costmap = scenario.costmap ? *scenario.costmap : proxemics::CostmapConfig::defaults(spec.world.robot.radius_m);
   if (scenario.planner_hz) spec.navigation.replan_period_s = 1.0 / *scenario.planner_hz;
   // Defaults tied to the world: selector radii from the robot, r_i from the social layer.
@@ -604,6 +607,12 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
 
   if (root["condition"]) spec.condition = read_condition(r, root["condition"]);
   if (root["profiles"]) spec.profiles = read_profiles(r, root["profiles"]);
+  const std::string of = " " + fs::path(file).filename().string() + " reads";
+  spec.inputs.insert(spec.inputs.begin(), {fs::path(file), "the mission file"});
+  if (const YAML::Node pn = root["profiles"]) {
+    if (pn.IsScalar()) spec.inputs.emplace_back(r.existing_file(pn, "profiles"), "the profile file" + of);
+    else if (pn["file"]) spec.inputs.emplace_back(r.existing_file(pn["file"], "profiles.file"), "the profile file" + of);
+  }
   check_activities(scenario, spec.profiles);
   // On top of the scenario's (its rates.planner is the replan rate until replan_frequency says otherwise).
   if (root["navigation"]) spec.navigation = parse_navigator_params(root["navigation"], file, "navigation", spec.navigation);
@@ -632,6 +641,8 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
         pddl::read_problem_file(*d, r.existing_file(root["problem"], "problem").string()));
     spec.domain = d;
     spec.problem = p;
+    spec.inputs.emplace_back(r.existing_file(root["domain"], "domain"), "the PDDL domain" + of);
+    spec.inputs.emplace_back(r.existing_file(root["problem"], "problem"), "the PDDL problem" + of);
     if (root["goals"]) spec.problem = replace_goal(r, root["goals"], *d, *p);
   }
   read_bindings(r, root["bindings"], world, spec.domain.get(), spec.problem.get(), spec.bindings,

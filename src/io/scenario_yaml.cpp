@@ -409,6 +409,16 @@ void check_activities(const Scenario& scenario, const proxemics::ProfileCatalog&
   }
 }
 
+std::vector<std::pair<fs::path, std::string>> scenario_inputs(const Scenario& scenario) {
+  std::vector<std::pair<fs::path, std::string>> inputs;
+  const std::string of = scenario.source.empty() ? std::string() : " " + scenario.source.filename().string() + " reads";
+  if (!scenario.source.empty()) inputs.emplace_back(scenario.source, "the scenario file");
+  if (scenario.walls_file) inputs.emplace_back(*scenario.walls_file, "the walls file" + of);
+  if (scenario.map_yaml) inputs.emplace_back(*scenario.map_yaml, "the map YAML" + of);
+  if (scenario.map_image) inputs.emplace_back(*scenario.map_image, "the map image" + of);
+  return inputs;
+}
+
 std::string off_map_text(double x, double y, const costmap::Costmap2D& map) {
   if (map.world_to_map(x, y)) return {};
   auto num = [](double v) { return format_double(v == 0.0 ? 0.0 : v); };  // -0 as 0
@@ -497,7 +507,9 @@ void check_robot_start(const Scenario& scenario, const costmap::Costmap2D& map) 
 
 void read_scenario_map(Scenario& s) {
   if (!s.map_yaml) return;
-  s.static_map = load_map_server(*s.map_yaml);
+  LoadedMap loaded = load_map_server_file(*s.map_yaml);
+  s.static_map = std::move(loaded.map);
+  s.map_image = loaded.meta.image;
   if (s.world.walls.empty()) s.world.walls = segments_from_occupied_cells(*s.static_map);
   check_on_map(s, *s.static_map);
   check_robot_start(s, *s.static_map);

@@ -131,6 +131,23 @@ TEST(ExperimentCli, InputErrorsExitTwo) {
   EXPECT_EQ(r.out, "");
 }
 
+// The mission file called table.md in --out would be replaced by the experiment's table.
+TEST(ExperimentCli, AnOutputNameThatIsAnInputIsRefused) {
+  pt::TempDir tmp;
+  std::string text = pt::read_text(mission("approach"));
+  const std::string dir = (pt::source_dir() / "scenarios" / "experiments").string() + "/";
+  // Its relative paths made absolute, so it loads from the temporary directory.
+  for (std::size_t at = text.find(": ../"); at != std::string::npos; at = text.find(": ../", at))
+    text.replace(at, 2, ": " + dir);
+  pt::write_text(tmp / "table.md", text);
+  const auto r = pt::run_command(exe() + " experiment approach --iterations 1 --quiet --out " + tmp.path().string() +
+                                 " --mission " + (tmp / "table.md").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err, "error: " + (tmp / "table.md").string() +
+                       " is the mission file; the run would replace it (give another --out)\n");
+  EXPECT_EQ(pt::read_text(tmp / "table.md"), text);
+}
+
 // A mission whose plan lacks the action the experiment measures is an input error before any
 // run (it measured the whole run and judged the paper's claims on it), naming the plan's steps.
 TEST(ExperimentCli, AMissionWithoutTheMeasuredActionIsAnInputError) {

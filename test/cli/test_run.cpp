@@ -365,6 +365,23 @@ TEST(RunCommand, TheActionTableGivesTimesToTheTick) {
   EXPECT_NE(r.out.find("2  return_home r1 living_room home   succeeded  12.65    12.05   2.68"), std::string::npos) << r.out;
 }
 
+// An --out where one of run's fixed output names is an input (a problem file called plan.txt)
+// is refused before the run: the run would have replaced it.
+TEST(RunCommand, AnOutputNameThatIsAnInputIsRefused) {
+  TempDir dir;
+  const std::string problem = read_text(source_dir() / "domains/problems/mission_approach_and_return.pddl");
+  write_text(dir / "plan.txt", problem);
+  write_text(dir / "m.yaml", "scenario: " + (source_dir() / "scenarios/house.yaml").string() +
+                                 "\ndomain: " + (source_dir() / "domains/social_nav.pddl").string() +
+                                 "\nproblem: plan.txt\nbindings: {living_room: {waypoint: home}}\n");
+  const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --out " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err, "error: " + (dir / "plan.txt").string() +
+                       " is the PDDL problem m.yaml reads; the run would replace it (give another --out)\n");
+  EXPECT_EQ(read_text(dir / "plan.txt"), problem);
+  EXPECT_FALSE(std::filesystem::exists(dir / "metrics.json"));
+}
+
 // An event on the last action's end fires before the mission ends (it waited for a tick that
 // never came, so a new_goal there was dropped while the mission reported SUCCESS), and an event
 // that never fires is on record with why.

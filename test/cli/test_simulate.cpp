@@ -135,6 +135,21 @@ TEST(SimulateCommand, AnEarlierRunsPlanAndEventsAreRemoved) {
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "metrics.json"))["mission"], "simulate_house");
 }
 
+// A scenario file called events.jsonl in --out: simulate removes an earlier run's events.jsonl,
+// so it would have deleted its own input. Refused before the run.
+TEST(SimulateCommand, AnOutputNameThatIsAnInputIsRefused) {
+  TempDir dir;
+  const std::string scenario = "map: " + (source_dir() / "scenarios/maps/house.yaml").string() +
+                               "\nrobot: {start: [-1, -3, 0]}\n";
+  write_text(dir / "events.jsonl", scenario);
+  const auto r = run_command(std::string(PROXNAV_EXE) + " simulate " + (dir / "events.jsonl").string() +
+                             " --goal -1 -5.5 --quiet --out " + dir.path().string());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.err, "error: " + (dir / "events.jsonl").string() +
+                       " is the scenario file; the run would replace it (give another --out)\n");
+  EXPECT_EQ(read_text(dir / "events.jsonl"), scenario);
+}
+
 // An activity with no profile is an input error at its place in the scenario, before the run.
 TEST(SimulateCommand, AnUnknownActivityIsAnInputError) {
   TempDir dir;

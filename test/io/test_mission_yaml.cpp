@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "proxnav/common/load_error.hpp"
 #include "proxnav/costmap/cost_values.hpp"
@@ -100,6 +101,20 @@ TEST(MissionYaml, ApproachAndReturnBindingsAndDefaults) {
   EXPECT_FALSE(parse(std::string(kHeader) + "bindings: {living_room: {waypoint: home}}\n" +
                      "limits: {revert_unfinished_steps: false}\n")
                    .limits.revert_unfinished_steps);
+}
+
+// The files a mission was read from, with what each is: the CLI checks its outputs against them.
+TEST(MissionYaml, TheSpecListsTheFilesItWasReadFrom) {
+  const auto spec = load_mission(missions_dir() / "approach_and_return.yaml");
+  std::vector<std::string> got;
+  for (const auto& [path, what] : spec.inputs) got.push_back(path.lexically_normal().filename().string() + ": " + what);
+  EXPECT_EQ(got, (std::vector<std::string>{"approach_and_return.yaml: the mission file",
+                                           "house.yaml: the scenario file",
+                                           "house_walls.yaml: the walls file house.yaml reads",
+                                           "house.yaml: the map YAML house.yaml reads",
+                                           "house.pgm: the map image house.yaml reads",
+                                           "social_nav.pddl: the PDDL domain approach_and_return.yaml reads",
+                                           "mission_approach_and_return.pddl: the PDDL problem approach_and_return.yaml reads"}));
 }
 
 TEST(MissionYaml, EventsOfTheCombinedMission) {

@@ -21,6 +21,7 @@ struct Scenario {
   simulation::WorldSpec world;
   std::optional<std::filesystem::path> map_yaml;     ///< map_server YAML for the static layer
   std::optional<std::filesystem::path> walls_file;   ///< walls file the segments came from
+  std::optional<std::filesystem::path> map_image;    ///< the image `map_yaml` names, once read
   std::optional<proxemics::CostmapConfig> costmap;   ///< `costmap:` section (absent: defaults)
   /// `rates.planner` [Hz]: the navigator's replan rate (mission_from_scenario applies it; a
   /// mission's navigation.replan_frequency overrides it). Absent: the navigator's 1 Hz.
@@ -49,6 +50,10 @@ struct Scenario {
   /// parse_scenario_yaml alone, and mission_from_scenario then reads it).
   std::optional<costmap::Costmap2D> static_map;
 };
+
+/// The files `scenario` was read from, each with what it is: the scenario file, its walls file,
+/// map YAML and map image ("the map image s.yaml reads"). Outputs are checked against them.
+std::vector<std::pair<std::filesystem::path, std::string>> scenario_inputs(const Scenario& scenario);
 
 /// Throws LoadError at the first activity the scenario names that `catalog` has no profile for
 /// ("unknown activity 'x' (profiles: ...)"): the social layer would silently draw "default".

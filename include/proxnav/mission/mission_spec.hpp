@@ -2,10 +2,12 @@
 // navigation, PDDL task, object bindings, navigation condition, timed events, limits).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "proxnav/actions/action_context.hpp"
@@ -112,6 +114,9 @@ struct MissionSpec {
   std::map<std::string, std::string> binding_sources;
   std::vector<MissionEvent> events;
   MissionLimits limits;
+  /// The files the spec was read from, each with what it is ("the map image s.yaml reads"), so
+  /// a command's outputs can be checked against them. Empty for a spec built in code.
+  std::vector<std::pair<std::filesystem::path, std::string>> inputs;
 };
 
 /// Checks what the world's own validation does not: finite event triggers and values (times,
