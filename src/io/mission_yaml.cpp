@@ -547,9 +547,12 @@ mi::MissionSpec mission_from_scenario(const Scenario& scenario) {
     spec.static_map = std::move(loaded.map);
     spec.inputs.emplace_back(loaded.meta.image, "the map image " + scenario.map_yaml->filename().string() + " reads");
     check_on_map(scenario, spec.static_map);
-    check_robot_start(scenario, spec.static_map);
+    check_robot_start(scenario, &spec.static_map);
   } else {
     if (spec.world.walls.empty()) throw std::invalid_argument("the scenario has neither a map nor walls");
+    // Checked against the walls and people (the segments are the truth without a map): a start
+    // on a wall recorded a collision at t = 0 (until session 23 only map scenarios were checked).
+    check_robot_start(scenario, nullptr);
     spec.static_map = rasterise_walls(spec.world);
   }
   for (auto& in : scenario_inputs(scenario)) spec.inputs.push_back(std::move(in));

@@ -325,6 +325,17 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
           }
           s.world.robot.start_given = true;
           robot_seen = true;
+          // Located for check_robot_start (a start on a wall segment or a person), at the '<'.
+          const std::ptrdiff_t off = n.offset_debug();
+          const auto [line, column] = r.locate(off > 0 ? off - 1 : off);
+          Scenario::PlaceMention at;
+          at.x = x;
+          at.y = y;
+          at.line = line;
+          at.column = column;
+          at.key_path = "<agent type=\"2\">";
+          at.robot_start = true;
+          s.place_mentions.push_back(at);
           extent.grow(x, y);
           check_extent(r, n, extent, "this robot start makes", "x, y");
         }

@@ -437,7 +437,7 @@ void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map) {
   }
 }
 
-std::string robot_start_blocked_text(const sim::WorldSpec& world, const costmap::Costmap2D& map) {
+std::string robot_start_blocked_text(const sim::WorldSpec& world, const costmap::Costmap2D* map_or_null) {
   const Vec2 c = world.robot.start.position();
   const double r = world.robot.radius_m;
   auto f3 = [](double v) {
@@ -447,6 +447,8 @@ std::string robot_start_blocked_text(const sim::WorldSpec& world, const costmap:
   };
   const std::string robot = "puts the robot (radius " + format_double(r) + " m) ";
   // A lethal cell whose square the disc overlaps (closest point nearer than r); the nearest one.
+  const costmap::Costmap2D empty;
+  const costmap::Costmap2D& map = map_or_null ? *map_or_null : empty;
   const double res = map.resolution();
   const costmap::CellWindow w = map.window_for({c.x() - r, c.y() - r, c.x() + r, c.y() + r});
   double best = r;
@@ -494,7 +496,7 @@ std::string robot_start_blocked_text(const sim::WorldSpec& world, const costmap:
   return "";
 }
 
-void check_robot_start(const Scenario& scenario, const costmap::Costmap2D& map) {
+void check_robot_start(const Scenario& scenario, const costmap::Costmap2D* map) {
   for (const auto& m : scenario.place_mentions) {
     if (!m.robot_start) continue;
     const std::string blocked = robot_start_blocked_text(scenario.world, map);
@@ -512,7 +514,7 @@ void read_scenario_map(Scenario& s) {
   s.map_image = loaded.meta.image;
   if (s.world.walls.empty()) s.world.walls = segments_from_occupied_cells(*s.static_map);
   check_on_map(s, *s.static_map);
-  check_robot_start(s, *s.static_map);
+  check_robot_start(s, &*s.static_map);
 }
 
 namespace {

@@ -111,6 +111,26 @@ TEST(PedsimXml, RobotAgentsThatGiveNoStartOrASecondOneAreReported) {
   EXPECT_DOUBLE_EQ(two.world.robot.start.x, -1.0);
 }
 
+// A PedSim robot start on an <obstacle> or on an agent is a located error when the scenario
+// becomes a run (until session 23 only scenarios with a map were checked).
+TEST(PedsimXml, ARobotStartOnAnObstacleIsALocatedError) {
+  const Scenario s = parse_pedsim_xml(
+      "<scenario>\n<obstacle x1=\"-2\" y1=\"0.1\" x2=\"2\" y2=\"0.1\"/>\n"
+      "  <agent x=\"0\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"2\"/>\n</scenario>", "t.xml", 1);
+  try {
+    (void)mission_from_scenario(s);
+    ADD_FAILURE() << "a robot start on an obstacle was assembled into a mission";
+  } catch (const LoadError& e) {
+    EXPECT_STREQ(e.what(), "t.xml:3:3: <agent type=\"2\">: (0, 0) puts the robot (radius 0.22 m) on the wall segment "
+                           "(-2, 0.1)..(2, 0.1), 0.100 m from its centre");
+  }
+  const Scenario agent = parse_pedsim_xml(
+      "<scenario>\n<obstacle x1=\"-2\" y1=\"3\" x2=\"2\" y2=\"3\"/>\n"
+      "<agent x=\"0\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"2\"/>\n"
+      "<agent x=\"0.3\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"0\"/>\n</scenario>", "t.xml", 1);
+  EXPECT_THROW((void)mission_from_scenario(agent), LoadError);
+}
+
 TEST(PedsimXml, BundledHouseRuns) {
   const Scenario s = load_scenario(proxnav::testing::source_dir() / "scenarios/pedsim/house.xml", 1);
   EXPECT_EQ(s.world.walls.size(), 12u);

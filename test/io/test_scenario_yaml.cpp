@@ -316,6 +316,24 @@ TEST(ScenarioYaml, ARobotStartOnSomethingIsALocatedError) {
   }
 }
 
+// Without a map the walls are the truth: a start on a wall segment is a located error when the
+// scenario becomes a mission (until session 23 it loaded and the run recorded a collision at
+// t = 0.05 s), and a start 0.23 m from a wall loads although the cells rasterised from the wall
+// reach within a cell of the disc.
+TEST(ScenarioYaml, AWallsOnlyRobotStartIsCheckedAgainstTheWalls) {
+  const std::string walls = "walls: {segments: [[-2, 1, 2, 1], [-2, -1, 2, -1]]}\n";
+  const Scenario on = parse_scenario_yaml(walls + "robot: {start: [0, 0.85, 0]}\n", "w.yaml", {});
+  try {
+    (void)mission_from_scenario(on);
+    ADD_FAILURE() << "a robot start on a wall was assembled into a mission";
+  } catch (const LoadError& e) {
+    EXPECT_STREQ(e.what(), "w.yaml:2:16: robot.start: (0, 0.85) puts the robot (radius 0.22 m) on the wall segment "
+                           "(-2, 1)..(2, 1), 0.150 m from its centre");
+  }
+  const Scenario near = parse_scenario_yaml(walls + "robot: {start: [0, 0.77, 0]}\n", "w.yaml", {});
+  EXPECT_NO_THROW((void)mission_from_scenario(near));
+}
+
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {
   const Scenario s = parse_scenario_yaml("costmap: {}\n", "s.yaml", proxnav::testing::source_dir());
   ASSERT_TRUE(s.costmap);

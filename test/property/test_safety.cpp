@@ -662,7 +662,7 @@ TEST(SafetyProperty, DrawnRobotStartsAreFreeAsTheScenarioLoaderRequires) {
   for (std::uint64_t seed = base_seed; seed < base_seed + runs; ++seed) {
     const sf::Setup s = generator().draw(seed);
     const mission::MissionSpec spec = sf::build_spec(bases().at(s.kind), s);
-    const std::string why = io::robot_start_blocked_text(spec.world, spec.static_map);
+    const std::string why = io::robot_start_blocked_text(spec.world, &spec.static_map);
     if (why.empty()) continue;
     ++blocked;
     ADD_FAILURE() << s.describe() << ": " << why;

@@ -72,11 +72,14 @@ void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map);
 /// no lethal cell of `map` (cost 254, the costmap's occupied cells; an inflated cost near a wall
 /// is not one), no segment of the world's walls, no active person's disc where she stands from
 /// the first tick. A start that does overlap one would record a collision the robot never made.
-std::string robot_start_blocked_text(const simulation::WorldSpec& world, const costmap::Costmap2D& map);
+/// `map` null: the walls and the people only (a scenario without a map: its walls are the
+/// truth, and the cells rasterised from them reach up to a cell beyond them).
+std::string robot_start_blocked_text(const simulation::WorldSpec& world, const costmap::Costmap2D* map);
 
 /// Throws LoadError at the scenario's robot start when robot_start_blocked_text finds it blocked
 /// ("robot.start: (5, -5) puts the robot (radius 0.22 m) on ..."); nothing without a given start.
-void check_robot_start(const Scenario& scenario, const costmap::Costmap2D& map);
+/// `map` null for a scenario without a map (walls-only YAML, PedSim).
+void check_robot_start(const Scenario& scenario, const costmap::Costmap2D* map);
 
 /// Reads the map_server map a scenario names into static_map, derives the walls from its occupied
 /// cells when the scenario gives none, and runs check_on_map and check_robot_start. Nothing to do
