@@ -132,15 +132,13 @@ std::vector<metrics::Mark> marks_from_segments(const mission::MissionResult& res
 }
 
 std::vector<geometry::Segment> walls_added_during_run(const mission::MissionRunner& runner) {
+  // The world starts with the spec's walls, in order, and add_wall only appends: the added ones
+  // are the tail. (Comparing every wall with every start wall took minutes for a noisy map's
+  // million segments, in the output phase, where Ctrl-C and SIGTERM wait for the outputs.)
   const auto& start_walls = runner.spec().world.walls;
-  std::vector<geometry::Segment> added;
-  for (const auto& w : runner.world().walls()) {
-    const bool initial = std::any_of(start_walls.begin(), start_walls.end(), [&](const geometry::Segment& o) {
-      return o.a == w.a && o.b == w.b;
-    });
-    if (!initial) added.push_back(w);
-  }
-  return added;
+  const auto& walls = runner.world().walls();
+  if (walls.size() <= start_walls.size()) return {};
+  return {walls.begin() + static_cast<std::ptrdiff_t>(start_walls.size()), walls.end()};
 }
 
 std::string render_mission_png(const mission::MissionResult& result, const mission::MissionRunner& runner) {

@@ -242,7 +242,11 @@ void read_social_force(const Reader& r, const YAML::Node& n, sim::SocialForcePar
   pos("obstacle_sigma", p.obstacle_sigma_m);
   nonneg("desired_factor", p.desired_factor);
   nonneg("interaction_range", p.interaction_range_m);
-  pos("step", p.step_s);
+  if (n["step"]) {
+    p.step_s = r.number(n["step"], "social_force.step");
+    if (!(p.step_s >= sim::kMinSocialForceStepS))
+      r.fail(n["step"], "social_force.step", "expected a step >= 0.001 s (at most 50 substeps per 0.05 s tick)");
+  }
   nonneg("keep_robot_out", p.keep_robot_out_m);
   p.keep_robot_out_given = static_cast<bool>(n["keep_robot_out"]);
   if (p.speed_max_mps < p.speed_min_mps) r.fail(n, "social_force", "speed_max must be >= speed_min");
@@ -512,7 +516,15 @@ void read_scenario_map(Scenario& s) {
   LoadedMap loaded = load_map_server_file(*s.map_yaml);
   s.static_map = std::move(loaded.map);
   s.map_image = loaded.meta.image;
-  if (s.world.walls.empty()) s.world.walls = segments_from_occupied_cells(*s.static_map);
+  if (s.world.walls.empty()) {
+    s.world.walls = segments_from_occupied_cells(*s.static_map);
+    // Held to the limit a walls list is (every tick checks the robot against every segment).
+    if (s.world.walls.size() > kMaxScenarioWalls)
+      throw LoadError(s.map_yaml->string(), 0, 0,
+                      "the map's occupied cells make " + std::to_string(s.world.walls.size()) +
+                          " wall segments, more than " + std::to_string(kMaxScenarioWalls) +
+                          " (give the scenario a walls file, or a map with fewer separate occupied areas)");
+  }
   check_on_map(s, *s.static_map);
   check_robot_start(s, &*s.static_map);
 }

@@ -87,6 +87,7 @@ std::string validate(const WorldSpec& spec) {
       !positive(s.obstacle_sigma_m) || !non_negative(s.desired_factor) ||
       !non_negative(s.interaction_range_m) || !positive(s.step_s))
     return "social force parameters must be finite and positive";
+  if (!(s.step_s >= kMinSocialForceStepS)) return "social_force.step must be >= 0.001 s";
   return {};
 }
 

@@ -114,6 +114,11 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
             "s.yaml:3:66: people[0].speed: expected a speed > 0 and <= 10 [m/s]");
   EXPECT_EQ(error_of("social_force: {speed_max: 20}\n"),
             "s.yaml:1:27: social_force.speed_max: expected a speed > 0 and <= 10 [m/s]");
+  // A step of 1e-9 s asked for 5e7 substeps a tick (never finished); 1e-12 overflowed the count
+  // to one coarse 0.05 s step.
+  EXPECT_EQ(error_of("social_force: {step: 1e-9}\n"),
+            "s.yaml:1:22: social_force.step: expected a step >= 0.001 s (at most 50 substeps per 0.05 s tick)");
+  EXPECT_EQ(error_of("social_force: {step: 0.001}\n"), "no error");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n  social_layer: {plugin: social, cutoff: 300}\n"),
             "s.yaml:3:17: costmap.social_layer.cutoff: must be below amplitude (300 >= 254: no zone would be drawn)");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n"
@@ -332,6 +337,21 @@ TEST(ScenarioYaml, AWallsOnlyRobotStartIsCheckedAgainstTheWalls) {
   }
   const Scenario near = parse_scenario_yaml(walls + "robot: {start: [0, 0.77, 0]}\n", "w.yaml", {});
   EXPECT_NO_THROW((void)mission_from_scenario(near));
+}
+
+// Walls derived from a map are held to the limit a walls list is: a 1000 x 1000 checkerboard
+// makes 2 000 000 segments (until session 23 it loaded, and a 1 s simulate ran for minutes).
+TEST(ScenarioYaml, WallsDerivedFromAMapAreBounded) {
+  proxnav::testing::TempDir tmp;
+  std::string pgm = "P5 1000 1000 255\n";
+  for (int y = 0; y < 1000; ++y)
+    for (int x = 0; x < 1000; ++x) pgm += static_cast<char>((x + y) % 2 == 0 ? 0 : 255);
+  proxnav::testing::write_text(tmp / "c.pgm", pgm);
+  proxnav::testing::write_text(tmp / "c.yaml", "image: c.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  proxnav::testing::write_text(tmp / "s.yaml", "map: c.yaml\nrobot: {start: [1, 1, 0]}\n");
+  EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "s.yaml"); }),
+            (tmp / "c.yaml").string() + ": the map's occupied cells make 2000000 wall segments, more than 1000000 "
+                                         "(give the scenario a walls file, or a map with fewer separate occupied areas)");
 }
 
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {

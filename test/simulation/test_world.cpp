@@ -252,6 +252,10 @@ TEST(World, InvalidSpecThrows) {
   spec.people.push_back(walker("a", {0.0, 0.0, 0.0}, {"missing"}, true));
   EXPECT_EQ(validate(spec), "person 'a' route uses unknown waypoint 'missing'");
   EXPECT_THROW(World(spec, 1), std::invalid_argument);
+  // A social-force step below 1 ms asked for millions of substeps a tick.
+  WorldSpec fine = open_field();
+  fine.social_force.step_s = 1e-9;
+  EXPECT_EQ(validate(fine), "social_force.step must be >= 0.001 s");
 }
 
 TEST(SocialForce, WalkerAvoidsTheStandingRobot) {

@@ -15,6 +15,9 @@ namespace proxnav::simulation {
 /// The largest body radius (robot, person) a loader accepts [m]: bodies are discs of a service
 /// robot's or a person's size; a disc of 1e300 m hung the picture's drawing for minutes.
 inline constexpr double kMaxBodyRadiusM = 5.0;
+/// The smallest social-force Euler step `step_s` may ask for [s]: 50 substeps per 0.05 s tick
+/// (PedSim's 0.04; a step of 1e-9 s asked for 5·10^7 substeps a tick and never finished).
+inline constexpr double kMinSocialForceStepS = 1e-3;
 
 /// Diff-drive robot: start pose, body and limits (SPEC §6; acceleration defaults as Nav2's
 /// controllers: 2.5 m/s², 3.2 rad/s²).
@@ -161,7 +164,7 @@ struct SocialForceParams {
   double obstacle_sigma_m = 0.2;
   double desired_factor = 1.0;
   double interaction_range_m = 6.0;  ///< people and the robot farther away exert no force
-  double step_s = 1.0 / 25.0;        ///< largest internal Euler step [s]
+  double step_s = 1.0 / 25.0;        ///< largest internal Euler step [s], >= kMinSocialForceStepS
   /// proxnav extension: a walker does not step so that the robot's body comes nearer its centre
   /// than this [m] (its own intimate zone). The inward part of such a step is dropped, so the
   /// walker slides around the robot instead of walking into it. 0 = off.
