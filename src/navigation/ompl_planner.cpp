@@ -69,36 +69,37 @@ class GridMotionValidator : public ob::MotionValidator {
   const CostTable table_;
 };
 
-/// Path cost = line integral of per_metre (length weighted by the graded cost).
+/// Path cost = line integral of per_metre / neutral_cost: the length weighted by the graded
+/// cost, in metres of free space. Dividing by neutral_cost changes no path's rank, and makes
+/// every path cost at least its length, which OMPL's path-length informed sampler assumes (its
+/// ellipse has the cost as its transverse diameter). Before, a neutral_cost of 50 (NavFn's
+/// default) made that ellipse 50 times too wide, and BIT*'s sampler looped inside OMPL, past the
+/// time limit and deaf to Ctrl-C, for ever; 1, the default, gives the same costs as before.
 class CostmapObjective : public ob::OptimizationObjective {
  public:
   CostmapObjective(const ob::SpaceInformationPtr& si, const costmap::Costmap2D& map,
                    const CostModel& model, const geometry::Vec2& goal)
-      : ob::OptimizationObjective(si), map_(map), model_(model), table_(model), goal_(goal) {
+      : ob::OptimizationObjective(si), map_(map), scale_(1.0 / model.neutral_cost), table_(model), goal_(goal) {
     description_ = "costmap line integral";
-    setCostToGoHeuristic([this](const ob::State* s, const ob::Goal*) {
-      return ob::Cost(model_.neutral_cost * (xy(s) - goal_).norm());
-    });
+    setCostToGoHeuristic([this](const ob::State* s, const ob::Goal*) { return ob::Cost((xy(s) - goal_).norm()); });
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
     const auto sc = segment_cost(map_, xy(s1), xy(s2), table_);
     // Blocked motions are rejected by the validator; price them high in case a planner asks.
-    return ob::Cost(sc.blocked ? 1e9 : sc.cost);
+    return ob::Cost(sc.blocked ? 1e9 : sc.cost * scale_);
   }
   ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
-    return ob::Cost(model_.neutral_cost * (xy(s1) - xy(s2)).norm());
+    return ob::Cost((xy(s1) - xy(s2)).norm());
   }
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
                                                    unsigned int max_calls) const override {
-    if (model_.neutral_cost >= 1.0)
-      return std::make_shared<ob::PathLengthDirectInfSampler>(pdef, max_calls);
-    return ob::OptimizationObjective::allocInformedStateSampler(pdef, max_calls);
+    return std::make_shared<ob::PathLengthDirectInfSampler>(pdef, max_calls);
   }
 
  private:
   const costmap::Costmap2D& map_;
-  const CostModel& model_;
+  const double scale_;
   const CostTable table_;
   geometry::Vec2 goal_;
 };

@@ -57,6 +57,24 @@ TEST(OmplPlanner, BitStarFindsAValidPath) {
   expect_valid(m, planner.plan(m, {0.5, 0.5, 0.0}, {2.5, 0.5, 0.0}), p.cost);
 }
 
+// NavFn's neutral_cost 50: every path costs 50 times its length or more. OMPL's path-length
+// informed sampler took that cost for a length, and BIT* looped inside it for ever (past the
+// time limit, deaf to Ctrl-C); the objective is now in metres of free space.
+TEST(OmplPlanner, BitStarWithANeutralCostOf50FindsAValidPath) {
+  const auto m = wall_with_gap();
+  for (const char* algorithm : {"bitstar", "informed_rrtstar"}) {
+    OmplParams p;
+    p.algorithm = algorithm;
+    p.cost.neutral_cost = 50.0;
+    p.time_limit_s = 1.0;
+    p.max_iterations = 2000;
+    OmplPlanner planner(p);
+    const auto r = planner.plan(m, {0.5, 0.5, 0.0}, {2.5, 0.5, 0.0});
+    expect_valid(m, r, p.cost);
+    EXPECT_GT(r.cost, 50.0 * 2.0) << algorithm;  // in the model's units: over the wall's end, > 2 m
+  }
+}
+
 TEST(OmplPlanner, PrmStarFindsAValidPath) {
   const auto m = wall_with_gap();
   OmplParams p;
