@@ -36,7 +36,9 @@ void register_scenario_info(CLI::App& app, Context& ctx) {
       nlohmann::ordered_json e;
       e["id"] = p.id;
       e["type"] = simulation::to_string(p.type);
-      e["pose"] = {p.pose.x, p.pose.y, p.pose.yaw};
+      // Where she stands at t = 0: a scripted person's first script row, whatever `pose` says.
+      const geometry::Pose2D& at = simulation::first_pose(p);
+      e["pose"] = {at.x, at.y, at.yaw};
       e["activity"] = p.activity;
       e["behaviour"] = simulation::to_string(p.behaviour.kind);
       if (p.behaviour.kind == simulation::BehaviourKind::kWalking) {

@@ -35,7 +35,7 @@ World::World(WorldSpec spec, std::uint64_t seed)
     PersonState s;
     s.id = p.id;
     s.type = p.type;
-    s.pose = p.pose;
+    s.pose = first_pose(p);  // a scripted person stands at her first script row from t = 0
     s.pose.yaw = geometry::normalize_angle(s.pose.yaw);
     s.radius_m = p.radius_m;
     s.activity = p.activity;

@@ -228,6 +228,22 @@ TEST(World, RotatingAndScriptedPeople) {
   EXPECT_NEAR(w.person("s")->pose.x, 2.0, 1e-12);
 }
 
+// A scripted person stands at her first script row from t = 0, whatever `pose` says (the loader
+// checks that row; until session 23 the world put her at `pose` for the first tick, 0.1 m from
+// the robot's centre in the review's scenario, and t = 0's d_min and Ψ were measured there).
+TEST(World, AScriptedPersonStartsAtHerFirstScriptRow) {
+  WorldSpec spec;
+  spec.robot.start = {-2.0, 0.0, 0.0};
+  PersonSpec s;
+  s.id = "s";
+  s.pose = {-2.0, 0.1, 0.0};
+  s.behaviour.kind = BehaviourKind::kScripted;
+  s.behaviour.script = {{0.0, {2.0, 2.0, 0.5}}, {5.0, {3.0, 2.0, 0.5}}};
+  spec.people = {s};
+  const World w(spec, 1);
+  EXPECT_EQ(w.person("s")->pose, (geometry::Pose2D{2.0, 2.0, 0.5}));
+}
+
 TEST(World, StartRouteAndInactivePeople) {
   WorldSpec spec = open_field();
   PersonSpec p;
