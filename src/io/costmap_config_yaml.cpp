@@ -311,7 +311,7 @@ CostmapConfig parse_costmap_config(const YAML::Node& node, const std::string& fi
 }
 
 CostmapConfig parse_costmap_config_text(const std::string& text, const std::string& file) {
-  return parse_costmap_config(load_yaml_text(text, file), file, "");
+  return parse_costmap_config(load_yaml_single_document(text, file, "a costmap configuration"), file, "");
 }
 
 }  // namespace proxnav::io

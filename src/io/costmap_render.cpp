@@ -271,7 +271,7 @@ double req_double(const YAML::Node& m, const char* key, const std::string& file,
 
 RenderJob load_render_config(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const YAML::Node root = parse_text(read_file_limited(path, kMaxTextFileBytes, "render config"), file);
+  const YAML::Node root = parse_text(read_file_limited(path, kMaxTextFileBytes, "render config"), file, "a render config");
   if (!root.IsMap()) fail(root, file, "expected a mapping (map or area, people, costmap, render)");
   const auto base = path.parent_path();
   RenderJob job;

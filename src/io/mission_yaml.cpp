@@ -580,7 +580,7 @@ mi::MissionSpec parse_mission_yaml(const std::string& text, const std::string& f
                                    const fs::path& base_dir, std::uint64_t seed) {
   Reader r{file, base_dir, ""};
   r.set_text(text);
-  const YAML::Node root = load_yaml_text(text, file);
+  const YAML::Node root = load_yaml_single_document(text, file, "a mission file");
   if (!root.IsMap()) r.fail(root, "", "a mission is a mapping (name, scenario, domain, problem, ...)");
   r.only_keys(root, "", {"name", "description", "scenario", "domain", "problem", "goals", "bindings",
                          "condition", "profiles", "navigation", "actions", "metrics", "events", "limits"});

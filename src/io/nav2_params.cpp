@@ -268,7 +268,7 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
 
 Nav2SocialParams parse_nav2_social_text(const std::string& text, const std::string& file,
                                         const std::string& key_path) {
-  return parse_nav2_social(parse_text(text, file), file, key_path);
+  return parse_nav2_social(parse_text(text, file, "a Nav2 parameters file"), file, key_path);
 }
 
 Nav2SocialParams load_nav2_social(const std::filesystem::path& path, const std::string& key_path) {

@@ -226,7 +226,7 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
 
 NavigatorParams parse_navigator_params_text(const std::string& text, const std::string& file,
                                             const std::string& key_path) {
-  const YAML::Node root = load_yaml_text(text, file);
+  const YAML::Node root = load_yaml_single_document(text, file, "a navigation file");
   YAML::Node node = root;
   std::string walked;
   std::stringstream ss(key_path);

@@ -97,7 +97,7 @@ ProfileCatalog parse_profiles(const YAML::Node& root, const std::string& file, P
 }
 
 ProfileCatalog parse_profiles_text(const std::string& text, const std::string& file, ProfileCatalog base) {
-  return parse_profiles(parse_text(text, file), file, std::move(base));
+  return parse_profiles(parse_text(text, file, "a profile file"), file, std::move(base));
 }
 
 ProfileCatalog load_profiles(const std::filesystem::path& path, ProfileCatalog base) {

@@ -561,7 +561,7 @@ Scenario parse_scenario_yaml(const std::string& text, const std::string& file,
                              const fs::path& base_dir, const std::string& key_root) {
   Reader r{file, base_dir, key_root};
   r.set_text(text);
-  const YAML::Node root = load_yaml_text(text, file);
+  const YAML::Node root = load_yaml_single_document(text, file, "a scenario file");
   if (!root.IsMap()) r.fail(root, "", "a scenario is a mapping (name, map, walls, robot, people, ...)");
   r.only_keys(root, "", {"name", "description", "map", "walls", "boxes", "robot", "laser", "rates",
                          "social_force", "waypoints", "regions", "people", "costmap"});

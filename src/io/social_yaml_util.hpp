@@ -54,9 +54,10 @@ inline std::string to_string(const YAML::Node& n, const std::string& file, const
   return n.Scalar();
 }
 
-/// Parses YAML text (see load_yaml_text).
-inline YAML::Node parse_text(const std::string& text, const std::string& file) {
-  return load_yaml_text(text, file);
+/// Parses YAML text of one document (see load_yaml_single_document; `what` names the file's
+/// kind in the message, "a profile file").
+inline YAML::Node parse_text(const std::string& text, const std::string& file, const std::string& what) {
+  return load_yaml_single_document(text, file, what);
 }
 
 }  // namespace proxnav::io::social_yaml

@@ -43,7 +43,7 @@ std::vector<double> numbers(const std::string& file, const YAML::Node& n, std::s
 }  // namespace
 
 WallsFile parse_walls(const std::string& text, const std::string& file) {
-  const YAML::Node root = load_yaml_text(text, file);
+  const YAML::Node root = load_yaml_single_document(text, file, "a walls file");
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with resolution, origin, size, walls");
   WallsFile w;
   bool have_res = false, have_origin = false, have_size = false;

@@ -119,6 +119,10 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
   EXPECT_EQ(error_of("social_force: {step: 1e-9}\n"),
             "s.yaml:1:22: social_force.step: expected a step >= 0.001 s (at most 50 substeps per 0.05 s tick)");
   EXPECT_EQ(error_of("social_force: {step: 0.001}\n"), "no error");
+  // A second document was dropped without a word: its people were not in the run.
+  EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\npeople: [{id: p1, pose: [1, 1, 0]}]\n"),
+            "s.yaml:2:1: a second YAML document (a scenario file holds one; the first would be read and this one "
+            "ignored)");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n  social_layer: {plugin: social, cutoff: 300}\n"),
             "s.yaml:3:17: costmap.social_layer.cutoff: must be below amplitude (300 >= 254: no zone would be drawn)");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n"

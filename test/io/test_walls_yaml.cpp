@@ -55,6 +55,9 @@ TEST(WallsYaml, ParsesAndRasterises) {
 }
 
 TEST(WallsYaml, Errors) {
+  // A second document was dropped without a word (its boxes missing from the map).
+  EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\n---\nboxes:\n  - [0, 0, 1, 1]\n"),
+            "w.yaml:4:1: a second YAML document (a walls file holds one; the first would be read and this one ignored)");
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\nwalls:\n  - [0, 0, 1]\n"),
             "w.yaml:5:5: wall: expected [x1, y1, x2, y2] in metres");
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\nboxes:\n  - [1, 0, 0, 1]\n"),
