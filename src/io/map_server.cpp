@@ -211,6 +211,13 @@ MapImage read_pgm(const std::string& b, const std::string& shown) {
     }
     img.rgb_sum.resize(n);
     for (std::size_t i = 0; i < n; ++i) img.rgb_sum[i] = grey(r.integer("pixel value", 0, maxval));
+    // As for P5: more values than width x height mean the header was misread (a width of 2 for
+    // rows of 3); they were ignored, and the map came out sheared without a word.
+    if (r.skip_space()) {
+      throw LoadError(shown, r.line(), r.col(),
+                      "more pixel values than the header's " + std::to_string(n) +
+                          " (width x height): the first extra one is here");
+    }
   }
   return img;
 }

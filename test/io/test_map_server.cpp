@@ -244,6 +244,10 @@ TEST(MapServer, MalformedPgm) {
             img + ":2:7: image 20000x20000 exceeds the size limit (20000 per side, 100000000 cells)");
   EXPECT_EQ(pgm("P5\n0 2\n255\n"), img + ":2:1: image width out of range: expected 1..20000, found 0");
   EXPECT_EQ(pgm("P2\n2 1\n100\n5 101\n"), img + ":4:3: pixel value out of range: expected 0..100, found 101");
+  // Values beyond width x height were ignored (P5 refused them): the header was misread.
+  EXPECT_EQ(pgm("P2 2 2 255\n0 0 0\n0 0 0\n"),
+            img + ":3:3: more pixel values than the header's 4 (width x height): the first extra one is here");
+  EXPECT_EQ(pgm("P2 2 2 255\n0 0\n0 0\n# a comment at the end\n"), "no error");
   // A P2 header claiming 10^8 pixels with 3 given: refused before allocating the image.
   EXPECT_EQ(pgm("P2\n20000 5000\n255\n0 0 0\n"),
             img + ": truncated PGM pixel data: 100000000 pixel values need at least 200000000 bytes from byte "
