@@ -505,7 +505,7 @@ void read_event(const Reader& r, const YAML::Node& e, const std::string& path, c
     }
   } else if (change == "add_wall") {
     ev.kind = K::kAddWall;
-    const auto v = r.numbers(c, cp, 4, 4);
+    const auto v = r.wall_numbers(c, cp);
     ev.wall = {{v[0], v[1]}, {v[2], v[3]}};
   }
 }

@@ -123,7 +123,7 @@ using Reader = YamlReader;
 
 void read_box(const Reader& r, const YAML::Node& n, const std::string& path,
               std::vector<Segment>& walls) {
-  const auto v = r.numbers(n, path, 4, 4);
+  const auto v = r.wall_numbers(n, path);
   if (v[2] <= v[0] || v[3] <= v[1]) r.fail(n, path, "expected [xmin, ymin, xmax, ymax] with min < max");
   const auto e = box_edges(Box{{v[0], v[1]}, {v[2], v[3]}});
   walls.insert(walls.end(), e.begin(), e.end());
@@ -133,7 +133,7 @@ void read_segments(const Reader& r, const YAML::Node& n, const std::string& path
                    std::vector<Segment>& walls) {
   r.sequence(n, path, kMaxScenarioWalls);
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const auto v = r.numbers(n[i], Reader::index(path, i), 4, 4);
+    const auto v = r.wall_numbers(n[i], Reader::index(path, i));
     walls.push_back({{v[0], v[1]}, {v[2], v[3]}});
   }
 }

@@ -9,6 +9,7 @@
 #include "proxnav/common/read_file.hpp"
 #include "proxnav/geometry/raster.hpp"
 #include "proxnav/io/map_server.hpp"
+#include "proxnav/simulation/world_spec.hpp"
 
 #include "yaml_text.hpp"
 
@@ -37,6 +38,18 @@ std::vector<double> numbers(const std::string& file, const YAML::Node& n, std::s
   if (!n.IsSequence() || n.size() != count) throw error_at(file, n, what + ": expected " + shape);
   std::vector<double> out;
   for (std::size_t i = 0; i < count; ++i) out.push_back(number(file, n[i], what));
+  return out;
+}
+
+/// A wall's or box's four numbers, each within ±kMaxWallCoordinateM (a wall from -1e308 to
+/// 1e308 has an infinite length and was never drawn).
+std::vector<double> wall_numbers(const std::string& file, const YAML::Node& n, const std::string& what,
+                                 const std::string& shape) {
+  auto out = numbers(file, n, 4, what, shape);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (std::abs(out[i]) > simulation::kMaxWallCoordinateM)
+      throw error_at(file, n[i], what + ": expected a coordinate within ±1e6 m (1000 km) of the origin");
+  }
   return out;
 }
 
@@ -75,10 +88,10 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
       if (v.size() > kMaxWallElements) throw error_at(file, v, "'" + key + "': more than 100000 entries");
       for (const auto& e : v) {
         if (key == "walls") {
-          const auto s = numbers(file, e, 4, "wall", "[x1, y1, x2, y2] in metres");
+          const auto s = wall_numbers(file, e, "wall", "[x1, y1, x2, y2] in metres");
           w.walls.push_back({{s[0], s[1]}, {s[2], s[3]}});
         } else {
-          const auto b = numbers(file, e, 4, "box", "[xmin, ymin, xmax, ymax] in metres");
+          const auto b = wall_numbers(file, e, "box", "[xmin, ymin, xmax, ymax] in metres");
           if (b[2] < b[0] || b[3] < b[1]) throw error_at(file, e, "box: expected xmin <= xmax and ymin <= ymax");
           w.boxes.push_back({{b[0], b[1]}, {b[2], b[3]}});
         }

@@ -223,6 +223,15 @@ struct YamlReader {
     for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], index(path, i)));
     return out;
   }
+  /// A wall's four numbers [x1, y1, x2, y2] or a box's, each within ±simulation::kMaxWallCoordinateM.
+  std::vector<double> wall_numbers(const YAML::Node& n, const std::string& path) const {
+    const auto v = numbers(n, path, 4, 4);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (std::abs(v[i]) > simulation::kMaxWallCoordinateM)
+        fail(n[i], index(path, i), "expected a coordinate within ±1e6 m (1000 km) of the origin");
+    }
+    return v;
+  }
   geometry::Pose2D pose(const YAML::Node& n, const std::string& path) const {
     const auto v = numbers(n, path, 2, 3);
     return {v[0], v[1], v.size() > 2 ? geometry::normalize_angle(v[2]) : 0.0};

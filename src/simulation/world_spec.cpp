@@ -17,6 +17,8 @@ std::string validate(const WorldSpec& spec) {
   for (std::size_t i = 0; i < spec.walls.size(); ++i) {
     const auto& w = spec.walls[i];
     if (!w.a.allFinite() || !w.b.allFinite()) return "wall " + std::to_string(i) + " is not finite";
+    if (w.a.cwiseAbs().maxCoeff() > kMaxWallCoordinateM || w.b.cwiseAbs().maxCoeff() > kMaxWallCoordinateM)
+      return "wall " + std::to_string(i) + " lies beyond 1e6 m (1000 km) from the origin";
   }
   const RobotSpec& r = spec.robot;
   if (!finite_pose(r.start)) return "robot start pose is not finite";

@@ -119,6 +119,12 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
   EXPECT_EQ(error_of("social_force: {step: 1e-9}\n"),
             "s.yaml:1:22: social_force.step: expected a step >= 0.001 s (at most 50 substeps per 0.05 s tick)");
   EXPECT_EQ(error_of("social_force: {step: 0.001}\n"), "no error");
+  // A wall from -1e308 to 1e308 loaded, and the robot drove through it (infinite length, NaN
+  // direction); a box edge likewise.
+  EXPECT_EQ(error_of("walls: {segments: [[-1e308, 2.5, 1e308, 2.5]]}\n"),
+            "s.yaml:1:21: walls.segments[0][0]: expected a coordinate within ±1e6 m (1000 km) of the origin");
+  EXPECT_EQ(error_of("boxes: [[0, 0, 1, 2e6]]\n"),
+            "s.yaml:1:19: boxes[0][3]: expected a coordinate within ±1e6 m (1000 km) of the origin");
   // A second document was dropped without a word: its people were not in the run.
   EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\npeople: [{id: p1, pose: [1, 1, 0]}]\n"),
             "s.yaml:2:1: a second YAML document (a scenario file holds one; the first would be read and this one "
