@@ -230,8 +230,39 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
   if (!res) r.fail_at(res.offset, std::string("malformed XML: ") + res.description());
   reject_malformed_structure(r, doc);
   const pugi::xml_node root = doc.document_element();
-  if (std::string(root.name()) != "scenario")
-    r.fail(root, "expected the root element <scenario>");
+  // pedsim_ros's ScenarioReader takes <welcome> for <scenario> (its older name).
+  if (std::string(root.name()) != "scenario" && std::string(root.name()) != "welcome")
+    r.fail(root, "expected the root element <scenario> (or <welcome>)");
+  // ScenarioReader is a stream reader: it handles every start element wherever it is nested, in
+  // document order, and passes over the ones it does not know. So an <obstacle> inside a
+  // <group> is a wall (it was dropped here, with only the group reported). An agent's own
+  // children are its route, read with it.
+  std::vector<pugi::xml_node> elements;
+  {
+    std::vector<pugi::xml_node> stack;  // next siblings to visit, innermost last
+    for (pugi::xml_node c = root.first_child(); c; c = c.next_sibling()) {
+      if (c.type() != pugi::node_element) continue;
+      stack.push_back(c);
+      break;
+    }
+    while (!stack.empty()) {
+      const pugi::xml_node n = stack.back();
+      stack.pop_back();
+      for (pugi::xml_node next = n.next_sibling(); next; next = next.next_sibling()) {
+        if (next.type() != pugi::node_element) continue;
+        stack.push_back(next);
+        break;
+      }
+      elements.push_back(n);
+      const std::string tag = n.name();
+      if (tag == "agent" || tag == "obstacle" || tag == "waypoint") continue;
+      for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
+        if (c.type() != pugi::node_element) continue;
+        stack.push_back(c);
+        break;
+      }
+    }
+  }
 
   Scenario s;
   s.source = file;
@@ -244,8 +275,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
   bool robot_seen = false;
   WallsMapExtent extent;
 
-  for (const pugi::xml_node& n : root.children()) {
-    if (n.type() != pugi::node_element) continue;
+  for (const pugi::xml_node& n : elements) {
     const std::string tag = n.name();
     if (tag == "obstacle") {
       report_unknown_attributes(r, n, {"x1", "y1", "x2", "y2"}, s.unsupported);
@@ -364,7 +394,7 @@ Scenario parse_pedsim_xml(const std::string& text, const std::string& file, std:
         what << "its people, spread over dx x dy = " << dx << " x " << dy << " m, make";
         check_extent(r, n, extent, what.str(), "x, y, dx, dy");
       }
-    } else {
+    } else if (n.parent() == root) {  // one inside it is part of the one listed
       std::string what = tag;
       if (n.attribute("id")) what += std::string(" ") + n.attribute("id").value();
       else if (n.attribute("name")) what += std::string(" ") + n.attribute("name").value();

@@ -166,13 +166,15 @@ TEST(HostileInputs, PedsimXml) {
             "t.xml:1:11: <agent>: too many agents (at most 10000)");
   EXPECT_EQ(pedsim_error("<scenario><obstacle x1=\"0\" y1=\"0\" x2=\"1\"/></scenario>"),
             "t.xml:1:11: <obstacle>: missing attribute 'y2'");
-  EXPECT_EQ(pedsim_error("<world/>"), "t.xml:1:1: <world>: expected the root element <scenario>");
+  EXPECT_EQ(pedsim_error("<world/>"), "t.xml:1:1: <world>: expected the root element <scenario> (or <welcome>)");
   // pugixml takes both; XML does not (the first x1 won without a word).
   EXPECT_EQ(pedsim_error("<scenario>\n  <obstacle x1=\"-5\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\"/>\n</scenario>"),
             "t.xml:2:3: <obstacle>: attribute 'x1' given twice on <obstacle>");
   EXPECT_EQ(pedsim_error("<scenario/>\n<scenario/>\n"),
             "t.xml:2:1: <scenario>: a second root element <scenario> (an XML file has one root)");
-  // Unknown elements are listed, never silently dropped; deep nesting inside one is not walked.
+  // Unknown elements are listed, never silently dropped (the outermost one; the known elements
+  // inside are read, as pedsim_ros's stream reader reads them); deep nesting is walked without
+  // recursion.
   const Scenario s = parse_pedsim_xml("<scenario>\n<queue id=\"q\"/>\n" + repeat("<a>", 100000) +
                                           repeat("</a>", 100000) + "</scenario>",
                                       "t.xml", 1);

@@ -82,7 +82,7 @@ TEST(PedsimXml, MalformedXmlIsLocated) {
             "t.xml:2:1: <agent>: attribute 'n': expected an integer >= 0");
   EXPECT_EQ(error_of("<scenario><agent x=\"0\" y=\"0\" n=\"20000\"/></scenario>"),
             "t.xml:1:11: <agent>: too many agents (at most 10000)");
-  EXPECT_EQ(error_of("<world/>"), "t.xml:1:1: <world>: expected the root element <scenario>");
+  EXPECT_EQ(error_of("<world/>"), "t.xml:1:1: <world>: expected the root element <scenario> (or <welcome>)");
 }
 
 TEST(PedsimXml, SourcesAndUnknownAttributesAreReported) {
@@ -129,6 +129,26 @@ TEST(PedsimXml, ARobotStartOnAnObstacleIsALocatedError) {
       "<agent x=\"0\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"2\"/>\n"
       "<agent x=\"0.3\" y=\"0\" n=\"1\" dx=\"0\" dy=\"0\" type=\"0\"/>\n</scenario>", "t.xml", 1);
   EXPECT_THROW((void)mission_from_scenario(agent), LoadError);
+}
+
+// pedsim_ros reads <welcome> as <scenario>, and every element wherever it is nested (a stream
+// reader): an <obstacle> inside an unknown <group> is a wall, in document order. Until session
+// 23 the root was refused and the nested obstacle dropped.
+TEST(PedsimXml, WelcomeRootAndNestedElementsAreReadAsPedsimDoes) {
+  const Scenario s = parse_pedsim_xml(
+      "<welcome>\n<obstacle x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\"/>\n"
+      "<group name=\"kitchen\"><obstacle x1=\"0\" y1=\"1\" x2=\"1\" y2=\"1\"/><waypoint id=\"w\" x=\"2\" y=\"2\" r=\"1\"/>"
+      "</group>\n<obstacle x1=\"0\" y1=\"2\" x2=\"1\" y2=\"2\"/>\n"
+      "<agent x=\"3\" y=\"3\" n=\"1\" dx=\"0\" dy=\"0\" type=\"0\"><addwaypoint id=\"w\"/></agent>\n</welcome>",
+      "t.xml", 1);
+  ASSERT_EQ(s.world.walls.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.world.walls[0].a.y(), 0.0);
+  EXPECT_DOUBLE_EQ(s.world.walls[1].a.y(), 1.0);  // the group's, in document order
+  EXPECT_DOUBLE_EQ(s.world.walls[2].a.y(), 2.0);
+  ASSERT_EQ(s.world.waypoints.size(), 1u);  // defined inside the group, used by the agent after it
+  ASSERT_EQ(s.world.people.size(), 1u);
+  EXPECT_EQ(s.world.people[0].behaviour.route.waypoints, (std::vector<std::string>{"w"}));
+  EXPECT_EQ(s.unsupported, (std::vector<std::string>{"group kitchen"}));
 }
 
 TEST(PedsimXml, BundledHouseRuns) {
