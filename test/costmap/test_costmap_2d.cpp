@@ -1,9 +1,29 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+#include <string>
+
 #include "proxnav/costmap/combine.hpp"
 #include "proxnav/costmap/costmap_2d.hpp"
 
 using namespace proxnav::costmap;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The message of the std::invalid_argument `f` throws ("" when it throws none).
+template <class F>
+std::string invalid_argument_of(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
 
 TEST(Costmap2D, WorldToMapAndCellCentres) {
   Costmap2D m(10, 8, 0.5, -1.0, 2.0);
@@ -30,6 +50,62 @@ TEST(Costmap2D, WindowForBoundsIsClippedAndHalfOpen) {
   EXPECT_EQ(m.window_for(b), (CellWindow{2, 3, 5, 5}));
   b.expand(-5, 50);
   EXPECT_EQ(m.window_for(b), (CellWindow{0, 3, 5, 10}));
+}
+
+// Until session 23 these were accepted: world_to_map then gave cell (-2147483648, ...) and
+// cost_at read far outside the grid.
+TEST(Costmap2D, RefusesAnUnusableGeometry) {
+  auto what = [](int nx, int ny, double res, double ox, double oy) {
+    return invalid_argument_of([&] { Costmap2D(nx, ny, res, ox, oy); });
+  };
+  EXPECT_EQ(what(10, 10, 0.0, 0, 0), "Costmap2D: resolution must be a finite number > 0 m/cell, got 0");
+  EXPECT_EQ(what(10, 10, kNaN, 0, 0), "Costmap2D: resolution must be a finite number > 0 m/cell, got nan");
+  EXPECT_EQ(what(10, 10, -0.05, 0, 0), "Costmap2D: resolution must be a finite number > 0 m/cell, got -0.05");
+  EXPECT_EQ(what(10, 10, kInf, 0, 0), "Costmap2D: resolution must be a finite number > 0 m/cell, got inf");
+  EXPECT_EQ(what(10, 10, 0.05, kNaN, 0), "Costmap2D: origin_x must be a finite number [m], got nan");
+  EXPECT_EQ(what(10, 10, 0.05, 0, -kInf), "Costmap2D: origin_y must be a finite number [m], got -inf");
+  EXPECT_EQ(what(-3, 10, 0.05, 0, 0), "Costmap2D: size_x must be >= 0 cells, got -3");
+  EXPECT_EQ(what(10, -1, 0.05, 0, 0), "Costmap2D: size_y must be >= 0 cells, got -1");
+  EXPECT_EQ(validate_geometry(10, 10, 0.0, 0, 0), "resolution must be a finite number > 0 m/cell, got 0");
+  // Usable geometries, an empty grid included.
+  EXPECT_EQ(validate_geometry(10, 8, 0.5, -1.0, 2.0), "");
+  EXPECT_EQ(what(0, 0, 0.05, 0, 0), "");
+  EXPECT_EQ(Costmap2D(0, 5, 1.0, 0, 0).data().size(), 0u);
+}
+
+TEST(Costmap2D, NonFiniteOrFarPointsAreOffTheMap) {
+  const Costmap2D m(10, 10, 1.0, 0.0, 0.0, 7);
+  EXPECT_FALSE(m.world_to_map(kNaN, 5.0));
+  EXPECT_FALSE(m.world_to_map(5.0, kNaN));
+  EXPECT_FALSE(m.world_to_map(kInf, 5.0));
+  EXPECT_FALSE(m.world_to_map(5.0, -kInf));
+  EXPECT_FALSE(m.world_to_map(1e300, 5.0));   // past int's range in cells
+  EXPECT_FALSE(m.world_to_map(-1e300, 5.0));
+  EXPECT_FALSE(m.cost_at(kNaN, kNaN));
+  EXPECT_EQ(m.cost_at(5.0, 5.0), std::optional<std::uint8_t>(7));
+  EXPECT_EQ(m.world_to_map_clamped(kNaN, kNaN), (Cell{0, 0}));
+  EXPECT_EQ(m.world_to_map_clamped(kInf, -kInf), (Cell{9, 0}));
+  EXPECT_EQ(m.world_to_map_clamped(1e300, -1e300), (Cell{9, 0}));
+}
+
+// Until session 23 a NaN rectangle was not empty and gave the window [-2147483648, ...).
+TEST(Costmap2D, WindowForANaNOrInfiniteRectangle) {
+  const Costmap2D m(10, 10, 1.0, 0.0, 0.0);
+  const Bounds nan_min{kNaN, 0.0, 5.0, 5.0}, nan_max{0.0, 0.0, 5.0, kNaN};
+  EXPECT_TRUE(nan_min.empty());
+  EXPECT_TRUE(nan_max.empty());
+  EXPECT_EQ(m.window_for(nan_min), CellWindow{});
+  EXPECT_EQ(m.window_for(nan_max), CellWindow{});
+  EXPECT_EQ(m.window_for(Bounds{-kInf, -kInf, kInf, kInf}), (CellWindow{0, 0, 10, 10}));
+  EXPECT_EQ(m.window_for(Bounds{-1e300, 2.5, 1e300, 3.5}), (CellWindow{0, 2, 10, 4}));
+  EXPECT_EQ(m.window_for(Bounds{1e300, 1e300, kInf, kInf}), (CellWindow{10, 10, 10, 10}));
+  // expand ignores a NaN point, so the rectangle stays as it was.
+  Bounds b;
+  b.expand(kNaN, kNaN);
+  EXPECT_TRUE(b.empty());
+  b.expand(1.5, 1.5);
+  b.expand(kNaN, 8.5);
+  EXPECT_EQ(m.window_for(b), (CellWindow{1, 1, 2, 9}));
 }
 
 TEST(Combine, EachNav2ModeOnOneRow) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "proxnav/costmap/cost_values.hpp"
@@ -37,17 +38,26 @@ struct Bounds {
   double min_y = 1e300;
   double max_x = -1e300;
   double max_y = -1e300;
-  bool empty() const { return min_x > max_x || min_y > max_y; }
+  /// Also empty when a coordinate is NaN (it covers no cell).
+  bool empty() const { return !(min_x <= max_x) || !(min_y <= max_y); }
   void expand(double x, double y);
   void expand(const Bounds& other);
   /// Grows to include the square of half-width r around (x, y).
   void expand_disc(double x, double y, double r);
 };
 
+/// Why a grid geometry is unusable, or "" when it is usable: sizes >= 0 [cells], resolution a
+/// finite number > 0 [m/cell], origin finite [m]. E.g. "resolution must be a finite number > 0
+/// m/cell, got 0".
+std::string validate_geometry(int size_x, int size_y, double resolution, double origin_x, double origin_y);
+
 class Costmap2D {
  public:
+  /// An empty grid (0 x 0 cells at 0.05 m/cell).
   Costmap2D() = default;
   /// size in cells, resolution [m/cell], origin [m] = world position of cell (0,0)'s outer corner.
+  /// Throws std::invalid_argument ("Costmap2D: " + validate_geometry(...)) for an unusable
+  /// geometry, before allocating.
   Costmap2D(int size_x, int size_y, double resolution, double origin_x, double origin_y,
             std::uint8_t default_value = kFreeSpace);
 
@@ -69,13 +79,14 @@ class Costmap2D {
   /// Cost at a world point, or nullopt off the map.
   std::optional<std::uint8_t> cost_at(double wx, double wy) const;
 
-  /// World [m] to cell; nullopt when the point is off the map.
+  /// World [m] to cell; nullopt when the point is off the map (or not finite).
   std::optional<Cell> world_to_map(double wx, double wy) const;
-  /// World to cell, clamped to the grid (for window computations).
+  /// World to cell, clamped to the grid (for window computations); a NaN coordinate gives 0.
   Cell world_to_map_clamped(double wx, double wy) const;
   /// World position of a cell's centre [m].
   geometry::Vec2 map_to_world(int mx, int my) const;
-  /// Cell window covering a world rectangle, clipped to the grid.
+  /// Cell window covering a world rectangle, clipped to the grid (empty for an empty or NaN
+  /// rectangle).
   CellWindow window_for(const Bounds& b) const;
   CellWindow full_window() const { return {0, 0, size_x_, size_y_}; }
 
