@@ -1,10 +1,20 @@
 #include "proxnav/costmap/combine.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "number_text.hpp"
 
 namespace proxnav::costmap {
 
 namespace {
+// "100 x 100 cells at 0.05 m/cell, origin (0, 0) m"
+std::string geometry_text(const Costmap2D& g) {
+  return std::to_string(g.size_x()) + " x " + std::to_string(g.size_y()) + " cells at " +
+         detail::number_text(g.resolution()) + " m/cell, origin (" + detail::number_text(g.origin_x()) +
+         ", " + detail::number_text(g.origin_y()) + ") m";
+}
+
 // The mode is chosen once per call; the per-cell rule (new master value from the master's and the
 // layer's) is inlined into each row loop, which stores unconditionally so it vectorises.
 template <class Rule>
@@ -22,7 +32,13 @@ void for_each_cell(Costmap2D& master, const Costmap2D& layer, const CellWindow& 
 }
 }  // namespace
 
-void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& w, CombineMode mode) {
+void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window, CombineMode mode) {
+  // Once per call: the row loops below index both grids with the master's layout.
+  if (!master.same_geometry(layer)) {
+    throw std::invalid_argument("combine: the layer is " + geometry_text(layer) + ", the master " +
+                                geometry_text(master) + " (the same geometry is required)");
+  }
+  const CellWindow w = master.clip(window);
   switch (mode) {
     case CombineMode::kTrueOverwrite:
       for (int y = w.min_y; y < w.max_y; ++y) {

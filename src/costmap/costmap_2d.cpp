@@ -95,9 +95,16 @@ CellWindow Costmap2D::window_for(const Bounds& b) const {
   return {clip_cell(x0, size_x_), clip_cell(y0, size_y_), clip_cell(x1, size_x_), clip_cell(y1, size_y_)};
 }
 
+CellWindow Costmap2D::clip(const CellWindow& w) const {
+  const CellWindow c{std::max(0, w.min_x), std::max(0, w.min_y), std::min(size_x_, w.max_x),
+                     std::min(size_y_, w.max_y)};
+  return c.empty() ? CellWindow{} : c;
+}
+
 void Costmap2D::reset(std::uint8_t v) { std::fill(data_.begin(), data_.end(), v); }
 
-void Costmap2D::reset(const CellWindow& w, std::uint8_t v) {
+void Costmap2D::reset(const CellWindow& window, std::uint8_t v) {
+  const CellWindow w = clip(window);
   for (int y = w.min_y; y < w.max_y; ++y) {
     auto* row = data_.data() + index(0, y);
     std::fill(row + w.min_x, row + w.max_x, v);

@@ -70,8 +70,10 @@ void InflationLayer::update_bounds(const UpdateInput& /*input*/, UpdateRegion& r
   region.grow((cell_radius_ + 1) * grid_.resolution());
 }
 
-void InflationLayer::update_costs(Costmap2D& master, const CellWindow& w) {
-  if (!grid_.same_geometry(master) || w.empty()) return;
+void InflationLayer::update_costs(Costmap2D& master, const CellWindow& window) {
+  if (!grid_.same_geometry(master)) return;
+  const CellWindow w = master.clip(window);  // the loops below index the grid unchecked
+  if (w.empty()) return;
   const bool full = need_full_;
   if (w == master.full_window()) need_full_ = false;
   const int nx = master.size_x();

@@ -7,10 +7,10 @@
 
 namespace proxnav::costmap::detail {
 
-/// Shortest "%g" text of v (six significant digits).
+/// "%.10g" text of v: no trailing zeros, ten significant digits (origins that differ show it).
 inline std::string number_text(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -138,4 +139,58 @@ TEST(Combine, OnlyTouchesTheWindow) {
   EXPECT_EQ(touched, 2);
   EXPECT_EQ(master.cost(1, 1), 200);
   EXPECT_EQ(master.cost(2, 1), 200);
+}
+
+// Until session 23 a window past the grid wrote past the buffer (rows above the top) or into the
+// row before (a negative min_x).
+TEST(Costmap2D, ResetClipsTheWindowToTheGrid) {
+  Costmap2D m(10, 10, 1.0, 0.0, 0.0);
+  m.reset(CellWindow{0, 0, 10, 12}, 7);
+  ASSERT_EQ(m.data().size(), 100u);
+  EXPECT_EQ(std::count(m.data().begin(), m.data().end(), 7), 100);
+  m.reset(CellWindow{-2, 8, 3, 20}, 9);  // clipped to x 0..2, y 8..9
+  EXPECT_EQ(std::count(m.data().begin(), m.data().end(), 9), 6);
+  for (int y = 8; y < 10; ++y)
+    for (int x = 0; x < 3; ++x) EXPECT_EQ(m.cost(x, y), 9) << x << "," << y;
+  EXPECT_EQ(m.cost(8, 7), 7);  // the end of the row below: min_x -2 wrote here
+  EXPECT_EQ(m.cost(9, 7), 7);
+  m.reset(CellWindow{20, 0, 30, 10}, 1);  // wholly off the grid: nothing
+  m.reset(CellWindow{5, 5, 3, 3}, 1);     // empty
+  EXPECT_EQ(std::count(m.data().begin(), m.data().end(), 1), 0);
+  EXPECT_EQ(m.clip(CellWindow{-2, 8, 3, 20}), (CellWindow{0, 8, 3, 10}));
+  EXPECT_EQ(m.clip(CellWindow{20, 0, 30, 10}), CellWindow{});
+  EXPECT_EQ(m.clip(CellWindow{2, 3, 4, 5}), (CellWindow{2, 3, 4, 5}));
+}
+
+// Until session 23 combine read (and wrote) past the smaller grid when the geometries differed.
+TEST(Combine, RefusesALayerOfAnotherGeometry) {
+  Costmap2D master(100, 100, 0.05, 0.0, 0.0);
+  auto what = [&](const Costmap2D& layer) {
+    return invalid_argument_of([&] { combine(master, layer, master.full_window(), CombineMode::kMax); });
+  };
+  EXPECT_EQ(what(Costmap2D(10, 10, 0.05, 0.0, 0.0, 200)),
+            "combine: the layer is 10 x 10 cells at 0.05 m/cell, origin (0, 0) m, the master 100 x 100 "
+            "cells at 0.05 m/cell, origin (0, 0) m (the same geometry is required)");
+  EXPECT_EQ(what(Costmap2D(100, 100, 0.1, 0.0, 0.0, 200)),
+            "combine: the layer is 100 x 100 cells at 0.1 m/cell, origin (0, 0) m, the master 100 x 100 "
+            "cells at 0.05 m/cell, origin (0, 0) m (the same geometry is required)");
+  EXPECT_EQ(what(Costmap2D(100, 100, 0.05, -2.5, 1.25, 200)),
+            "combine: the layer is 100 x 100 cells at 0.05 m/cell, origin (-2.5, 1.25) m, the master "
+            "100 x 100 cells at 0.05 m/cell, origin (0, 0) m (the same geometry is required)");
+  EXPECT_EQ(std::count(master.data().begin(), master.data().end(), 0), 100 * 100);  // untouched
+}
+
+TEST(Combine, ClipsTheWindowToTheGrid) {
+  Costmap2D master(4, 4, 1.0, 0, 0), layer(4, 4, 1.0, 0, 0, 200);
+  combine(master, layer, CellWindow{-1, 2, 9, 9}, CombineMode::kMax);  // rows 2 and 3
+  EXPECT_EQ(std::count(master.data().begin(), master.data().end(), 200), 8);
+  for (int x = 0; x < 4; ++x) {
+    EXPECT_EQ(master.cost(x, 1), 0);
+    EXPECT_EQ(master.cost(x, 2), 200);
+    EXPECT_EQ(master.cost(x, 3), 200);
+  }
+  combine(master, layer, CellWindow{-1, -5, 9, 1}, CombineMode::kTrueOverwrite);  // row 0
+  EXPECT_EQ(std::count(master.data().begin(), master.data().end(), 200), 12);
+  EXPECT_EQ(master.cost(3, 0), 200);
+  EXPECT_EQ(master.cost(3, 1), 0);
 }

@@ -116,6 +116,23 @@ TEST(InflationLayer, IgnoresCostsOfLayersAboveIt) {
   EXPECT_EQ(lc.master().cost(3, 2), 253);
 }
 
+// update_costs called directly with a window larger than the grid works on the grid's cells
+// (until session 23 its loops read and wrote past both grids).
+TEST(InflationLayer, UpdateCostsClipsTheWindowToTheGrid) {
+  Costmap2D master(10, 10, 0.1, 0.0, 0.0);
+  master.set_cost(5, 5, kLethalObstacle);
+  InflationLayer layer("inflation");
+  layer.match_size(master);
+  layer.update_costs(master, CellWindow{-4, -3, 14, 25});
+  ASSERT_EQ(master.data().size(), 100u);
+  EXPECT_EQ(master.cost(5, 5), 254);
+  EXPECT_EQ(master.cost(6, 5), 253);  // d = 0.1
+  EXPECT_EQ(master.cost(8, 5), 198);  // d = 0.3
+  EXPECT_EQ(master.cost(0, 5), 108);  // d = 0.5
+  EXPECT_EQ(master.cost(0, 0), 0);
+  EXPECT_EQ(layer.own_grid()->cost(9, 7), 127);  // d = 0.447
+}
+
 Costmap2D random_obstacles(std::mt19937_64& rng, int nx, int ny, double res) {
   Costmap2D g(nx, ny, res, -1.0, 2.0, kFreeSpace);
   std::uniform_int_distribution<int> ux(0, nx - 1), uy(0, ny - 1), len(1, 12), coin(0, 3);

@@ -18,7 +18,9 @@ enum class CombineMode {
   kAddition,                    ///< master + layer capped at 252 (Nav2); skip layer 255
 };
 
-/// Combines `layer` into `master` over `window` (same geometry required).
+/// Combines `layer` into `master` over `window`, clipped to the grid (master.clip(window)).
+/// Throws std::invalid_argument naming both geometries when `layer` does not have `master`'s
+/// size, resolution and origin (same_geometry).
 void combine(Costmap2D& master, const Costmap2D& layer, const CellWindow& window, CombineMode mode);
 
 /// Parses "overwrite", "true_overwrite", "max", "max_without_unknown_overwrite", "addition".

@@ -89,10 +89,13 @@ class Costmap2D {
   /// rectangle).
   CellWindow window_for(const Bounds& b) const;
   CellWindow full_window() const { return {0, 0, size_x_, size_y_}; }
+  /// The part of a window that lies on the grid (empty when none does).
+  CellWindow clip(const CellWindow& w) const;
 
   /// Sets every cell to v.
   void reset(std::uint8_t v);
-  /// Sets the cells of a window to v.
+  /// Sets the cells of a window to v; the window is clipped to the grid first (clip(w)), so cells
+  /// off the grid are ignored.
   void reset(const CellWindow& w, std::uint8_t v);
   /// Same size, resolution and origin.
   bool same_geometry(const Costmap2D& o) const;

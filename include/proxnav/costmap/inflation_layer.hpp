@@ -35,8 +35,9 @@ class InflationLayer : public Layer {
   /// Grows the incoming window (the lower layers' changes) by the inflation radius; the whole
   /// map after construction, match_size, reset or set_params.
   void update_bounds(const UpdateInput& input, UpdateRegion& region) override;
-  /// Reads the lethal cells the lower layers left in `master` inside `window`, recomputes the
-  /// inflation inside `window` only (sources from window + radius) and writes it with max.
+  /// Reads the lethal cells the lower layers left in `master` inside `window` (clipped to the
+  /// grid), recomputes the inflation inside `window` only (sources from window + radius) and
+  /// writes it with max.
   void update_costs(Costmap2D& master, const CellWindow& window) override;
   void reset() override { need_full_ = true; }
   /// Inflation costs alone (0 where nothing is inflated).
