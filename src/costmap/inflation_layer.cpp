@@ -3,29 +3,52 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include "number_text.hpp"
 
 namespace proxnav::costmap {
 
 namespace {
 // Distances are compared with a small tolerance so that e.g. 11 cells * 0.05 m counts as 0.55 m.
 constexpr double kDistanceEps = 1e-9;
+// Largest cell radius: its square (the kernel's index) fits an int.
+constexpr int kMaxCellRadius = 46340;
 }  // namespace
+
+std::string validate(const InflationLayer::Params& p) {
+  using detail::number_text;
+  if (!std::isfinite(p.inflation_radius) || p.inflation_radius < 0.0 || p.inflation_radius > kMaxInflationRadius)
+    return "inflation_radius must be a finite number in [0, " + number_text(kMaxInflationRadius) + "] m, got " +
+           number_text(p.inflation_radius);
+  if (!std::isfinite(p.cost_scaling_factor) || p.cost_scaling_factor < 0.0)
+    return "cost_scaling_factor must be a finite number >= 0 [1/m], got " + number_text(p.cost_scaling_factor);
+  if (!std::isfinite(p.inscribed_radius) || p.inscribed_radius < 0.0)
+    return "inscribed_radius must be a finite number >= 0 m, got " + number_text(p.inscribed_radius);
+  return "";
+}
 
 std::uint8_t inflation_cost(double d, double inscribed, double inflation_radius, double k) {
   if (d <= 0.0) return kLethalObstacle;
   if (d > inflation_radius + kDistanceEps) return kFreeSpace;
   if (d <= inscribed + kDistanceEps) return kInscribedInflatedObstacle;
   // Nav2 InflationLayer::computeCost: truncation of (INSCRIBED - 1) * exp(-k (d - inscribed)).
-  const double factor = std::exp(-1.0 * k * (d - inscribed));
-  return static_cast<std::uint8_t>((kInscribedInflatedObstacle - 1) * factor);
+  const double cost = (kInscribedInflatedObstacle - 1) * std::exp(-1.0 * k * (d - inscribed));
+  // Into [0, 252] before the cast (a float-to-int conversion out of range is undefined): a
+  // negative k makes the value exceed 252, a NaN argument makes it NaN (-> 0).
+  if (!(cost > 0.0)) return kFreeSpace;
+  return cost >= kMaxNonObstacle ? kMaxNonObstacle : static_cast<std::uint8_t>(cost);
 }
 
 InflationLayer::InflationLayer(std::string name) : InflationLayer(std::move(name), Params{}) {}
 
 InflationLayer::InflationLayer(std::string name, Params params)
-    : Layer(std::move(name)), params_(params) {}
+    : Layer(std::move(name)), params_(params) {
+  if (const std::string why = validate(params_); !why.empty()) throw std::invalid_argument("InflationLayer: " + why);
+}
 
 void InflationLayer::set_params(const Params& p) {
+  if (const std::string why = validate(p); !why.empty()) throw std::invalid_argument("InflationLayer: " + why);
   params_ = p;
   rebuild_table();
   need_full_ = true;
@@ -46,9 +69,12 @@ void InflationLayer::match_size(const Costmap2D& master) {
 
 void InflationLayer::rebuild_table() {
   const double res = grid_.size_x() > 0 ? grid_.resolution() : 0.05;
-  const double r = std::max(0.0, params_.inflation_radius);
-  // Nav2 cellDistance: ceil(world / resolution).
-  cell_radius_ = static_cast<int>(std::ceil(r / res - kDistanceEps));
+  const double r = params_.inflation_radius;  // validated: finite, in [0, kMaxInflationRadius]
+  // Nav2 cellDistance: ceil(world / resolution), bounded in double before the cast. Beyond the
+  // grid's diagonal no cost falls on the grid, so the kernel stops there (same costs).
+  double cells = std::ceil(r / res - kDistanceEps);
+  if (grid_.size_x() > 0) cells = std::min(cells, std::ceil(std::hypot(grid_.size_x(), grid_.size_y())));
+  cell_radius_ = static_cast<int>(std::clamp(cells, 0.0, static_cast<double>(kMaxCellRadius)));
   cost_by_sq_.assign(static_cast<std::size_t>(cell_radius_) * cell_radius_ + 1, 0);
   max_sq_ = 0;
   for (int s = 0; s <= cell_radius_ * cell_radius_; ++s) {

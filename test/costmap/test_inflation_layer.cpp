@@ -2,8 +2,11 @@
 // incremental updates that equal a full recomputation on every cell.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "costmap/paint_layer.hpp"
 #include "proxnav/costmap/inflation_layer.hpp"
@@ -24,6 +27,105 @@ TEST(InflationCost, NavTwoFormula) {
   EXPECT_EQ(inflation_cost(0.5, 0.22, 0.55, 3.0), 108);
   EXPECT_EQ(inflation_cost(0.55, 0.22, 0.55, 3.0), 93);  // 252 * exp(-0.99) = 93.6
   EXPECT_EQ(inflation_cost(0.56, 0.22, 0.55, 3.0), 0);
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Until session 23 a negative k cast 252 e^(k...) > 255 to uint8 (undefined; 320 came out as 64)
+// and a NaN argument cast NaN.
+TEST(InflationCost, StaysInTheDocumentedRangeForAnyInput) {
+  // k = -3: 252 e^{0.09} = 275.7, 252 e^{0.24} = 320.4, 252 e^{0.99} = 678.2 -> all 252.
+  EXPECT_EQ(inflation_cost(0.25, 0.22, 0.55, -3.0), 252);
+  EXPECT_EQ(inflation_cost(0.30, 0.22, 0.55, -3.0), 252);
+  EXPECT_EQ(inflation_cost(0.55, 0.22, 0.55, -3.0), 252);
+  EXPECT_EQ(inflation_cost(0.30, 0.22, 0.55, -kInf), 252);
+  EXPECT_EQ(inflation_cost(0.30, 0.22, 0.55, kInf), 0);
+  EXPECT_EQ(inflation_cost(0.30, 0.22, 0.55, kNaN), 0);
+  EXPECT_EQ(inflation_cost(kNaN, 0.22, 0.55, 3.0), 0);
+  EXPECT_EQ(inflation_cost(0.30, kNaN, 0.55, 3.0), 0);
+  EXPECT_EQ(inflation_cost(-kInf, 0.22, 0.55, 3.0), 254);
+  EXPECT_EQ(inflation_cost(kInf, 0.22, 0.55, 3.0), 0);
+  EXPECT_EQ(inflation_cost(1e300, 0.22, kInf, 3.0), 0);
+  EXPECT_EQ(inflation_cost(0.30, 0.22, 0.55, 0.0), 252);  // k = 0: flat 252 (Nav2 allows it)
+}
+
+std::string invalid_argument_of(const InflationLayer::Params& p) {
+  try {
+    InflationLayer layer("inflation", p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Until session 23: k -3 gave wrapped non-monotone costs, inflation_radius inf a bare bad_alloc.
+TEST(InflationLayer, RefusesUnusableParams) {
+  auto with = [](auto set) {
+    InflationLayer::Params p;
+    set(p);
+    return invalid_argument_of(p);
+  };
+  EXPECT_EQ(with([](auto& p) { p.cost_scaling_factor = -3.0; }),
+            "InflationLayer: cost_scaling_factor must be a finite number >= 0 [1/m], got -3");
+  EXPECT_EQ(with([](auto& p) { p.cost_scaling_factor = kNaN; }),
+            "InflationLayer: cost_scaling_factor must be a finite number >= 0 [1/m], got nan");
+  EXPECT_EQ(with([](auto& p) { p.inflation_radius = kInf; }),
+            "InflationLayer: inflation_radius must be a finite number in [0, 100] m, got inf");
+  EXPECT_EQ(with([](auto& p) { p.inflation_radius = -0.1; }),
+            "InflationLayer: inflation_radius must be a finite number in [0, 100] m, got -0.1");
+  EXPECT_EQ(with([](auto& p) { p.inflation_radius = 100.5; }),
+            "InflationLayer: inflation_radius must be a finite number in [0, 100] m, got 100.5");
+  EXPECT_EQ(with([](auto& p) { p.inscribed_radius = kNaN; }),
+            "InflationLayer: inscribed_radius must be a finite number >= 0 m, got nan");
+  // The edges are usable: Nav2 accepts 0 for both.
+  EXPECT_EQ(with([](auto& p) { p.cost_scaling_factor = 0.0; p.inflation_radius = 0.0; }), "");
+  EXPECT_EQ(with([](auto& p) { p.inflation_radius = 100.0; }), "");
+  EXPECT_EQ(validate(InflationLayer::Params{}), "");
+
+  // set_params refuses the same and keeps the parameters it had.
+  InflationLayer layer("inflation");
+  InflationLayer::Params bad;
+  bad.cost_scaling_factor = -3.0;
+  try {
+    layer.set_params(bad);
+    ADD_FAILURE() << "set_params accepted cost_scaling_factor -3";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "InflationLayer: cost_scaling_factor must be a finite number >= 0 [1/m], got -3");
+  }
+  EXPECT_EQ(layer.params().cost_scaling_factor, 3.0);
+}
+
+// A radius past the grid's diagonal gives the same costs with a kernel no wider than the
+// diagonal (until session 23, 100 m at 1 mm per cell asked for a 10^10-entry kernel).
+TEST(InflationLayer, KernelStopsAtTheGridDiagonal) {
+  InflationLayer::Params p;
+  p.inflation_radius = 100.0;
+  {
+    Costmap2D paint(10, 10, 0.1, 0.0, 0.0, kFreeSpace);
+    paint.set_cost(5, 5, kLethalObstacle);
+    LayeredCostmap lc(Costmap2D(10, 10, 0.1, 0.0, 0.0));
+    lc.add_layer(std::make_unique<PaintLayer>("paint", paint));
+    lc.add_layer(std::make_unique<InflationLayer>("inflation", p));
+    lc.update({});
+    EXPECT_EQ(lc.find_as<InflationLayer>()->cell_inflation_radius(), 15);  // ceil(hypot(10, 10))
+    EXPECT_EQ(lc.master().cost(9, 5), 146);  // d = 0.4, as with radius 0.55
+    EXPECT_EQ(lc.master().cost(0, 5), 108);  // d = 0.5
+    EXPECT_EQ(lc.master().cost(9, 9), 89);   // d = 0.566: 0 with radius 0.55
+    EXPECT_EQ(lc.master().cost(0, 0), 58);   // d = 0.707: 252 exp(-3 * 0.487)
+  }
+  p.inscribed_radius = 0.001;
+  Costmap2D paint(10, 10, 0.001, 0.0, 0.0, kFreeSpace);
+  paint.set_cost(5, 5, kLethalObstacle);
+  LayeredCostmap lc(Costmap2D(10, 10, 0.001, 0.0, 0.0));
+  lc.add_layer(std::make_unique<PaintLayer>("paint", paint));
+  lc.add_layer(std::make_unique<InflationLayer>("inflation", p));
+  lc.update({});
+  EXPECT_EQ(lc.find_as<InflationLayer>()->cell_inflation_radius(), 15);
+  EXPECT_EQ(lc.master().cost(6, 5), 253);  // d = 1 mm = inscribed
+  EXPECT_EQ(lc.master().cost(7, 5), 251);  // d = 2 mm: 252 exp(-0.003)
+  EXPECT_EQ(lc.master().cost(9, 9), 248);  // d = 5.66 mm
+  EXPECT_EQ(lc.master().cost(0, 0), 247);  // d = 7.07 mm
 }
 
 // One lethal cell in the middle of a 10x10 grid at 0.1 m: expected values at several distances.

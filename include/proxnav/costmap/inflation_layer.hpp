@@ -12,9 +12,13 @@ namespace proxnav::costmap {
 
 /// Nav2's cost for a cell at `distance_m` from the nearest lethal cell:
 /// 254 at 0, 253 for d <= inscribed, (uint8)(252 * exp(-k (d - inscribed))) for d <= inflation
-/// radius, 0 beyond.
+/// radius, 0 beyond. For any input the result stays in that range: the formula's value is
+/// clamped to [0, 252] before the cast (a negative k gives 252, a NaN argument 0).
 std::uint8_t inflation_cost(double distance_m, double inscribed_radius_m, double inflation_radius_m,
                             double cost_scaling_factor);
+
+/// Largest inflation_radius an InflationLayer accepts [m] (the costmap YAML's limit too).
+inline constexpr double kMaxInflationRadius = 100.0;
 
 class InflationLayer : public Layer {
  public:
@@ -28,6 +32,7 @@ class InflationLayer : public Layer {
   };
 
   explicit InflationLayer(std::string name);
+  /// Throws std::invalid_argument ("InflationLayer: " + validate(params)) for unusable params.
   InflationLayer(std::string name, Params params);
 
   std::string type() const override { return "inflation"; }
@@ -44,9 +49,14 @@ class InflationLayer : public Layer {
   const Costmap2D* own_grid() const override { return &grid_; }
 
   const Params& params() const { return params_; }
-  /// Changes the parameters; the next update re-inflates the whole map.
+  /// Changes the parameters; the next update re-inflates the whole map. Throws
+  /// std::invalid_argument like the constructor (the parameters then stay as they were).
   void set_params(const Params& p);
-  /// Inflation radius in cells at the current resolution (window growth).
+  /// Inflation radius in cells at the current resolution (window growth): Nav2's
+  /// ceil(inflation_radius / resolution), but at most the grid's diagonal in cells (no cost
+  /// farther away falls on the grid, so the costs are the same; the kernel, one entry per
+  /// squared cell distance, stays near the grid's own size: 100 m at 1 mm per cell would be
+  /// 10^10 entries) and at most 46340 (its square fits an int).
   int cell_inflation_radius() const { return cell_radius_; }
 
  private:
@@ -67,5 +77,12 @@ class InflationLayer : public Layer {
   void recompute(const Costmap2D& master, const CellWindow& w);
   bool need_full_ = true;
 };
+
+/// Why inflation parameters are unusable, or "" when they are usable: inflation_radius a finite
+/// number in [0, kMaxInflationRadius] m, cost_scaling_factor and inscribed_radius finite and >= 0
+/// (Nav2 refuses a negative value for every double parameter of its inflation layer; a negative
+/// factor would make costs grow with distance). E.g. "cost_scaling_factor must be a finite
+/// number >= 0 [1/m], got -3".
+std::string validate(const InflationLayer::Params& p);
 
 }  // namespace proxnav::costmap
