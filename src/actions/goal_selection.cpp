@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "proxnav/costmap/cost_values.hpp"
+#include "proxnav/costmap/line_of_sight.hpp"
 
 namespace proxnav::actions {
 
@@ -64,13 +65,21 @@ Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candida
       continue;
     }
     c.verdict = judge(c.cost, c.cost_threshold);
-    if (c.verdict == Verdict::kOccupied && c.nudge_direction.norm() > 0 && max_nudge_m > 0) {
-      // Walk outward in quarter cells until the cell is no longer occupied (grid rounding only).
+    // The nudge compensates grid rounding of the intimate ring (inscribed, 253) only: a
+    // candidate on a lethal cell (a wall, the intimate disc) is never moved, and the walk gives
+    // up at the first lethal, unknown or off-map point, so it never comes out beyond a wall.
+    if (c.verdict == Verdict::kOccupied && c.cost == costmap::kInscribedInflatedObstacle &&
+        c.nudge_direction.norm() > 0 && max_nudge_m > 0) {
+      // Walk outward in quarter cells until the cell is no longer occupied.
       for (double d = step; d <= max_nudge_m + 1e-12; d += step) {
         const double x = c.pose.x + c.nudge_direction.x() * d;
         const double y = c.pose.y + c.nudge_direction.y() * d;
         const auto moved = map.cost_at(x, y);
-        if (!moved || *moved >= costmap::kInscribedInflatedObstacle) continue;
+        if (!moved || *moved == costmap::kLethalObstacle || *moved == costmap::kNoInformation) break;
+        if (*moved >= costmap::kInscribedInflatedObstacle) continue;  // still in the ring
+        // Quarter-cell samples can step over the corner of a lethal cell: the straight way
+        // there must cross none.
+        if (!costmap::line_of_sight(map, c.pose.position(), {x, y})) break;
         c.pose.x = x;
         c.pose.y = y;
         c.cost = *moved;

@@ -221,3 +221,66 @@ TEST(ApproachSelector, CheapestFallbackSkipsUnreachablePoints) {
   EXPECT_EQ(s.candidates[0].verdict, Verdict::kUnreachable);
   EXPECT_EQ(*s.chosen, 1u);
 }
+
+// The nudge compensates grid rounding of the intimate ring (inscribed cells) only.
+TEST(NudgeSelector, ACandidateInAWallIsNotMovedToItsFarSide) {
+  // A wall one cell thick at x in [0.60, 0.65) on a free map; the person at the origin faces -x,
+  // so "behind 0.62" lies in the wall. Until session 23 it was moved to (0.6575, 0), beyond it.
+  Costmap2D m(100, 100, 0.05, -2.5, -2.5);
+  const int wall_x = m.world_to_map(0.61, 0.0)->x;
+  ASSERT_EQ(wall_x, 62);
+  for (int y = 0; y < 100; ++y) m.set_cost(wall_x, y, costmap::kLethalObstacle);
+  FollowParams p;
+  p.behind_distances = {0.62};
+  p.accept_cheapest = false;
+  const Selection s = select_follow_goal(m, {0.0, 0.0, kPi}, p);
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.explain(), "no free candidate: behind 0.62: occupied (254)");
+  EXPECT_DOUBLE_EQ(s.candidates[0].nudged_by_m, 0.0);
+  EXPECT_NEAR(s.candidates[0].pose.x, 0.62, 1e-12);
+}
+
+TEST(NudgeSelector, TheWalkOffAnInscribedCellStopsAtAWall) {
+  // Inscribed inflation (253) in the cell before the same wall: walking outward meets the wall
+  // after two quarter cells and gives up; it does not come out at x 0.655 behind it.
+  Costmap2D m(100, 100, 0.05, -2.5, -2.5);
+  for (int y = 0; y < 100; ++y) {
+    m.set_cost(61, y, costmap::kInscribedInflatedObstacle);  // x 0.55..0.60
+    m.set_cost(62, y, costmap::kLethalObstacle);             // x 0.60..0.65
+  }
+  FollowParams p;
+  p.behind_distances = {0.58};
+  p.accept_cheapest = false;
+  p.max_nudge_m = 0.1;
+  const Selection s = select_follow_goal(m, {0.0, 0.0, kPi}, p);
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.explain(), "no free candidate: behind 0.58: occupied (253)");
+  EXPECT_DOUBLE_EQ(s.candidates[0].nudged_by_m, 0.0);
+  EXPECT_NEAR(s.candidates[0].pose.x, 0.58, 1e-12);
+}
+
+TEST(NudgeSelector, TheWalkDoesNotSlipThroughTheCornerOfADiagonalWall) {
+  // An inscribed cell (9, 9) behind a diagonal wall of two lethal cells (10, 9) and (9, 10)
+  // that touch at the corner (0.5, 0.5). The diagonal walk's quarter-cell samples go from
+  // (9, 9) straight to the free cell (10, 10), but the segment clips (9, 10) just above the
+  // corner: no nudge (until session 23 it was moved 0.0375 m into (10, 10)).
+  Costmap2D m(40, 40, 0.05, 0.0, 0.0);
+  m.set_cost(9, 9, costmap::kInscribedInflatedObstacle);
+  m.set_cost(10, 9, costmap::kLethalObstacle);
+  m.set_cost(9, 10, costmap::kLethalObstacle);
+  Candidate c;
+  c.label = "corner";
+  c.pose = {0.48, 0.4805, 0.0};
+  c.nudge_direction = geometry::Vec2(1.0, 1.0).normalized();
+  const Selection s = evaluate_candidates(m, {c}, -1.0, false, {});
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.explain(), "no free candidate: corner: occupied (253)");
+  EXPECT_DOUBLE_EQ(s.candidates[0].nudged_by_m, 0.0);
+  // The same cell with the wall gone: the ring-rounding nudge still takes it out, 3 steps.
+  m.set_cost(9, 10, costmap::kFreeSpace);
+  m.set_cost(10, 9, costmap::kFreeSpace);
+  const Selection t = evaluate_candidates(m, {c}, -1.0, false, {});
+  ASSERT_TRUE(t.ok()) << t.explain();
+  EXPECT_NEAR(t.best().nudged_by_m, 0.0375, 1e-12);
+  EXPECT_EQ(t.best().cost, 0);
+}

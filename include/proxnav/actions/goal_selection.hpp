@@ -32,9 +32,13 @@ struct Candidate {
   Verdict verdict = Verdict::kNotTried;
   /// Accept when cost < this (the selector's threshold unless the candidate relaxes it).
   std::uint8_t cost_threshold = 20;
-  /// Unit direction [world] in which an occupied candidate may be moved (e.g. away from the
+  /// Unit direction [world] in which an inscribed candidate may be moved (e.g. away from the
   /// person) by up to SelectorParams::max_nudge_m, so grid rounding of the intimate ring does not
-  /// reject a point that lies exactly on its edge. Zero vector: never moved.
+  /// reject a point that lies exactly on its edge. Zero vector: never moved. Only a candidate
+  /// whose cell is inscribed (253, the ring's cost) is moved, to the first point below 253 on
+  /// the way; the walk gives up at a lethal (254: a wall, the intimate disc), unknown (255) or
+  /// off-map point and never crosses a lethal cell, so a candidate in a wall stays occupied
+  /// (until session 23 it was moved through a thin wall to its far side).
   geometry::Vec2 nudge_direction{0.0, 0.0};
   double nudged_by_m = 0.0;  ///< how far it was moved [m]
 };
@@ -59,7 +63,7 @@ struct SelectorParams {
   double robot_radius = 0.22;     ///< [m]
   double intimate_radius = 0.4;   ///< r_i [m]
   std::uint8_t cost_threshold = 20;  ///< accept when cost < threshold (reference: 20)
-  /// Largest outward move of a candidate whose cell is occupied [m]; negative = one cell
+  /// Largest outward move of a candidate whose cell is inscribed [m]; negative = one cell
   /// diagonal of the map (default), 0 = off.
   double max_nudge_m = -1.0;
   /// When no candidate is below its threshold, take the cheapest one the robot can stand on
