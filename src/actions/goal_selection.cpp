@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "proxnav/costmap/cost_values.hpp"
 #include "proxnav/costmap/line_of_sight.hpp"
@@ -37,6 +38,31 @@ std::string Selection::explain() const {
 }
 
 namespace {
+/// A number as the messages print it: %g (nan, inf, -1, 0.62).
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+/// "" or why max_nudge_m is refused (`who`: the struct or function that names it).
+std::string check_nudge(const std::string& who, double max_nudge_m) {
+  if (!std::isfinite(max_nudge_m) || max_nudge_m > kMaxNudgeM)
+    return who + ": max_nudge_m must be a finite number <= " + num(kMaxNudgeM) +
+           " m (negative: one cell diagonal), got " + num(max_nudge_m);
+  return "";
+}
+
+void throw_if(const std::string& reason) {
+  if (!reason.empty()) throw std::invalid_argument(reason);
+}
+
+void check_person(const char* selector, const Pose2D& person) {
+  if (std::isfinite(person.x) && std::isfinite(person.y) && std::isfinite(person.yaw)) return;
+  throw std::invalid_argument(std::string(selector) + ": person pose is not finite: (" + num(person.x) + ", " +
+                              num(person.y) + ", " + num(person.yaw) + ")");
+}
+
 Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
   if (cost == costmap::kNoInformation) return Verdict::kUnknown;
   if (cost >= costmap::kInscribedInflatedObstacle) return Verdict::kOccupied;
@@ -48,10 +74,23 @@ Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
                               const ReachabilityCheck& reachable) {
+  throw_if(check_nudge("evaluate_candidates", max_nudge_m));
+  for (const Candidate& c : candidates) {
+    if (!std::isfinite(c.pose.x) || !std::isfinite(c.pose.y) || !std::isfinite(c.pose.yaw) ||
+        !std::isfinite(c.nudge_direction.x()) || !std::isfinite(c.nudge_direction.y())) {
+      throw std::invalid_argument("evaluate_candidates: candidate '" + c.label + "' is not finite: pose (" +
+                                  num(c.pose.x) + ", " + num(c.pose.y) + ", " + num(c.pose.yaw) +
+                                  "), nudge direction (" + num(c.nudge_direction.x()) + ", " +
+                                  num(c.nudge_direction.y()) + ")");
+    }
+  }
   Selection sel;
   sel.candidates = std::move(candidates);
   if (max_nudge_m < 0) max_nudge_m = map.resolution() * std::sqrt(2.0);
   const double step = map.resolution() / 4.0;
+  // The walk's step count, whatever the resolution (0 or tiny) makes of max_nudge_m / step.
+  const double steps = std::ceil((max_nudge_m + 1e-12) / step) + 1.0;
+  const int max_steps = steps < kMaxNudgeSteps ? static_cast<int>(steps) : kMaxNudgeSteps;
   for (std::size_t i = 0; i < sel.candidates.size(); ++i) {
     Candidate& c = sel.candidates[i];
     const auto cost = map.cost_at(c.pose.x, c.pose.y);
@@ -71,7 +110,8 @@ Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candida
     if (c.verdict == Verdict::kOccupied && c.cost == costmap::kInscribedInflatedObstacle &&
         c.nudge_direction.norm() > 0 && max_nudge_m > 0) {
       // Walk outward in quarter cells until the cell is no longer occupied.
-      for (double d = step; d <= max_nudge_m + 1e-12; d += step) {
+      double d = step;
+      for (int k = 0; k < max_steps && d <= max_nudge_m + 1e-12; ++k, d += step) {
         const double x = c.pose.x + c.nudge_direction.x() * d;
         const double y = c.pose.y + c.nudge_direction.y() * d;
         const auto moved = map.cost_at(x, y);
@@ -137,8 +177,49 @@ Candidate make(std::string label, const Pose2D& person, const Vec2& local, doubl
 }
 }  // namespace
 
+std::string validate(const SelectorParams& p) {
+  const std::string who = "SelectorParams";
+  if (!std::isfinite(p.robot_radius) || p.robot_radius < 0.0)
+    return who + ": robot_radius must be a finite number >= 0 m, got " + num(p.robot_radius);
+  if (!std::isfinite(p.intimate_radius) || p.intimate_radius < 0.0)
+    return who + ": intimate_radius must be a finite number >= 0 m, got " + num(p.intimate_radius);
+  if (p.cost_threshold < 1)
+    return who + ": cost_threshold must be 1..255, got " + std::to_string(p.cost_threshold);
+  return check_nudge(who, p.max_nudge_m);
+}
+
+std::string validate(const EscortParams& p) {
+  if (std::string r = validate(static_cast<const SelectorParams&>(p)); !r.empty()) return r;
+  if (p.side_points.empty()) return "EscortParams: side_points must hold at least one point";
+  auto point = [](const char* list, std::size_t i, const Vec2& v) -> std::string {
+    if (std::isfinite(v.x()) && std::isfinite(v.y())) return "";
+    return std::string("EscortParams: ") + list + "[" + std::to_string(i) + "] must be finite, got (" + num(v.x()) +
+           ", " + num(v.y()) + ")";
+  };
+  for (std::size_t i = 0; i < p.side_points.size(); ++i)
+    if (std::string r = point("side_points", i, p.side_points[i]); !r.empty()) return r;
+  for (std::size_t i = 0; i < p.fallback_points.size(); ++i)
+    if (std::string r = point("fallback_points", i, p.fallback_points[i]); !r.empty()) return r;
+  if (p.fallback_cost_threshold < 1)
+    return "EscortParams: fallback_cost_threshold must be 1..255, got " + std::to_string(p.fallback_cost_threshold);
+  return "";
+}
+
+std::string validate(const FollowParams& p) {
+  if (std::string r = validate(static_cast<const SelectorParams&>(p)); !r.empty()) return r;
+  if (p.behind_distances.empty()) return "FollowParams: behind_distances must hold at least one distance";
+  for (std::size_t i = 0; i < p.behind_distances.size(); ++i) {
+    const double d = p.behind_distances[i];
+    if (!std::isfinite(d) || d <= 0.0)
+      return "FollowParams: behind_distances[" + std::to_string(i) + "] must be a finite number > 0 m, got " + num(d);
+  }
+  return "";
+}
+
 Selection select_approach_goal(const costmap::Costmap2D& map, const Pose2D& person,
                                const SelectorParams& p, const ReachabilityCheck& reachable) {
+  throw_if(validate(p));
+  check_person("select_approach_goal", person);
   const double ri = p.intimate_radius, rr = p.robot_radius;
   const struct {
     const char* name;
@@ -155,6 +236,8 @@ Selection select_approach_goal(const costmap::Costmap2D& map, const Pose2D& pers
 
 Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person,
                              const EscortParams& p, const ReachabilityCheck& reachable) {
+  throw_if(validate(p));
+  check_person("select_escort_goal", person);
   std::vector<Candidate> cands;
   for (const Vec2& v : p.side_points) {
     cands.push_back(make("side (" + metres(v.x()) + ", " + metres(v.y()) + ")", person, v,
@@ -169,6 +252,8 @@ Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person
 
 Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person,
                              const FollowParams& p, const ReachabilityCheck& reachable) {
+  throw_if(validate(p));
+  check_person("select_follow_goal", person);
   std::vector<Candidate> cands;
   for (double d : p.behind_distances) {
     cands.push_back(make("behind " + metres(d), person, {-d, 0.0}, person.yaw, p.cost_threshold));

@@ -97,7 +97,12 @@ void read_selector(const Reader& r, const YAML::Node& n, const std::string& path
   if (n["cost_threshold"])
     s.cost_threshold = static_cast<std::uint8_t>(r.integer(n["cost_threshold"], path + ".cost_threshold", 1, 255));
   if (n["intimate_radius"]) s.intimate_radius = r.positive(n["intimate_radius"], path + ".intimate_radius");
-  if (n["max_nudge"]) s.max_nudge_m = r.number(n["max_nudge"], path + ".max_nudge");
+  if (n["max_nudge"]) {
+    s.max_nudge_m = r.number(n["max_nudge"], path + ".max_nudge");
+    // actions::validate's bound: the nudge compensates grid rounding, it is no search.
+    if (s.max_nudge_m > actions::kMaxNudgeM)
+      r.fail(n["max_nudge"], path + ".max_nudge", "expected a number <= 1 m (negative: one cell diagonal)");
+  }
 }
 
 std::vector<geometry::Vec2> read_points(const Reader& r, const YAML::Node& n, const std::string& path) {

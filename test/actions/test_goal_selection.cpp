@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "proxnav/actions/goal_selection.hpp"
 #include "proxnav_test/helpers.hpp"
@@ -283,4 +287,119 @@ TEST(NudgeSelector, TheWalkDoesNotSlipThroughTheCornerOfADiagonalWall) {
   ASSERT_TRUE(t.ok()) << t.explain();
   EXPECT_NEAR(t.best().nudged_by_m, 0.0375, 1e-12);
   EXPECT_EQ(t.best().cost, 0);
+}
+
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+// The message of the std::invalid_argument `f` throws ("" when it throws none).
+std::string invalid_argument_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(SelectorParamsValidation, AnInfiniteOrLargeNudgeIsRefusedBeforeTheWalk) {
+  // Everything inscribed: until session 23 +inf walked forever, 1e6 took 1.9 s.
+  const Costmap2D m(100, 100, 0.05, -2.5, -2.5, 253);
+  SelectorParams p;
+  p.max_nudge_m = kInf;
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_approach_goal(m, {0, 0, 0}, p); }),
+            "SelectorParams: max_nudge_m must be a finite number <= 1 m (negative: one cell diagonal), got inf");
+  p.max_nudge_m = 1e6;
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_approach_goal(m, {0, 0, 0}, p); }),
+            "SelectorParams: max_nudge_m must be a finite number <= 1 m (negative: one cell diagonal), got 1e+06");
+  EXPECT_EQ(validate(p), "SelectorParams: max_nudge_m must be a finite number <= 1 m (negative: one cell diagonal), got 1e+06");
+  EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {}, kNaN, true, {}); }),
+            "evaluate_candidates: max_nudge_m must be a finite number <= 1 m (negative: one cell diagonal), got nan");
+  p.max_nudge_m = kMaxNudgeM;  // the largest: 80 quarter cells, then no free candidate
+  EXPECT_EQ(validate(p), "");
+  const Selection s = select_approach_goal(m, {0, 0, 0}, p);
+  EXPECT_EQ(s.explain(),
+            "no free candidate: front r_i 0.40: occupied (253); front r_i+r_robot 0.62: occupied (253); "
+            "front r_i+2r_robot 0.84: occupied (253)");
+}
+
+TEST(SelectorParamsValidation, TheNudgeWalkEndsAfterKMaxNudgeSteps) {
+  // 0.1 mm cells: a 1 m nudge would be 40 000 quarter-cell steps; the walk stops after 4096
+  // (0.1024 m), before the free cells that begin 0.25 m out.
+  Costmap2D m(12000, 1, 0.0001, 0.0, 0.0, 253);
+  for (int x = 3500; x < 12000; ++x) m.set_cost(x, 0, 0);
+  Candidate c;
+  c.label = "fine";
+  c.pose = {0.1, 0.00005, 0.0};
+  c.nudge_direction = {1.0, 0.0};
+  const Selection s = evaluate_candidates(m, {c}, kMaxNudgeM, false, {});
+  EXPECT_EQ(s.explain(), "no free candidate: fine: occupied (253)");
+  // Within the step budget the same walk finds them: free from 0.19 m (0.09 m, 3600 steps).
+  for (int x = 1900; x < 3500; ++x) m.set_cost(x, 0, 0);
+  const Selection t = evaluate_candidates(m, {c}, kMaxNudgeM, false, {});
+  ASSERT_TRUE(t.ok()) << t.explain();
+  // (the first quarter-cell step in the cell at 0.19; the summed steps round to just past it)
+  EXPECT_NEAR(t.best().nudged_by_m, 0.090025, 1e-9);
+  EXPECT_NEAR(t.best().pose.x, 0.190025, 1e-9);
+}
+
+TEST(SelectorParamsValidation, RadiiThresholdsAndPointsAreChecked) {
+  const auto m = open_map();
+  SelectorParams p;
+  p.robot_radius = -1;
+  p.intimate_radius = -1;  // until session 23: "front r_i -1.00", behind the person, accepted
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_approach_goal(m, {0, 0, 0}, p); }),
+            "SelectorParams: robot_radius must be a finite number >= 0 m, got -1");
+  p.robot_radius = 0.22;
+  EXPECT_EQ(validate(p), "SelectorParams: intimate_radius must be a finite number >= 0 m, got -1");
+  p.intimate_radius = kNaN;
+  EXPECT_EQ(validate(p), "SelectorParams: intimate_radius must be a finite number >= 0 m, got nan");
+  p.intimate_radius = 0.0;  // the mission takes r_i from a social layer, which may have 0
+  EXPECT_EQ(validate(p), "");
+  p.cost_threshold = 0;
+  EXPECT_EQ(validate(p), "SelectorParams: cost_threshold must be 1..255, got 0");
+
+  EscortParams e;
+  EXPECT_EQ(validate(e), "");
+  e.side_points[1] = {kNaN, 0.0};
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_escort_goal(m, {0, 0, 0}, e); }),
+            "EscortParams: side_points[1] must be finite, got (nan, 0)");
+  e = EscortParams{};
+  e.fallback_points = {{-0.62, kInf}};
+  EXPECT_EQ(validate(e), "EscortParams: fallback_points[0] must be finite, got (-0.62, inf)");
+  e = EscortParams{};
+  e.side_points.clear();
+  EXPECT_EQ(validate(e), "EscortParams: side_points must hold at least one point");
+  e = EscortParams{};
+  e.fallback_cost_threshold = 0;
+  EXPECT_EQ(validate(e), "EscortParams: fallback_cost_threshold must be 1..255, got 0");
+  e = EscortParams{};
+  e.max_nudge_m = kInf;  // the base's checks apply to the derived structs
+  EXPECT_EQ(validate(e), "SelectorParams: max_nudge_m must be a finite number <= 1 m (negative: one cell diagonal), got inf");
+
+  FollowParams f;
+  EXPECT_EQ(validate(f), "");
+  f.behind_distances = {0.62, 0.0};
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_follow_goal(m, {0, 0, 0}, f); }),
+            "FollowParams: behind_distances[1] must be a finite number > 0 m, got 0");
+  f.behind_distances.clear();
+  EXPECT_EQ(validate(f), "FollowParams: behind_distances must hold at least one distance");
+}
+
+TEST(SelectorParamsValidation, ANonFinitePersonPoseIsAnInputErrorNotOffMap) {
+  // Until session 23: ok = false, every candidate "off map (0)".
+  const auto m = open_map();
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_approach_goal(m, {kNaN, 0, 0}, SelectorParams{}); }),
+            "select_approach_goal: person pose is not finite: (nan, 0, 0)");
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_escort_goal(m, {0, 0, kNaN}, EscortParams{}); }),
+            "select_escort_goal: person pose is not finite: (0, 0, nan)");
+  EXPECT_EQ(invalid_argument_of([&] { (void)select_follow_goal(m, {0.5, -kInf, 1}, FollowParams{}); }),
+            "select_follow_goal: person pose is not finite: (0.5, -inf, 1)");
+  Candidate c;
+  c.label = "x";
+  c.pose = {kNaN, 0.0, 0.0};
+  EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {c}, -1.0, true, {}); }),
+            "evaluate_candidates: candidate 'x' is not finite: pose (nan, 0, 0), nudge direction (0, 0)");
 }

@@ -365,6 +365,9 @@ INSTANTIATE_TEST_SUITE_P(
         // An endless mission keeps every tick's sample: the limit is one simulated day.
         BadCase{"LimitsMaxTimeAboveADay", "limits:\n  max_time_s: 1e300\n", 5,
                 "limits.max_time_s: expected at most 86400 s (one simulated day)"},
+        // The nudge compensates grid rounding; +inf hung the selector, 1e6 took seconds.
+        BadCase{"MaxNudgeAboveOneMetre", "actions:\n  approach: {max_nudge: 1.5}\n", 5,
+                "actions.approach.max_nudge: expected a number <= 1 m (negative: one cell diagonal)"},
         BadCase{"HeadingFilterNegative", "actions:\n  escort: {heading_filter_s: -1}\n", 5,
                 "actions.escort.heading_filter_s: expected a number >= 0"},
         BadCase{"LimitsRevertType", "limits:\n  revert_unfinished_steps: maybe\n", 5,

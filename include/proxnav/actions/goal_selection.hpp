@@ -59,12 +59,19 @@ struct Selection {
 /// True when the robot can get from where it is to `goal` (e.g. a global plan exists).
 using ReachabilityCheck = std::function<bool(const geometry::Pose2D& goal)>;
 
+/// Largest SelectorParams::max_nudge_m [m]: the nudge compensates grid rounding (a cell or two),
+/// it is no search. The mission YAML's `max_nudge` has the same bound.
+inline constexpr double kMaxNudgeM = 1.0;
+/// Most quarter-cell steps one nudge takes (1024 cells), whatever max_nudge_m and the resolution.
+inline constexpr int kMaxNudgeSteps = 4096;
+
 struct SelectorParams {
-  double robot_radius = 0.22;     ///< [m]
-  double intimate_radius = 0.4;   ///< r_i [m]
-  std::uint8_t cost_threshold = 20;  ///< accept when cost < threshold (reference: 20)
+  double robot_radius = 0.22;     ///< [m], finite, >= 0
+  double intimate_radius = 0.4;   ///< r_i [m], finite, >= 0
+  std::uint8_t cost_threshold = 20;  ///< accept when cost < threshold (reference: 20), 1..255
   /// Largest outward move of a candidate whose cell is inscribed [m]; negative = one cell
-  /// diagonal of the map (default), 0 = off.
+  /// diagonal of the map (default), 0 = off; finite and at most kMaxNudgeM (until session 23
+  /// +inf hung the selectors). The walk also ends after kMaxNudgeSteps steps.
   double max_nudge_m = -1.0;
   /// When no candidate is below its threshold, take the cheapest one the robot can stand on
   /// (cost < 253) and reach, instead of failing. Without cooperation zones (e.g. the concentric
@@ -73,6 +80,16 @@ struct SelectorParams {
   bool accept_cheapest = true;
 };
 
+/// "" when `p` is valid, else the reason, naming the parameter, its value and what is expected
+/// ("SelectorParams: robot_radius must be a finite number >= 0 m, got -1"). The selectors call
+/// it and throw std::invalid_argument with it; the mission YAML's bounds are the same.
+std::string validate(const SelectorParams& p);
+
+/// Every select_* throws std::invalid_argument before it looks at the map when its parameters
+/// fail validate() or the person's pose is not finite ("select_approach_goal: person pose is not
+/// finite: (nan, 0, 0)"). Until session 23 a NaN pose gave every candidate "off map", and
+/// negative radii a candidate behind the person.
+///
 /// Approach: three points on the person's heading ray at r_i, r_i + r_robot, r_i + 2 r_robot,
 /// the robot facing the person, tried nearest first (SPEC §4).
 Selection select_approach_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
@@ -87,6 +104,10 @@ struct EscortParams : SelectorParams {
   std::uint8_t fallback_cost_threshold = 253;
 };
 
+/// validate(SelectorParams) plus: at least one side point, every point finite,
+/// fallback_cost_threshold 1..255 (as the mission YAML).
+std::string validate(const EscortParams& p);
+
 /// Escort: the right-side points (robot facing the person's heading), then the fall-back behind
 /// for narrow passages such as doors. Candidate labels start with "side" or "behind".
 Selection select_escort_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
@@ -96,12 +117,16 @@ struct FollowParams : SelectorParams {
   std::vector<double> behind_distances{0.62, 0.84, 0.40};  ///< [m] behind the person
 };
 
+/// validate(SelectorParams) plus: at least one distance, each finite and > 0 (as the mission YAML).
+std::string validate(const FollowParams& p);
+
 /// Follow: points behind the person on the heading ray, robot facing the person's heading.
 Selection select_follow_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
                              const FollowParams& p, const ReachabilityCheck& reachable = {});
 
 /// Evaluates an ordered list of candidates (each with its own threshold): the first acceptable
-/// one is chosen; the rest are marked kNotTried.
+/// one is chosen; the rest are marked kNotTried. Throws std::invalid_argument when max_nudge_m
+/// is not finite or above kMaxNudgeM, or a candidate's pose or nudge direction is not finite.
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
                               const ReachabilityCheck& reachable);
