@@ -2,11 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "proxnav/geometry/angles.hpp"
 
 namespace proxnav::actions {
 
+namespace {
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace
+
+HeadingFilter::HeadingFilter(double time_constant_s) : tau_s_(time_constant_s) {
+  if (!std::isfinite(time_constant_s))
+    throw std::invalid_argument("HeadingFilter: time_constant_s must be a finite number (<= 0: no filtering), got " +
+                                num(time_constant_s));
+}
+
 double HeadingFilter::update(double time_s, double heading_rad) {
-  if (tau_s_ <= 0.0) return heading_rad;
+  if (!std::isfinite(heading_rad))
+    throw std::invalid_argument("HeadingFilter: heading must be a finite number [rad], got " + num(heading_rad));
+  if (!std::isfinite(time_s))
+    throw std::invalid_argument("HeadingFilter: time must be a finite number [s], got " + num(time_s));
+  if (tau_s_ <= 0.0) {
+    // As the filtered estimate: in (-pi, pi] (a heading already in [-pi, pi] is returned as is).
+    return std::abs(heading_rad) <= geometry::kPi ? heading_rad : geometry::normalize_angle(heading_rad);
+  }
   const geometry::Vec2 measured{std::cos(heading_rad), std::sin(heading_rad)};
   if (!started_) {
     estimate_ = measured;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "proxnav/actions/heading_filter.hpp"
 #include "proxnav/geometry/angles.hpp"
@@ -54,6 +57,60 @@ TEST(HeadingFilter, AGapLongerThanTheTimeConstantTakesTheMeasurement) {
   f.update(0.0, 0.0);
   EXPECT_NEAR(f.update(3.0, 1.2), 1.2, 1e-12);
   EXPECT_NEAR(f.update(3.0, 0.0), 1.2, 1e-12);  // no time passed: no change
+}
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string invalid_argument_of(HeadingFilter& f, double t, double h) {
+  try {
+    f.update(t, h);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(HeadingFilter, ANonFiniteHeadingIsRefusedAndLeavesTheStateAsItWas) {
+  HeadingFilter f(1.0);
+  EXPECT_EQ(f.update(0.0, 0.0), 0.0);
+  EXPECT_EQ(invalid_argument_of(f, 0.1, kNaN), "HeadingFilter: heading must be a finite number [rad], got nan");
+  EXPECT_EQ(invalid_argument_of(f, 0.1, -std::numeric_limits<double>::infinity()),
+            "HeadingFilter: heading must be a finite number [rad], got -inf");
+  // Until session 23 every later estimate was NaN. Now the next step goes on from (1, 0) at
+  // t = 0: a = 0.2, 0.8 (1, 0) + 0.2 (cos 0.5, sin 0.5).
+  EXPECT_NEAR(f.update(0.2, 0.5), 0.0979769, 1e-7);
+  EXPECT_NEAR(f.update(0.2, 0.5), 0.0979769, 1e-7);  // no time passed
+}
+
+TEST(HeadingFilter, ANonFiniteTimeIsRefusedAndLeavesTheStateAsItWas) {
+  HeadingFilter g(1.0);
+  g.update(0.0, 0.0);
+  EXPECT_EQ(invalid_argument_of(g, kNaN, 0.5), "HeadingFilter: time must be a finite number [s], got nan");
+  EXPECT_NEAR(g.update(1.0, 0.5), 0.5, 1e-12);  // a = 1 from the last good time, 0
+  HeadingFilter fresh(1.0);  // refused before the first update: the next one is the first
+  EXPECT_EQ(invalid_argument_of(fresh, kNaN, 0.5), "HeadingFilter: time must be a finite number [s], got nan");
+  EXPECT_NEAR(fresh.update(5.0, -1.0), -1.0, 1e-12);
+}
+
+TEST(HeadingFilter, ZeroTimeConstantNormalisesLikeTheFilter) {
+  // Until session 23: 7.0 came back as 7.0 with tau 0 and as 0.7168 with tau 1.
+  HeadingFilter pass(0.0);
+  EXPECT_DOUBLE_EQ(pass.update(0.0, 7.0), 7.0 - 2 * kPi);
+  EXPECT_NEAR(HeadingFilter(1.0).update(0.0, 7.0), 7.0 - 2 * kPi, 1e-12);
+  EXPECT_DOUBLE_EQ(HeadingFilter(-1.0).update(0.0, -4.0), 2 * kPi - 4.0);
+  EXPECT_EQ(pass.update(0.1, kPi), kPi);    // in range: as given, bit for bit
+  EXPECT_EQ(pass.update(0.2, -kPi), -kPi);
+  EXPECT_EQ(invalid_argument_of(pass, 0.3, kNaN), "HeadingFilter: heading must be a finite number [rad], got nan");
+}
+
+TEST(HeadingFilter, ANonFiniteTimeConstantIsRefused) {
+  try {
+    HeadingFilter f(kNaN);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "HeadingFilter: time_constant_s must be a finite number (<= 0: no filtering), got nan");
+  }
+  EXPECT_THROW(HeadingFilter(std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
 
 }  // namespace

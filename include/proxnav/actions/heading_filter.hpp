@@ -11,11 +11,18 @@ namespace proxnav::actions {
 /// measured one and normalises it. The first update takes the measurement; a time constant <= 0
 /// passes every measurement through; when the mixed vector nearly vanishes (a flip of almost
 /// 180 degrees within one step) the measurement is taken. Deterministic: the same sequence of
-/// (time, heading) gives the same estimates, bit for bit.
+/// (time, heading) gives the same estimates, bit for bit. Every estimate is in (-pi, pi], also
+/// with a time constant <= 0 (a heading outside [-pi, pi] is normalised; until session 23 it was
+/// passed through as given).
 class HeadingFilter {
  public:
-  explicit HeadingFilter(double time_constant_s = 0.0) : tau_s_(time_constant_s) {}
+  /// Throws std::invalid_argument for a NaN or infinite time constant.
+  explicit HeadingFilter(double time_constant_s = 0.0);
   /// Feeds the heading measured at time_s [s] (non-decreasing); returns the estimate [rad].
+  /// A non-finite heading or time is an input error: std::invalid_argument ("HeadingFilter:
+  /// heading must be a finite number [rad], got nan"), and the filter keeps its state, so the
+  /// next finite update goes on from the last good estimate (until session 23 one NaN made
+  /// every later estimate NaN).
   double update(double time_s, double heading_rad);
 
  private:
