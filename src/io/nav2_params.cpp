@@ -195,6 +195,9 @@ Nav2SocialParams parse_nav2_social(const YAML::Node& root, const std::string& fi
   if (auto n = block["orientation_info"]) out.orientation_info = ros_bool(n, file, "orientation_info");
   if (out.intimate_radius < 0.0) fail(block["intimate_z_radius"], file, "intimate_z_radius must be >= 0");
   if (out.personal_radius <= 0.0) fail(block["personal_z_radius"], file, "personal_z_radius must be > 0");
+  // proxemics::validate's bound on the social layer's radii (the costmap YAML's too).
+  if (out.intimate_radius > 50.0) fail(block["intimate_z_radius"], file, "intimate_z_radius must be at most 50 m");
+  if (out.personal_radius > 50.0) fail(block["personal_z_radius"], file, "personal_z_radius must be at most 50 m");
   if (out.personal_radius <= out.intimate_radius)
     fail(block["personal_z_radius"] ? block["personal_z_radius"] : block, file,
          "personal_z_radius must be greater than intimate_z_radius");

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "proxnav/costmap/line_of_sight.hpp"
 #include "proxnav/geometry/sector.hpp"
@@ -44,8 +47,79 @@ bool SocialLayer::Footprint::same_shape(const Footprint& o) const {
   return true;
 }
 
+namespace {
+/// A number as the messages print it: %g (nan, inf, -0.4, 254).
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+/// The costmap YAML's bound on every radius [m].
+constexpr double kMaxRadiusM = 50.0;
+
+/// The input error for a person update_bounds refuses (kept out of line: the check is per
+/// person and update, the message only for the error).
+[[noreturn]] __attribute__((noinline, cold)) void throw_bad_person(const std::string& layer,
+                                                                   const costmap::TrackedPerson& p) {
+  std::string m = "SocialLayer '";
+  m += layer;
+  m += "': person '";
+  m += p.id;
+  m += "' has a non-finite ";
+  if (!std::isfinite(p.pose.x) || !std::isfinite(p.pose.y)) {
+    m += "position (";
+    m += num(p.pose.x);
+    m += ", ";
+    m += num(p.pose.y);
+    m += ")";
+  } else if (p.heading_known && !std::isfinite(p.pose.yaw)) {
+    m += "heading (";
+    m += num(p.pose.yaw);
+    m += ") with heading_known true (an unknown heading is heading_known false)";
+  } else {
+    m += "velocity (";
+    m += num(p.velocity.x());
+    m += ", ";
+    m += num(p.velocity.y());
+    m += ")";
+  }
+  throw std::invalid_argument(m);
+}
+
+const SocialLayer::Params& checked(const SocialLayer::Params& p) {
+  if (std::string reason = validate(p); !reason.empty()) throw std::invalid_argument(reason);
+  return p;
+}
+}  // namespace
+
+std::string validate(const SocialLayer::Params& p) {
+  const std::string who = "SocialLayer: ";
+  const struct {
+    const char* name;
+    double value;
+  } radii[] = {{"intimate_radius", p.intimate_radius}, {"personal_radius", p.personal_radius}, {"robot_radius", p.robot_radius}};
+  for (const auto& r : radii) {
+    if (!(std::isfinite(r.value) && r.value >= 0.0 && r.value <= kMaxRadiusM))
+      return who + r.name + " must be a finite number >= 0 and <= " + num(kMaxRadiusM) + " m, got " + num(r.value);
+  }
+  if (!(p.personal_radius > p.intimate_radius))
+    return who + "personal_radius must be greater than intimate_radius (" + num(p.intimate_radius) + " m), got " +
+           num(p.personal_radius);
+  if (p.intimate_cost < 1 || p.intimate_cost > costmap::kLethalObstacle)
+    return who + "intimate_cost must be 1..254 (252 = reference), got " + std::to_string(p.intimate_cost);
+  if (!(std::isfinite(p.amplitude) && p.amplitude > 0.0 && p.amplitude <= costmap::kLethalObstacle))
+    return who + "amplitude must be a finite number > 0 and <= 254, got " + num(p.amplitude);
+  if (!(std::isfinite(p.cutoff) && p.cutoff >= 0.0 && p.cutoff < p.amplitude))
+    return who + "cutoff must be a finite number >= 0 and below amplitude (" + num(p.amplitude) + "), got " +
+           num(p.cutoff);
+  if (!(std::isfinite(p.speed_gain_s) && p.speed_gain_s >= 0.0))
+    return who + "speed_gain_s must be a finite number >= 0 s, got " + num(p.speed_gain_s);
+  return "";
+}
+
 SocialLayer::SocialLayer(std::string name, Params params, ProfileCatalog catalog)
-    : costmap::Layer(std::move(name)), params_(params), catalog_(std::move(catalog)) {}
+    : costmap::Layer(std::move(name)), params_(checked(params)), catalog_(std::move(catalog)) {}
 
 void SocialLayer::match_size(const costmap::Costmap2D& master) {
   grid_ = costmap::Costmap2D(master.size_x(), master.size_y(), master.resolution(),
@@ -63,7 +137,7 @@ void SocialLayer::reset() {
 }
 
 void SocialLayer::set_params(const Params& p) {
-  params_ = p;
+  params_ = checked(p);
   redraw_all_ = true;
 }
 
@@ -215,6 +289,14 @@ void SocialLayer::mark_dirty(const CellWindow& w, costmap::UpdateRegion& region)
 }
 
 void SocialLayer::update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) {
+  // Once per person and update, before anything changes: a non-finite pose is an input error,
+  // not a person to leave out (the drawing's comparisons would drop her without a word).
+  for (const auto& p : input.people) {
+    const bool position = std::isfinite(p.pose.x) && std::isfinite(p.pose.y);
+    const bool heading = !p.heading_known || std::isfinite(p.pose.yaw);
+    const bool velocity = std::isfinite(p.velocity.x()) && std::isfinite(p.velocity.y());
+    if (!(position && heading && velocity)) throw_bad_person(name(), p);
+  }
   next_.clear();
   for (const auto& p : input.people) next_.push_back(make_footprint(p));
   match_of_.assign(next_.size(), -1);

@@ -91,6 +91,15 @@ TEST(Nav2Params, ErrorsCarryLineOrKey) {
   } catch (const LoadError& e) {
     EXPECT_EQ(std::string(e.what()), "x.yaml:3:22: personal_z_radius must be greater than intimate_z_radius");
   }
+  // The social layer's bound on its radii (proxemics::validate): refused here, located.
+  try {
+    io::parse_nav2_social_text(
+        "s:\n  intimate_z_radius: 0.45\n  personal_z_radius: 60\n  action_names: [a]\n  a: {var_h: 1, var_s: 1, var_r: 1}\n",
+        "x.yaml");
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.yaml:3:22: personal_z_radius must be at most 50 m");
+  }
   try {
     io::parse_nav2_social_text("s:\n  action_names: [a\n", "x.yaml");
     FAIL();

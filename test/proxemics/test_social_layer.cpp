@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "proxnav/common/helper_thread.hpp"
 #include "proxnav/costmap/layered_costmap.hpp"
@@ -508,4 +512,105 @@ TEST(SocialLayer, BuildCostmapOccludesWithTheStaticMap) {
     EXPECT_EQ(social->own_grid()->cost(50 + 16, 50), los ? 0 : 154) << los;
     EXPECT_EQ(social->own_grid()->cost(50 - 16, 50), 184) << los;
   }
+}
+
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string invalid_argument_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// What constructing a layer with `p` throws ("" when it is taken).
+std::string refusal(const SocialLayer::Params& p) {
+  return invalid_argument_of([&] { SocialLayer layer("social", p); });
+}
+}  // namespace
+
+TEST(SocialLayerParams, ValuesTheCostmapYamlRefusesAreRefusedHere) {
+  // Until session 23 each of these silently removed the disc, the ring or the Gaussian.
+  SocialLayer::Params p;
+  EXPECT_EQ(validate(p), "");
+  p.intimate_radius = kNaN;
+  EXPECT_EQ(refusal(p), "SocialLayer: intimate_radius must be a finite number >= 0 and <= 50 m, got nan");
+  p.intimate_radius = -0.4;
+  EXPECT_EQ(refusal(p), "SocialLayer: intimate_radius must be a finite number >= 0 and <= 50 m, got -0.4");
+  p = {};
+  p.robot_radius = kNaN;
+  EXPECT_EQ(refusal(p), "SocialLayer: robot_radius must be a finite number >= 0 and <= 50 m, got nan");
+  p = {};
+  p.personal_radius = 60;
+  EXPECT_EQ(refusal(p), "SocialLayer: personal_radius must be a finite number >= 0 and <= 50 m, got 60");
+  p.personal_radius = 0.45;
+  EXPECT_EQ(refusal(p), "SocialLayer: personal_radius must be greater than intimate_radius (0.45 m), got 0.45");
+  p = {};
+  p.amplitude = kNaN;
+  EXPECT_EQ(refusal(p), "SocialLayer: amplitude must be a finite number > 0 and <= 254, got nan");
+  p.amplitude = -254;
+  EXPECT_EQ(refusal(p), "SocialLayer: amplitude must be a finite number > 0 and <= 254, got -254");
+  p.amplitude = 1e6;
+  EXPECT_EQ(refusal(p), "SocialLayer: amplitude must be a finite number > 0 and <= 254, got 1e+06");
+  p = {};
+  p.cutoff = kNaN;
+  EXPECT_EQ(refusal(p), "SocialLayer: cutoff must be a finite number >= 0 and below amplitude (254), got nan");
+  p.cutoff = 254;
+  EXPECT_EQ(refusal(p), "SocialLayer: cutoff must be a finite number >= 0 and below amplitude (254), got 254");
+  p = {};
+  p.intimate_cost = 300;
+  EXPECT_EQ(refusal(p), "SocialLayer: intimate_cost must be 1..254 (252 = reference), got 300");
+  p = {};
+  p.speed_gain_s = kNaN;
+  EXPECT_EQ(refusal(p), "SocialLayer: speed_gain_s must be a finite number >= 0 s, got nan");
+  // The YAML's edges are taken: no disc, no ring, a cut-off of 0, the full amplitude.
+  p = {};
+  p.intimate_radius = 0.0;
+  p.robot_radius = 0.0;
+  p.cutoff = 0.0;
+  p.amplitude = 254.0;
+  p.personal_radius = 50.0;
+  EXPECT_EQ(refusal(p), "");
+}
+
+TEST(SocialLayerParams, SetParamsRefusesInvalidValuesAndKeepsTheOldOnes) {
+  Fixture f;
+  SocialLayer::Params bad;
+  bad.intimate_radius = kNaN;
+  EXPECT_EQ(invalid_argument_of([&] { f.social->set_params(bad); }),
+            "SocialLayer: intimate_radius must be a finite number >= 0 and <= 50 m, got nan");
+  EXPECT_EQ(f.social->params().intimate_radius, 0.45);
+  f.update({person("p", kC, kC, 0.0, "standing")});
+  EXPECT_EQ(f.at(8, 0), 254);  // the disc is still drawn
+}
+
+TEST(SocialLayer, APersonWithANonFinitePoseIsAnInputErrorNamingHer) {
+  // Until session 23 a NaN position drew nothing, a NaN or infinite heading only the disc and ring.
+  Fixture f;
+  f.update({person("p", kC, kC, 0.0, "standing")});
+  ASSERT_EQ(f.at(14, 0), 173);
+  auto x_nan = person("p1", kNaN, kC, 0.0, "standing");
+  EXPECT_EQ(invalid_argument_of([&] { f.update({person("p", kC, kC, 0.0, "standing"), x_nan}); }),
+            "SocialLayer 'social_layer': person 'p1' has a non-finite position (nan, 0.025)");
+  auto yaw_inf = person("p2", kC, kC, std::numeric_limits<double>::infinity(), "standing");
+  EXPECT_EQ(invalid_argument_of([&] { f.update({yaw_inf}); }),
+            "SocialLayer 'social_layer': person 'p2' has a non-finite heading (inf) with heading_known true (an "
+            "unknown heading is heading_known false)");
+  auto vel_nan = person("p3", kC, kC, 0.0, "walking");
+  vel_nan.velocity = {kNaN, 0.0};
+  EXPECT_EQ(invalid_argument_of([&] { f.update({vel_nan}); }),
+            "SocialLayer 'social_layer': person 'p3' has a non-finite velocity (nan, 0)");
+  // Refused before anything changed: the master and the layer keep the last good zone.
+  EXPECT_EQ(f.at(14, 0), 173);
+  EXPECT_EQ(f.at(-20, 0), 154);
+  // An unknown heading is heading_known false: its yaw is not read, NaN included.
+  auto unknown = person("p", kC, kC, kNaN, "standing");
+  unknown.heading_known = false;
+  f.update({unknown});
+  EXPECT_EQ(f.at(20, 0), 154);  // circular, sigma 1.0 (as UnknownHeadingIsCircularWithLargestSigma)
+  EXPECT_EQ(f.at(0, 20), 154);
+  EXPECT_EQ(f.at(0, 0), 254);
 }

@@ -37,10 +37,16 @@ class SocialLayer : public costmap::Layer {
     bool line_of_sight = false;
   };
 
+  /// Throws std::invalid_argument when validate(params) refuses them (set_params too).
   SocialLayer(std::string name, Params params, ProfileCatalog catalog = ProfileCatalog::builtin());
 
   std::string type() const override { return "social"; }
   void match_size(const costmap::Costmap2D& master) override;
+  /// Throws std::invalid_argument, before it changes anything, for a person whose position or
+  /// velocity is not finite, or whose heading is not finite while heading_known is true (a
+  /// heading nobody knows is heading_known false: the zone is then circular and the yaw is not
+  /// read). The message names the layer and the person: "SocialLayer 'social': person 'p1' has
+  /// a non-finite position (nan, 0)". Until session 23 such a person's zone was left out, or its Gaussian part.
   void update_bounds(const costmap::UpdateInput& input, costmap::UpdateRegion& region) override;
   /// Redraws the changed areas into the layer's own grid (update_costs does it when not done).
   void prepare() override;
@@ -57,7 +63,8 @@ class SocialLayer : public costmap::Layer {
   ProfileCatalog& catalog() { return catalog_; }
   const ProfileCatalog& catalog() const { return catalog_; }
   const Params& params() const { return params_; }
-  /// Replaces the parameters; every zone is redrawn at the next update.
+  /// Replaces the parameters (validated as by the constructor; refused ones change nothing);
+  /// every zone is redrawn at the next update.
   void set_params(const Params& p);
 
   /// The grid whose lethal cells (kLethalObstacle) hide cells from a person under
@@ -133,5 +140,13 @@ class SocialLayer : public costmap::Layer {
   std::atomic<int> next_band_{0};  ///< the next band to take; >= bands_ when all are taken
   bool redraw_all_ = true;
 };
+
+/// "" when `p` is valid, else the reason, naming the parameter, its value and what is expected
+/// ("SocialLayer: intimate_radius must be a finite number >= 0 and <= 50 m, got nan"). The
+/// bounds are the costmap YAML's: radii finite in [0, 50] m, personal_radius above
+/// intimate_radius, intimate_cost 1..254, amplitude finite in (0, 254], cutoff finite, >= 0 and
+/// below the amplitude, speed_gain_s finite >= 0. Until session 23 the layer took any values,
+/// and a NaN or negative one silently removed the disc, the ring or the Gaussian.
+std::string validate(const SocialLayer::Params& p);
 
 }  // namespace proxnav::proxemics
