@@ -4,8 +4,11 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "proxnav/common/join.hpp"
@@ -44,11 +47,26 @@ ExperimentPlan approach_protocol(MissionSpec base, const std::string& person, in
   plan.parameter_name = "heading_rad";
   const auto headings = plan.parameters;
   plan.modify = [headings, person](MissionSpec& spec, int i) {
+    if (i < 0 || static_cast<std::size_t>(i) >= headings.size())
+      throw std::invalid_argument("approach_protocol: iteration " + std::to_string(i) + " has no heading (the plan drew " +
+                                  std::to_string(headings.size()) + ")");
     for (auto& p : spec.world.people) {
-      if (p.id == person) p.pose.yaw = headings.at(static_cast<std::size_t>(i));
+      if (p.id == person) p.pose.yaw = headings[static_cast<std::size_t>(i)];
     }
   };
   return plan;
+}
+
+std::string validate(const ExperimentPlan& plan) {
+  if (!plan.parameters.empty() && plan.iterations > 0 &&
+      static_cast<std::size_t>(plan.iterations) > plan.parameters.size()) {
+    return "ExperimentPlan '" + plan.name + "': iterations " + std::to_string(plan.iterations) + " exceeds the " +
+           std::to_string(plan.parameters.size()) + " parameters" +
+           (plan.parameter_name.empty() ? std::string() : " (" + plan.parameter_name + ")") +
+           " the plan was made with, one per iteration (approach_protocol draws a heading for each of its "
+           "iterations: make the plan for the iterations wanted)";
+  }
+  return "";
 }
 
 bool is_action(const std::string& label, const std::string& action) {
@@ -73,6 +91,7 @@ std::string missing_actions_text(const std::vector<std::string>& steps, const st
 ExperimentResult run_experiment(const ExperimentPlan& plan,
                                 const std::function<void(std::size_t, std::size_t)>& progress,
                                 const std::atomic<bool>* stop) {
+  if (std::string reason = validate(plan); !reason.empty()) throw std::invalid_argument(reason);
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n_iter = static_cast<std::size_t>(std::max(0, plan.iterations));
   const std::size_t total = plan.conditions.size() * n_iter;
@@ -81,56 +100,78 @@ ExperimentResult run_experiment(const ExperimentPlan& plan,
   std::atomic<std::size_t> next{0};
   std::size_t finished = 0;
   std::mutex mu;
+  // The first run (in the order runs are handed out) that threw, and what: rethrown in the
+  // caller once every worker has stopped, so the exception does not depend on `jobs`.
+  std::atomic<bool> failed{false};
+  std::size_t error_order = total;
+  std::exception_ptr error;
+
+  auto run_one = [&](std::size_t order) {
+    // Runs go iteration by iteration, every condition of one before the next, so a run stopped
+    // early (Ctrl-C) still pairs its conditions by iteration; results stay condition-major.
+    const std::size_t ci = order % plan.conditions.size();
+    const int it = static_cast<int>(order / plan.conditions.size());
+    const std::size_t k = ci * n_iter + static_cast<std::size_t>(it);
+    MissionSpec spec = plan.base;
+    spec.condition = plan.conditions[ci];
+    if (plan.modify) plan.modify(spec, it);
+    RunRecord rec;
+    rec.condition = plan.conditions[ci];
+    rec.iteration = it;
+    rec.parameter = static_cast<std::size_t>(it) < plan.parameters.size()
+                        ? plan.parameters[static_cast<std::size_t>(it)]
+                        : 0.0;
+    rec.seed = iteration_seed(plan.seed, it);
+    MissionRunner runner(std::move(spec), rec.seed);
+    rec.result = runner.run(stop);
+    if (rec.result.success && !plan.measured_actions.empty()) {
+      // A run that never started what the experiment measures fails it, whatever its goals.
+      std::vector<std::string> started;
+      for (const auto& a : rec.result.actions) started.push_back(a.label);
+      if (const std::string missing = missing_actions_text(started, plan.measured_actions); !missing.empty()) {
+        rec.result.success = false;
+        rec.result.reason = "the experiment measures " + join(plan.measured_actions, ", then ") +
+                            ", and the run started " + missing;
+        rec.result.metrics.success = false;
+        rec.result.metrics.failure_reason = rec.result.reason;
+      }
+    }
+    const int stride = std::max(1, plan.path_stride);
+    for (std::size_t s = 0; s < rec.result.samples.size(); s += static_cast<std::size_t>(stride)) {
+      rec.robot_path.push_back(rec.result.samples[s].robot);
+    }
+    if (!rec.result.samples.empty()) rec.robot_path.push_back(rec.result.samples.back().robot);
+    if (!plan.keep_samples) {
+      rec.result.samples.clear();
+      rec.result.samples.shrink_to_fit();
+    }
+    const bool stopped = rec.result.cancelled;
+    std::lock_guard<std::mutex> lock(mu);
+    slots[k] = std::move(rec);
+    done[k] = stopped ? 0 : 1;
+    ++finished;
+    if (progress) progress(finished, total);
+  };
 
   auto worker = [&] {
     while (true) {
       if (stop && stop->load()) return;
+      // After a failure no run starts: every run handed out before it (all with a smaller
+      // order) finishes, so the smallest failing order is the one jobs = 1 meets first.
+      if (failed.load()) return;
       const std::size_t order = next.fetch_add(1);
       if (order >= total) return;
-      // Runs go iteration by iteration, every condition of one before the next, so a run stopped
-      // early (Ctrl-C) still pairs its conditions by iteration; results stay condition-major.
-      const std::size_t ci = order % plan.conditions.size();
-      const int it = static_cast<int>(order / plan.conditions.size());
-      const std::size_t k = ci * n_iter + static_cast<std::size_t>(it);
-      MissionSpec spec = plan.base;
-      spec.condition = plan.conditions[ci];
-      if (plan.modify) plan.modify(spec, it);
-      RunRecord rec;
-      rec.condition = plan.conditions[ci];
-      rec.iteration = it;
-      rec.parameter = static_cast<std::size_t>(it) < plan.parameters.size()
-                          ? plan.parameters[static_cast<std::size_t>(it)]
-                          : 0.0;
-      rec.seed = iteration_seed(plan.seed, it);
-      MissionRunner runner(std::move(spec), rec.seed);
-      rec.result = runner.run(stop);
-      if (rec.result.success && !plan.measured_actions.empty()) {
-        // A run that never started what the experiment measures fails it, whatever its goals.
-        std::vector<std::string> started;
-        for (const auto& a : rec.result.actions) started.push_back(a.label);
-        if (const std::string missing = missing_actions_text(started, plan.measured_actions); !missing.empty()) {
-          rec.result.success = false;
-          rec.result.reason = "the experiment measures " + join(plan.measured_actions, ", then ") +
-                              ", and the run started " + missing;
-          rec.result.metrics.success = false;
-          rec.result.metrics.failure_reason = rec.result.reason;
+      try {
+        run_one(order);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (order < error_order) {
+          error_order = order;
+          error = std::current_exception();
         }
+        failed.store(true);
+        return;
       }
-      const int stride = std::max(1, plan.path_stride);
-      for (std::size_t s = 0; s < rec.result.samples.size(); s += static_cast<std::size_t>(stride)) {
-        rec.robot_path.push_back(rec.result.samples[s].robot);
-      }
-      if (!rec.result.samples.empty()) rec.robot_path.push_back(rec.result.samples.back().robot);
-      if (!plan.keep_samples) {
-        rec.result.samples.clear();
-        rec.result.samples.shrink_to_fit();
-      }
-      const bool stopped = rec.result.cancelled;
-      std::lock_guard<std::mutex> lock(mu);
-      slots[k] = std::move(rec);
-      done[k] = stopped ? 0 : 1;
-      ++finished;
-      if (progress) progress(finished, total);
     }
   };
 
@@ -142,6 +183,7 @@ ExperimentResult run_experiment(const ExperimentPlan& plan,
     for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
+  if (error) std::rethrow_exception(error);
 
   ExperimentResult r;
   r.planned_runs = total;

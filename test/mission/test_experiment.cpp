@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
 
 #include "proxnav/mission/experiment.hpp"
 #include "room_fixture.hpp"
@@ -181,4 +185,73 @@ TEST(Experiment, ARunWithoutTheMeasuredActionsFails) {
   EXPECT_EQ(m.metrics.failure_reason, m.reason);
   plan.measured_actions.clear();  // nothing measured: the mission's own verdict
   EXPECT_TRUE(run_experiment(plan).runs[0].result.success);
+}
+
+namespace {
+std::string invalid_argument_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Experiment, APlanWithMoreIterationsThanItsHeadingsIsRefusedBeforeAnyRun) {
+  // Until session 23: headings.at(3) threw in the modifier; with jobs 2 std::terminate.
+  auto plan = approach_protocol(proxnav::testing::room_mission(0.0), "p1", 3, 1);
+  plan.conditions = {Condition::kProposed};
+  EXPECT_EQ(validate(plan), "");
+  plan.iterations = 4;
+  const std::string want =
+      "ExperimentPlan 'approach': iterations 4 exceeds the 3 parameters (heading_rad) the plan was made with, one "
+      "per iteration (approach_protocol draws a heading for each of its iterations: make the plan for the "
+      "iterations wanted)";
+  EXPECT_EQ(validate(plan), want);
+  for (int jobs : {1, 2}) {
+    plan.jobs = jobs;
+    std::size_t calls = 0;
+    EXPECT_EQ(invalid_argument_of([&] { (void)run_experiment(plan, [&](std::size_t, std::size_t) { ++calls; }); }),
+              want)
+        << "jobs " << jobs;
+    EXPECT_EQ(calls, 0u) << "no run before the refusal, jobs " << jobs;
+  }
+  // The modifier on its own names the iteration it has no heading for.
+  MissionSpec spec = plan.base;
+  EXPECT_EQ(invalid_argument_of([&] { plan.modify(spec, 3); }), "approach_protocol: iteration 3 has no heading (the plan drew 3)");
+  EXPECT_EQ(invalid_argument_of([&] { plan.modify(spec, 2); }), "");
+  EXPECT_EQ(spec.world.people[0].pose.yaw, plan.parameters[2]);
+}
+
+TEST(Experiment, AnExceptionInARunReachesTheCallerTheSameForAnyJobs) {
+  // Iterations 1 and later throw (iteration 0 runs the mission). The first failing run in the
+  // order runs are handed out is rethrown, with its type, whatever the number of workers; until
+  // session 23 jobs > 1 ended the process through std::terminate.
+  ExperimentPlan plan;
+  plan.name = "throwing";
+  plan.base = proxnav::testing::room_mission(0.0);
+  plan.conditions = {Condition::kDefault, Condition::kProposed};
+  plan.iterations = 5;
+  plan.modify = [](MissionSpec&, int i) {
+    if (i >= 1) throw std::runtime_error("modifier failed at iteration " + std::to_string(i));
+  };
+  for (int jobs : {1, 2, 3}) {
+    plan.jobs = jobs;
+    std::atomic<std::size_t> finished{0};
+    try {
+      (void)run_experiment(plan, [&](std::size_t done, std::size_t) { finished = done; });
+      ADD_FAILURE() << "no exception, jobs " << jobs;
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "modifier failed at iteration 1") << "jobs " << jobs;
+    }
+    // Both runs of iteration 0 were handed out before the first failure and finished.
+    EXPECT_EQ(finished.load(), 2u) << "jobs " << jobs;
+  }
+  // An exception from the progress callback is the caller's too.
+  plan.modify = {};
+  plan.iterations = 2;
+  plan.jobs = 2;
+  EXPECT_THROW((void)run_experiment(plan, [](std::size_t, std::size_t) { throw std::logic_error("progress"); }),
+               std::logic_error);
 }

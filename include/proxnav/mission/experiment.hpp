@@ -21,11 +21,13 @@ struct ExperimentPlan {
   MissionSpec base;
   std::vector<Condition> conditions{Condition::kDefault, Condition::kConcentric,
                                     Condition::kProposed};
-  int iterations = 100;
+  int iterations = 100;  ///< at most parameters.size() when parameters is not empty (validate)
   std::uint64_t seed = 1;
   int jobs = 1;                      ///< worker threads; results do not depend on it
-  SpecModifier modify;               ///< may be empty
-  std::vector<double> parameters;    ///< per iteration (e.g. heading [rad]), reported in CSV
+  SpecModifier modify;               ///< may be empty; an exception from it fails run_experiment
+  /// Per iteration (e.g. heading [rad]), reported in CSV. When not empty it is what `modify` was
+  /// made for (approach_protocol's headings): it must hold a value for every iteration.
+  std::vector<double> parameters;
   std::string parameter_name = "";   ///< e.g. "heading_rad"
   /// The actions the experiment measures, in order (approach: approach, then return_home;
   /// escort: escort). A run that does not start each of them, after the one before, fails
@@ -61,10 +63,20 @@ bool is_action(const std::string& label, const std::string& action);
 /// before; else which is missing: "no escort", "no return_home after its approach".
 std::string missing_actions_text(const std::vector<std::string>& steps, const std::vector<std::string>& measured);
 
+/// "" when `plan` can run, else why not: iterations beyond the plan's parameters
+/// ("ExperimentPlan 'approach': iterations 4 exceeds the 3 parameters (heading_rad) the plan was
+/// made with, ...": approach_protocol's modifier has a heading for its own iterations only).
+std::string validate(const ExperimentPlan& plan);
+
 /// Runs every (condition, iteration), iteration by iteration (every condition of iteration i
 /// starts before any of i + 1, so a stopped run still pairs its conditions);
 /// `progress(done, total)` is called from worker threads (serialised). `stop` cancels: running
 /// missions are cancelled, unstarted ones skipped.
+/// Throws std::invalid_argument before any run when validate(plan) refuses it. An exception in
+/// a run (the modifier, the mission, `progress`) stops the experiment: no further run starts,
+/// those in flight finish, and the exception of the first failing run in the order runs are
+/// handed out is rethrown here, the same for any `jobs` (until session 23 it ended the process
+/// through std::terminate when jobs > 1).
 ExperimentResult run_experiment(const ExperimentPlan& plan,
                                 const std::function<void(std::size_t, std::size_t)>& progress = {},
                                 const std::atomic<bool>* stop = nullptr);
@@ -77,6 +89,8 @@ std::uint64_t iteration_seed(std::uint64_t seed, int iteration);
 std::vector<double> draw_headings(std::uint64_t seed, int n);
 
 /// The approach protocol (SPEC §8): every iteration turns `person` to the next drawn heading.
+/// The plan's parameters are the `iterations` headings; its modifier throws
+/// std::invalid_argument for an iteration beyond them (run_experiment refuses such a plan first).
 ExperimentPlan approach_protocol(MissionSpec base, const std::string& person, int iterations,
                                  std::uint64_t seed);
 
