@@ -43,7 +43,9 @@ TEST(ReadFile, WholeFileUpToAndIncludingTheLimit) {
 
 TEST(ReadFile, MissingFileAndDirectoryAreNamed) {
   pt::TempDir tmp;
-  EXPECT_EQ(error_of(tmp / "nope.yaml", 100, "map YAML file"), (tmp / "nope.yaml").string() + ": cannot open map YAML file");
+  // With the system's reason (it said only "cannot open map YAML file").
+  EXPECT_EQ(error_of(tmp / "nope.yaml", 100, "map YAML file"),
+            (tmp / "nope.yaml").string() + ": cannot open map YAML file: No such file or directory");
   EXPECT_EQ(error_of(tmp.path(), 100), tmp.path().string() + ": cannot open file: it is a directory");
 }
 

@@ -213,7 +213,7 @@ TEST(MapServer, MalformedYaml) {
             f + ":3:");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: maybe\n"),
             f + ":4:9: 'negate': expected an integer (0 false, any other true), true or false");
-  EXPECT_EQ(error_of(d / "nope.yaml"), (d / "nope.yaml").string() + ": cannot open map YAML file");
+  EXPECT_EQ(error_of(d / "nope.yaml"), (d / "nope.yaml").string() + ": cannot open map YAML file: No such file or directory");
   // A value left empty is placed after its key's ':' (it was at the next line's key, as yaml-cpp
   // marks the null), as the scenario and mission loaders place it.
   EXPECT_EQ(yaml("image: ok.pgm\nresolution:\norigin: [0, 0, 0]\n"), f + ":2:12: 'resolution': expected a number");

@@ -2,7 +2,9 @@
 // directory, a pipe or a device such as /dev/zero gives a located error, not a hang or an OOM.
 #pragma once
 
+#include <cerrno>
 #include <cstddef>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -37,7 +39,8 @@ inline std::string unreadable_reason(const std::filesystem::path& path) {
 
 /// The bytes of `path`, at most `max_bytes`, read in chunks, so regular files, pipes and devices
 /// all stop at the limit. `what` names the file in the messages. Throws LoadError(path):
-/// "cannot open WHAT" (missing or unreadable), "cannot open WHAT: it is a directory",
+/// "cannot open WHAT: REASON" (the system's, "No such file or directory", "Permission denied"),
+/// "cannot open WHAT: it is a directory",
 /// "WHAT larger than LIMIT" (byte_limit_text), "cannot read WHAT".
 inline std::string read_file_limited(const std::filesystem::path& path, std::size_t max_bytes,
                                      std::string_view what = "file") {
@@ -45,8 +48,12 @@ inline std::string read_file_limited(const std::filesystem::path& path, std::siz
   const std::string noun(what);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw LoadError(file, 0, 0, "cannot open " + noun + ": it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(file, 0, 0, "cannot open " + noun);
+  if (!in) {
+    const int err = errno;
+    throw LoadError(file, 0, 0, "cannot open " + noun + (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
+  }
   std::string text;
   char chunk[1 << 16];
   while (in) {
