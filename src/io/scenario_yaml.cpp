@@ -426,9 +426,11 @@ std::vector<std::pair<fs::path, std::string>> scenario_inputs(const Scenario& sc
 std::string off_map_text(double x, double y, const costmap::Costmap2D& map) {
   if (map.world_to_map(x, y)) return {};
   auto num = [](double v) { return format_double(v == 0.0 ? 0.0 : v); };  // -0 as 0
-  return "(" + num(x) + ", " + num(y) + ") is off the map, which covers x " + num(map.origin_x()) + ".." +
-         num(map.origin_x() + map.size_x_m()) + ", y " + num(map.origin_y()) + ".." +
-         num(map.origin_y() + map.size_y_m()) + " m";
+  // The edges to the nanometre: origin + cells x resolution printed 4.050000000000001 for 4.05.
+  auto edge = [&](double v) { return num(std::abs(v) < 1e6 ? std::round(v * 1e9) / 1e9 : v); };
+  return "(" + num(x) + ", " + num(y) + ") is off the map, which covers x " + edge(map.origin_x()) + ".." +
+         edge(map.origin_x() + map.size_x_m()) + ", y " + edge(map.origin_y()) + ".." +
+         edge(map.origin_y() + map.size_y_m()) + " m";
 }
 
 void check_on_map(const Scenario& scenario, const costmap::Costmap2D& map) {

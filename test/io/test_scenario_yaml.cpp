@@ -234,6 +234,9 @@ TEST(ScenarioYaml, APlaceOffTheMapIsALocatedError) {
     return proxnav::testing::load_error_of([&] { load_scenario(tmp / "s.yaml"); });
   };
   const std::string where = (tmp / "s.yaml").string();
+  // The map's edges to the nanometre (0.1 + 0.05 printed 0.15000000000000002).
+  EXPECT_EQ(off_map_text(5, 5, costmap::Costmap2D(1, 1, 0.05, 0.1, 0.1)),
+            "(5, 5) is off the map, which covers x 0.1..0.15, y 0.1..0.15 m");
   EXPECT_EQ(error_in("robot: {start: [14.5, -3, 0]}\n"),
             where + ":2:16: robot.start: (14.5, -3) is off the map, which covers x -6..14, y -8..7 m (" + map + ")");
   EXPECT_EQ(error_in("robot: {start: [-1, -3, 0]}\nwaypoints:\n  - {id: a, x: 1, y: 1}\n  - {id: b, x: 1, y: -9}\n"),
