@@ -97,7 +97,12 @@ ProfileCatalog parse_profiles(const YAML::Node& root, const std::string& file, P
 }
 
 ProfileCatalog parse_profiles_text(const std::string& text, const std::string& file, ProfileCatalog base) {
-  return parse_profiles(parse_text(text, file, "a profile file"), file, std::move(base));
+  const YAML::Node root = parse_text(text, file, "a profile file");
+  // An empty file (a wrong path to /dev/null, a file cut off) loaded as "no change"; the other
+  // loaders refuse one.
+  if (!root || root.IsNull())
+    throw LoadError(file, 1, 1, "an empty profile file (expected a mapping 'profiles: {NAME: {sigma_front: ...}}')");
+  return parse_profiles(root, file, std::move(base));
 }
 
 ProfileCatalog load_profiles(const std::filesystem::path& path, ProfileCatalog base) {

@@ -50,6 +50,9 @@ TEST(ProfileYaml, ErrorsHaveLineAndColumn) {
   expect_error("profiles:\n  a:\n    cooperation_zones:\n      - {direction: 0}\n", 4, "missing 'width'");
   expect_error("profiles:\n  a: [1, 2]\n", 2, "expected a mapping of parameters");
   expect_error("profiles:\n  a: {sigma_side: 1\n", 3, "YAML syntax error");
+  // An empty file (profiles --profiles /dev/null) loaded as "no change".
+  expect_error("", 1, "an empty profile file (expected a mapping 'profiles: {NAME: {sigma_front: ...}}')");
+  expect_error("# nothing\n", 1, "an empty profile file");
   EXPECT_THROW(io::load_profiles("/nonexistent/p.yaml"), LoadError);
 }
 
