@@ -17,7 +17,9 @@
 #include "proxnav/geometry/angles.hpp"
 #include "proxnav/io/json_text.hpp"
 #include "proxnav/io/mission_output.hpp"
+#include "proxnav/common/read_file.hpp"
 #include "proxnav/io/mission_yaml.hpp"
+#include "proxnav/io/navigation_yaml.hpp"
 #include "proxnav/io/scenario_yaml.hpp"
 
 namespace proxnav::cli {
@@ -31,6 +33,8 @@ struct SimulateArgs {
   int threads = 1;  // set by add_threads_option
   std::string condition = "proposed";
   double max_time_s = 600.0;
+  std::string navigation;      // a YAML file with a mission's navigation: keys
+  std::string navigation_key;  // where in it ("" = its root)
   bool quiet = false;
   bool json = false;
 };
@@ -48,6 +52,16 @@ int simulate(const SimulateArgs& a) {
   spec.name = "simulate_" + scenario.name;
   spec.condition = *mission::condition_from_string(a.condition);
   spec.limits.max_time_s = a.max_time_s;
+  if (!a.navigation.empty()) {
+    // On top of the scenario's (its rates.planner stays the replan rate unless the file sets
+    // replan_frequency), as a mission's navigation: block is.
+    spec.navigation = io::parse_navigator_params_text(
+        read_file_limited(a.navigation, kMaxTextFileBytes, "navigation file"), a.navigation, a.navigation_key,
+        spec.navigation);
+  } else if (!a.navigation_key.empty()) {
+    std::cerr << "error: --navigation-key needs --navigation FILE\n";
+    return kExitInputError;
+  }
   if (const std::string off = io::off_map_text(a.goal[0], a.goal[1], spec.static_map); !off.empty()) {
     std::cerr << "error: --goal: " << off << "\n";
     return kExitInputError;
@@ -102,6 +116,11 @@ void register_simulate(CLI::App& app, Context& ctx) {
   s->add_option("--max-time", args->max_time_s, "Simulated time limit [s], at most 86400 (one day)")
       ->check(positive_up_to(mission::kMaxMissionTime))
       ->capture_default_str();
+  s->add_option("--navigation", args->navigation,
+                 "YAML file with the keys of a mission's navigation: block (planner, controller, goal_checker, ...)")
+      ->check(CLI::ExistingFile);
+  s->add_option("--navigation-key", args->navigation_key,
+                "Dot-separated path of the block in that file, e.g. navigation (default: its root)");
   s->add_flag("--quiet", args->quiet, "No live status on stderr");
   s->add_flag("--json", args->json, "Print metrics.json on stdout instead of the summary");
   s->footer("Writes DIR/metrics.json, DIR/trajectory.csv and DIR/mission.png.\n"

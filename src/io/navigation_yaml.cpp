@@ -225,7 +225,7 @@ NavigatorParams parse_navigator_params(const YAML::Node& node, const std::string
 }
 
 NavigatorParams parse_navigator_params_text(const std::string& text, const std::string& file,
-                                            const std::string& key_path) {
+                                            const std::string& key_path, NavigatorParams base) {
   const YAML::Node root = load_yaml_single_document(text, file, "a navigation file");
   YAML::Node node = root;
   std::string walked;
@@ -237,7 +237,7 @@ NavigatorParams parse_navigator_params_text(const std::string& text, const std::
     if (!cur.IsMap() || !cur[part]) throw LoadError::at_key(file, walked, "missing");
     node.reset(cur[part]);  // reset, not operator= (which would overwrite the parent's content)
   }
-  return parse_navigator_params(node, file, key_path);
+  return parse_navigator_params(node, file, key_path, std::move(base));
 }
 
 }  // namespace proxnav::io

@@ -150,6 +150,30 @@ TEST(SimulateCommand, AnOutputNameThatIsAnInputIsRefused) {
   EXPECT_EQ(read_text(dir / "events.jsonl"), scenario);
 }
 
+// --navigation takes the keys of a mission's navigation: block (simulate had no way to set the
+// planner or controller): half the speed, twice the time over the same path.
+TEST(SimulateCommand, ANavigationFileSetsTheNavigator) {
+  TempDir dir;
+  write_text(dir / "nav.yaml", "m:\n  navigation:\n    controller: {desired_linear_vel: 0.15}\n");
+  const auto base = run_command(simulate("--goal -1 -5.5 --out " + (dir / "a").string()));
+  const auto slow = run_command(simulate("--goal -1 -5.5 --out " + (dir / "b").string() + " --navigation " +
+                                         (dir / "nav.yaml").string() + " --navigation-key m.navigation"));
+  ASSERT_EQ(base.exit_code, 0) << base.err;
+  ASSERT_EQ(slow.exit_code, 0) << slow.err;
+  EXPECT_NE(base.out.find("tau 9.90 s   d_t 2.37 m"), std::string::npos) << base.out;
+  EXPECT_NE(slow.out.find("tau 18.75 s   d_t 2.37 m"), std::string::npos) << slow.out;
+  write_text(dir / "bad.yaml", "controller: {desired_linear_vel: fast}\n");
+  auto r = run_command(simulate("--goal -1 -5.5 --out " + (dir / "c").string() + " --navigation " +
+                                (dir / "bad.yaml").string()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((dir / "bad.yaml").string() + ":1:34: controller.desired_linear_vel: expected a number, got 'fast'"),
+            std::string::npos) << r.err;
+  r = run_command(simulate("--goal -1 -5.5 --out " + (dir / "c").string() + " --navigation " +
+                           (dir / "nav.yaml").string() + " --navigation-key navigation"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((dir / "nav.yaml").string() + ": navigation: missing"), std::string::npos) << r.err;
+}
+
 // An activity with no profile is an input error at its place in the scenario, before the run.
 TEST(SimulateCommand, AnUnknownActivityIsAnInputError) {
   TempDir dir;

@@ -35,8 +35,10 @@ navigation::NavigatorParams parse_navigator_params(const YAML::Node& node, const
                                                    const std::string& key_path,
                                                    navigation::NavigatorParams base = {});
 
-/// Parses YAML text and reads the block at dot-separated `key_path` ("" = the document root).
+/// Parses YAML text and reads the block at dot-separated `key_path` ("" = the document root) on
+/// top of `base`; a missing key on the path is "file: key.path: missing".
 navigation::NavigatorParams parse_navigator_params_text(const std::string& text, const std::string& file,
-                                                        const std::string& key_path);
+                                                        const std::string& key_path,
+                                                        navigation::NavigatorParams base = {});
 
 }  // namespace proxnav::io
