@@ -58,6 +58,7 @@ int simulate(const SimulateArgs& a) {
     spec.navigation = io::parse_navigator_params_text(
         read_file_limited(a.navigation, kMaxTextFileBytes, "navigation file"), a.navigation, a.navigation_key,
         spec.navigation);
+    spec.inputs.emplace_back(a.navigation, "the navigation file");
   } else if (!a.navigation_key.empty()) {
     std::cerr << "error: --navigation-key needs --navigation FILE\n";
     return kExitInputError;
