@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <system_error>
@@ -58,6 +59,11 @@ std::optional<double> finite_number(const std::string& text) {
 const CLI::Validator kFiniteNumber(
     [](std::string& text) -> std::string {
       if (finite_number(text)) return "";
+      // An option taking up to three numbers takes the next word too (`--goal -2 -5 s.yaml`).
+      std::error_code ec;
+      if (!text.empty() && std::filesystem::exists(text, ec))
+        return "expected a finite number, got '" + text + "' (a file: put it before the option, or end the "
+               "option's numbers with --)";
       return "expected a finite number, got '" + text + "'";
     },
     "", "finite number");

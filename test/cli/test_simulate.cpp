@@ -207,6 +207,13 @@ TEST(SimulateCommand, ARobotStartInsideAWallIsAnInputError) {
 TEST(SimulateCommand, MissingGoalIsAUsageError) {
   const auto r = run_command(simulate(""));
   EXPECT_EQ(r.exit_code, 2) << r.err;
+  // The scenario after --goal's two numbers is taken as its yaw: the message says what to do.
+  const std::string scenario = (source_dir() / "scenarios/house.yaml").string();
+  const auto after = run_command(std::string(PROXNAV_EXE) + " simulate --goal -1 -5.5 " + scenario + " --quiet");
+  EXPECT_EQ(after.exit_code, 2);
+  EXPECT_NE(after.err.find("--goal: expected a finite number, got '" + scenario +
+                           "' (a file: put it before the option, or end the option's numbers with --)"),
+            std::string::npos) << after.err;
 }
 
 }  // namespace
