@@ -16,6 +16,7 @@
 #include "proxnav/io/map_server.hpp"
 #include "proxnav/io/nav2_params.hpp"
 #include "proxnav/io/profile_yaml.hpp"
+#include "proxnav/io/scenario_yaml.hpp"
 #include "proxnav/simulation/world_spec.hpp"
 #include "cairo_scratch.hpp"
 #include "social_yaml_util.hpp"
@@ -326,6 +327,8 @@ RenderJob load_render_config(const std::filesystem::path& path) {
     }
     job.options.robot = geometry::Pose2D{req_double(r, "x", file, "robot"), req_double(r, "y", file, "robot"),
                                          r["yaw"] ? to_double(r["yaw"], file, "robot.yaw") : 0.0};
+    if (const std::string off = off_map_text(job.options.robot->x, job.options.robot->y, job.map); !off.empty())
+      fail(r, file, "robot: " + off);
   }
   if (root["nav2_key"] && !root["nav2_params"])
     fail(root["nav2_key"], file, "nav2_key: needs nav2_params (the Nav2 parameters file to read the block from)");
@@ -381,6 +384,10 @@ RenderJob load_render_config(const std::filesystem::path& path) {
       p.id = pn["id"] ? to_string(pn["id"], file, ctx + ".id") : "p" + std::to_string(i);
       p.pose.x = req_double(pn, "x", file, ctx);
       p.pose.y = req_double(pn, "y", file, ctx);
+      // Off the drawn grid she is drawn nowhere (swapped x and y, a map's other origin), as the
+      // scenarios refuse a person off their map.
+      if (const std::string off = off_map_text(p.pose.x, p.pose.y, job.map); !off.empty())
+        fail(pn, file, ctx + ": " + off);
       if (pn["yaw"]) p.pose.yaw = geometry::normalize_angle(to_double(pn["yaw"], file, ctx + ".yaw"));
       p.activity = pn["activity"] ? to_string(pn["activity"], file, ctx + ".activity") : "default";
       if (!job.catalog.contains(p.activity)) {

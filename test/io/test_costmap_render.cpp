@@ -161,6 +161,20 @@ TEST(CostmapRender, ConfigChecksNav2KeyAndSpeeds) {
   EXPECT_EQ(config_error(tmp / "s.yaml"), "no error");
 }
 
+// A person or the robot off the drawn area was drawn nowhere without a word (swapped x and y);
+// refused as a scenario refuses a person off its map.
+TEST(CostmapRender, PeopleAndTheRobotOffTheAreaAreRefused) {
+  proxnav::testing::TempDir tmp;
+  proxnav::testing::write_text(tmp / "p.yaml", "area: {size: [4, 2]}\npeople:\n  - {id: a, x: 1, y: 3}\n");
+  EXPECT_EQ(config_error(tmp / "p.yaml"),
+            (tmp / "p.yaml").string() + ":3:5: people[0]: (1, 3) is off the map, which covers x 0..4, y 0..2 m");
+  proxnav::testing::write_text(tmp / "r.yaml", "area: {size: [4, 2]}\nrobot: {x: -0.5, y: 1}\n");
+  EXPECT_EQ(config_error(tmp / "r.yaml"),
+            (tmp / "r.yaml").string() + ":2:8: robot: (-0.5, 1) is off the map, which covers x 0..4, y 0..2 m");
+  proxnav::testing::write_text(tmp / "ok.yaml", "area: {size: [4, 2]}\nrobot: {x: 3.9, y: 0}\npeople: [{x: 0, y: 1.99}]\n");
+  EXPECT_EQ(config_error(tmp / "ok.yaml"), "no error");
+}
+
 TEST(CostmapCsv, OneRowPerCellFromTheOrigin) {
   costmap::Costmap2D grid(2, 2, 0.5, -1.0, 2.0, 0);
   grid.set_cost(1, 0, 254);
