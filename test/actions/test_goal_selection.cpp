@@ -293,15 +293,7 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-// The message of the std::invalid_argument `f` throws ("" when it throws none).
-std::string invalid_argument_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using proxnav::testing::invalid_argument_of;
 }  // namespace
 
 TEST(SelectorParamsValidation, AnInfiniteOrLargeNudgeIsRefusedBeforeTheWalk) {

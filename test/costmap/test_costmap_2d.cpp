@@ -7,6 +7,7 @@
 
 #include "proxnav/costmap/combine.hpp"
 #include "proxnav/costmap/costmap_2d.hpp"
+#include "proxnav_test/helpers.hpp"
 
 using namespace proxnav::costmap;
 
@@ -14,16 +15,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The message of the std::invalid_argument `f` throws ("" when it throws none).
-template <class F>
-std::string invalid_argument_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using proxnav::testing::invalid_argument_of;
 }  // namespace
 
 TEST(Costmap2D, WorldToMapAndCellCentres) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "proxnav/mission/experiment.hpp"
+#include "proxnav_test/helpers.hpp"
 #include "room_fixture.hpp"
 
 using namespace proxnav;
@@ -188,14 +189,7 @@ TEST(Experiment, ARunWithoutTheMeasuredActionsFails) {
 }
 
 namespace {
-std::string invalid_argument_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using proxnav::testing::invalid_argument_of;
 }  // namespace
 
 TEST(Experiment, APlanWithMoreIterationsThanItsHeadingsIsRefusedBeforeAnyRun) {

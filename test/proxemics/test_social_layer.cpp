@@ -517,14 +517,7 @@ TEST(SocialLayer, BuildCostmapOccludesWithTheStaticMap) {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string invalid_argument_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using proxnav::testing::invalid_argument_of;
 
 // What constructing a layer with `p` throws ("" when it is taken).
 std::string refusal(const SocialLayer::Params& p) {

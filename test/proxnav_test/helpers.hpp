@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 
@@ -51,6 +52,17 @@ std::string load_error_of(F&& f) {
     return e.what();
   }
   return "no error";
+}
+
+/// The message of the std::invalid_argument `f()` throws, or "" when it throws none.
+template <class F>
+std::string invalid_argument_of(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& s) {
