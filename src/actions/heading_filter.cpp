@@ -30,8 +30,9 @@ double HeadingFilter::update(double time_s, double heading_rad) {
   if (!std::isfinite(time_s))
     throw std::invalid_argument("HeadingFilter: time must be a finite number [s], got " + num(time_s));
   if (tau_s_ <= 0.0) {
-    // As the filtered estimate: in (-pi, pi] (a heading already in [-pi, pi] is returned as is).
-    return std::abs(heading_rad) <= geometry::kPi ? heading_rad : geometry::normalize_angle(heading_rad);
+    // As the filtered estimate: in (-pi, pi] (a heading already in (-pi, pi) is returned as is;
+    // -pi is pi).
+    return std::abs(heading_rad) < geometry::kPi ? heading_rad : geometry::normalize_angle(heading_rad);
   }
   const geometry::Vec2 measured{std::cos(heading_rad), std::sin(heading_rad)};
   if (!started_) {
@@ -43,7 +44,8 @@ double HeadingFilter::update(double time_s, double heading_rad) {
   }
   started_ = true;
   last_s_ = time_s;
-  return std::atan2(estimate_.y(), estimate_.x());
+  // atan2 gives -pi for (-1, -0): (-pi, pi] like every heading here (exact for the rest).
+  return geometry::normalize_angle(std::atan2(estimate_.y(), estimate_.x()));
 }
 
 }  // namespace proxnav::actions

@@ -519,11 +519,18 @@ void read_scenario_map(Scenario& s) {
   s.static_map = std::move(loaded.map);
   s.map_image = loaded.meta.image;
   if (s.world.walls.empty()) {
+    const costmap::Costmap2D& m = *s.static_map;
+    const double far = std::max({std::abs(m.origin_x()), std::abs(m.origin_y()), std::abs(m.origin_x() + m.size_x_m()),
+                                 std::abs(m.origin_y() + m.size_y_m())});
+    if (far > simulation::kMaxWallCoordinateM)  // the walls derived from it would be refused unlocated
+      throw LoadError(s.map_yaml->string(), 0, 0,
+                      "the map reaches " + format_double(far) + " m from the origin; the walls derived from it must "
+                      "lie within ±1e9 m (give the scenario a walls file, or move the map's origin)");
     s.world.walls = segments_from_occupied_cells(*s.static_map);
     // Held to the limit a walls list is (every tick checks the robot against every segment).
     if (s.world.walls.size() > kMaxScenarioWalls)
       throw LoadError(s.map_yaml->string(), 0, 0,
-                      "the map's occupied cells make " + std::to_string(s.world.walls.size()) +
+                      "the map's occupied and unknown cells make " + std::to_string(s.world.walls.size()) +
                           " wall segments, more than " + std::to_string(kMaxScenarioWalls) +
                           " (give the scenario a walls file, or a map with fewer separate occupied areas)");
   }

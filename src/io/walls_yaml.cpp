@@ -48,7 +48,7 @@ std::vector<double> wall_numbers(const std::string& file, const YAML::Node& n, c
   auto out = numbers(file, n, 4, what, shape);
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (std::abs(out[i]) > simulation::kMaxWallCoordinateM)
-      throw error_at(file, n[i], what + ": expected a coordinate within ±1e6 m (1000 km) of the origin");
+      throw error_at(file, n[i], what + ": expected a coordinate within ±1e9 m of the origin");
   }
   return out;
 }

@@ -228,7 +228,7 @@ struct YamlReader {
     const auto v = numbers(n, path, 4, 4);
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (std::abs(v[i]) > simulation::kMaxWallCoordinateM)
-        fail(n[i], index(path, i), "expected a coordinate within ±1e6 m (1000 km) of the origin");
+        fail(n[i], index(path, i), "expected a coordinate within ±1e9 m of the origin");
     }
     return v;
   }

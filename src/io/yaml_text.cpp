@@ -60,19 +60,39 @@ void reject_control_bytes(const std::string& text, const std::string& file) {
     }
   }
 }
-/// Records where each document starts (its `---`, else its first token) and nothing else.
+/// Records where each document starts (its `---`, else its first token) and whether it holds
+/// anything but null: a file that ends with `---` has an empty last document, nothing ignored.
 class DocumentStarts : public YAML::EventHandler {
  public:
   std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  std::vector<bool> content;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    content.push_back(false);
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { mark_content(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { mark_content(); }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    mark_content();
+  }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    mark_content();
+  }
   void OnMapEnd() override {}
+  /// The start of the first document after the first that holds something, if any.
+  const YAML::Mark* second_with_content() const {
+    for (std::size_t i = 1; i < starts.size(); ++i)
+      if (content[i]) return &starts[i];
+    return nullptr;
+  }
+
+ private:
+  void mark_content() {
+    if (!content.empty()) content.back() = true;
+  }
 };
 }  // namespace
 
@@ -84,14 +104,16 @@ YAML::Node load_yaml_single_document(const std::string& text, const std::string&
   std::istringstream in(text);
   YAML::Parser parser(in);
   DocumentStarts starts;
+  const YAML::Mark* second = nullptr;
   try {
-    while (starts.starts.size() < 2 && parser.HandleNextDocument(starts)) {
+    while (!(second = starts.second_with_content()) && parser.HandleNextDocument(starts)) {
     }
   } catch (const YAML::Exception&) {
+    // A syntax error inside a later document: it holds something, and is refused as one.
+    if (starts.starts.size() >= 2) second = &starts.starts.back();
   }
-  if (starts.starts.size() >= 2) {
-    const YAML::Mark& m = starts.starts[1];
-    throw LoadError(file, one_based(m.line), one_based(m.column),
+  if (second) {
+    throw LoadError(file, one_based(second->line), one_based(second->column),
                     "a second YAML document (" + what + " holds one; the first would be read and this one ignored)");
   }
   return root;

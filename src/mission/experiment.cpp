@@ -160,7 +160,7 @@ ExperimentResult run_experiment(const ExperimentPlan& plan,
       // order) finishes, so the smallest failing order is the one jobs = 1 meets first.
       if (failed.load()) return;
       const std::size_t order = next.fetch_add(1);
-      if (order >= total) return;
+      if (order >= total || failed.load()) return;  // a run failed between the check and the hand-out
       try {
         run_one(order);
       } catch (...) {

@@ -408,7 +408,7 @@ void SocialLayer::update_costs(costmap::Costmap2D& master, const CellWindow& win
   prepare();  // nothing left to draw when the LayeredCostmap called it
   if (!master.same_geometry(grid_)) return;
   if (params_.combine == costmap::CombineMode::kMax) {
-    combine_max(master, grid_, window);
+    combine_max(master, grid_, master.clip(window));  // as costmap::combine clips
   } else {
     costmap::combine(master, grid_, window, params_.combine);
   }

@@ -18,7 +18,7 @@ std::string validate(const WorldSpec& spec) {
     const auto& w = spec.walls[i];
     if (!w.a.allFinite() || !w.b.allFinite()) return "wall " + std::to_string(i) + " is not finite";
     if (w.a.cwiseAbs().maxCoeff() > kMaxWallCoordinateM || w.b.cwiseAbs().maxCoeff() > kMaxWallCoordinateM)
-      return "wall " + std::to_string(i) + " lies beyond 1e6 m (1000 km) from the origin";
+      return "wall " + std::to_string(i) + " lies beyond 1e9 m from the origin";
   }
   const RobotSpec& r = spec.robot;
   if (!finite_pose(r.start)) return "robot start pose is not finite";

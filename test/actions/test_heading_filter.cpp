@@ -99,7 +99,8 @@ TEST(HeadingFilter, ZeroTimeConstantNormalisesLikeTheFilter) {
   EXPECT_NEAR(HeadingFilter(1.0).update(0.0, 7.0), 7.0 - 2 * kPi, 1e-12);
   EXPECT_DOUBLE_EQ(HeadingFilter(-1.0).update(0.0, -4.0), 2 * kPi - 4.0);
   EXPECT_EQ(pass.update(0.1, kPi), kPi);    // in range: as given, bit for bit
-  EXPECT_EQ(pass.update(0.2, -kPi), -kPi);
+  EXPECT_EQ(pass.update(0.2, -kPi), kPi);   // (-pi, pi]: -pi is pi
+  EXPECT_EQ(HeadingFilter(1.0).update(0.0, -kPi), kPi);
   EXPECT_EQ(invalid_argument_of(pass, 0.3, kNaN), "HeadingFilter: heading must be a finite number [rad], got nan");
 }
 

@@ -409,11 +409,11 @@ TEST(MapServer, ModeAnyCaseNegateIntegerAndOneDocument) {
   EXPECT_EQ(error_of(write_map(d, "---\nimage: x.pgm\n", "0", 1)),
             m.string() + ":4:1: a second YAML document (a map YAML holds one; the first would be read and this "
                          "one ignored)");
-  // Also when the second document does not parse, or is empty.
+  // Also when the second document does not parse. An empty one (a file that ends with `---`)
+  // has nothing to ignore and loads (until session 23 it was refused).
   EXPECT_EQ(error_of(write_map(d, "--- \n  [broken\n", "0", 1)).substr(0, m.string().size() + 25),
             m.string() + ":4:1: a second YAML docum");
-  EXPECT_EQ(error_of(write_map(d, "---\n", "0", 1)).substr(0, m.string().size() + 25),
-            m.string() + ":4:1: a second YAML docum");
+  EXPECT_EQ(error_of(write_map(d, "---\n", "0", 1)), "no error");
   // A first `---` and a closing `...` are one document.
   write_text(d / "one.yaml", "---\nimage: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n...\n");
   EXPECT_EQ(load_map_server(d / "one.yaml").size_x(), 1);

@@ -122,13 +122,16 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
   // A wall from -1e308 to 1e308 loaded, and the robot drove through it (infinite length, NaN
   // direction); a box edge likewise.
   EXPECT_EQ(error_of("walls: {segments: [[-1e308, 2.5, 1e308, 2.5]]}\n"),
-            "s.yaml:1:21: walls.segments[0][0]: expected a coordinate within ±1e6 m (1000 km) of the origin");
-  EXPECT_EQ(error_of("boxes: [[0, 0, 1, 2e6]]\n"),
-            "s.yaml:1:19: boxes[0][3]: expected a coordinate within ±1e6 m (1000 km) of the origin");
+            "s.yaml:1:21: walls.segments[0][0]: expected a coordinate within ±1e9 m of the origin");
+  EXPECT_EQ(error_of("boxes: [[0, 0, 1, 2e9]]\n"),
+            "s.yaml:1:19: boxes[0][3]: expected a coordinate within ±1e9 m of the origin");
   // A second document was dropped without a word: its people were not in the run.
   EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\npeople: [{id: p1, pose: [1, 1, 0]}]\n"),
             "s.yaml:2:1: a second YAML document (a scenario file holds one; the first would be read and this one "
             "ignored)");
+  // A file that ends with `---` (or a null document) has nothing to ignore.
+  EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\n"), "no error");
+  EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\n~\n---\n"), "no error");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n  social_layer: {plugin: social, cutoff: 300}\n"),
             "s.yaml:3:17: costmap.social_layer.cutoff: must be below amplitude (300 >= 254: no zone would be drawn)");
   EXPECT_EQ(error_of("costmap:\n  plugins: [social_layer]\n"
@@ -363,8 +366,17 @@ TEST(ScenarioYaml, WallsDerivedFromAMapAreBounded) {
   proxnav::testing::write_text(tmp / "c.yaml", "image: c.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
   proxnav::testing::write_text(tmp / "s.yaml", "map: c.yaml\nrobot: {start: [1, 1, 0]}\n");
   EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "s.yaml"); }),
-            (tmp / "c.yaml").string() + ": the map's occupied cells make 2000000 wall segments, more than 1000000 "
+            (tmp / "c.yaml").string() + ": the map's occupied and unknown cells make 2000000 wall segments, more than 1000000 "
                                          "(give the scenario a walls file, or a map with fewer separate occupied areas)");
+  // UTM coordinates (about 1e7 m) load; a map beyond the walls' bound is named, not "wall 0".
+  proxnav::testing::write_text(tmp / "u.pgm", std::string("P5 2 2 255\n") + std::string(4, '\xff'));
+  proxnav::testing::write_text(tmp / "u.yaml", "image: u.pgm\nresolution: 0.05\norigin: [500000, 4649776, 0]\n");
+  proxnav::testing::write_text(tmp / "us.yaml", "map: u.yaml\n");
+  EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "us.yaml"); }), "no error");
+  proxnav::testing::write_text(tmp / "u.yaml", "image: u.pgm\nresolution: 0.05\norigin: [2e9, 0, 0]\n");
+  EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "us.yaml"); }),
+            (tmp / "u.yaml").string() + ": the map reaches 2000000000.1 m from the origin; the walls derived from it "
+                                        "must lie within ±1e9 m (give the scenario a walls file, or move the map's origin)");
 }
 
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {

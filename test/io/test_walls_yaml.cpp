@@ -57,7 +57,7 @@ TEST(WallsYaml, ParsesAndRasterises) {
 TEST(WallsYaml, Errors) {
   // A wall from -1e308 to 1e308 has an infinite length: it was never drawn (0 occupied cells).
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\nwalls:\n  - [-1e308, 0.5, 1e308, 0.5]\n"),
-            "w.yaml:5:6: wall: expected a coordinate within ±1e6 m (1000 km) of the origin");
+            "w.yaml:5:6: wall: expected a coordinate within ±1e9 m of the origin");
   // A second document was dropped without a word (its boxes missing from the map).
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\n---\nboxes:\n  - [0, 0, 1, 1]\n"),
             "w.yaml:4:1: a second YAML document (a walls file holds one; the first would be read and this one ignored)");

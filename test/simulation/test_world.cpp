@@ -274,7 +274,7 @@ TEST(World, InvalidSpecThrows) {
   EXPECT_EQ(validate(fine), "social_force.step must be >= 0.001 s");
   WorldSpec far = open_field();
   far.walls.push_back({{-1e308, 2.5}, {1e308, 2.5}});
-  EXPECT_EQ(validate(far), "wall " + std::to_string(far.walls.size() - 1) + " lies beyond 1e6 m (1000 km) from the origin");
+  EXPECT_EQ(validate(far), "wall " + std::to_string(far.walls.size() - 1) + " lies beyond 1e9 m from the origin");
 }
 
 TEST(SocialForce, WalkerAvoidsTheStandingRobot) {

@@ -18,10 +18,11 @@ inline constexpr double kMaxBodyRadiusM = 5.0;
 /// The smallest social-force Euler step `step_s` may ask for [s]: 50 substeps per 0.05 s tick
 /// (PedSim's 0.04; a step of 1e-9 s asked for 5·10^7 substeps a tick and never finished).
 inline constexpr double kMinSocialForceStepS = 1e-3;
-/// Wall coordinates lie within ±kMaxWallCoordinateM [m] (1000 km): a wall from -1e308 to 1e308
-/// has an infinite length, its direction is NaN, and neither the rasteriser nor the collision
-/// test saw it (the robot drove through).
-inline constexpr double kMaxWallCoordinateM = 1e6;
+/// Wall coordinates lie within ±kMaxWallCoordinateM [m] (a million km: UTM coordinates, about
+/// 1e7 m, fit): a wall from -1e308 to 1e308 has an infinite length, its direction is NaN, and
+/// neither the rasteriser nor the collision test saw it (the robot drove through). Within the
+/// bound a length squared stays finite.
+inline constexpr double kMaxWallCoordinateM = 1e9;
 
 /// Diff-drive robot: start pose, body and limits (SPEC §6; acceleration defaults as Nav2's
 /// controllers: 2.5 m/s², 3.2 rad/s²).
