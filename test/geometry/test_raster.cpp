@@ -95,6 +95,27 @@ TEST(Raster, DiscAndBox) {
   EXPECT_EQ(clipped, (std::set<std::pair<int, int>>{{0, 8}, {0, 9}}));
 }
 
+// A ray to 1e20 m (an obstacle layer's raytrace_max_range of 1e20 with a far return) cast
+// floor(1e20) to int; its first cells and their spans are the exact ray's.
+TEST(Raster, ARayFarBeyondTheIntRangeVisitsItsFirstCells) {
+  const GridGeometry g{10, 10, 1.0, 0.0, 0.0};
+  std::vector<std::tuple<int, int, double, double>> spans;
+  for_each_cell_span_on_ray(
+      g, Vec2(0.5, 0.5), Vec2(1e20, 0.5), [&](int x, int y, double t0, double t1) { spans.emplace_back(x, y, t0, t1); },
+      4);
+  ASSERT_EQ(spans.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(std::get<0>(spans[i]), i);
+    EXPECT_EQ(std::get<1>(spans[i]), 0);
+  }
+  EXPECT_NEAR(std::get<3>(spans[0]) * 1e20, 0.5, 1e-6);  // the x = 1 boundary, on the whole ray
+  EXPECT_NEAR(std::get<3>(spans[3]) * 1e20, 3.5, 1e-6);
+  spans.clear();
+  for_each_cell_span_on_ray(g, Vec2(-1e20, 0.5), Vec2(0.5, 0.5),
+                            [&](int x, int y, double t0, double t1) { spans.emplace_back(x, y, t0, t1); });
+  EXPECT_TRUE(spans.empty());  // a start beyond the int range: nothing
+}
+
 TEST(Raster, RaySpansTileTheSegmentInOrder) {
   const GridGeometry g{10, 10, 0.5, -1.0, 0.0};
   // From (-0.9, 0.1) to (2.6, 1.6): dx = 7 cells, dy = 3 cells in grid units.

@@ -78,7 +78,20 @@ void for_each_cell_span_on_ray(const GridGeometry& g, const Vec2& from, const Ve
                                Visitor&& visit, int max_cells = 1 << 20) {
   if (!from.allFinite() || !to.allFinite() || g.resolution <= 0) return;
   const double fx = (from.x() - g.origin_x) / g.resolution, fy = (from.y() - g.origin_y) / g.resolution;
-  const double tx = (to.x() - g.origin_x) / g.resolution, ty = (to.y() - g.origin_y) / g.resolution;
+  double tx = (to.x() - g.origin_x) / g.resolution, ty = (to.y() - g.origin_y) / g.resolution;
+  // Cell indices are ints: a start beyond 1e9 cells visits nothing, and an end beyond is moved
+  // back along the ray to 1e9 cells (the first max_cells cells are the same), with the spans'
+  // t still measured on the whole segment. A ray to 1e20 m cast floor(1e21) to int (UB).
+  constexpr double kMaxCell = 1e9;
+  if (!(std::abs(fx) <= kMaxCell && std::abs(fy) <= kMaxCell)) return;
+  double t_scale = 1.0;
+  for (const auto& [f, t] : {std::pair{fx, tx}, std::pair{fy, ty}}) {
+    if (std::abs(t) > kMaxCell) t_scale = std::min(t_scale, ((t > 0 ? kMaxCell : -kMaxCell) - f) / (t - f));
+  }
+  if (t_scale < 1.0) {
+    tx = fx + t_scale * (tx - fx);
+    ty = fy + t_scale * (ty - fy);
+  }
   int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
   const int ex = static_cast<int>(std::floor(tx)), ey = static_cast<int>(std::floor(ty));
   const double dx = tx - fx, dy = ty - fy;
@@ -92,7 +105,7 @@ void for_each_cell_span_on_ray(const GridGeometry& g, const Vec2& from, const Ve
   for (int n = 0; n < max_cells; ++n) {
     const bool last = x == ex && y == ey;
     const double t_out = last ? 1.0 : std::min(std::min(t_max_x, t_max_y), 1.0);
-    visit(x, y, t_in, t_out);
+    visit(x, y, t_in * t_scale, t_out * t_scale);
     if (last) return;
     t_in = t_out;
     if (t_max_x < t_max_y) {
