@@ -105,12 +105,27 @@ YAML::Node load_yaml_single_document(const std::string& text, const std::string&
   YAML::Parser parser(in);
   DocumentStarts starts;
   const YAML::Mark* second = nullptr;
+  bool not_yaml = false;
   try {
-    while (!(second = starts.second_with_content()) && parser.HandleNextDocument(starts)) {
+    // yaml-cpp can start document after empty document at a token it does not consume (a fuzzed
+    // input hung here, adding documents for ever): a document that starts where the one before
+    // it started is text after the first document that is not YAML (`[5, 13], y in ...`).
+    for (std::size_t seen = 0; !(second = starts.second_with_content()); seen = starts.starts.size()) {
+      if (!parser.HandleNextDocument(starts) || starts.starts.size() == seen) break;
+      const std::size_t n = starts.starts.size();
+      if (n >= 3 && starts.starts[n - 1].pos <= starts.starts[n - 2].pos) {
+        second = &starts.starts[n - 1];
+        not_yaml = true;
+        break;
+      }
     }
   } catch (const YAML::Exception&) {
     // A syntax error inside a later document: it holds something, and is refused as one.
     if (starts.starts.size() >= 2) second = &starts.starts.back();
+  }
+  if (not_yaml) {
+    throw LoadError(file, one_based(second->line), one_based(second->column),
+                    "YAML syntax error: text after the end of the document");
   }
   if (second) {
     throw LoadError(file, one_based(second->line), one_based(second->column),

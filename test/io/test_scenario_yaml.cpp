@@ -129,6 +129,9 @@ TEST(ScenarioYaml, ValuesThatSilentlyBrokeTheRunAreRefused) {
   EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\npeople: [{id: p1, pose: [1, 1, 0]}]\n"),
             "s.yaml:2:1: a second YAML document (a scenario file holds one; the first would be read and this one "
             "ignored)");
+  // Text after a flow collection that ends the document: yaml-cpp started empty documents there
+  // for ever (a fuzzed walls file hung the loader).
+  EXPECT_EQ(error_of("[5, 13], y in [-7, 0]\n"), "s.yaml:1:8: YAML syntax error: text after the end of the document");
   // A file that ends with `---` (or a null document) has nothing to ignore.
   EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\n"), "no error");
   EXPECT_EQ(error_of("robot: {start: [0, 0, 0]}\n---\n~\n---\n"), "no error");
