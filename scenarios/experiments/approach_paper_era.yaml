@@ -1,5 +1,5 @@
 # The approach experiment as the paper's own code measured it (a reconstruction, not our protocol).
-# Everything is approach.yaml's, plus the two places where the reference's code of the paper's
+# Everything is approach.yaml's, plus the three places where the reference's code of the paper's
 # time (WAF 2020: social_navigation_plugins, social_navigation_exp_tools) differs from SPEC §3/§7:
 #  1. Zone size. Its asymmetric Gaussian used the var_* parameters directly as sigma in metres;
 #     the halving (sigma = var/2, SPEC §3) came later. So the zones are twice as wide, clipped,
@@ -10,6 +10,11 @@
 #     switch to `approaching` and drew p1 with its fall-back `default` block (var 0.9/0.9/1.2),
 #     which has no cooperation zone. This is an assumption: the reference ships no configuration
 #     for that condition.
+#  3. The intimate disc. It drew it as 252 (SPEC §3), with no inscribed ring: passable for
+#     planners and below its intimate threshold of 253, so a robot whose body reaches into r_i
+#     (centre within r_i + r_robot) counts as personal, not intimate. The motion guard then keeps
+#     the robot's centre only 0.47 m from p1 (the bodies), and the approach never picks the
+#     point at r_i, inside that: it stands at r_i + r_robot.
 # Run: proxnav experiment approach --mission scenarios/experiments/approach_paper_era.yaml
 name: experiment_approach_paper_era
 description: the approach experiment measured as the paper-era reference code did (reconstruction)
@@ -32,7 +37,7 @@ scenario:
       activity: approaching   # as in the reference after its first approach (never restored)
       behaviour: standing
   costmap:
-    social_layer: {intimate_radius: 0.4}
+    social_layer: {intimate_radius: 0.4, intimate_cost: 252}   # 3. the reference's passable disc
 domain: ../../domains/social_nav.pddl
 problem: ../../domains/problems/experiment_approach.pddl
 bindings: {r1: robot, p1: {person: p1}, home: {waypoint: home}, living_room: {waypoint: living_room}}

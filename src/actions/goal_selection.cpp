@@ -21,6 +21,7 @@ std::string to_string(Verdict v) {
     case Verdict::kUnknown: return "unknown";
     case Verdict::kTooCostly: return "too costly";
     case Verdict::kUnreachable: return "unreachable";
+    case Verdict::kInKeepOut: return "inside the person's keep-out";
     case Verdict::kNotTried: return "not tried";
   }
   return "?";
@@ -73,8 +74,20 @@ Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
 
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
-                              const ReachabilityCheck& reachable) {
+                              const ReachabilityCheck& reachable, const KeepOutDisc& keep_out) {
   throw_if(check_nudge("evaluate_candidates", max_nudge_m));
+  if (!std::isfinite(keep_out.centre.x()) || !std::isfinite(keep_out.centre.y()) ||
+      !std::isfinite(keep_out.radius) || keep_out.radius < 0.0) {
+    throw std::invalid_argument("evaluate_candidates: keep-out must be finite with a radius >= 0 m, got centre (" +
+                                num(keep_out.centre.x()) + ", " + num(keep_out.centre.y()) + "), radius " +
+                                num(keep_out.radius));
+  }
+  // The points the guard lets the robot's centre reach; 1 nm of slack for a point on the edge
+  // (r_i + r_robot, computed as the keep-out is).
+  const double keep_out_r = std::max(0.0, keep_out.radius - 1e-9);
+  auto inside_keep_out = [&](const Pose2D& pose) {
+    return keep_out.radius > 0.0 && (pose.position() - keep_out.centre).squaredNorm() < keep_out_r * keep_out_r;
+  };
   for (const Candidate& c : candidates) {
     if (!std::isfinite(c.pose.x) || !std::isfinite(c.pose.y) || !std::isfinite(c.pose.yaw) ||
         !std::isfinite(c.nudge_direction.x()) || !std::isfinite(c.nudge_direction.y())) {
@@ -127,6 +140,9 @@ Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candida
         c.verdict = judge(c.cost, c.cost_threshold);
         break;
       }
+    }
+    if ((c.verdict == Verdict::kAccepted || c.verdict == Verdict::kTooCostly) && inside_keep_out(c.pose)) {
+      c.verdict = Verdict::kInKeepOut;
     }
     if (c.verdict == Verdict::kAccepted && reachable && !reachable(c.pose)) {
       c.verdict = Verdict::kUnreachable;
@@ -185,6 +201,8 @@ std::string validate(const SelectorParams& p) {
     return who + ": intimate_radius must be a finite number >= 0 m, got " + num(p.intimate_radius);
   if (p.cost_threshold < 1)
     return who + ": cost_threshold must be 1..255, got " + std::to_string(p.cost_threshold);
+  if (!std::isfinite(p.keep_out_radius) || p.keep_out_radius < 0.0)
+    return who + ": keep_out_radius must be a finite number >= 0 m, got " + num(p.keep_out_radius);
   return check_nudge(who, p.max_nudge_m);
 }
 
@@ -231,7 +249,8 @@ Selection select_approach_goal(const costmap::Costmap2D& map, const Pose2D& pers
     cands.push_back(make(std::string(pt.name) + " " + metres(pt.d), person, {pt.d, 0.0},
                          person.yaw + geometry::kPi, p.cost_threshold));
   }
-  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable);
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable,
+                             {person.position(), p.keep_out_radius});
 }
 
 Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person,
@@ -247,7 +266,8 @@ Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person
     cands.push_back(make("behind (" + metres(v.x()) + ", " + metres(v.y()) + ")", person, v,
                          person.yaw, p.fallback_cost_threshold));
   }
-  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable);
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable,
+                             {person.position(), p.keep_out_radius});
 }
 
 Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person,
@@ -258,7 +278,8 @@ Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person
   for (double d : p.behind_distances) {
     cands.push_back(make("behind " + metres(d), person, {-d, 0.0}, person.yaw, p.cost_threshold));
   }
-  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable);
+  return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable,
+                             {person.position(), p.keep_out_radius});
 }
 
 }  // namespace proxnav::actions

@@ -1,5 +1,6 @@
 #include "proxnav/actions/social_actions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -150,7 +151,10 @@ class ApproachAction final : public PersonAction {
       }
     }
     if (moved || !blocked.empty()) {
-      const Selection s = select_approach_goal(ctx_.costmap(), person.pose, p_.selector,
+      // A goal inside the person's keep-out is one the motion guard never lets the robot reach.
+      SelectorParams selector = p_.selector;
+      selector.keep_out_radius = std::max(selector.keep_out_radius, person.keep_out_radius_m);
+      const Selection s = select_approach_goal(ctx_.costmap(), person.pose, selector,
                                                [this](const Pose2D& g) { return ctx_.reachable(g); });
       if (!s.ok()) {
         return ActionFeedback::failed(blocked.empty() ? s.explain() : blocked + "; " + s.explain());
@@ -159,13 +163,17 @@ class ApproachAction final : public PersonAction {
       goal_ = s.best();
       // Drive to the centre of the cell that was evaluated (the costmap is discrete: a point at
       // the edge of the intimate ring may share a cell with ring cells), facing the person. With
-      // a tolerance under half a cell the robot stops inside that cell.
+      // a tolerance under half a cell the robot stops inside that cell. A centre inside the
+      // person's keep-out (a passable intimate zone draws no ring to keep it out) is one the
+      // guard would stop the robot short of: the point itself is the goal then.
       const auto& map = ctx_.costmap();
       if (const auto cell = map.world_to_map(goal_.pose.x, goal_.pose.y)) {
         const auto c = map.map_to_world(cell->x, cell->y);
-        goal_.pose.x = c.x();
-        goal_.pose.y = c.y();
-        goal_.pose.yaw = std::atan2(person.pose.y - c.y(), person.pose.x - c.x());
+        if ((c - person.pose.position()).norm() >= selector.keep_out_radius) {
+          goal_.pose.x = c.x();
+          goal_.pose.y = c.y();
+        }
+        goal_.pose.yaw = std::atan2(person.pose.y - goal_.pose.y, person.pose.x - goal_.pose.x);
       }
       selected_for_ = person.pose;
       if (!have_goal_) start_distance_ = geometry::distance(ctx_.robot_pose(), goal_.pose);

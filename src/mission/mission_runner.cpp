@@ -330,6 +330,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     v.velocity = p->velocity;
     v.heading_known = p->heading_known;
     v.activity = p->activity;
+    v.keep_out_radius_m = keep_out_radius(*p);
     return v;
   }
 
@@ -685,19 +686,27 @@ class MissionRunner::Impl final : public actions::ActionContext {
     }
   }
 
+  /// The radius of a person's keep-out disc, which the robot's centre never enters [m]: the
+  /// bodies apart (body + robot radius), and, unless people are plain obstacles (default), what
+  /// the social layer forbids (r_i + robot radius for its lethal intimate zone; nothing more for
+  /// the reference's passable 252, whose robot may put its body inside r_i).
+  double keep_out_radius(const simulation::PersonState& p) const {
+    const double bodies = p.radius_m + world_.robot().radius_m;
+    if (spec_.condition == Condition::kDefault) return bodies;
+    auto social = social_params(spec_.costmap);
+    social.robot_radius = world_.robot().radius_m;
+    return std::max(bodies, proxemics::forbidden_centre_radius(social));
+  }
+
   /// The motion guard (collision monitor) on the command: walls from the static map, people as
-  /// keep-out discs (intimate radius + robot radius; body + robot radius when people are plain
-  /// obstacles). Logs each change of what it does.
+  /// keep-out discs (keep_out_radius). Logs each change of what it does.
   geometry::Twist2D guard(double now, const geometry::Twist2D& cmd) {
-    const double rr = world_.robot().radius_m;
-    const double ri = social_params(spec_.costmap).intimate_radius;
     last_keep_out_.swap(keep_out_);
     keep_out_.clear();
     keep_out_velocity_.clear();
     for (const auto& p : world_.people()) {
       if (!p.active) continue;
-      const double r = spec_.condition == Condition::kDefault ? p.radius_m + rr : std::max(ri, p.radius_m) + rr;
-      keep_out_.push_back({p.id, p.pose.position(), r});
+      keep_out_.push_back({p.id, p.pose.position(), keep_out_radius(p)});
       keep_out_velocity_.push_back(p.velocity);
     }
     auto g = guard_.filter(world_.robot().pose, cmd, &spec_.static_map, keep_out_);

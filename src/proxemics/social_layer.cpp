@@ -196,6 +196,13 @@ void SocialLayer::compute_visibility(Footprint& f) {
   }
 }
 
+double forbidden_centre_radius(const SocialLayer::Params& p) {
+  const double ri = std::max(0.0, p.intimate_radius);
+  if (p.intimate_cost >= costmap::kLethalObstacle) return ri + std::max(0.0, p.robot_radius);
+  if (p.intimate_cost >= costmap::kInscribedInflatedObstacle) return ri;
+  return 0.0;
+}
+
 double SocialLayer::inner_radius() const {
   double ri = std::max(0.0, params_.intimate_radius);
   if (params_.intimate_cost >= costmap::kLethalObstacle) ri += std::max(0.0, params_.robot_radius);

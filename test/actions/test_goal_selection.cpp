@@ -226,6 +226,62 @@ TEST(ApproachSelector, CheapestFallbackSkipsUnreachablePoints) {
   EXPECT_EQ(*s.chosen, 1u);
 }
 
+// The reference's passable intimate disc (252) draws no ring: a point at r_i looks cheap, yet the
+// motion guard keeps the robot's centre at least keep_out_radius from her. Until session 24 the
+// approach chose "front r_i 0.40" there and the robot stalled at 0.62 m until the action failed
+// ("stuck"; 37 of 100 approach runs with intimate_cost 252).
+TEST(ApproachSelector, APointInsideThePersonsKeepOutIsRejectedHoweverCheapItsCell) {
+  auto m = open_map();
+  const Pose2D person{0, 0, 0};
+  paint_box(m, -0.35, -0.35, 0.35, 0.35, 252);  // the disc as 252 paints it; (0.40, 0) stays free
+  SelectorParams p;
+  EXPECT_EQ(select_approach_goal(m, person, p).best().label, "front r_i 0.40");  // no keep-out
+  p.keep_out_radius = 0.62;  // r_i + r_robot
+  const Selection s = select_approach_goal(m, person, p);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.candidates[0].verdict, Verdict::kInKeepOut);
+  EXPECT_EQ(*s.chosen, 1u);
+  // 0.62 is the keep-out's edge, computed as the keep-out is: on it is outside.
+  EXPECT_NEAR(s.best().pose.x, 0.62, 1e-12);
+  EXPECT_EQ(s.explain(),
+            "chose front r_i+r_robot 0.62: front r_i 0.40: inside the person's keep-out (0); front "
+            "r_i+r_robot 0.62: accepted (0); front r_i+2r_robot 0.84: not tried (0)");
+  // The follow and escort selectors take a keep-out too (their actions pass none): follow's third
+  // point (0.40 behind) and escort's (0.22, -0.40), 0.458 m away, are refused.
+  FollowParams f;
+  f.behind_distances = {0.40, 0.62};
+  f.keep_out_radius = 0.62;
+  EXPECT_EQ(select_follow_goal(m, {0, 0, kPi}, f).best().label, "behind 0.62");
+  EscortParams e;
+  e.side_points = {{0.22, -0.40}, {0.22, -0.62}};
+  e.keep_out_radius = 0.62;
+  const Selection es = select_escort_goal(m, {0, 0, 0}, e);
+  EXPECT_EQ(es.candidates[0].verdict, Verdict::kInKeepOut);
+  EXPECT_EQ(es.best().label, "side (0.22, -0.62)");
+}
+
+TEST(ApproachSelector, TheCheapestFallbackNeverTakesAPointInsideTheKeepOut) {
+  auto m = open_map();
+  paint_box(m, 0.3, -0.1, 0.5, 0.1, 30);     // front r_i: the cheapest, but inside
+  paint_box(m, 0.55, -0.1, 0.75, 0.1, 40);
+  paint_box(m, 0.76, -0.1, 0.95, 0.1, 50);
+  SelectorParams p;
+  p.keep_out_radius = 0.47;  // body 0.25 + robot 0.22
+  Selection s = select_approach_goal(m, {0, 0, 0}, p);
+  ASSERT_TRUE(s.ok());
+  EXPECT_TRUE(s.relaxed);
+  EXPECT_EQ(s.candidates[0].verdict, Verdict::kInKeepOut);
+  EXPECT_EQ(*s.chosen, 1u);
+  EXPECT_EQ(s.best().cost, 40);
+  p.keep_out_radius = 1.0;  // every point inside: none, and the reason says so
+  s = select_approach_goal(m, {0, 0, 0}, p);
+  EXPECT_FALSE(s.ok());
+  EXPECT_EQ(s.explain(),
+            "no free candidate: front r_i 0.40: inside the person's keep-out (30); front r_i+r_robot "
+            "0.62: inside the person's keep-out (40); front r_i+2r_robot 0.84: inside the person's "
+            "keep-out (50)");
+}
+
 // The nudge compensates grid rounding of the intimate ring (inscribed cells) only.
 TEST(NudgeSelector, ACandidateInAWallIsNotMovedToItsFarSide) {
   // A wall one cell thick at x in [0.60, 0.65) on a free map; the person at the origin faces -x,
@@ -352,6 +408,11 @@ TEST(SelectorParamsValidation, RadiiThresholdsAndPointsAreChecked) {
   EXPECT_EQ(validate(p), "");
   p.cost_threshold = 0;
   EXPECT_EQ(validate(p), "SelectorParams: cost_threshold must be 1..255, got 0");
+  p.cost_threshold = 20;
+  p.keep_out_radius = kNaN;
+  EXPECT_EQ(validate(p), "SelectorParams: keep_out_radius must be a finite number >= 0 m, got nan");
+  p.keep_out_radius = -0.1;
+  EXPECT_EQ(validate(p), "SelectorParams: keep_out_radius must be a finite number >= 0 m, got -0.1");
 
   EscortParams e;
   EXPECT_EQ(validate(e), "");
@@ -394,4 +455,7 @@ TEST(SelectorParamsValidation, ANonFinitePersonPoseIsAnInputErrorNotOffMap) {
   c.pose = {kNaN, 0.0, 0.0};
   EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {c}, -1.0, true, {}); }),
             "evaluate_candidates: candidate 'x' is not finite: pose (nan, 0, 0), nudge direction (0, 0)");
+  c.pose = {0.5, 0.0, 0.0};
+  EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {c}, -1.0, true, {}, {{kNaN, 0.0}, 0.6}); }),
+            "evaluate_candidates: keep-out must be finite with a radius >= 0 m, got centre (nan, 0), radius 0.6");
 }

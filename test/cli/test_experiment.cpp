@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <map>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "proxnav/io/image.hpp"
@@ -226,4 +229,46 @@ TEST(ExperimentCli, EscortWritesSeriesAndSummary) {
   EXPECT_EQ(proxnav::io::png_size(tmp / "e" / "distance.png"), (std::array<int, 2>{1000, 600}));
   EXPECT_GT(proxnav::io::png_size(tmp / "e" / "paths.png")[0], 0);
   EXPECT_NE(r.out.find("open space: beside"), std::string::npos);
+}
+
+// The documented Table 1 figures, 100 iterations at seed 1 (README section 1), under the SPEC's
+// instrument and under the reconstruction of the paper's. `concentric` is left out: it changes
+// neither. The SPEC protocol misses the Ψ-personal bar (3.85 points against 25); the paper-era
+// reconstruction (σ = var, the `default` ruler without the switch, the 252 disc) holds every
+// claim, with the paper's 32-point drop. Until session 24 the 252 disc failed 37 of its 100
+// proposed runs ("stuck" in front of a goal at r_i that the motion guard never let it reach).
+TEST(ExperimentCli, TheDocumentedTable1FiguresUnderBothInstruments) {
+  pt::TempDir tmp;
+  auto run = [&](const std::string& name) {
+    const auto out = (tmp / name).string();
+    const auto r = pt::run_command(exe() + " experiment approach --iterations 100 --conditions default,proposed"
+                                   " --quiet --jobs 2 --seed 1 --out " + out + " --mission " + mission(name));
+    EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+    return nlohmann::json::parse(pt::read_text(tmp / name / "summary.json"));
+  };
+  auto held = [](const nlohmann::json& j) {
+    std::map<std::string, bool> m;
+    for (const auto& c : j["claims"]) m[c["id"].get<std::string>()] = c["held"].get<bool>();
+    return m;
+  };
+  const auto spec = run("approach");
+  EXPECT_NEAR(spec["default"]["psi_personal"]["mean"].get<double>(), 13.41, 0.005);
+  EXPECT_NEAR(spec["proposed"]["psi_personal"]["mean"].get<double>(), 9.56, 0.005);
+  EXPECT_NEAR(spec["default"]["psi_intimate"]["mean"].get<double>(), 2.06, 0.005);
+  EXPECT_NEAR(spec["proposed"]["d_min"]["mean"].get<double>(), 0.649, 0.0005);
+  EXPECT_NEAR(spec["default"]["d_min"]["mean"].get<double>(), 0.724, 0.0005);
+  const std::map<std::string, bool> spec_claims{
+      {"psi_personal_drop", false}, {"d_min_closer", true}, {"d_min_band", true}, {"psi_intimate_proposed_zero", true},
+      {"tau_within", true},         {"d_t_within", true},   {"success_all", true}, {"no_collisions", true}};
+  EXPECT_EQ(held(spec), spec_claims);
+
+  const auto era = run("approach_paper_era");
+  EXPECT_NEAR(era["default"]["psi_personal"]["mean"].get<double>(), 40.52, 0.005);  // paper 39.86
+  EXPECT_NEAR(era["proposed"]["psi_personal"]["mean"].get<double>(), 8.26, 0.005);   // paper 7.83
+  EXPECT_DOUBLE_EQ(era["default"]["psi_intimate"]["mean"].get<double>(), 0.0);       // paper 0
+  EXPECT_NEAR(era["proposed"]["d_min"]["mean"].get<double>(), 0.641, 0.0005);
+  EXPECT_NEAR(era["proposed"]["d_t"]["mean"].get<double>(), 7.72, 0.005);            // paper 7.71
+  EXPECT_DOUBLE_EQ(era["proposed"]["success_rate"]["mean"].get<double>(), 1.0);
+  for (const auto& [id, ok] : held(era)) EXPECT_TRUE(ok) << id;
+  EXPECT_EQ(held(era).size(), 8u);
 }

@@ -264,6 +264,43 @@ TEST(MissionRunner, TheNavigatorRunsAtTheControllerRate) {
   EXPECT_GT(twists_in_second_half(20.0), 1u);
 }
 
+// The reference's passable intimate disc (social_layer.intimate_cost 252). The guard keeps only the
+// bodies apart then (0.25 + 0.22 = 0.47 m), and the approach never picks a point inside that
+// (0.40 m ahead: session 24; before, the robot stalled in front of it until "stuck" failed the
+// mission, 37 of 100 runs of the approach experiment). p1 faces 2.674 rad, where the point
+// 0.40 m ahead lies in a free cell.
+TEST(MissionRunner, ThePassableIntimateZoneOfTheReferenceIsApproachedToRiPlusRobotRadius) {
+  auto passable = [](MissionSpec spec) {
+    for (auto& l : spec.costmap.layers)
+      if (auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params)) sp->intimate_cost = 252;
+    return spec;
+  };
+  for (const double yaw : {2.6739663353283865, kPi, 0.0}) {
+    MissionRunner runner(passable(room_mission(yaw)), 7);
+    const MissionResult r = runner.run();
+    ASSERT_TRUE(r.success) << yaw << ": " << r.reason;
+    EXPECT_EQ(r.plans.size(), 1u) << yaw;  // no failed approach, no replan
+    const double d = min_distance(r);
+    EXPECT_GE(d, 0.62 - 0.03) << yaw;
+    EXPECT_LE(d, 0.67) << yaw;
+    EXPECT_EQ(r.metrics.collisions(), 0);
+  }
+  // A goal 0.52 m from p1: inside the lethal zone's ring (r_i + r_robot = 0.62), so unreachable
+  // there; with 252 the planners may pass and the guard lets the robot's centre come to 0.47 m.
+  auto go_near = [](MissionSpec spec) {
+    spec.domain = nullptr;
+    spec.problem = nullptr;
+    spec.goto_goal = Pose2D{2.5 - 0.52, -3, 0};
+    spec.actions.move.tolerance.xy_m = 0.03;
+    spec.limits.max_time_s = 60;
+    return MissionRunner(std::move(spec), 7).run();
+  };
+  EXPECT_FALSE(go_near(room_mission(kPi)).success);
+  const MissionResult near = go_near(passable(room_mission(kPi)));
+  ASSERT_TRUE(near.success) << near.reason;
+  EXPECT_NEAR(min_distance(near), 0.52, 0.03);
+}
+
 // Walkers keep the robot's body out of the run's r_i unless the scenario sets keep_robot_out.
 TEST(MissionRunner, WalkersKeepTheRobotOutOfTheRunsIntimateRadius) {
   auto spec = room_mission(kPi);

@@ -331,6 +331,17 @@ TEST(SocialLayer, CompatIntimateCost252HasNoRing) {
   EXPECT_EQ(f.at(10, 0), 208);
 }
 
+TEST(SocialLayer, ForbiddenCentreRadiusIsWhatTheIntimateCostLetsThePlannersPass) {
+  SocialLayer::Params prm;
+  prm.intimate_radius = 0.4;
+  prm.robot_radius = 0.22;
+  EXPECT_DOUBLE_EQ(forbidden_centre_radius(prm), 0.62);  // 254: the disc and its inscribed ring
+  prm.intimate_cost = 253;
+  EXPECT_DOUBLE_EQ(forbidden_centre_radius(prm), 0.4);  // an inscribed disc, no ring
+  prm.intimate_cost = 252;
+  EXPECT_DOUBLE_EQ(forbidden_centre_radius(prm), 0.0);  // the reference's: passable
+}
+
 TEST(SocialLayer, IntimateRadiusIsAParameter) {
   SocialLayer::Params prm;
   prm.intimate_radius = 0.4;  // the paper's experiment

@@ -19,6 +19,9 @@ struct PersonView {
   geometry::Vec2 velocity{0.0, 0.0};  ///< [m/s]
   bool heading_known = true;
   std::string activity;               ///< the activity the world gives them
+  /// The motion guard's keep-out disc around her [m]: the robot's centre never comes closer.
+  /// The approach refuses goals inside it (SelectorParams::keep_out_radius); 0 = none.
+  double keep_out_radius_m = 0.0;
 };
 
 /// The kind of world entity a PDDL object is bound to.

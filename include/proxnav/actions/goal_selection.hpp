@@ -20,6 +20,9 @@ enum class Verdict {
   kUnknown,      ///< cost 255
   kTooCostly,    ///< cost >= threshold
   kUnreachable,  ///< the reachability check (e.g. a global plan) failed
+  /// Closer to the person than SelectorParams::keep_out_radius: the motion guard would stop the
+  /// robot before it got there, however cheap the cell (intimate_cost 252 draws no ring).
+  kInKeepOut,
   kNotTried,     ///< a better-ranked candidate was accepted first
 };
 
@@ -73,6 +76,13 @@ struct SelectorParams {
   /// diagonal of the map (default), 0 = off; finite and at most kMaxNudgeM (until session 23
   /// +inf hung the selectors). The walk also ends after kMaxNudgeSteps steps.
   double max_nudge_m = -1.0;
+  /// The robot's centre may not stand closer to the person's centre than this [m]: the motion
+  /// guard's keep-out disc around her (the approach action takes it from
+  /// PersonView::keep_out_radius_m; escort and follow, whose goals move with her, do not);
+  /// 0 = no check. A lethal intimate zone (intimate_cost 254) already marks it on the costmap; with the
+  /// reference's 252 the disc is passable and a candidate at r_i looks free, but the guard keeps
+  /// the bodies apart, so the robot drove to a goal it could never reach ("stuck"). Finite, >= 0.
+  double keep_out_radius = 0.0;
   /// When no candidate is below its threshold, take the cheapest one the robot can stand on
   /// (cost < 253) and reach, instead of failing. Without cooperation zones (e.g. the concentric
   /// baseline) every frontal point carries personal-zone cost; the robot then stops where the
@@ -124,11 +134,20 @@ std::string validate(const FollowParams& p);
 Selection select_follow_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
                              const FollowParams& p, const ReachabilityCheck& reachable = {});
 
+/// A disc the robot's centre may not stand in: the motion guard's keep-out around a person.
+struct KeepOutDisc {
+  geometry::Vec2 centre{0.0, 0.0};
+  double radius = 0.0;  ///< [m]; 0 = no disc
+};
+
 /// Evaluates an ordered list of candidates (each with its own threshold): the first acceptable
-/// one is chosen; the rest are marked kNotTried. Throws std::invalid_argument when max_nudge_m
-/// is not finite or above kMaxNudgeM, or a candidate's pose or nudge direction is not finite.
+/// one is chosen; the rest are marked kNotTried. A candidate the robot could stand on (cost
+/// below 253, after the nudge) whose point lies inside `keep_out` (more than 1 nm inside its
+/// edge) is kInKeepOut, and accept_cheapest never takes it. Throws std::invalid_argument when
+/// max_nudge_m is not finite or above kMaxNudgeM, a candidate's pose or nudge direction is not
+/// finite, or the keep-out is not finite or its radius negative.
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
-                              const ReachabilityCheck& reachable);
+                              const ReachabilityCheck& reachable, const KeepOutDisc& keep_out = {});
 
 }  // namespace proxnav::actions

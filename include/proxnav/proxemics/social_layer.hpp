@@ -149,4 +149,9 @@ class SocialLayer : public costmap::Layer {
 /// and a NaN or negative one silently removed the disc, the ring or the Gaussian.
 std::string validate(const SocialLayer::Params& p);
 
+/// How near a person's centre the layer's map lets the robot's centre come [m]: r_i +
+/// robot_radius for a lethal intimate disc (254, with its inscribed ring), r_i for an inscribed
+/// one (253), 0 for a passable one (1..252; the reference's 252), where only the bodies limit it.
+double forbidden_centre_radius(const SocialLayer::Params& p);
+
 }  // namespace proxnav::proxemics
