@@ -187,7 +187,13 @@ int run_experiment_command(const ExperimentArgs& a) {
     mission::MissionSpec probe = base;
     probe.condition = conditions.front();
     mission::MissionRunner check(std::move(probe), 0);
-    if (check.start()) {
+    const bool planned = check.start();
+    if (!planned && check.result().input_error) {
+      std::cerr << "error: " << mission_file.string() << ": the mission cannot run as written: " << check.result().reason
+                << "\n";
+      return kExitInputError;
+    }
+    if (planned) {
       const std::vector<std::string> steps = check.plan_steps();
       if (const std::string missing = mission::missing_actions_text(steps, measured); !missing.empty()) {
         std::cerr << "error: " << mission_file.string() << ": experiment " << a.name << " measures the mission's "

@@ -59,7 +59,11 @@ int run_mission(const RunArgs& a) {
   } else {
     print_mission_summary(std::cout, result, runner->spec(), a.seed, out.string());
   }
-  if (!result.success && !a.quiet) std::cerr << "mission " << (result.cancelled ? "cancelled" : "failed") << ": " << result.reason << "\n";
+  if (result.input_error) {
+    std::cerr << "error: " << a.mission << ": the mission cannot run as written: " << result.reason << "\n";
+  } else if (!result.success && !a.quiet) {
+    std::cerr << "mission " << (result.cancelled ? "cancelled" : "failed") << ": " << result.reason << "\n";
+  }
   return mission_exit_code(result);
 }
 
@@ -77,7 +81,8 @@ void register_run(CLI::App& app, Context& ctx) {
   s->footer(
       "Writes DIR/plan.txt, DIR/events.jsonl, DIR/metrics.json, DIR/trajectory.csv, DIR/mission.png "
       "(also for failed and cancelled missions).\nExit: 0 every goal achieved, 1 mission failed, "
-      "2 input error, 130 cancelled by Ctrl-C (SIGINT), 143 by SIGTERM.");
+      "2 input error (also a mission whose first plan cannot run with its bindings), 130 cancelled by Ctrl-C "
+      "(SIGINT), 143 by SIGTERM.");
   s->callback([&ctx, args] { ctx.exit_code = run_mission(*args); });
 }
 

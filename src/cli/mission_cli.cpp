@@ -17,6 +17,7 @@
 #include <ostream>
 #include <thread>
 
+#include "command_registry.hpp"
 #include "input_outputs.hpp"
 #include "number_options.hpp"
 #include "stop_signals.hpp"
@@ -210,6 +211,7 @@ std::filesystem::path default_output_dir(const std::string& name) {
 
 int mission_exit_code(const mission::MissionResult& result) {
   if (result.cancelled) return stopped_exit_code();
+  if (result.input_error) return kExitInputError;
   return result.success ? 0 : 1;
 }
 

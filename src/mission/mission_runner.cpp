@@ -95,6 +95,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
           std::string bad = registry_.missing(st.action, st.args.size());
           if (bad.empty()) bad = actions::unbindable(*this, st);
           if (bad.empty()) continue;
+          if (!started_plan_) unrunnable_first_plan_ = true;
           if (why) {
             *why = "the planner's plan cannot run with the mission's bindings: step " + std::to_string(i + 1) +
                    ": " + bad;
@@ -153,6 +154,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
         return false;
       }
     }
+    started_plan_ = true;
     plans_.push_back(";;;; Solution Found\n" + plan->to_string());
     executor_->start(std::move(*plan), 0.0);
     drain_executor_events();
@@ -261,6 +263,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
     r.reason = reason_;
     r.plans = plans_;
     r.replans = executor_ ? executor_->plan_index() : 0;
+    r.input_error = unrunnable_first_plan_ && !started_plan_;
     r.metrics = metrics::compute_run_metrics(recorder_.samples(), recorder_.marks(),
                                              recorder_.params(), success_, reason_);
     r.actions = actions_;
@@ -831,6 +834,8 @@ class MissionRunner::Impl final : public actions::ActionContext {
   bool started_ = false;
   bool finished_ = false;
   bool success_ = false;
+  bool started_plan_ = false;           ///< a first plan was found and started
+  bool unrunnable_first_plan_ = false;  ///< the first plan cannot run with the bindings
   bool cancelled_ = false;
   bool timed_out_ = false;
   bool cancel_requested_ = false;

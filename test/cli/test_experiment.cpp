@@ -7,6 +7,7 @@
 
 #include "proxnav/io/image.hpp"
 #include "proxnav_test/helpers.hpp"
+#include "proxnav_test/missions.hpp"
 
 namespace pt = proxnav::testing;
 
@@ -178,6 +179,29 @@ TEST(ExperimentCli, AMissionWithoutTheMeasuredActionIsAnInputError) {
                        "has no return_home after its approach: (approach r2d2 person1)\n"),
             std::string::npos)
       << r.err;
+}
+
+// A binding of the wrong kind (p1, a PDDL person, bound to a waypoint) leaves the plan's approach
+// with no person: the mission cannot run as written. `run` and `experiment` exit 2 with the
+// reason; until session 24 `run` exited 1 as for a mission that failed on its way, and
+// `experiment` ran every iteration to the same failure and exited 0.
+TEST(ExperimentCli, AMissionWhoseBindingsDoNotFitItsPlanIsAnInputError) {
+  pt::TempDir tmp;
+  const auto m = tmp / "m.yaml";
+  pt::write_text(m, pt::house_mission("mission_approach_and_return", "", false) +
+                        "bindings: {living_room: {waypoint: home}, p1: {waypoint: home}}\n");
+  const std::string why =
+      ": the mission cannot run as written: no plan: the planner's plan cannot run with the mission's bindings: "
+      "step 1: no argument of (approach r1 p1 living_room) is bound to a person (r1: the robot (its type robot), "
+      "p1: waypoint home (" + m.string() + ":4:43), living_room: waypoint home (" + m.string() + ":4:12))\n";
+  auto r = pt::run_command(exe() + " experiment approach --iterations 2 --quiet --out " + (tmp / "e").string() +
+                           " --mission " + m.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_EQ(r.err, "error: " + m.string() + why);
+  EXPECT_FALSE(std::filesystem::exists(tmp / "e"));
+  r = pt::run_command(exe() + " run " + m.string() + " --quiet --out " + (tmp / "r").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_EQ(r.err, "error: " + m.string() + why);
 }
 
 TEST(ExperimentCli, CtrlCWritesPartialResultsAndExits130) {

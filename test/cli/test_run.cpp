@@ -312,7 +312,9 @@ TEST(RunCommand, ReplansInPlanTxtKeepTheirPrecision) {
 }
 
 // A plan step that no executor performs fails the plan before it runs, as an unbindable one
-// does: the robot approached first (2.81 m) and the wave then failed, three times over.
+// does: the robot approached first (2.81 m) and the wave then failed, three times over. The
+// mission cannot run as written: an input error, exit 2 (until session 24 exit 1, as a mission
+// that failed on its way); the outputs of the t = 0 run are written.
 TEST(RunCommand, APlanStepWithoutAnExecutorFailsBeforeTheRobotMoves) {
   TempDir dir;
   std::string domain = read_text(source_dir() / "domains/social_nav.pddl");
@@ -331,7 +333,10 @@ TEST(RunCommand, APlanStepWithoutAnExecutorFailsBeforeTheRobotMoves) {
                                  "\ndomain: d.pddl\nproblem: p.pddl\nbindings: {living_room: {waypoint: home}}\n"
                                  "limits: {max_time_s: 60, max_replans: 2}\n");
   const auto r = run_command(exe() + " run " + (dir / "m.yaml").string() + " --quiet --json --out " + (dir / "o").string());
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: " + (dir / "m.yaml").string() +
+                       ": the mission cannot run as written: no plan: the planner's plan cannot run with the "
+                       "mission's bindings: step 2: no executor for action 'wave' with 2 arguments\n");
   const auto j = nlohmann::json::parse(read_text(dir / "o" / "metrics.json"));
   EXPECT_EQ(j["reason"], "no plan: the planner's plan cannot run with the mission's bindings: step 2: no executor for "
                          "action 'wave' with 2 arguments");

@@ -190,6 +190,7 @@ TEST(MissionRunner, BlockedApproachFailsWithReasonAfterBoundedReplans) {
   EXPECT_NE(r.reason.find("replan 2"), std::string::npos) << r.reason;
   EXPECT_EQ(runner.effective_profile("p1"), "standing");  // restored after each failure
   EXPECT_EQ(r.plans.size(), 3u);
+  EXPECT_FALSE(r.input_error);  // a mission that failed on its way: exit 1
 }
 
 // A binding of the wrong kind (p1 to a waypoint, for the approach that needs a person) fails the
@@ -208,6 +209,7 @@ TEST(MissionRunner, PlanWhoseStepCannotBindItsArgumentsFailsBeforeTheRobotMoves)
   EXPECT_TRUE(r.actions.empty());
   EXPECT_TRUE(r.plans.empty());
   EXPECT_DOUBLE_EQ(r.sim_time_s, 0.0);
+  EXPECT_TRUE(r.input_error);  // the mission cannot run as written (the CLI exits 2)
 }
 
 // A move's destination is its last argument. Unbound, it failed nothing: the executor took the
@@ -224,6 +226,7 @@ TEST(MissionRunner, MoveToAnUnboundDestinationFailsBeforeTheRobotMoves) {
             "home, hall: unbound)");
   EXPECT_TRUE(r.actions.empty());
   EXPECT_DOUBLE_EQ(r.sim_time_s, 0.0);
+  EXPECT_TRUE(r.input_error);
 }
 
 // An escort's destination bound to no waypoint (the robot, or here the person herself) ran the

@@ -48,6 +48,10 @@ struct MissionResult {
   /// Replans tried, after failures and requested (a new goal); one that found no plan is
   /// counted here and has no entry in `plans`.
   int replans = 0;
+  /// The mission cannot run as written: the planner's first plan has a step that no executor
+  /// performs or whose arguments the bindings cannot give it (a person bound as a waypoint).
+  /// The run ended at t = 0 before the robot moved; the CLI exits 2 (an input error), not 1.
+  bool input_error = false;
   metrics::RunMetrics metrics;        ///< whole mission + one segment per action
   std::vector<ActionRecord> actions;
   std::vector<LogEvent> events;
