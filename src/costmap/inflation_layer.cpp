@@ -197,7 +197,9 @@ void InflationLayer::recompute(const Costmap2D& master, const CellWindow& w) {
       double s = 0.0;
       while (k >= 0) {
         const int v = env_v_[k];
-        s = (static_cast<double>(f + i * i) - static_cast<double>(row_f_[v] + v * v)) / (2.0 * (i - v));
+        // In double: i * i overflows an int beyond 46 340 cells (exact up to 2^53).
+        const double di = i, dv = v;
+        s = ((f + di * di) - (row_f_[v] + dv * dv)) / (2.0 * (di - dv));
         if (s > env_z_[k]) break;
         --k;
       }
@@ -215,8 +217,9 @@ void InflationLayer::recompute(const Costmap2D& master, const CellWindow& w) {
       const int i = x - qx0;
       while (env_z_[j + 1] < i) ++j;
       const int v = env_v_[j];
-      const int d2 = (i - v) * (i - v) + row_f_[v];
-      g[row + x] = d2 <= max_sq_ ? cost_by_sq_[d2] : kFreeSpace;
+      const long long dx = i - v;  // a row may be wider than 46 340 cells: the square in 64 bits
+      const long long d2 = dx * dx + row_f_[v];
+      g[row + x] = d2 <= max_sq_ ? cost_by_sq_[static_cast<std::size_t>(d2)] : kFreeSpace;
     }
   }
 }

@@ -235,6 +235,30 @@ TEST(InflationLayer, UpdateCostsClipsTheWindowToTheGrid) {
   EXPECT_EQ(layer.own_grid()->cost(9, 7), 127);  // d = 0.447
 }
 
+// A row wider than 46 340 cells: the distance transform's squares (i * i, (i - v)^2) overflowed
+// an int there (undefined; UBSan reports it) until session 24. 50 000 x 3 cells at 0.1 m, two
+// lethal cells far apart: both are inflated exactly as in the ten-by-ten test.
+TEST(InflationLayer, ARowWiderThanTheIntSquareLimitIsInflatedExactly) {
+  constexpr int kWide = 50000;
+  Costmap2D master(kWide, 3, 0.1, 0.0, 0.0);
+  master.set_cost(2, 1, kLethalObstacle);
+  master.set_cost(kWide - 5, 1, kLethalObstacle);
+  InflationLayer layer("inflation");
+  layer.match_size(master);
+  layer.update_costs(master, CellWindow{0, 0, kWide, 3});
+  for (const int x0 : {2, kWide - 5}) {
+    EXPECT_EQ(master.cost(x0, 1), 254) << x0;
+    EXPECT_EQ(master.cost(x0 + 1, 1), 253) << x0;  // d = 0.1
+    EXPECT_EQ(master.cost(x0 + 3, 1), 198) << x0;  // d = 0.3
+    EXPECT_EQ(master.cost(x0 + 3, 2), 188) << x0;  // d = 0.316
+    EXPECT_EQ(master.cost(x0 + 4, 1), 146) << x0;  // d = 0.4
+    EXPECT_EQ(master.cost(x0 - 2, 0), 249) << x0;  // d = 0.224
+  }
+  EXPECT_EQ(master.cost(kWide / 2, 1), 0);
+  EXPECT_EQ(master.cost(kWide - 11, 1), 0);  // d = 0.6 > 0.55
+  EXPECT_EQ(master.cost(kWide - 10, 1), 108);  // d = 0.5
+}
+
 Costmap2D random_obstacles(std::mt19937_64& rng, int nx, int ny, double res) {
   Costmap2D g(nx, ny, res, -1.0, 2.0, kFreeSpace);
   std::uniform_int_distribution<int> ux(0, nx - 1), uy(0, ny - 1), len(1, 12), coin(0, 3);
