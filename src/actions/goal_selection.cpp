@@ -21,7 +21,7 @@ std::string to_string(Verdict v) {
     case Verdict::kUnknown: return "unknown";
     case Verdict::kTooCostly: return "too costly";
     case Verdict::kUnreachable: return "unreachable";
-    case Verdict::kInKeepOut: return "inside the person's keep-out";
+    case Verdict::kInKeepOut: return "inside a person's keep-out";
     case Verdict::kNotTried: return "not tried";
   }
   return "?";
@@ -74,19 +74,21 @@ Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
 
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
-                              const ReachabilityCheck& reachable, const KeepOutDisc& keep_out) {
+                              const ReachabilityCheck& reachable, std::span<const KeepOutDisc> keep_outs) {
   throw_if(check_nudge("evaluate_candidates", max_nudge_m));
-  if (!std::isfinite(keep_out.centre.x()) || !std::isfinite(keep_out.centre.y()) ||
-      !std::isfinite(keep_out.radius) || keep_out.radius < 0.0) {
-    throw std::invalid_argument("evaluate_candidates: keep-out must be finite with a radius >= 0 m, got centre (" +
-                                num(keep_out.centre.x()) + ", " + num(keep_out.centre.y()) + "), radius " +
-                                num(keep_out.radius));
+  for (const KeepOutDisc& k : keep_outs) {
+    if (!std::isfinite(k.centre.x()) || !std::isfinite(k.centre.y()) || !std::isfinite(k.radius) || k.radius < 0.0) {
+      throw std::invalid_argument("evaluate_candidates: keep-out must be finite with a radius >= 0 m, got centre (" +
+                                  num(k.centre.x()) + ", " + num(k.centre.y()) + "), radius " + num(k.radius));
+    }
   }
   // The points the guard lets the robot's centre reach; 1 nm of slack for a point on the edge
   // (r_i + r_robot, computed as the keep-out is).
-  const double keep_out_r = std::max(0.0, keep_out.radius - 1e-9);
   auto inside_keep_out = [&](const Pose2D& pose) {
-    return keep_out.radius > 0.0 && (pose.position() - keep_out.centre).squaredNorm() < keep_out_r * keep_out_r;
+    return std::any_of(keep_outs.begin(), keep_outs.end(), [&](const KeepOutDisc& k) {
+      const double r = std::max(0.0, k.radius - 1e-9);
+      return k.radius > 0.0 && (pose.position() - k.centre).squaredNorm() < r * r;
+    });
   };
   for (const Candidate& c : candidates) {
     if (!std::isfinite(c.pose.x) || !std::isfinite(c.pose.y) || !std::isfinite(c.pose.yaw) ||
@@ -191,6 +193,12 @@ Candidate make(std::string label, const Pose2D& person, const Vec2& local, doubl
   if (away.norm() > 1e-9) c.nudge_direction = away.normalized();
   return c;
 }
+/// The served person's keep-out, then the others'.
+std::vector<KeepOutDisc> keep_outs_of(const Pose2D& person, const SelectorParams& p) {
+  std::vector<KeepOutDisc> k{{person.position(), p.keep_out_radius}};
+  k.insert(k.end(), p.other_keep_outs.begin(), p.other_keep_outs.end());
+  return k;
+}
 }  // namespace
 
 std::string validate(const SelectorParams& p) {
@@ -203,6 +211,12 @@ std::string validate(const SelectorParams& p) {
     return who + ": cost_threshold must be 1..255, got " + std::to_string(p.cost_threshold);
   if (!std::isfinite(p.keep_out_radius) || p.keep_out_radius < 0.0)
     return who + ": keep_out_radius must be a finite number >= 0 m, got " + num(p.keep_out_radius);
+  for (std::size_t i = 0; i < p.other_keep_outs.size(); ++i) {
+    const KeepOutDisc& k = p.other_keep_outs[i];
+    if (!std::isfinite(k.centre.x()) || !std::isfinite(k.centre.y()) || !std::isfinite(k.radius) || k.radius < 0.0)
+      return who + ": other_keep_outs[" + std::to_string(i) + "] must be finite with a radius >= 0 m, got centre (" +
+             num(k.centre.x()) + ", " + num(k.centre.y()) + "), radius " + num(k.radius);
+  }
   return check_nudge(who, p.max_nudge_m);
 }
 
@@ -250,7 +264,7 @@ Selection select_approach_goal(const costmap::Costmap2D& map, const Pose2D& pers
                          person.yaw + geometry::kPi, p.cost_threshold));
   }
   return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable,
-                             {person.position(), p.keep_out_radius});
+                             keep_outs_of(person, p));
 }
 
 Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person,
@@ -267,7 +281,7 @@ Selection select_escort_goal(const costmap::Costmap2D& map, const Pose2D& person
                          person.yaw, p.fallback_cost_threshold));
   }
   return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable,
-                             {person.position(), p.keep_out_radius});
+                             keep_outs_of(person, p));
 }
 
 Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person,
@@ -279,7 +293,7 @@ Selection select_follow_goal(const costmap::Costmap2D& map, const Pose2D& person
     cands.push_back(make("behind " + metres(d), person, {-d, 0.0}, person.yaw, p.cost_threshold));
   }
   return evaluate_candidates(map, std::move(cands), p.max_nudge_m, p.accept_cheapest, reachable,
-                             {person.position(), p.keep_out_radius});
+                             keep_outs_of(person, p));
 }
 
 }  // namespace proxnav::actions

@@ -152,8 +152,11 @@ class ApproachAction final : public PersonAction {
     }
     if (moved || !blocked.empty()) {
       // A goal inside the person's keep-out is one the motion guard never lets the robot reach.
+      // So is one on a bystander (under 252 nothing on the map marks her body).
       SelectorParams selector = p_.selector;
       selector.keep_out_radius = std::max(selector.keep_out_radius, person.keep_out_radius_m);
+      for (const PersonKeepOut& k : ctx_.keep_outs())
+        if (k.id != person.id) selector.other_keep_outs.push_back({k.centre, k.radius_m});
       const Selection s = select_approach_goal(ctx_.costmap(), person.pose, selector,
                                                [this](const Pose2D& g) { return ctx_.reachable(g); });
       if (!s.ok()) {
@@ -169,7 +172,11 @@ class ApproachAction final : public PersonAction {
       const auto& map = ctx_.costmap();
       if (const auto cell = map.world_to_map(goal_.pose.x, goal_.pose.y)) {
         const auto c = map.map_to_world(cell->x, cell->y);
-        if ((c - person.pose.position()).norm() >= selector.keep_out_radius) {
+        const bool centre_kept_out =
+            (c - person.pose.position()).norm() < selector.keep_out_radius ||
+            std::any_of(selector.other_keep_outs.begin(), selector.other_keep_outs.end(),
+                        [&](const KeepOutDisc& k) { return (c - k.centre).norm() < k.radius; });
+        if (!centre_kept_out) {
           goal_.pose.x = c.x();
           goal_.pose.y = c.y();
         }

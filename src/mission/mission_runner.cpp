@@ -337,6 +337,13 @@ class MissionRunner::Impl final : public actions::ActionContext {
     return v;
   }
 
+  std::vector<actions::PersonKeepOut> keep_outs() const override {
+    std::vector<actions::PersonKeepOut> out;
+    for (const auto& p : world_.people())
+      if (p.active) out.push_back({p.id, p.pose.position(), keep_out_radius(p)});
+    return out;
+  }
+
   std::optional<Pose2D> waypoint(const std::string& id) const override {
     if (id == kGotoWaypoint && spec_.goto_goal) return *spec_.goto_goal;
     const auto w = world_.waypoint(id);
@@ -695,10 +702,17 @@ class MissionRunner::Impl final : public actions::ActionContext {
   /// the reference's passable 252, whose robot may put its body inside r_i).
   double keep_out_radius(const simulation::PersonState& p) const {
     const double bodies = p.radius_m + world_.robot().radius_m;
-    if (spec_.condition == Condition::kDefault) return bodies;
-    auto social = social_params(spec_.costmap);
-    social.robot_radius = world_.robot().radius_m;
-    return std::max(bodies, proxemics::forbidden_centre_radius(social));
+    // Under `default` the social layers are disabled (prepare); a mission may disable or leave
+    // out its own: then only the bodies (until session 24 a disabled or absent layer's r_i, or
+    // the defaults' 0.45 m, still held the robot off).
+    for (const auto& l : spec_.costmap.layers) {
+      const auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params);
+      if (!sp || !l.enabled) continue;
+      auto social = *sp;
+      social.robot_radius = world_.robot().radius_m;  // the robot's own body stays out of r_i
+      return std::max(bodies, proxemics::forbidden_centre_radius(social));
+    }
+    return bodies;
   }
 
   /// The motion guard (collision monitor) on the command: walls from the static map, people as

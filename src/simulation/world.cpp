@@ -112,9 +112,12 @@ geometry::LaserScan World::scan() const {
   return laser_.scan(robot_.pose, spec_.walls, discs);
 }
 
-void World::keep_robot_out(const Vec2& from, PedestrianMotion& next, const Vec2& robot_at) const {
-  const double limit = spec_.social_force.keep_robot_out_m;
-  if (!(limit > 0.0)) return;
+void World::keep_robot_out(const Vec2& from, PedestrianMotion& next, const Vec2& robot_at,
+                           double radius_m) const {
+  // Never less than her own body: a limit below it (r_i 0.2 m) let her walk into the robot.
+  const double given = spec_.social_force.keep_robot_out_m;
+  if (!(given > 0.0)) return;
+  const double limit = std::max(given, radius_m);
   const Vec2 away = from - robot_at;
   const double d = away.norm();
   const Vec2 to = next.pose.position();
@@ -163,8 +166,8 @@ void World::step(double dt_s, const geometry::Twist2D& command) {
         // Both where the robot is and where this step's command takes it (it moves after the
         // people; if that move is refused it stays where it is).
         const Vec2 from = p.pose.position();
-        keep_robot_out(from, next[i], robot_.pose.position());
-        keep_robot_out(from, next[i], robot_target.position());
+        keep_robot_out(from, next[i], robot_.pose.position(), p.radius_m);
+        keep_robot_out(from, next[i], robot_target.position(), p.radius_m);
       }
     }
     for (std::size_t i = 0; i < people_.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "proxnav/actions/goal_selection.hpp"
 #include "proxnav_test/helpers.hpp"
@@ -244,7 +245,7 @@ TEST(ApproachSelector, APointInsideThePersonsKeepOutIsRejectedHoweverCheapItsCel
   // 0.62 is the keep-out's edge, computed as the keep-out is: on it is outside.
   EXPECT_NEAR(s.best().pose.x, 0.62, 1e-12);
   EXPECT_EQ(s.explain(),
-            "chose front r_i+r_robot 0.62: front r_i 0.40: inside the person's keep-out (0); front "
+            "chose front r_i+r_robot 0.62: front r_i 0.40: inside a person's keep-out (0); front "
             "r_i+r_robot 0.62: accepted (0); front r_i+2r_robot 0.84: not tried (0)");
   // The follow and escort selectors take a keep-out too (their actions pass none): follow's third
   // point (0.40 behind) and escort's (0.22, -0.40), 0.458 m away, are refused.
@@ -258,6 +259,20 @@ TEST(ApproachSelector, APointInsideThePersonsKeepOutIsRejectedHoweverCheapItsCel
   const Selection es = select_escort_goal(m, {0, 0, 0}, e);
   EXPECT_EQ(es.candidates[0].verdict, Verdict::kInKeepOut);
   EXPECT_EQ(es.best().label, "side (0.22, -0.62)");
+}
+
+// A bystander's keep-out counts too: p2 stands 0.42 m from the point 0.62 m in front of p1, in
+// p1's free cooperation sector (found by review: the robot drove onto p2 until "stuck").
+TEST(ApproachSelector, APointOnABystanderIsRejected) {
+  const auto m = open_map();
+  SelectorParams p;
+  p.keep_out_radius = 0.47;
+  p.other_keep_outs = {{{0.62, 0.42}, 0.47}};
+  const Selection s = select_approach_goal(m, {0, 0, 0}, p);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.candidates[0].verdict, Verdict::kInKeepOut);  // p1's own
+  EXPECT_EQ(s.candidates[1].verdict, Verdict::kInKeepOut);  // p2's: 0.42 < 0.47
+  EXPECT_EQ(s.best().label, "front r_i+2r_robot 0.84");      // 0.47 from p2: on the edge
 }
 
 TEST(ApproachSelector, TheCheapestFallbackNeverTakesAPointInsideTheKeepOut) {
@@ -277,8 +292,8 @@ TEST(ApproachSelector, TheCheapestFallbackNeverTakesAPointInsideTheKeepOut) {
   s = select_approach_goal(m, {0, 0, 0}, p);
   EXPECT_FALSE(s.ok());
   EXPECT_EQ(s.explain(),
-            "no free candidate: front r_i 0.40: inside the person's keep-out (30); front r_i+r_robot "
-            "0.62: inside the person's keep-out (40); front r_i+2r_robot 0.84: inside the person's "
+            "no free candidate: front r_i 0.40: inside a person's keep-out (30); front r_i+r_robot "
+            "0.62: inside a person's keep-out (40); front r_i+2r_robot 0.84: inside a person's "
             "keep-out (50)");
 }
 
@@ -413,6 +428,11 @@ TEST(SelectorParamsValidation, RadiiThresholdsAndPointsAreChecked) {
   EXPECT_EQ(validate(p), "SelectorParams: keep_out_radius must be a finite number >= 0 m, got nan");
   p.keep_out_radius = -0.1;
   EXPECT_EQ(validate(p), "SelectorParams: keep_out_radius must be a finite number >= 0 m, got -0.1");
+  p.keep_out_radius = 0.0;
+  p.other_keep_outs = {{{1.0, 2.0}, 0.47}, {{1.0, 2.0}, -1.0}};
+  EXPECT_EQ(validate(p), "SelectorParams: other_keep_outs[1] must be finite with a radius >= 0 m, got centre (1, 2), "
+                         "radius -1");
+  p.other_keep_outs.clear();
 
   EscortParams e;
   EXPECT_EQ(validate(e), "");
@@ -456,6 +476,7 @@ TEST(SelectorParamsValidation, ANonFinitePersonPoseIsAnInputErrorNotOffMap) {
   EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {c}, -1.0, true, {}); }),
             "evaluate_candidates: candidate 'x' is not finite: pose (nan, 0, 0), nudge direction (0, 0)");
   c.pose = {0.5, 0.0, 0.0};
-  EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {c}, -1.0, true, {}, {{kNaN, 0.0}, 0.6}); }),
+  const std::vector<KeepOutDisc> bad{{{0.0, 0.0}, 0.6}, {{kNaN, 0.0}, 0.6}};
+  EXPECT_EQ(invalid_argument_of([&] { (void)evaluate_candidates(m, {c}, -1.0, true, {}, bad); }),
             "evaluate_candidates: keep-out must be finite with a radius >= 0 m, got centre (nan, 0), radius 0.6");
 }

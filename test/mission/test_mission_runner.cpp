@@ -302,6 +302,27 @@ TEST(MissionRunner, ThePassableIntimateZoneOfTheReferenceIsApproachedToRiPlusRob
   const MissionResult near = go_near(passable(room_mission(kPi)));
   ASSERT_TRUE(near.success) << near.reason;
   EXPECT_NEAR(min_distance(near), 0.52, 0.03);
+  // A disabled social layer forbids nothing either: until session 24 the guard still kept its
+  // r_i + r_robot and the robot stalled 0.62 m short.
+  auto disabled = room_mission(kPi);
+  for (auto& l : disabled.costmap.layers)
+    if (std::holds_alternative<proxemics::SocialLayer::Params>(l.params)) l.enabled = false;
+  const MissionResult plain = go_near(std::move(disabled));
+  ASSERT_TRUE(plain.success) << plain.reason;
+  EXPECT_NEAR(min_distance(plain), 0.52, 0.03);
+
+  // A bystander p2 0.42 m beside the point 0.62 m in front of p1, in p1's free sector: the
+  // approach takes the next point. Until session 24 it drove onto p2 until "stuck".
+  auto bystander = passable(room_mission(kPi));
+  simulation::PersonSpec p2 = bystander.world.people[0];
+  p2.id = "p2";
+  p2.pose = {2.5 - 0.62, -3.42, -kPi / 2};
+  p2.activity = "following";
+  bystander.world.people.push_back(p2);
+  const MissionResult by = MissionRunner(std::move(bystander), 7).run();
+  ASSERT_TRUE(by.success) << by.reason;
+  EXPECT_EQ(by.plans.size(), 1u);
+  EXPECT_GT(min_distance(by), 0.47 - 1e-3);
 }
 
 // Walkers keep the robot's body out of the run's r_i unless the scenario sets keep_robot_out.

@@ -295,7 +295,7 @@ TEST(SocialForce, WalkerAvoidsTheStandingRobot) {
 // A slow walker (the social force barely deflects it) aimed straight at the standing robot: it
 // slides around the robot's 0.22 + 0.4 m keep-out instead of walking into it, and arrives.
 TEST(World, WalkersKeepTheRobotOutOfTheirIntimateZone) {
-  for (const double limit : {0.4, 0.0}) {
+  for (const double limit : {0.4, 0.2, 0.0}) {
     WorldSpec spec = open_field();
     spec.robot.start = {4.0, 0.01, 0.0};
     spec.social_force.social_factor = 0.0;  // no social force from the robot: only the rule
@@ -308,9 +308,13 @@ TEST(World, WalkersKeepTheRobotOutOfTheirIntimateZone) {
       closest = std::min(closest, (w.people()[0].pose.position() - Vec2(4.0, 0.01)).norm());
     }
     if (limit > 0.0) {
-      EXPECT_GE(closest, 0.22 + 0.4 - 1e-9);
-      EXPECT_LT(closest, 0.22 + 0.4 + 0.05);  // it really came to the boundary
+      // A limit below her own radius (r_i 0.2 < 0.25) still keeps the bodies apart: until
+      // session 24 she walked 0.42 m up to the robot's centre, into its body (a collision).
+      const double kept = std::max(limit, 0.25);
+      EXPECT_GE(closest, 0.22 + kept - 1e-9) << limit;
+      EXPECT_LT(closest, 0.22 + kept + 0.05) << limit;  // it really came to the boundary
       EXPECT_TRUE(w.people()[0].route_finished);
+      EXPECT_TRUE(w.collisions().empty());
     } else {
       EXPECT_LT(closest, 0.22 + 0.25);  // off: it walks into the robot
     }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "proxnav/costmap/costmap_2d.hpp"
 #include "proxnav/geometry/pose.hpp"
@@ -24,6 +25,13 @@ struct PersonView {
   double keep_out_radius_m = 0.0;
 };
 
+/// A person's keep-out disc as the actions see it.
+struct PersonKeepOut {
+  std::string id;
+  geometry::Vec2 centre{0.0, 0.0};
+  double radius_m = 0.0;
+};
+
 /// The kind of world entity a PDDL object is bound to.
 enum class EntityKind { kRobot, kPerson, kWaypoint };
 
@@ -37,6 +45,8 @@ class ActionContext {
   virtual std::string binding_source(const std::string& /*object*/) const { return ""; }
   /// A person in the map (nullopt when unknown or inactive: "person lost").
   virtual std::optional<PersonView> person(const std::string& id) const = 0;
+  /// Every active person's keep-out disc (PersonView::keep_out_radius_m), in scenario order.
+  virtual std::vector<PersonKeepOut> keep_outs() const { return {}; }
   /// A named waypoint's pose (yaw given by the scenario, else 0).
   virtual std::optional<geometry::Pose2D> waypoint(const std::string& id) const = 0;
   /// Distance [m] within which a person counts as at the waypoint.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,9 @@ enum class Verdict {
   kUnknown,      ///< cost 255
   kTooCostly,    ///< cost >= threshold
   kUnreachable,  ///< the reachability check (e.g. a global plan) failed
-  /// Closer to the person than SelectorParams::keep_out_radius: the motion guard would stop the
-  /// robot before it got there, however cheap the cell (intimate_cost 252 draws no ring).
+  /// Inside the served person's keep-out (SelectorParams::keep_out_radius) or another's
+  /// (other_keep_outs): the motion guard would stop the robot before it got there, however cheap
+  /// the cell (intimate_cost 252 draws no ring).
   kInKeepOut,
   kNotTried,     ///< a better-ranked candidate was accepted first
 };
@@ -68,6 +70,12 @@ inline constexpr double kMaxNudgeM = 1.0;
 /// Most quarter-cell steps one nudge takes (1024 cells), whatever max_nudge_m and the resolution.
 inline constexpr int kMaxNudgeSteps = 4096;
 
+/// A disc the robot's centre may not stand in: the motion guard's keep-out around a person.
+struct KeepOutDisc {
+  geometry::Vec2 centre{0.0, 0.0};
+  double radius = 0.0;  ///< [m]; 0 = no disc
+};
+
 struct SelectorParams {
   double robot_radius = 0.22;     ///< [m], finite, >= 0
   double intimate_radius = 0.4;   ///< r_i [m], finite, >= 0
@@ -83,6 +91,10 @@ struct SelectorParams {
   /// reference's 252 the disc is passable and a candidate at r_i looks free, but the guard keeps
   /// the bodies apart, so the robot drove to a goal it could never reach ("stuck"). Finite, >= 0.
   double keep_out_radius = 0.0;
+  /// The other people's keep-out discs: a goal beside the served person may lie on a bystander
+  /// (under 252 nothing on the map marks her body). The approach action fills them; finite,
+  /// radii >= 0.
+  std::vector<KeepOutDisc> other_keep_outs;
   /// When no candidate is below its threshold, take the cheapest one the robot can stand on
   /// (cost < 253) and reach, instead of failing. Without cooperation zones (e.g. the concentric
   /// baseline) every frontal point carries personal-zone cost; the robot then stops where the
@@ -134,20 +146,14 @@ std::string validate(const FollowParams& p);
 Selection select_follow_goal(const costmap::Costmap2D& map, const geometry::Pose2D& person,
                              const FollowParams& p, const ReachabilityCheck& reachable = {});
 
-/// A disc the robot's centre may not stand in: the motion guard's keep-out around a person.
-struct KeepOutDisc {
-  geometry::Vec2 centre{0.0, 0.0};
-  double radius = 0.0;  ///< [m]; 0 = no disc
-};
-
 /// Evaluates an ordered list of candidates (each with its own threshold): the first acceptable
 /// one is chosen; the rest are marked kNotTried. A candidate the robot could stand on (cost
-/// below 253, after the nudge) whose point lies inside `keep_out` (more than 1 nm inside its
-/// edge) is kInKeepOut, and accept_cheapest never takes it. Throws std::invalid_argument when
+/// below 253, after the nudge) whose point lies inside one of `keep_outs` (more than 1 nm inside
+/// its edge) is kInKeepOut, and accept_cheapest never takes it. Throws std::invalid_argument when
 /// max_nudge_m is not finite or above kMaxNudgeM, a candidate's pose or nudge direction is not
-/// finite, or the keep-out is not finite or its radius negative.
+/// finite, or a keep-out is not finite or its radius negative.
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
-                              const ReachabilityCheck& reachable, const KeepOutDisc& keep_out = {});
+                              const ReachabilityCheck& reachable, std::span<const KeepOutDisc> keep_outs = {});
 
 }  // namespace proxnav::actions

@@ -112,10 +112,11 @@ class World {
   double draw_speed();
   void update_regions();
   void check_contacts(bool record);
-  /// Drops the part of a walker's step from `from` that brings it inside keep_robot_out_m of the
-  /// robot's body at `robot_at` (and the matching part of its velocity).
-  void keep_robot_out(const geometry::Vec2& from, PedestrianMotion& next,
-                      const geometry::Vec2& robot_at) const;
+  /// Drops the part of a walker's step from `from` that brings it inside keep_robot_out_m (at
+  /// least her own radius_m: the bodies stay apart) of the robot's body at `robot_at` (and the
+  /// matching part of its velocity). keep_robot_out_m 0 switches it off.
+  void keep_robot_out(const geometry::Vec2& from, PedestrianMotion& next, const geometry::Vec2& robot_at,
+                      double radius_m) const;
 
   WorldSpec spec_;
   std::mt19937_64 rng_;
