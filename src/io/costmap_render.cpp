@@ -127,18 +127,27 @@ int legend_width(const std::string& title) {
 
 }  // namespace
 
+std::string image_size_error(int cells_x, int cells_y, const RenderOptions& opt) {
+  const long long s = std::clamp(opt.scale, 1, 16);
+  const long long mw = cells_x * s, mh = cells_y * s;
+  const long long w = std::max(mw, opt.legend && mw > 0 ? static_cast<long long>(std::min(legend_width(opt.title), kMaxImageSide)) : 1LL);
+  const long long h = mh + (opt.legend ? kLegendHeight : 0);
+  if (w > kMaxImageSide || h > kMaxImageSide || mw <= 0 || mh <= 0)
+    return "image would be " + std::to_string(w) + " x " + std::to_string(h) + " pixels (limit " +
+           std::to_string(kMaxImageSide) + "); lower the scale";
+  return "";
+}
+
 RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costmap::TrackedPerson>& people,
                         const RenderOptions& opt) {
+  if (const std::string why = image_size_error(grid.size_x(), grid.size_y(), opt); !why.empty())
+    throw std::invalid_argument(why);
   const int s = std::clamp(opt.scale, 1, 16);
   const int mw = grid.size_x() * s, mh = grid.size_y() * s;
   const int legend_h = opt.legend ? kLegendHeight : 0;
   // The legend (and its title) is never cut: the picture is as wide as it needs.
   const int w = std::max(mw, opt.legend && mw > 0 ? std::min(legend_width(opt.title), kMaxImageSide) : 1);
   const int h = mh + legend_h;
-  if (w > kMaxImageSide || h > kMaxImageSide || mw <= 0 || mh <= 0) {
-    throw std::invalid_argument("image would be " + std::to_string(w) + " x " + std::to_string(h) +
-                                " pixels (limit " + std::to_string(kMaxImageSide) + "); lower the scale");
-  }
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   cairo_t* cr = cairo_create(surf);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -440,6 +449,14 @@ RenderResult render_job(const RenderJob& job, const std::string& layer_in) {
     return layer_in.empty() ? std::string(LoadError(job.file, job.layer_line, job.layer_column, "render.layer: " + msg).what())
                             : msg;
   };
+  // Before the costmap is built: an 8000 x 8000-cell area at scale 16 took 3 s and 766 MB to
+  // be refused (until session 24, with exit 1).
+  RenderOptions opt = job.options;
+  if (layer != "master") opt.title = (opt.title.empty() ? "" : opt.title + " - ") + "layer " + layer;
+  if (const std::string too_big = image_size_error(job.map.size_x(), job.map.size_y(), opt); !too_big.empty()) {
+    res.reason = too_big;
+    return res;
+  }
   auto lc = proxemics::build_costmap(job.costmap, job.map, job.catalog);
   costmap::UpdateInput in;
   in.people = job.people;
@@ -459,8 +476,6 @@ RenderResult render_job(const RenderJob& job, const std::string& layer_in) {
     }
     grid = l->own_grid();
   }
-  RenderOptions opt = job.options;
-  if (layer != "master") opt.title = (opt.title.empty() ? "" : opt.title + " - ") + "layer " + layer;
   res.image = render_costmap(*grid, job.people, opt);
   res.grid = *grid;
   res.ok = true;

@@ -33,6 +33,18 @@ TEST(CliRender, UnknownLayerAndBadConfigFail) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "y.png"));
 }
 
+// An image beyond the side limit is an input error, refused before the costmap is built: until
+// session 24 a 3000 x 3000-cell area at scale 16 built it first and exited 1.
+TEST(CliRender, AnImageBeyondTheLimitIsAnInputError) {
+  TempDir tmp;
+  proxnav::testing::write_text(tmp / "big.yaml", "area: {size: [3, 3], resolution: 0.001}\n");
+  const auto r = run_command(std::string(PROXNAV_EXE) + " render " + (tmp / "big.yaml").string() + " --scale 16 --out " +
+                             (tmp / "big.png").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: image would be 48000 x 48046 pixels (limit 16384); lower the scale\n");
+  EXPECT_FALSE(std::filesystem::exists(tmp / "big.png"));
+}
+
 // A person's activity must name a profile (a typo drew the "default" zone without a word),
 // person ids are unique, as in scenarios, and the robot takes x, y, yaw only.
 TEST(CliRender, UnknownActivityAndDuplicateIdAreLocated) {

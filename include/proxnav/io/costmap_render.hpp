@@ -30,6 +30,10 @@ struct RenderOptions {
   double robot_radius = 0.22;             ///< [m]
 };
 
+/// "" when a grid of cells_x x cells_y renders within the image limit at opt's scale (with its
+/// legend), else the reason ("image would be W x H pixels (limit 16384); lower the scale").
+std::string image_size_error(int cells_x, int cells_y, const RenderOptions& opt);
+
 /// Renders `grid` (master or one layer's own grid), top of the image = largest y, with `people`
 /// on top (disc of their radius, heading arrow unless heading unknown, label = activity).
 RgbImage render_costmap(const costmap::Costmap2D& grid, const std::vector<costmap::TrackedPerson>& people,
