@@ -634,9 +634,16 @@ void save_map_server(const costmap::Costmap2D& map, const fs::path& yaml, const 
   // Refused before anything is written: a YAML path that is the image's own (it would overwrite
   // it; a usage error), and a YAML or image path that exists and is not a regular file (a write
   // failure, as write_file_atomic reports it; the other file would be left alone).
-  if (image == yaml)
-    throw std::invalid_argument(yaml.string() + ": the map YAML needs another extension than its image's (" +
-                                image.extension().string() + "), e.g. .yaml");
+  // Any image extension map_server reads is refused, not only this mode's own: `--out m.png` in
+  // trinary mode wrote YAML text into m.png (and the image into m.pgm) until session 24.
+  std::string ext = yaml.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  static const char* const kImageExtensions[] = {".pgm", ".png", ".ppm", ".pnm", ".pbm", ".bmp",
+                                                 ".jpg", ".jpeg", ".gif", ".tif", ".tiff"};
+  if (image == yaml || std::find(std::begin(kImageExtensions), std::end(kImageExtensions), ext) !=
+                           std::end(kImageExtensions))
+    throw std::invalid_argument(yaml.string() + ": the map YAML needs another extension than an image's (" +
+                                yaml.extension().string() + "), e.g. .yaml");
   for (const fs::path& target : {yaml, image}) {
     if (exists_not_regular(target))
       throw std::runtime_error(target.string() + ": cannot write: it exists and is not a regular file");

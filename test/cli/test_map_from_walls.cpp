@@ -39,12 +39,19 @@ TEST(MapFromWalls, AnOutThatIsItsOwnImageIsRefused) {
   const auto r = map_from_walls("--out " + (dir / "m.pgm").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.err.find("error: --out " + (dir / "m.pgm").string() +
-                       ": the map YAML needs another extension than its image's (.pgm), e.g. .yaml"),
+                       ": the map YAML needs another extension than an image's (.pgm), e.g. .yaml"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(entries(dir.path()), 0);
   const auto s = map_from_walls("--mode scale --out " + (dir / "m.png").string());
   EXPECT_EQ(s.exit_code, 2) << s.out;
+  EXPECT_EQ(entries(dir.path()), 0);
+  // Another mode's image extension too: trinary wrote YAML text into m.png (the image to m.pgm).
+  for (const char* other : {"m.png", "m.PGM", "m.jpg"}) {
+    const auto t = map_from_walls("--out " + (dir / other).string());
+    EXPECT_EQ(t.exit_code, 2) << other << t.out;
+    EXPECT_NE(t.err.find("needs another extension than an image's"), std::string::npos) << t.err;
+  }
   EXPECT_EQ(entries(dir.path()), 0);
 }
 
