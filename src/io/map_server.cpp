@@ -466,6 +466,14 @@ YAML::Node parse_metadata(const std::string& text, const std::string& file, MapM
       meta.origin_x = as_number(y, v[0], "origin[0]");
       meta.origin_y = as_number(y, v[1], "origin[1]");
       meta.origin_yaw = as_number(y, v[2], "origin[2]");
+      // An origin of 1e308 loaded, and its cell centres came out as inf (1e15 lost the half-cell
+      // offset) until session 24.
+      for (int i = 0; i < 2; ++i) {
+        const double o = i == 0 ? meta.origin_x : meta.origin_y;
+        if (std::abs(o) > kMaxOriginM)
+          throw error_at(y, v[i], "'origin[" + std::to_string(i) + "]': expected a number within ±1e9 m, got " +
+                                      number_text(o));
+      }
       have_origin = true;
     } else if (key == "negate") {
       meta.negate = as_flag(y, v, key);

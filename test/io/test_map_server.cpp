@@ -189,6 +189,12 @@ TEST(MapServer, MalformedYaml) {
             f + ":3:9: 'origin': expected a list of 3 numbers [x, y, yaw]");
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, zero, 0]\n"),
             f + ":3:13: 'origin[1]': expected a number, found 'zero'");
+  // Until session 24 an origin of 1e308 loaded, and render --costs printed its centres as inf.
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [1e308, 0, 0]\n"),
+            f + ":3:10: 'origin[0]': expected a number within ±1e9 m, got 1e+308");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, -2e9, 0]\n"),
+            f + ":3:13: 'origin[1]': expected a number within ±1e9 m, got -2e+09");
+  EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [-1e9, 5e8, 0]\n"), "no error");  // UTM-sized: fine
   EXPECT_EQ(yaml("image: ok.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n"),
             f + ":4:18: 'occupied_thresh': expected a number in [0, 1]");
   // Equal thresholds passed in trinary mode, against the message, and save_map_server refused

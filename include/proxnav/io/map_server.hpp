@@ -40,6 +40,8 @@ inline constexpr long long kMaxMapCells = 100000000;  ///< [cells]
 /// kernels are sized in cells (a 1.2 m personal zone at 1 µm per cell asked for terabytes).
 inline constexpr double kMinResolution = 0.001;
 inline constexpr double kMaxResolution = 100.0;
+/// |origin x| and |origin y| [m]: the walls' bound (simulation::kMaxWallCoordinateM), UTM fits.
+inline constexpr double kMaxOriginM = 1e9;
 
 /// Loads a map_server YAML and its image. First image row = top of the map.
 ///   p = (255 - v) / 255 (p = v / 255 if negate); alpha < 255 in scale mode -> 255 (unknown)
