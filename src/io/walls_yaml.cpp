@@ -61,6 +61,7 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
   WallsFile w;
   bool have_res = false, have_origin = false, have_size = false;
   YAML::Node size_node;
+  std::vector<YAML::Node> wall_nodes, box_nodes;  // where each element is, for the raster budget
   for (const auto& kv : root) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
     const YAML::Node& v = kv.second;
@@ -90,10 +91,12 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
         if (key == "walls") {
           const auto s = wall_numbers(file, e, "wall", "[x1, y1, x2, y2] in metres");
           w.walls.push_back({{s[0], s[1]}, {s[2], s[3]}});
+          wall_nodes.push_back(e);
         } else {
           const auto b = wall_numbers(file, e, "box", "[xmin, ymin, xmax, ymax] in metres");
           if (b[2] < b[0] || b[3] < b[1]) throw error_at(file, e, "box: expected xmin <= xmax and ymin <= ymax");
           w.boxes.push_back({{b[0], b[1]}, {b[2], b[3]}});
+          box_nodes.push_back(e);
         }
       }
     } else {
@@ -114,10 +117,37 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
       std::snprintf(buf, sizeof buf, "%.0f", c);
       return std::string(buf);
     };
-    throw error_at(file, size_node, "'size': a map of " + cells(cx) + "x" + cells(cy) +
-                                        " cells is outside the limits (1.." + std::to_string(kMaxMapSide) +
-                                        " per side, " + std::to_string(kMaxMapCells) + " cells)");
+    const bool sides_ok = cx >= 1 && cy >= 1 && cx <= kMaxMapSide && cy <= kMaxMapSide;
+    throw error_at(file, size_node,
+                   "'size': a map of " + cells(cx) + "x" + cells(cy) + " cells is outside the limits (" +
+                       (sides_ok ? cells(cx * cy) + " cells, more than " + std::to_string(kMaxMapCells)
+                                 : "1.." + std::to_string(kMaxMapSide) + " per side, " +
+                                       std::to_string(kMaxMapCells) + " cells") +
+                       ")");
   }
+  // Rasterising visits every cell of each element's box on the map: thick or map-wide walls by
+  // the hundred took minutes (100 diagonal walls 2000 m thick on a 10^8-cell map: 23 s; 200 did
+  // not end in a minute). The element that takes the visits past the budget is named.
+  const geometry::GridGeometry g{static_cast<int>(cx), static_cast<int>(cy), w.resolution, w.origin.x(), w.origin.y()};
+  double visits = 0.0;
+  auto spend = [&](double x0, double y0, double x1, double y1, const YAML::Node& at, const char* what) {
+    const auto rx = geometry::cells_spanning(x0, x1, g.origin_x, g.resolution, g.size_x);
+    const auto ry = geometry::cells_spanning(y0, y1, g.origin_y, g.resolution, g.size_y);
+    if (rx.hi >= rx.lo && ry.hi >= ry.lo) visits += double(rx.hi - rx.lo + 1) * double(ry.hi - ry.lo + 1);
+    if (visits > static_cast<double>(kMaxRasterVisits))
+      throw error_at(file, at, std::string(what) + ": the walls and boxes up to here cover more than " +
+                                   std::to_string(kMaxRasterVisits) +
+                                   " cells of the map in all (thick or map-wide ones overlap); use fewer, thinner "
+                                   "or smaller ones");
+  };
+  const double h = 0.5 * w.wall_thickness;
+  for (std::size_t i = 0; i < w.walls.size(); ++i) {
+    const auto& sg = w.walls[i];
+    spend(std::min(sg.a.x(), sg.b.x()) - h, std::min(sg.a.y(), sg.b.y()) - h, std::max(sg.a.x(), sg.b.x()) + h,
+          std::max(sg.a.y(), sg.b.y()) + h, wall_nodes[i], "wall");
+  }
+  for (std::size_t i = 0; i < w.boxes.size(); ++i)
+    spend(w.boxes[i].min.x(), w.boxes[i].min.y(), w.boxes[i].max.x(), w.boxes[i].max.y(), box_nodes[i], "box");
   return w;
 }
 

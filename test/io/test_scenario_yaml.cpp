@@ -376,10 +376,14 @@ TEST(ScenarioYaml, WallsDerivedFromAMapAreBounded) {
   proxnav::testing::write_text(tmp / "u.yaml", "image: u.pgm\nresolution: 0.05\norigin: [500000, 4649776, 0]\n");
   proxnav::testing::write_text(tmp / "us.yaml", "map: u.yaml\n");
   EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "us.yaml"); }), "no error");
+  proxnav::testing::write_text(tmp / "u.yaml", "image: u.pgm\nresolution: 0.05\norigin: [1e9, 0, 0]\n");
+  EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "us.yaml"); }),
+            (tmp / "u.yaml").string() + ": the map reaches 1000000000.1 m from the origin; the walls derived from it "
+                                        "must lie within ±1e9 m (give the scenario a walls file, or move the map's origin)");
+  // An origin beyond the bound is refused by the map loader itself, at its place.
   proxnav::testing::write_text(tmp / "u.yaml", "image: u.pgm\nresolution: 0.05\norigin: [2e9, 0, 0]\n");
   EXPECT_EQ(proxnav::testing::load_error_of([&] { load_scenario(tmp / "us.yaml"); }),
-            (tmp / "u.yaml").string() + ": the map reaches 2000000000.1 m from the origin; the walls derived from it "
-                                        "must lie within ±1e9 m (give the scenario a walls file, or move the map's origin)");
+            (tmp / "u.yaml").string() + ":3:10: 'origin[0]': expected a number within ±1e9 m, got 2e+09");
 }
 
 TEST(ScenarioYaml, CostmapSectionGoesToTheCostmapParser) {

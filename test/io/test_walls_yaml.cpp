@@ -78,6 +78,17 @@ TEST(WallsYaml, Errors) {
   EXPECT_EQ(error_of("resolution: 0.05\norigin: [0, 0]\nsize: [1e308, 2]\n"),
             "w.yaml:3:7: 'size': a map of over 1e15x40 cells is outside the limits (1..20000 per side, "
             "100000000 cells)");
+  // Sides within the limit, the cell count beyond it: the message names the count.
+  EXPECT_EQ(error_of("resolution: 0.05\norigin: [0, 0]\nsize: [1000, 1000]\n"),
+            "w.yaml:3:7: 'size': a map of 20000x20000 cells is outside the limits (400000000 cells, more than "
+            "100000000)");
+  // Rasterising cost: 10 walls 2000 m thick over a 10^8-cell map visit 10^9 cells (23 s for
+  // 100 such walls until session 24); the eleventh is refused, at its place.
+  std::string thick = "resolution: 0.1\norigin: [0, 0]\nsize: [1000, 1000]\nwall_thickness: 2000\nwalls:\n";
+  for (int i = 0; i < 11; ++i) thick += "  - [0, " + std::to_string(5 * i) + ", 1000, " + std::to_string(1000 - 5 * i) + "]\n";
+  EXPECT_EQ(error_of(thick),
+            "w.yaml:16:5: wall: the walls and boxes up to here cover more than 1000000000 cells of the map in all "
+            "(thick or map-wide ones overlap); use fewer, thinner or smaller ones");
   EXPECT_EQ(error_of("origin: [0, 0]\nsize: [1, 1]\n"), "w.yaml: resolution: missing required key [m/cell]");
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\ndoors: []\n"),
             "w.yaml:4:1: unknown key 'doors' (expected resolution, origin, size, wall_thickness, walls, boxes)");

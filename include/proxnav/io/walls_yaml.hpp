@@ -37,6 +37,9 @@ struct WallsFile {
 
 /// Limits checked while loading.
 inline constexpr std::size_t kMaxWallElements = 100000;
+/// Most cells rasterising may visit, summed over every wall's and box's box on the map (ten
+/// times the largest map; about 2 s): a few KB of thick, map-wide walls ran for hours.
+inline constexpr long long kMaxRasterVisits = 1000000000;
 
 /// Reads a walls file. Throws LoadError (file:line:col and what was expected).
 WallsFile load_walls(const std::filesystem::path& path);
