@@ -164,18 +164,18 @@ int run_experiment_command(const ExperimentArgs& a) {
     return kExitInputError;
   }
   const int iterations = a.iterations > 0 ? a.iterations : (approach ? 100 : 1);
-  std::string person = a.person;
-  if (person.empty()) {
-    if (base.world.people.empty()) {
-      std::cerr << "error: " << mission_file.string() << ": the mission has no person\n";
-      return kExitInputError;
-    }
-    person = base.world.people.front().id;
-  } else if (std::none_of(base.world.people.begin(), base.world.people.end(),
-                          [&](const auto& p) { return p.id == person; })) {
-    std::cerr << "error: --person: no person '" << person << "' in " << mission_file.string() << "\n";
+  if (a.person.empty() && base.world.people.empty()) {
+    std::cerr << "error: " << mission_file.string() << ": the mission has no person\n";
     return kExitInputError;
   }
+  if (!a.person.empty() && std::none_of(base.world.people.begin(), base.world.people.end(),
+                                        [&](const auto& p) { return p.id == a.person; })) {
+    std::cerr << "error: --person: no person '" << a.person << "' in " << mission_file.string() << "\n";
+    return kExitInputError;
+  }
+  // The measured person is the one the measured action serves (found in the plan below); until
+  // session 24 it was the mission's first person, a bystander when listed before it.
+  std::string person;
   // What the experiment measures: approach the whole run of an approach and the return home
   // after it, escort and follow that action's window.
   const std::vector<std::string> measured =
@@ -201,11 +201,24 @@ int run_experiment_command(const ExperimentArgs& a) {
                   << join(steps, ", ", [](const std::string& s) { return "(" + s + ")"; }) << "\n";
         return kExitInputError;
       }
+      // Whom the measured action serves is whom the experiment measures (and approach turns).
+      const mission::ServedPerson served = mission::served_person(check, measured.front());
+      if (!served.person.empty()) {
+        if (!a.person.empty() && a.person != served.person) {
+          std::cerr << "error: --person " << a.person << ": the mission's " << measured.front() << " serves "
+                    << served.person << " (" << served.step << ")\n";
+          return kExitInputError;
+        }
+        person = served.person;
+      }
     }
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << mission_file.string() << ": " << e.what() << "\n";
     return kExitInputError;
   }
+
+  // No plan (the runs fail and count as failures): --person, else the mission's first person.
+  if (person.empty()) person = a.person.empty() ? base.world.people.front().id : a.person;
 
   mission::ExperimentPlan plan;
   if (approach) {
@@ -314,7 +327,8 @@ void register_experiment(CLI::App& app, Context& ctx) {
     s->add_option("--out", args->out, std::string("Output directory (default: out/experiment_") + d.name + ")")->check(kNonEmptyPath);
     s->add_option("--mission", args->mission,
                   std::string("Mission file (default: scenarios/experiments/") + d.name + ".yaml)");
-    s->add_option("--person", args->person, "The person the experiment measures (default: the mission's first)");
+    s->add_option("--person", args->person, "The person the experiment measures: the one the measured action serves (the default; "
+                  "naming another is an input error)");
     if (std::string(d.name) != "approach") {
       s->add_option("--doorway", args->doorway, "Doorway box xmin,ymin,xmax,ymax [m] (default 4.3,-3.6,5.7,-2.4)")
           ->delimiter(',')

@@ -220,6 +220,7 @@ Json approach_summary_json(std::span<const metrics::ConditionSummary> summaries,
       j["finished_runs"] = result.runs.size();
       j["experiment"] = info.name;
       j["conditions"] = condition_names(info.conditions);
+      j["person"] = info.person;  // the one turned and measured: whom the approach serves
       // The ruler's instrument, when a condition's differs (metrics.ruler_profiles).
       Json rp = Json::object();
       for (const auto& [condition, profile] : info.ruler_profiles) rp[mission::to_string(condition)] = profile;

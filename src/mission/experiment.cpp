@@ -88,6 +88,23 @@ std::string missing_actions_text(const std::vector<std::string>& steps, const st
   return "";
 }
 
+ServedPerson served_person(const MissionRunner& runner, const std::string& action) {
+  ServedPerson out;
+  for (const std::string& label : runner.plan_steps()) {
+    if (!is_action(label, action)) continue;
+    out.step = label;
+    // The label is "action arg1 arg2 ...": PDDL names hold no space.
+    for (std::size_t start = label.find(' '); start != std::string::npos && out.person.empty();) {
+      const std::size_t end = label.find(' ', start + 1);
+      const std::string arg = label.substr(start + 1, end == std::string::npos ? std::string::npos : end - start - 1);
+      if (auto p = runner.bound_person(arg)) out.person = *p;
+      start = end;
+    }
+    break;
+  }
+  return out;
+}
+
 ExperimentResult run_experiment(const ExperimentPlan& plan,
                                 const std::function<void(std::size_t, std::size_t)>& progress,
                                 const std::atomic<bool>* stop) {

@@ -882,6 +882,9 @@ MissionResult MissionRunner::run(const std::atomic<bool>* stop,
 MissionResult MissionRunner::result() const { return impl_->result(); }
 std::string MissionRunner::status_line() const { return impl_->status_line(); }
 std::vector<std::string> MissionRunner::plan_steps() const { return impl_->plan_steps(); }
+std::optional<std::string> MissionRunner::bound_person(const std::string& object) const {
+  return impl_->bound(object, EntityKind::kPerson);
+}
 const MissionSpec& MissionRunner::spec() const { return impl_->spec(); }
 const simulation::World& MissionRunner::world() const { return impl_->world(); }
 const costmap::LayeredCostmap& MissionRunner::costmap() const { return impl_->layered(); }

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +28,94 @@ pt::CommandResult approach(const std::string& out, int jobs, int seed, const std
                          " --mission " + mission("approach") + " " + extra);
 }
 
+/// The bundled experiment NAME written to `dir`, with `p0`, a bystander standing far from the
+/// robot's way, listed first among the people (its map and domain paths made absolute).
+std::filesystem::path with_bystander_first(const std::filesystem::path& dir, const std::string& name) {
+  std::string text = pt::read_text(mission(name));
+  auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+  };
+  replace_all("../../domains/", (pt::source_dir() / "domains").string() + "/");
+  replace_all("../maps/", (pt::source_dir() / "scenarios" / "maps").string() + "/");
+  replace_all("  people:\n",
+              "  people:\n    - {id: p0, pose: [0.0, -6.0, 0.0], radius: 0.25, activity: standing, behaviour: standing}\n");
+  const auto path = dir / (name + "_bystander_first.yaml");
+  pt::write_text(path, text);
+  return path;
+}
+
+/// Column `column` (by header name) of every data row of a CSV text.
+std::vector<std::string> csv_column(const std::string& csv, const std::string& column) {
+  std::istringstream in(csv);
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::istringstream ls(l);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    if (!l.empty() && l.back() == ',') f.emplace_back();
+    return f;
+  };
+  std::getline(in, line);
+  const auto header = split(line);
+  const auto k = static_cast<std::size_t>(std::find(header.begin(), header.end(), column) - header.begin());
+  std::vector<std::string> out;
+  while (std::getline(in, line)) {
+    const auto f = split(line);
+    out.push_back(k < f.size() ? f[k] : "<missing>");
+  }
+  return out;
+}
+
 }  // namespace
+
+// The measured person is the one the measured action serves, whoever is listed first: a
+// bystander p0 before p1 is neither measured (escort) nor turned (approach). Until session 24
+// escort measured p0 (mean distance 5.26 m, claims NO) and approach turned p0 while p1 kept
+// one heading in every iteration (proposed 24.75 s in every run instead of the bundled mission's 26.5 s).
+TEST(ExperimentCli, TheMeasuredPersonIsTheOneTheMeasuredActionServes) {
+  pt::TempDir tmp;
+  const auto escort = with_bystander_first(tmp.path(), "escort");
+  auto r = pt::run_command(exe() + " experiment escort --quiet --out " + (tmp / "e").string() + " --mission " +
+                           escort.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(pt::read_text(tmp / "e" / "summary.json"));
+  EXPECT_EQ(j["person"], "p1");
+  EXPECT_NEAR(j["proposed"]["mean_distance_m"].get<double>(), 0.78, 0.005);
+  EXPECT_NEAR(j["concentric"]["mean_distance_m"].get<double>(), 1.00, 0.005);
+  for (const auto& c : j["claims"]) EXPECT_EQ(c["held"], true) << c["id"];
+  // --person naming someone the escort does not serve is an input error, before any output.
+  for (const char* other : {"p0", "p2"}) {
+    r = pt::run_command(exe() + " experiment escort --quiet --person " + other + " --out " + (tmp / "x").string() +
+                        " --mission " + escort.string());
+    EXPECT_EQ(r.exit_code, 2) << other;
+  }
+  EXPECT_NE(r.err.find("error: --person: no person 'p2'"), std::string::npos) << r.err;
+  r = pt::run_command(exe() + " experiment escort --quiet --person p0 --out " + (tmp / "x").string() +
+                      " --mission " + escort.string());
+  EXPECT_NE(r.err.find("error: --person p0: the mission's escort serves p1 (escort r1 p1 living_room kitchen)\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "x"));
+  r = pt::run_command(exe() + " experiment escort --quiet --person p1 --out " + (tmp / "e1").string() +
+                      " --mission " + escort.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+
+  // Approach turns p1: the runs are the bundled mission's (p0 stands far from the robot's way).
+  const auto bundled = approach((tmp / "a0").string(), 1, 1);
+  ASSERT_EQ(bundled.exit_code, 0) << bundled.err;
+  const auto first = pt::run_command(exe() + " experiment approach --iterations 2 --conditions default,proposed --quiet" +
+                                     " --jobs 1 --seed 1 --out " + (tmp / "a1").string() + " --mission " +
+                                     with_bystander_first(tmp.path(), "approach").string());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string a0 = pt::read_text(tmp / "a0" / "iterations.csv");
+  const std::string a1 = pt::read_text(tmp / "a1" / "iterations.csv");
+  EXPECT_EQ(csv_column(a1, "tau_s"), (std::vector<std::string>{"25.7", "26", "26.5", "26.5"}));
+  for (const char* col : {"heading_rad", "tau_s", "d_t_m", "psi_personal_percent"})
+    EXPECT_EQ(csv_column(a1, col), csv_column(a0, col)) << col;
+  j = nlohmann::json::parse(pt::read_text(tmp / "a1" / "summary.json"));
+  EXPECT_EQ(j["person"], "p1");
+}
 
 TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
   pt::TempDir tmp;

@@ -249,3 +249,33 @@ TEST(Experiment, AnExceptionInARunReachesTheCallerTheSameForAnyJobs) {
   EXPECT_THROW((void)run_experiment(plan, [](std::size_t, std::size_t) { throw std::logic_error("progress"); }),
                std::logic_error);
 }
+
+// Whom the measured action serves comes from the plan and the bindings, not from the order of
+// the people: a bystander listed first is not the approached person, and a binding maps the
+// PDDL object to the person's id.
+TEST(Experiment, ServedPersonIsTheFirstArgumentOfTheMeasuredStepBoundToAPerson) {
+  MissionSpec spec = proxnav::testing::room_mission(kPi);
+  simulation::PersonSpec bystander;
+  bystander.id = "p0";
+  bystander.pose = {0.0, -4.5, 0.0};
+  bystander.activity = "standing";
+  spec.world.people.insert(spec.world.people.begin(), bystander);
+  {
+    MissionRunner runner(spec, 1);
+    ASSERT_TRUE(runner.start()) << runner.result().reason;
+    const ServedPerson s = served_person(runner, "approach");
+    EXPECT_EQ(s.person, "p1");
+    EXPECT_EQ(s.step, "approach r1 p1 living");
+    EXPECT_EQ(runner.bound_person("p1"), std::optional<std::string>("p1"));
+    EXPECT_EQ(runner.bound_person("r1"), std::nullopt);
+    EXPECT_EQ(runner.bound_person("home"), std::nullopt);
+    const ServedPerson none = served_person(runner, "escort");  // no escort in the plan
+    EXPECT_EQ(none.person, "");
+    EXPECT_EQ(none.step, "");
+  }
+  // The PDDL p1 bound to the world's p0: the approach serves p0.
+  spec.bindings["p1"] = {actions::EntityKind::kPerson, "p0"};
+  MissionRunner bound(spec, 1);
+  ASSERT_TRUE(bound.start()) << bound.result().reason;
+  EXPECT_EQ(served_person(bound, "approach").person, "p0");
+}

@@ -63,6 +63,16 @@ bool is_action(const std::string& label, const std::string& action);
 /// before; else which is missing: "no escort", "no return_home after its approach".
 std::string missing_actions_text(const std::vector<std::string>& steps, const std::vector<std::string>& measured);
 
+/// Whom the measured action serves: the first step of `action` among `runner`'s plan_steps()
+/// (is_action) and the first of its arguments bound to a person (MissionRunner::bound_person,
+/// as its executor finds it). `step` is that step's label; both "" when the plan has no such
+/// step, person "" when the step names no person.
+struct ServedPerson {
+  std::string person;
+  std::string step;
+};
+ServedPerson served_person(const MissionRunner& runner, const std::string& action);
+
 /// "" when `plan` can run, else why not: iterations beyond the plan's parameters
 /// ("ExperimentPlan 'approach': iterations 4 exceeds the 3 parameters (heading_rad) the plan was
 /// made with, ...": approach_protocol's modifier has a heading for its own iterations only).

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,10 @@ class MissionRunner {
   /// The steps of the plan being executed, in plan order, as "approach r1 p1 living_room"
   /// (ActionRecord::label); empty before start() and when there is no plan.
   std::vector<std::string> plan_steps() const;
+  /// The person a PDDL object (a step's argument) is bound to: the mission's binding, else a
+  /// person of that id, as the actions find "the first argument bound to a person"; nullopt when
+  /// it names no person (the robot, a waypoint, unbound).
+  std::optional<std::string> bound_person(const std::string& object) const;
   const MissionSpec& spec() const;
   const simulation::World& world() const;
   const costmap::LayeredCostmap& costmap() const;
