@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <limits>
 #include <utility>
 
 namespace proxnav::metrics {
@@ -43,6 +44,16 @@ std::string no_figure(const std::string& why, std::initializer_list<std::pair<st
   return "n/a: " + why + " under " + who;
 }
 
+/// Finite (d_min) when some run of `s` saw a person, NaN when none did: a Ψ of such runs is 0 %
+/// for want of anyone to intrude on, not a figure of the protocol.
+double seen(const ConditionSummary& s) { return s.d_min.mean; }
+
+/// 1 when some run of `s` succeeded, NaN when every one failed: a failed run's τ and d_t are
+/// not the protocol's.
+double completed(const ConditionSummary& s) {
+  return s.success_rate.mean > 0.0 ? 1.0 : std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace
 
 std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions, const ClaimBars& bars,
@@ -71,6 +82,12 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                const double a = dd.psi_personal.mean, b = pp.psi_personal.mean;
                if (!finite(a, b)) {
                  c.measured = no_figure("no Ψ sample", {{"default", a}, {"proposed", b}}) +
+                              "; paper 32.03 (39.86 → 7.83 %)";
+                 c.no_figure = true;
+                 return;
+               }
+               if (!finite(seen(dd), seen(pp))) {
+                 c.measured = no_figure("no person was seen", {{"default", seen(dd)}, {"proposed", seen(pp)}}) +
                               "; paper 32.03 (39.86 → 7.83 %)";
                  c.no_figure = true;
                  return;
@@ -124,8 +141,10 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                    const std::string by_default =
                        " (default " + (d == nullptr ? std::string("not run") : figure("%.2f %%", d->psi_intimate.mean)) +
                        "); paper 0 / 0";
-                   if (!std::isfinite(b)) {
-                     c.measured = no_figure("no Ψ sample", {{"proposed", b}}) + by_default;
+                   if (!std::isfinite(b) || !std::isfinite(seen(pp))) {
+                     c.measured = no_figure(std::isfinite(b) ? "no person was seen" : "no Ψ sample",
+                                            {{"proposed", std::isfinite(b) ? seen(pp) : b}}) +
+                                  by_default;
                      c.no_figure = true;
                      return;
                    }
@@ -144,6 +163,12 @@ std::vector<Claim> approach_claims(std::span<const ConditionSummary> conditions,
                  if (!finite(a, b) || a == 0.0) {
                    c.measured = (finite(a, b) ? "n/a: default " + std::string(none)
                                               : no_figure("no run", {{"proposed", b}, {"default", a}})) +
+                                figures;
+                   c.no_figure = true;
+                   return;
+                 }
+                 if (!finite(completed(pp), completed(dd))) {
+                   c.measured = no_figure("every run failed", {{"proposed", completed(pp)}, {"default", completed(dd)}}) +
                                 figures;
                    c.no_figure = true;
                    return;

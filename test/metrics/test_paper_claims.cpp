@@ -92,10 +92,11 @@ TEST(PaperClaims, ConditionsNotRunAreNotJudged) {
   EXPECT_EQ(claims[2].measured, "0.6500 m; paper 0.57 m");  // on the bar: four decimals
   EXPECT_EQ(claims[3].measured, "0.00 % (default not run); paper 0 / 0");
   EXPECT_EQ(verdicts(approach_claims({})), "--------");
-  // A non-finite mean (no run finished) is not judged either.
+  // A non-finite mean (no run saw a person) is not judged either, nor are the Ψ claims of a
+  // condition that saw no one (until session 24 they were: "n--yyyyy").
   std::vector<ConditionSummary> s{cond("default", 30.0, 7.0, 0.7, 13.0, 0.0),
                                   cond("proposed", 30.0, 7.0, std::numeric_limits<double>::quiet_NaN(), 9.0, 0.0)};
-  EXPECT_EQ(verdicts(approach_claims(s)), "n--yyyyy");
+  EXPECT_EQ(verdicts(approach_claims(s)), "----yyyy");
   // Just above the bar, printed so that it shows: 0.650174 m is not within 0.55-0.65.
   s[1].d_min.mean = 0.650174;
   const auto above = approach_claims(s);
@@ -110,20 +111,39 @@ TEST(PaperClaims, MissingFiguresAreNotJudgedWithTheirReason) {
   std::vector<ConditionSummary> s{cond("default", 0.15, 0.0, nan, 0.0, 0.0, 0.0),
                                   cond("concentric", 0.15, 0.0, nan, 0.0, 0.0, 0.0),
                                   cond("proposed", 0.15, 0.0, nan, 0.0, 0.0, 0.0)};
+  // Every run failed at once (person lost: p1) and saw no one: the Ψ claims and τ are not judged
+  // either (until session 24 Ψ intimate 0 and τ within 15 % held, and the drop was NO at
+  // 0.00 points); success is a real NO, no collisions a real yes.
   auto claims = approach_claims(s);
-  EXPECT_EQ(verdicts(claims), "n--yy-ny");
+  EXPECT_EQ(verdicts(claims), "------ny");
+  EXPECT_EQ(claims[0].measured, "n/a: no person was seen under default and proposed; paper 32.03 (39.86 → 7.83 %)");
   EXPECT_EQ(claims[1].measured, "n/a: no person was seen under proposed and default; paper 0.57 vs 0.68 m");
   EXPECT_EQ(claims[2].measured, "n/a: no person was seen under proposed; paper 0.57 m");
+  EXPECT_EQ(claims[3].measured, "n/a: no person was seen under proposed (default 0.00 %); paper 0 / 0");
+  EXPECT_EQ(claims[4].measured,
+            "n/a: every run failed under proposed and default (0.15 s vs 0.15 s); paper -0.1 % (89.28 vs 89.4 s)");
   EXPECT_EQ(claims[5].measured,
             "n/a: default travelled no distance (0.00 m vs 0.00 m); paper +9.2 % (7.71 vs 7.06 m)");
-  for (std::size_t i : {1u, 2u, 5u}) EXPECT_TRUE(claims[i].no_figure) << i;
-  EXPECT_FALSE(claims[0].no_figure);
+  for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 5u}) EXPECT_TRUE(claims[i].no_figure) << i;
+  EXPECT_FALSE(claims[6].no_figure);
   const std::string md = claims_markdown(claims);
   EXPECT_EQ(md.find("nan"), std::string::npos) << md;
   EXPECT_NE(md.find("- **not judged** — proposed ends closer to the person than default (d_min mean lower): n/a: "
                     "no person was seen under proposed and default"),
             std::string::npos)
       << md;
+  // A person seen, but every proposed run failed: the Ψ claims are judged, τ and d_t are not.
+  {
+    std::vector<ConditionSummary> f{cond("default", 30.0, 7.0, 0.72, 13.4, 0.0, 1.0),
+                                    cond("proposed", 12.0, 3.0, 0.64, 9.6, 0.0, 0.0)};
+    const auto fc = approach_claims(f);
+    EXPECT_EQ(verdicts(fc), "nyyy--ny");
+    EXPECT_EQ(fc[4].measured, "n/a: every run failed under proposed (12.00 s vs 30.00 s); paper -0.1 % (89.28 vs 89.4 s)");
+    EXPECT_EQ(fc[5].measured, "n/a: every run failed under proposed (3.00 m vs 7.00 m); paper +9.2 % (7.71 vs 7.06 m)");
+    // One proposed run of a hundred succeeded: the means are judged (failed runs included).
+    f[1].success_rate.mean = 0.01;
+    EXPECT_EQ(verdicts(approach_claims(f)), "nyyynnny");
+  }
   // No Ψ sample in any run of proposed (the runs ended before their first tick).
   s[2].psi_personal.mean = s[2].psi_intimate.mean = nan;
   s[0].tau.mean = 0.0;

@@ -21,7 +21,8 @@ struct ClaimBars {
 
 /// One claim and what the run measured. `held` is empty when a condition the claim compares
 /// was not run (e.g. `--conditions proposed`), or when they ran but a figure the claim needs has
-/// none (no_figure: no person was seen, no Ψ sample, a change against a default of 0);
+/// none (no_figure: no person was seen, no Ψ sample, a change against a default of 0; for the Ψ
+/// claims no person seen by any run of a condition, for τ and d_t every run of one failed);
 /// `measured` then reads "n/a: <why> under <condition>".
 struct Claim {
   std::string id;        ///< stable key: psi_personal_drop, d_min_closer, d_min_band, ...
