@@ -178,7 +178,10 @@ std::string iterations_csv(const ExperimentResult& result, const std::string& pa
   CsvWriter w(header);
   for (const auto& r : result.runs) {
     CsvRow row;
-    row.add(mission::to_string(r.condition)).add(r.iteration).add(r.parameter).add(r.seed);
+    row.add(mission::to_string(r.condition)).add(r.iteration);
+    if (std::isfinite(r.parameter)) row.add(r.parameter);
+    else row.empty();
+    row.add(r.seed);
     append_run_metrics(row, r.result.metrics);
     w.add_row(row);
   }

@@ -229,6 +229,39 @@ TEST(ExperimentOutput, IterationsCsvHeaderRowAndRoundTrip) {
   EXPECT_EQ(s.collisions.std, direct.collisions.std);
 }
 
+// A run that saw no person (d_min and clearance inf in RunMetrics) writes empty fields, as
+// summary.json's null and the table's n/a; so does any non-finite number. Read back, they are
+// inf again (no person seen) and NaN. Until session 24 the CSV read "inf".
+TEST(ExperimentOutput, IterationsCsvWritesNonFiniteNumbersAsEmptyFields) {
+  pt::TempDir tmp;
+  mission::ExperimentResult res;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto m = run(0.15, 0, inf, 0, 0, 0, 0, false, 0);
+  m.clearance_min_m = inf;
+  m.closest_person_id = "";
+  m.failure_reason = "person lost: p1";
+  m.mean_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  res.runs.push_back(record(Condition::kProposed, 0, 0.5, m));
+  const std::string csv = iterations_csv(res);
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(row, "proposed,0,0.5,100,0.15,0,,,,0,0,0,0,200,false,person lost: p1,0,0,,0,0,200,0,0.4,1.2\n");
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  pt::write_text(tmp / "iterations.csv", csv);
+  const auto back = read_iterations_csv(tmp / "iterations.csv");
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_EQ(back[0].second.size(), 1u);
+  EXPECT_EQ(back[0].second[0].d_min_m, inf);
+  EXPECT_EQ(back[0].second[0].clearance_min_m, inf);
+  EXPECT_TRUE(std::isnan(back[0].second[0].mean_speed_mps));
+  EXPECT_EQ(back[0].second[0].tau_s, 0.15);
+  // An older file's "inf" still reads as inf.
+  std::string old = csv;
+  old.replace(old.find(",,,,"), 4, ",inf,inf,,");
+  pt::write_text(tmp / "old.csv", old);
+  EXPECT_EQ(read_iterations_csv(tmp / "old.csv")[0].second[0].d_min_m, inf);
+}
+
 TEST(ExperimentOutput, ApproachFilesWritten) {
   pt::TempDir tmp;
   const auto written = write_approach_outputs(synthetic(), small_base(), info(), tmp.path() / "out");

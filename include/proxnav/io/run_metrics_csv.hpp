@@ -17,11 +17,13 @@ namespace proxnav::io {
 /// intimate_radius_m, personal_radius_m.
 const std::vector<std::string>& run_metrics_csv_columns();
 
-/// Appends the run's values in run_metrics_csv_columns() order (doubles bit-exact, inf as "inf").
+/// Appends the run's values in run_metrics_csv_columns() order (doubles bit-exact); a non-finite
+/// number is an empty field (d_min and clearance when no person was seen; until session 24 "inf").
 void append_run_metrics(CsvRow& row, const metrics::RunMetrics& run);
 
-/// Reads those columns of one record back (segments are not in the CSV); LoadError located at
-/// the offending field or at the header for a missing column.
+/// Reads those columns of one record back (segments are not in the CSV): an empty number is inf
+/// for d_min and clearance (no person seen), NaN for the others; LoadError located at the
+/// offending field or at the header for a missing column.
 metrics::RunMetrics run_metrics_from_csv(const CsvDocument& doc, std::size_t record);
 
 }  // namespace proxnav::io
