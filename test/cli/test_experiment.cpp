@@ -117,6 +117,42 @@ TEST(ExperimentCli, TheMeasuredPersonIsTheOneTheMeasuredActionServes) {
   EXPECT_EQ(j["person"], "p1");
 }
 
+// p1 inactive: every run fails at once ("person lost: p1") and sees no one. The Ψ and τ / d_t
+// claims are not judged (until session 24 Ψ intimate 0 and τ within 15 % held and the drop was
+// NO at 0.00 points), success is NO, no collisions yes; iterations.csv leaves d_min and clearance
+// empty (until session 24 "inf"), as summary.json's null.
+TEST(ExperimentCli, ClaimsOnRunsThatSawNoOneAreNotJudgedAndTheCsvHasNoInf) {
+  pt::TempDir tmp;
+  std::string text = pt::read_text(with_bystander_first(tmp.path(), "approach"));
+  text.replace(text.find("      behaviour: standing\n"), 26, "      behaviour: standing\n      active: false\n");
+  text.replace(text.find("    - {id: p0,"), text.find('\n', text.find("    - {id: p0,")) - text.find("    - {id: p0,") + 1, "");
+  pt::write_text(tmp / "inactive.yaml", text);
+  const auto r = pt::run_command(exe() + " experiment approach --iterations 2 --quiet --jobs 1 --out " +
+                                 (tmp / "a").string() + " --mission " + (tmp / "inactive.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(pt::read_text(tmp / "a" / "summary.json"));
+  std::map<std::string, nlohmann::json> held;
+  for (const auto& c : j["claims"]) held[c["id"].get<std::string>()] = c["held"];
+  for (const char* id : {"psi_personal_drop", "d_min_closer", "d_min_band", "psi_intimate_proposed_zero",
+                         "tau_within", "d_t_within"})
+    EXPECT_TRUE(held[id].is_null()) << id << ": " << held[id];
+  EXPECT_EQ(held["success_all"], false);
+  EXPECT_EQ(held["no_collisions"], true);
+  EXPECT_NE(r.out.find("- **not judged** — Ψ intimate (ruler) is 0 under proposed: n/a: no person was seen under "
+                       "proposed"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("- **not judged** — τ of proposed within 15 % of default: n/a: every run failed under proposed "
+                       "and default (0.15 s vs 0.15 s)"),
+            std::string::npos)
+      << r.out;
+  const std::string csv = pt::read_text(tmp / "a" / "iterations.csv");
+  EXPECT_EQ(csv.find("inf"), std::string::npos) << csv;
+  EXPECT_EQ(csv_column(csv, "d_min_m"), std::vector<std::string>(6, ""));
+  EXPECT_EQ(csv_column(csv, "clearance_min_m"), std::vector<std::string>(6, ""));
+  EXPECT_EQ(csv_column(csv, "tau_s"), std::vector<std::string>(6, "0.15"));
+}
+
 TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
   pt::TempDir tmp;
   const auto a = approach((tmp / "a").string(), 1, 5);
