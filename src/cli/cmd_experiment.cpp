@@ -234,7 +234,10 @@ int run_experiment_command(const ExperimentArgs& a) {
   plan.conditions = conditions;
   plan.measured_actions = measured;
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  plan.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(hw);
+  // No more workers than runs (until session 24 `--iterations 1 --jobs 1024` started 1024 threads
+  // for 3 runs); the results do not depend on it.
+  const std::size_t runs = conditions.size() * static_cast<std::size_t>(iterations);
+  plan.jobs = static_cast<int>(std::min<std::size_t>(a.jobs > 0 ? static_cast<std::size_t>(a.jobs) : hw, runs));
 
   io::ExperimentInfo info;
   info.name = a.name;

@@ -192,7 +192,9 @@ ExperimentResult run_experiment(const ExperimentPlan& plan,
     }
   };
 
-  const int jobs = std::max(1, plan.jobs);
+  // No more workers than runs: the others would find nothing to do.
+  const int jobs = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, plan.jobs)), 1,
+                                                            std::max<std::size_t>(1, total)));
   if (jobs == 1) {
     worker();
   } else {

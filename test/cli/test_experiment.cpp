@@ -153,6 +153,20 @@ TEST(ExperimentCli, ClaimsOnRunsThatSawNoOneAreNotJudgedAndTheCsvHasNoInf) {
   EXPECT_EQ(csv_column(csv, "tau_s"), std::vector<std::string>(6, "0.15"));
 }
 
+// No more workers than runs: 3 runs on 3 threads, whatever --jobs asks (until session 24: 1024).
+TEST(ExperimentCli, JobsAreCappedAtTheNumberOfRuns) {
+  pt::TempDir tmp;
+  const auto r = pt::run_command(exe() + " experiment approach --iterations 1 --jobs 1024 --out " +
+                                 (tmp / "a").string() + " --mission " + mission("approach"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("approach: 3 condition(s) x 1 iteration(s) on 3 thread(s), mission "), std::string::npos)
+      << r.err;
+  const auto one = pt::run_command(exe() + " experiment approach --iterations 1 --jobs 1 --quiet --out " +
+                                   (tmp / "b").string() + " --mission " + mission("approach"));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(pt::read_text(tmp / "a" / "iterations.csv"), pt::read_text(tmp / "b" / "iterations.csv"));
+}
+
 TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
   pt::TempDir tmp;
   const auto a = approach((tmp / "a").string(), 1, 5);
