@@ -36,6 +36,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// --person: a person's id, not the empty text (which named nobody and fell back to the default).
+const CLI::Validator kPersonId(
+    [](std::string& text) -> std::string { return text.empty() ? "expected a person's id, got an empty string" : ""; },
+    "ID", "a person's id");
+
 
 struct ExperimentArgs {
   std::string name;  // approach | escort | follow
@@ -331,7 +336,8 @@ void register_experiment(CLI::App& app, Context& ctx) {
     s->add_option("--mission", args->mission,
                   std::string("Mission file (default: scenarios/experiments/") + d.name + ".yaml)");
     s->add_option("--person", args->person, "The person the experiment measures: the one the measured action serves (the default; "
-                  "naming another is an input error)");
+                  "naming another is an input error)")
+        ->check(kPersonId);
     if (std::string(d.name) != "approach") {
       s->add_option("--doorway", args->doorway, "Doorway box xmin,ymin,xmax,ymax [m] (default 4.3,-3.6,5.7,-2.4)")
           ->delimiter(',')

@@ -167,6 +167,16 @@ TEST(ExperimentCli, JobsAreCappedAtTheNumberOfRuns) {
   EXPECT_EQ(pt::read_text(tmp / "a" / "iterations.csv"), pt::read_text(tmp / "b" / "iterations.csv"));
 }
 
+// `--person ''` is refused as `--out ''` is (until session 24 it measured the default).
+TEST(ExperimentCli, AnEmptyPersonIsAnInputError) {
+  pt::TempDir tmp;
+  const auto r = pt::run_command(exe() + " experiment escort --person '' --quiet --out " + (tmp / "x").string() +
+                                 " --mission " + mission("escort"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--person: expected a person's id, got an empty string"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp / "x"));
+}
+
 TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
   pt::TempDir tmp;
   const auto a = approach((tmp / "a").string(), 1, 5);
