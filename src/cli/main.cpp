@@ -38,16 +38,22 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (app.get_subcommands().empty() && dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
-      // CLI11 says "A subcommand is required" for a missing and for a misspelt command alike.
-      const std::string names =
-          proxnav::join(app.get_subcommands([](const CLI::App*) { return true; }), ", ",
-                        [](const CLI::App* c) { return c->get_name(); });
-      const std::vector<std::string> rest = app.remaining();
+    // CLI11 says "A subcommand is required" for a missing and for a misspelt command alike, at
+    // the top level and in a command with commands of its own (experiment approach|escort|follow).
+    const CLI::App* parent = &app;
+    while (!parent->get_subcommands().empty()) parent = parent->get_subcommands().front();
+    const auto choices = parent->get_subcommands([](const CLI::App*) { return true; });
+    if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr && !choices.empty()) {
+      const std::string names = proxnav::join(choices, ", ", [](const CLI::App* c) { return c->get_name(); });
+      // "command" at the top level, else the parent's name: "unknown experiment 'aproach'".
+      const std::string what = parent == &app ? "command" : parent->get_name();
+      const std::string article = std::string("aeiou").find(what.front()) == std::string::npos ? "a " : "an ";
+      std::vector<std::string> rest = parent->remaining();
+      if (rest.empty()) rest = app.remaining();
       if (!rest.empty() && !rest.front().empty() && rest.front()[0] != '-')
-        std::cerr << "error: unknown command '" << rest.front() << "'; the commands are " << names << "\n";
+        std::cerr << "error: unknown " << what << " '" << rest.front() << "'; the " << what << "s are " << names << "\n";
       else
-        std::cerr << "error: expected a command: " << names << "\n";
+        std::cerr << "error: expected " << article << what << ": " << names << "\n";
       std::cerr << "Run with --help for more information.\n";
       return kExitInputError;
     }

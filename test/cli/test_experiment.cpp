@@ -177,6 +177,22 @@ TEST(ExperimentCli, AnEmptyPersonIsAnInputError) {
   EXPECT_FALSE(std::filesystem::exists(tmp / "x"));
 }
 
+// A misspelt experiment is named, as a misspelt command is (until session 24 CLI11's "A
+// subcommand is required").
+TEST(ExperimentCli, AMisspeltExperimentIsNamed) {
+  auto r = pt::run_command(exe() + " experiment aproach --iterations 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n') + 1),
+            "error: unknown experiment 'aproach'; the experiments are approach, escort, follow\n")
+      << r.err;
+  r = pt::run_command(exe() + " experiment");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n') + 1), "error: expected an experiment: approach, escort, follow\n") << r.err;
+  r = pt::run_command(exe() + " simluate");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("error: unknown command 'simluate'; the commands are experiment, ", 0), 0u) << r.err;
+}
+
 TEST(ExperimentCli, ApproachIsDeterministicForAnyJobCount) {
   pt::TempDir tmp;
   const auto a = approach((tmp / "a").string(), 1, 5);
