@@ -285,6 +285,43 @@ class Grounder {
     }
   }
 
+  /// Each parameter's candidates (its type's objects), kept only where every positive static
+  /// atom among the action's top-level conditions that has the parameter at position j has some
+  /// initial fact with the object at position j. A necessary condition, so no binding is lost; it
+  /// cuts a parameter whose static atom is checked only at a deeper level (`(link ?a ?g)` with
+  /// five parameters between them) before the levels in between are enumerated. The order of the
+  /// candidates, and so of the ground actions, is unchanged.
+  std::vector<std::vector<int>> static_candidates(const Action& a) {
+    std::vector<std::vector<int>> out;
+    for (int k = 0; k < a.num_parameters; ++k) out.push_back(candidates(a.variables[static_cast<std::size_t>(k)]));
+    std::vector<const Formula*> atoms;
+    std::vector<const Formula*> stack{&a.at_start, &a.over_all, &a.at_end};
+    while (!stack.empty()) {
+      const Formula* f = stack.back();
+      stack.pop_back();
+      if (f->kind == FormulaKind::And)
+        for (const auto& c : f->children) stack.push_back(&c);
+      else if (f->kind == FormulaKind::Atom && t_.static_pred_[f->predicate])
+        atoms.push_back(f);
+    }
+    for (const Formula* f : atoms) {
+      const std::size_t arity = f->terms.size();
+      std::vector<std::vector<char>> seen(arity, std::vector<char>(t_.problem_->objects.size(), 0));
+      for (const auto& [key, unused] : t_.static_true_) {
+        (void)unused;
+        if (key[0] != f->predicate || key.size() != arity + 1) continue;
+        for (std::size_t j = 0; j < arity; ++j) seen[j][static_cast<std::size_t>(key[j + 1])] = 1;
+      }
+      for (std::size_t j = 0; j < arity; ++j) {
+        const Term& x = f->terms[j];
+        if (!x.is_variable || x.index >= a.num_parameters) continue;
+        auto& c = out[static_cast<std::size_t>(x.index)];
+        c.erase(std::remove_if(c.begin(), c.end(), [&](int o) { return !seen[j][static_cast<std::size_t>(o)]; }), c.end());
+      }
+    }
+    return out;
+  }
+
   Task& t_;
   std::size_t max_dnf_;
   std::size_t bindings_ = 0;
@@ -375,17 +412,13 @@ GroundResult ground(std::shared_ptr<const Domain> domain, std::shared_ptr<const 
       std::vector<std::vector<EarlyCheck>> early(std::max(1, a.num_parameters));
       for (const Formula* f : {&a.at_start, &a.over_all, &a.at_end})
         collect_early(*f, d, t.static_pred_, a.num_parameters, early);
+      const auto cands = g.static_candidates(a);
       std::vector<int> b(a.variables.size(), -1);
       bool stop = false;
       // Depth-first enumeration of parameter bindings, pruned by the early static checks.
       auto rec = [&](auto&& self, int k) -> void {
         if (stop) return;
         if (k == a.num_parameters) {
-          if ((++counter & 1023) == 0 && options.deadline && std::chrono::steady_clock::now() > *options.deadline) {
-            stop = true;
-            result.timed_out = true;
-            return;
-          }
           g.emit(a, static_cast<int>(ai), b);
           if (t.actions_.size() > options.max_actions) {
             stop = true;
@@ -393,7 +426,14 @@ GroundResult ground(std::shared_ptr<const Domain> domain, std::shared_ptr<const 
           }
           return;
         }
-        for (int o : g.candidates(a.variables[k])) {
+        for (int o : cands[k]) {
+          // Counted per candidate tried, not per complete binding: when an early check at a
+          // deep level rejects every binding, millions are tried and none completes.
+          if ((++counter & 1023) == 0 && options.deadline && std::chrono::steady_clock::now() > *options.deadline) {
+            stop = true;
+            result.timed_out = true;
+            return;
+          }
           b[k] = o;
           bool ok = true;
           for (const EarlyCheck& c : early[k]) {

@@ -178,6 +178,50 @@ TEST(PddlPlanner, TheTimeoutHoldsInsideQuantifiers) {
   EXPECT_EQ(r.reason, "timeout after 0.05 s");
 }
 
+/// One action with seven parameters of type n over `n` objects whose precondition is `pre`, a
+/// static literal over ?a and ?g only; `init` is the problem's initial state.
+testing::Loaded seven_params(int n, const std::string& pre, const std::string& init) {
+  std::string objs;
+  for (int i = 0; i < n; ++i) objs += " o" + std::to_string(i);
+  auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain H) (:requirements :strips :typing :negative-preconditions) (:types n)\n"
+      " (:predicates (link ?x ?y - n) (goal-reached))\n"
+      " (:action big :parameters (?a ?b ?c ?d ?e ?f ?g - n) :precondition " + pre + " :effect (goal-reached)))",
+      "h.pddl"));
+  auto p = std::make_shared<Problem>(parse_problem(
+      *d, "(define (problem P) (:domain H) (:objects" + objs + " - n) (:init " + init + ") (:goal (goal-reached)))", "p.pddl"));
+  return {d, p};
+}
+
+// Until session 24 grounding checked the deadline only when a binding was complete: with a
+// static literal over the first and the last parameter that no binding satisfies, 16^7 bindings
+// were tried and rejected at the last level, none completed, and `--timeout 1` ran 7.5-39 s.
+// The deadline is now checked per candidate tried. And a positive static literal now filters
+// each parameter's candidates by the initial facts first: with no (link ...) fact at all, ?a has
+// no candidate, and the problem is unsolvable at once instead of after those 16^7 tries.
+TEST(PddlPlanner, TheTimeoutHoldsWhileEarlyChecksRejectEveryBinding) {
+  std::string all_links;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) all_links += " (link o" + std::to_string(i) + " o" + std::to_string(j) + ")";
+  auto l = seven_params(16, "(not (link ?a ?g))", all_links);
+  SolveResult r = plan(l, SearchMode::Greedy, 0.5);
+  EXPECT_EQ(r.status, SearchStatus::Timeout);
+  EXPECT_EQ(r.reason, "timeout while grounding");
+
+  l = seven_params(16, "(link ?a ?g)", "");
+  r = plan(l, SearchMode::Greedy, 0.5);
+  EXPECT_EQ(r.status, SearchStatus::Unsolvable);
+  EXPECT_EQ(r.reason, "goal can never be reached (no reachable fact satisfies it)");
+  // The filter keeps what the facts allow: one link, o3 to o1, leaves the 4^5 bindings of ?b..?f.
+  l = seven_params(4, "(link ?a ?g)", "(link o3 o1)");
+  r = plan(l);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  ASSERT_EQ(r.plan.steps.size(), 1u);
+  EXPECT_EQ(r.plan.steps[0].args.front(), "o3");
+  EXPECT_EQ(r.plan.steps[0].args.back(), "o1");
+  EXPECT_EQ(r.task->actions().size(), 1024u);  // 4^5
+}
+
 // A plan whose makespan passes 1e9 s (each action within the bound) is a limit with its reason;
 // it was printed off the microsecond grid (10000000000.000999) or failed its own validation.
 TEST(PddlPlanner, AMakespanBeyondTheMicrosecondGridIsALimit) {
