@@ -253,8 +253,9 @@ SearchResult search(const Task& task, const State& start, const Goal& goal, cons
   };
   if (goal.disjuncts.empty()) return finish(SearchStatus::Unsolvable, "goal can never be reached (no reachable fact satisfies it)");
   const bool optimal = options.mode == SearchMode::Optimal;
-  const bool has_deadline = options.timeout_s > 0.0;
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  const auto limit = deadline_after(t0, options.timeout_s);
+  const bool has_deadline = limit.has_value();
+  const auto deadline = limit.value_or(t0);
   RelaxedHeuristic heur(task, goal, !optimal);
   const std::size_t words = start.words().size();
   StatePool pool(words);

@@ -43,8 +43,7 @@ SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Pr
   const auto t0 = Clock::now();
   SolveResult r;
   GroundingOptions go;
-  if (options.timeout_s > 0)
-    go.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  go.deadline = deadline_after(t0, options.timeout_s);
   GroundResult g = ground(domain, problem, go);
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   if (!g.task) {
@@ -55,7 +54,7 @@ SolveResult solve(std::shared_ptr<const Domain> domain, std::shared_ptr<const Pr
   }
   r.task = g.task;
   SearchOptions so = options;
-  if (options.timeout_s > 0) {
+  if (go.deadline) {
     so.timeout_s = options.timeout_s - elapsed();
     if (so.timeout_s <= 0) {
       r.status = SearchStatus::Timeout;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "pddl_test_util.hpp"
 #include "proxnav/pddl/validator.hpp"
@@ -220,6 +223,27 @@ TEST(PddlPlanner, TheTimeoutHoldsWhileEarlyChecksRejectEveryBinding) {
   EXPECT_EQ(r.plan.steps[0].args.front(), "o3");
   EXPECT_EQ(r.plan.steps[0].args.back(), "o1");
   EXPECT_EQ(r.task->actions().size(), 1024u);  // 4^5
+}
+
+// A limit beyond 1e9 s is no limit. Until session 24 converting 1e10 s to steady_clock's
+// nanoseconds overflowed to a deadline in the past: `--timeout 1e10` timed out at once.
+TEST(PddlPlanner, AHugeTimeoutIsNoLimit) {
+  auto l = load_text(data("gripper.pddl"), testing::gripper_problem(4));
+  for (double t : {1e9, 1e10, 1e12, 1e300, std::numeric_limits<double>::infinity()}) {
+    for (SearchMode m : {SearchMode::Greedy, SearchMode::Optimal}) {
+      const SolveResult r = plan(l, m, t);
+      ASSERT_EQ(r.status, SearchStatus::Solved) << t << ": " << r.reason;
+      if (m == SearchMode::Optimal) {
+        EXPECT_EQ(r.plan.steps.size(), 11u) << t;
+      }
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(deadline_after(t0, 1e10).has_value());
+  EXPECT_FALSE(deadline_after(t0, 0.0).has_value());
+  EXPECT_FALSE(deadline_after(t0, std::nan("")).has_value());
+  ASSERT_TRUE(deadline_after(t0, 1e9).has_value());
+  EXPECT_EQ(*deadline_after(t0, 1e9) - t0, std::chrono::seconds(1'000'000'000));
 }
 
 // A plan whose makespan passes 1e9 s (each action within the bound) is a limit with its reason;

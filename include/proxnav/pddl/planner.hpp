@@ -2,6 +2,8 @@
 // Returns the action sequence or why there is none (unsolvable, timeout, limit) as a value.
 #pragma once
 
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,9 +18,22 @@ enum class SearchMode {
 
 struct SearchOptions {
   SearchMode mode = SearchMode::Greedy;
-  double timeout_s = 0.0;                 ///< [s] wall clock; <= 0: no limit
+  double timeout_s = 0.0;                 ///< [s] wall clock; <= 0 or > kMaxTimeout_s: no limit
   std::size_t max_states = 20'000'000;    ///< stored states limit (memory guard)
 };
+
+/// [s] A time limit beyond this (about 32 years) is no limit: steady_clock's 64-bit nanoseconds
+/// end about 292 years after its epoch, and converting 1e10 s overflowed to a deadline in the
+/// past, so `--timeout 1e10` timed out at once.
+inline constexpr double kMaxTimeout_s = 1e9;
+
+/// The deadline `timeout_s` after `t0`, or none when `timeout_s` is <= 0, above kMaxTimeout_s
+/// or not a number.
+inline std::optional<std::chrono::steady_clock::time_point> deadline_after(std::chrono::steady_clock::time_point t0,
+                                                                           double timeout_s) {
+  if (!(timeout_s > 0.0 && timeout_s <= kMaxTimeout_s)) return std::nullopt;
+  return t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
+}
 
 enum class SearchStatus { Solved, Unsolvable, Timeout, LimitReached };
 
