@@ -320,7 +320,11 @@ SearchResult search(const Task& task, const State& start, const Goal& goal, cons
     if (optimal && goal_holds(goal, pool.get(e.id))) return extract(e.id);
     n.closed = true;
     ++r.expanded;
-    if (has_deadline && (r.expanded & 31) == 0 && Clock::now() > deadline)
+    // The clock is read per expanded and per generated state (about 20 ns, against a heuristic
+    // evaluation of microseconds to milliseconds): until session 24 it was read every 32
+    // expansions or 1 024 generated states, and with 216 000 ground actions those 1 024 FF
+    // evaluations took seconds, so `--timeout 3` ran 18 s.
+    if (has_deadline && Clock::now() > deadline)
       return finish(SearchStatus::Timeout, "timeout after " + std::to_string(options.timeout_s) + " s");
     const double g = n.g;
     for (std::size_t o = 0; o < acts.size(); ++o) {
@@ -354,7 +358,7 @@ SearchResult search(const Task& task, const State& start, const Goal& goal, cons
         const double h = evaluate(pool.get(id));
         open.push({ng + h, h, seq++, id, ng});
       }
-      if (has_deadline && (r.generated & 1023) == 0 && Clock::now() > deadline)
+      if (has_deadline && Clock::now() > deadline)
         return finish(SearchStatus::Timeout, "timeout after " + std::to_string(options.timeout_s) + " s");
     }
   }

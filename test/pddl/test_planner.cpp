@@ -225,6 +225,26 @@ TEST(PddlPlanner, TheTimeoutHoldsWhileEarlyChecksRejectEveryBinding) {
   EXPECT_EQ(r.task->actions().size(), 1024u);  // 4^5
 }
 
+// The search reads the clock per generated state. Until session 24 it read it every 32
+// expansions or 1 024 generated states; here the root alone has 64 001 successors, each costs an
+// FF evaluation over as many actions (milliseconds), and `--timeout 3` over 60 objects ran 18 s.
+// The count, not a time, is asserted: the old check could stop no earlier than the 1 024th state.
+TEST(PddlPlanner, TheTimeoutHoldsBetweenExpensiveEvaluations) {
+  std::string objs;
+  for (int i = 0; i < 40; ++i) objs += " o" + std::to_string(i);
+  auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain S) (:requirements :strips :typing :negative-preconditions) (:types n)\n"
+      " (:predicates (r ?a ?b ?c - n) (blocked) (g))\n"
+      " (:action set :parameters (?a ?b ?c - n) :precondition () :effect (and (r ?a ?b ?c) (blocked)))\n"
+      " (:action fin :parameters () :precondition (not (blocked)) :effect (g)))",
+      "s.pddl"));
+  auto p = std::make_shared<Problem>(parse_problem(
+      *d, "(define (problem P) (:domain S) (:objects" + objs + " - n) (:init (blocked)) (:goal (g)))", "p.pddl"));
+  const SolveResult r = plan({d, p}, SearchMode::Greedy, 1.0);
+  EXPECT_EQ(r.status, SearchStatus::Timeout);
+  EXPECT_LT(r.generated, 1024u);
+}
+
 // A limit beyond 1e9 s is no limit. Until session 24 converting 1e10 s to steady_clock's
 // nanoseconds overflowed to a deadline in the past: `--timeout 1e10` timed out at once.
 TEST(PddlPlanner, AHugeTimeoutIsNoLimit) {
