@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <type_traits>
 
@@ -79,6 +80,18 @@ class Reader {
   }
 
   // ---- top level -------------------------------------------------------------------------------
+  /// Refuses a second section named `h` when `h` is one of `once`: the PDDL BNF allows each of
+  /// them at most once, and a second one replaced the first (a second :goal made a problem whose
+  /// first goal was unmet "solved" by an empty plan).
+  void once_only(const SExpr& sec, const std::string& h, const std::set<std::string>& once,
+                 std::map<std::string, const SExpr*>& seen) const {
+    if (!once.count(h)) return;
+    const auto [it, fresh] = seen.emplace(h, &sec);
+    if (!fresh)
+      fail(sec, "second (" + h + " ...) section (the first is at line " + std::to_string(it->second->line) + ":" +
+                    std::to_string(it->second->column) + ")");
+  }
+
   const SExpr& define_block(const std::vector<SExpr>& top, const std::string& kind) const {
     if (top.empty()) {
       SExpr at;
@@ -630,11 +643,14 @@ class Reader {
     m().type_names = {"object"};
     m().type_parent = {-1};
     m().type_index = {{"object", 0}};
+    static const std::set<std::string> kOnce = {":requirements", ":types", ":constants", ":predicates", ":functions"};
+    std::map<std::string, const SExpr*> seen;
     for (std::size_t k = 2; k < def.items.size(); ++k) {
       const SExpr& sec = def.items[k];
       if (!sec.is_list || sec.items.empty() || sec.items[0].is_list)
         fail(sec, "expected a section such as (:predicates ...), found " + describe(sec));
       const std::string& h = sec.items[0].atom;
+      once_only(sec, h, kOnce, seen);
       if (h == ":requirements") requirements(sec, &m().requirements);
       else if (h == ":types") types_section(sec);
       else if (h == ":constants") add_objects(sec, m().constants, m().constant_index, "constant");
@@ -707,11 +723,14 @@ class Reader {
     p.objects = d_.constants;
     p.object_index = d_.constant_index;
     bool have_goal = false, have_domain = false;
+    static const std::set<std::string> kOnce = {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"};
+    std::map<std::string, const SExpr*> seen;
     for (std::size_t k = 2; k < def.items.size(); ++k) {
       const SExpr& sec = def.items[k];
       if (!sec.is_list || sec.items.empty() || sec.items[0].is_list)
         fail(sec, "expected a section such as (:init ...), found " + describe(sec));
       const std::string& h = sec.items[0].atom;
+      once_only(sec, h, kOnce, seen);
       if (h == ":domain") {
         const std::string& dn = symbol(item(sec, 1, "the domain name"), "the domain name");
         if (dn != d_.name) fail(sec.items[1], "problem is for domain '" + dn + "' but the domain file defines '" + d_.name + "'");

@@ -155,6 +155,41 @@ TEST(PddlReader, ErrorsCarryLocations) {
   EXPECT_EQ(c.message, "expected :parameters, :precondition or :effect, found ':cost'");
 }
 
+// The PDDL BNF allows each of these sections at most once. Until session 24 a second one
+// replaced the first: with a second (:goal ...) `plan` printed an empty plan for a problem whose
+// first goal was unmet, and `validate` called it valid; two (:metric ...): the last won.
+TEST(PddlReader, ASectionGivenTwiceIsRefused) {
+  Caught c = domain_error("(define (domain d)\n(:predicates (p) (g))\n(:predicates (h))\n"
+                          "(:action a :parameters () :precondition (p) :effect (g)))");
+  EXPECT_FALSE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:3:1: second (:predicates ...) section (the first is at line 2:1)");
+  for (const std::string sec : {"(:requirements :strips)", "(:types t)", "(:constants k)", "(:functions (f))"}) {
+    c = domain_error("(define (domain d) " + sec + "\n " + sec + " (:predicates (p)))");
+    EXPECT_EQ(c.line, 2) << sec;
+    EXPECT_EQ(c.column, 2) << sec;
+    EXPECT_EQ(c.message, "second (" + sec.substr(1, sec.find(' ') - 1) + " ...) section (the first is at line 1:20)");
+  }
+  // Actions repeat, of course.
+  const Domain d = parse_domain("(define (domain d) (:requirements :strips :action-costs) (:predicates (p) (g))\n"
+                                " (:functions (total-cost))\n"
+                                " (:action a :parameters () :effect (p)) (:action b :parameters () :precondition (p) :effect (g)))");
+  EXPECT_EQ(d.actions.size(), 2u);
+
+  const std::string head = "(define (problem q) (:domain d)\n";
+  c = problem_error(d, head + "(:goal (g))\n(:goal (p)))");
+  EXPECT_EQ(c.what, "p.pddl:3:1: second (:goal ...) section (the first is at line 2:1)");
+  c = problem_error(d, head + "(:goal (g)) (:metric minimize (total-cost))\n(:metric minimize (total-time)))");
+  EXPECT_EQ(c.what, "p.pddl:3:1: second (:metric ...) section (the first is at line 2:13)");
+  c = problem_error(d, head + "(:objects o) (:init (p)) (:init) (:goal (g)))");
+  EXPECT_EQ(c.what, "p.pddl:2:26: second (:init ...) section (the first is at line 2:14)");
+  c = problem_error(d, head + "(:objects o) (:objects k) (:goal (g)))");
+  EXPECT_EQ(c.what, "p.pddl:2:14: second (:objects ...) section (the first is at line 2:1)");
+  c = problem_error(d, head + "(:requirements :strips) (:requirements :typing) (:goal (g)))");
+  EXPECT_EQ(c.what, "p.pddl:2:25: second (:requirements ...) section (the first is at line 2:1)");
+  c = problem_error(d, head + "(:domain d) (:goal (g)))");
+  EXPECT_EQ(c.what, "p.pddl:2:1: second (:domain ...) section (the first is at line 1:21)");
+}
+
 TEST(PddlReader, NonFiniteNumbersAreRejected) {
   // strtod reads "nan" and "inf": a duration or an action cost must still be a finite number.
   Caught c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
