@@ -4,6 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -20,7 +23,23 @@ std::vector<Registrar>& registrars() {
 }
 }  // namespace proxnav::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+/// Flushes standard output and, when some of it was not written (a full disk, `> /dev/full`),
+/// says so and turns a success into exit 1: the command's result is lost, and exit 0 told a
+/// script that read it that all was well. A command that already failed keeps its code.
+int check_stdout(int rc) {
+  errno = 0;
+  std::cout.flush();
+  // std::cout goes through C's stdout (synced), where printf output waits too.
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (!failed) return rc;
+  const int err = errno;
+  std::cerr << "error: cannot write to standard output: " << (err != 0 ? std::strerror(err) : "write error") << "\n";
+  return rc != 0 ? rc : proxnav::cli::kExitFailure;
+}
+
+int run(int argc, char** argv) {
   using namespace proxnav::cli;
   CLI::App app{"proxnav: activity-aware social navigation (costmaps, PDDL missions, experiments)"};
   app.set_version_flag("--version", std::string(PROXNAV_VERSION));
@@ -68,3 +87,7 @@ int main(int argc, char** argv) {
   }
   return ctx.exit_code;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return check_stdout(run(argc, argv)); }

@@ -277,4 +277,29 @@ TEST(CliValidate, EpsilonOption) {
   }
 }
 
+// Output that cannot be written is a failure: until session 24 `plan ... > /dev/full` (and
+// validate, --json) exited 0 with the plan lost. A command that failed anyway keeps its code.
+TEST(CliPlan, AFailedWriteToStandardOutputExitsOne) {
+  const std::string files = dom("social_nav.pddl") + " " + dom("problems/approach_return_home.pddl");
+  TempDir tmp;
+  auto r = run_command(exe() + " plan " + files);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  write_text(tmp / "plan.txt", r.out);
+  for (const std::string args : {" plan " + files, " plan " + files + " --json", " plan " + files + " --format classical",
+                                 " validate " + files + " " + (tmp / "plan.txt").string()}) {
+    r = run_command(exe() + args + " >/dev/full");
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_EQ(r.err, "error: cannot write to standard output: No space left on device\n") << args;
+  }
+  r = run_command(exe() + " plan " + files + " >/dev/null");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  // Unsolvable (exit 1) and a load error (exit 2) keep their codes.
+  r = run_command(exe() + " plan " + dat("gripper.pddl") + " " + dat("unsolvable.pddl") + " >/dev/full");
+  EXPECT_EQ(r.exit_code, 1);
+  r = run_command(exe() + " plan " + dom("social_nav.pddl") + " " + (tmp / "missing.pddl").string() + " --json >/dev/full");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: cannot write to standard output: No space left on device\n"), std::string::npos) << r.err;
+}
+
 }  // namespace
