@@ -6,6 +6,7 @@
 #endif
 #include "proxnav/pddl/plan.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -68,6 +69,35 @@ std::string format_classical(const Plan& plan) {
   return out;
 }
 
+std::size_t number_prefix(std::string_view s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - from;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return 0;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    const std::size_t mark = i++;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) i = mark;  // "5e" or "5e+": the number is "5"
+  }
+  return i;
+}
+
+std::optional<double> parse_number(std::string_view s) {
+  if (s.empty() || number_prefix(s) != s.size()) return std::nullopt;
+  // A decimal number only: strtod reads it exactly as written (and no further).
+  const std::string text(s);
+  return std::strtod(text.c_str(), nullptr);
+}
+
 std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& file) {
   std::vector<PlanLine> out;
   if (text.size() > (16u << 20)) throw LoadError(file, 0, 0, "plan file too large");
@@ -97,12 +127,14 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
     if (line[i] != '(') {
       // "T:" prefix.
       const std::size_t time_at = i;  // a bad time is reported where it is written
-      const std::string rest(line.substr(i));
-      char* end = nullptr;
-      const double t = std::strtod(rest.c_str(), &end);
-      if (end == rest.c_str()) fail("expected '(' or a start time such as '0.000:'");
+      const std::string_view rest = line.substr(i);
+      const std::string_view word = rest.substr(0, std::min(rest.find_first_of(": \t\r\v\f("), rest.size()));
+      const std::size_t n = number_prefix(word);
+      if (n == 0) fail("expected '(' or a start time such as '0.000:'");
+      if (n != word.size()) fail("expected a start time such as '0.000:', got '" + std::string(word) + "'");
+      const double t = *parse_number(word);
       if (!std::isfinite(t)) fail_at(time_at, "expected a finite start time");
-      i += static_cast<std::size_t>(end - rest.c_str());
+      i += n;
       skip_ws();
       if (i >= line.size() || line[i] != ':') fail("expected ':' after the start time");
       ++i;
@@ -135,17 +167,17 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
     if (i < line.size()) {
       if (line[i] != '[') fail("expected '[DURATION]' or end of line");
       ++i;
-      const std::string rest(line.substr(i));
-      char* end = nullptr;
-      const double d = std::strtod(rest.c_str(), &end);
-      if (end == rest.c_str()) fail("expected a duration number");
+      const std::string_view rest = line.substr(i);
+      const std::string_view written = rest.substr(0, std::min(rest.find_first_of("] \t\r\v\f"), rest.size()));
+      const auto d_read = parse_number(written);
+      if (!d_read) fail("expected a duration number" + (written.empty() ? std::string() : ", got '" + std::string(written) + "'"));
+      const double d = *d_read;
       if (!std::isfinite(d)) fail("expected a finite duration");
       if (d > kMaxPlanTime) fail("expected a duration of at most 1e9 s (" + too_long + ")");
-      const std::string_view written(rest.c_str(), static_cast<std::size_t>(end - rest.c_str()));
       if (const auto dot = written.find('.'); dot != std::string_view::npos &&
                                               written.find_first_of("eE") == std::string_view::npos)
         pl.duration_decimals = static_cast<int>(written.size() - dot - 1);
-      i += static_cast<std::size_t>(end - rest.c_str());
+      i += written.size();
       if (i >= line.size() || line[i] != ']') fail("expected ']' after the duration");
       ++i;
       skip_ws();

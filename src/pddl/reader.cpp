@@ -26,13 +26,11 @@ const std::set<std::string> kKnownRequirements = {
 constexpr int kMaxTypeDepth = 100;              ///< parent chain length from a type to object
 constexpr std::size_t kMaxEitherTypes = 100;    ///< types in one (either ...)
 
+/// A PDDL number (plan.hpp's number_prefix: decimals, no hex, nan or inf, which are names).
 bool is_number(const std::string& s, double* out = nullptr) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) return false;
-  if (out) *out = v;
-  return true;
+  const auto v = parse_number(s);
+  if (v && out) *out = *v;
+  return v.has_value();
 }
 
 /// Variables visible while parsing one action or goal.
@@ -446,6 +444,8 @@ class Reader {
     if (op == "increase") {
       if (e.items.size() == 3 && e.items[1].has_head("total-cost") && e.items[1].items.size() == 1) {
         double v = 0;
+        if (!e.items[2].is_list && e.items[2].atom[0] != '?' && !is_number(e.items[2].atom, &v))
+          fail(e.items[2], "expected a number, got '" + e.items[2].atom + "'");
         if (e.items[2].is_list || !is_number(e.items[2].atom, &v))
           unsupported(e.items[2], "non-constant action cost", "expected a number");
         if (!std::isfinite(v)) fail(e.items[2], "expected a finite action cost, found " + e.items[2].atom);
@@ -580,6 +580,8 @@ class Reader {
     if (op != "=" || !d->items[1].is_atom("?duration"))
       fail(*d, "expected (= ?duration NUMBER), found " + describe(*d));
     double v = 0;
+    if (!d->items[2].is_list && d->items[2].atom[0] != '?' && !is_number(d->items[2].atom, &v))
+      fail(d->items[2], "expected a number, got '" + d->items[2].atom + "'");
     if (d->items[2].is_list || !is_number(d->items[2].atom, &v))
       unsupported(d->items[2], "non-constant duration", "expected a number");
     if (!std::isfinite(v)) fail(d->items[2], "expected a finite duration, found " + d->items[2].atom);
@@ -700,8 +702,9 @@ class Reader {
                                         "' (type " + type_list_name(want[a].types) + ")");
         }
         double v = 0;
-        if (e.items[2].is_list || !is_number(e.items[2].atom, &v) || !std::isfinite(v))
-          fail(e.items[2], "expected a finite number");
+        if (!e.items[2].is_list && !is_number(e.items[2].atom, &v))
+          fail(e.items[2], "expected a number, got '" + e.items[2].atom + "'");
+        if (e.items[2].is_list || !std::isfinite(v)) fail(e.items[2], "expected a finite number");
         continue;  // numeric values are only used for total-cost, which starts at 0
       }
       if (h == "at" && e.items.size() == 3 && !e.items[1].is_list && is_number(e.items[1].atom))

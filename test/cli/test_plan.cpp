@@ -285,7 +285,7 @@ TEST(CliPlan, AFailedWriteToStandardOutputExitsOne) {
   auto r = run_command(exe() + " plan " + files);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   write_text(tmp / "plan.txt", r.out);
-  for (const std::string args : {" plan " + files, " plan " + files + " --json", " plan " + files + " --format classical",
+  for (const std::string& args : std::vector<std::string>{" plan " + files, " plan " + files + " --json", " plan " + files + " --format classical",
                                  " validate " + files + " " + (tmp / "plan.txt").string()}) {
     r = run_command(exe() + args + " >/dev/full");
     EXPECT_EQ(r.exit_code, 1) << args;

@@ -63,7 +63,7 @@ TEST(HostileInputs, PddlDomain) {
             "d.pddl:3:25: expected a finite duration, found 1e999");
   EXPECT_EQ(domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
                          " :duration (= ?duration nan) :effect (at end (p))))"),
-            "d.pddl:3:25: expected a finite duration, found nan");
+            "d.pddl:3:25: expected a number, got 'nan'");  // nan is a name, not a number
   EXPECT_EQ(domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters () :effect (at end (p))))"),
             "d.pddl:2:1: durative action 'a' has no :duration");
   EXPECT_EQ(domain_error("(define (domain d) (:axioms (p)))"),
@@ -102,7 +102,7 @@ TEST(HostileInputs, PddlProblem) {
   EXPECT_EQ(problem_error(head + "(:init (= (total-cost) 1e999)) (:goal (at r1 a)))"),
             "p.pddl:2:24: expected a finite number");
   EXPECT_EQ(problem_error(head + "(:init (= (total-cost) nan)) (:goal (at r1 a)))"),
-            "p.pddl:2:24: expected a finite number");
+            "p.pddl:2:24: expected a number, got 'nan'");
   EXPECT_EQ(problem_error(head + "(:init (at r1 a)))"), "p.pddl:1:1: problem has no (:goal ...) section");
   EXPECT_EQ(problem_error(head + "(:init (at r1 b)) (:goal (at r1 a)))"), "p.pddl:2:15: unknown object 'b'");
   EXPECT_EQ(problem_error(head + "(:situation) (:goal (at r1 a)))"),
@@ -119,9 +119,9 @@ TEST(HostileInputs, PddlPlan) {
   EXPECT_TRUE(pddl::parse_plan_text("", "plan.txt").empty());  // empty: no steps (validate reports the goal)
   EXPECT_EQ(plan_error("0.000: (approach r1 p1"), "plan.txt:1:23: expected ')' to close the action");
   EXPECT_EQ(plan_error("soon: (approach r1 p1)"), "plan.txt:1:1: expected '(' or a start time such as '0.000:'");
-  EXPECT_EQ(plan_error("0.000: (approach r1 p1) [five]"), "plan.txt:1:26: expected a duration number");
+  EXPECT_EQ(plan_error("0.000: (approach r1 p1) [five]"), "plan.txt:1:26: expected a duration number, got 'five'");
   EXPECT_EQ(plan_error("1e999: (approach r1 p1)"), "plan.txt:1:1: expected a finite start time");
-  EXPECT_EQ(plan_error("0.0: (approach r1 p1) [nan]"), "plan.txt:1:24: expected a finite duration");
+  EXPECT_EQ(plan_error("0.0: (approach r1 p1) [nan]"), "plan.txt:1:24: expected a duration number, got 'nan'");
   EXPECT_EQ(plan_error("0.0: (approach r1 p1) [5] extra"), "plan.txt:1:27: expected end of line");
   EXPECT_EQ(plan_error("((approach r1 p1))"), "plan.txt:1:2: expected an object name, found '('");
 }

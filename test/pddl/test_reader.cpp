@@ -191,13 +191,53 @@ TEST(PddlReader, ASectionGivenTwiceIsRefused) {
 }
 
 TEST(PddlReader, NonFiniteNumbersAreRejected) {
-  // strtod reads "nan" and "inf": a duration or an action cost must still be a finite number.
+  // An overflowing exponent: a duration or an action cost must still be a finite number.
   Caught c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
-                          " :duration (= ?duration nan) :effect (at end (p))))");
-  EXPECT_EQ(c.what, "d.pddl:3:25: expected a finite duration, found nan");
+                          " :duration (= ?duration 1e999) :effect (at end (p))))");
+  EXPECT_EQ(c.what, "d.pddl:3:25: expected a finite duration, found 1e999");
+  c = domain_error("(define (domain d) (:requirements :action-costs) (:predicates (p)) (:functions (total-cost))\n"
+                   "(:action a :parameters () :effect (and (p) (increase (total-cost) 1e999))))");
+  EXPECT_EQ(c.what, "d.pddl:2:67: expected a finite action cost, found 1e999");
+}
+
+// PDDL numbers are decimals. Until session 24 they were read with strtod, which also took hex,
+// nan, inf and infinity: (= ?duration 0x10) was 16 s, and with a constant named nan,
+// (not (= ?p nan)) was refused as a numeric comparison.
+TEST(PddlReader, NumbersAreDecimalsAndNanIsAName) {
+  Caught c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
+                          " :duration (= ?duration 0x10) :effect (at end (p))))");
+  EXPECT_FALSE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:3:25: expected a number, got '0x10'");
+  c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
+                   " :duration (= ?duration nan) :effect (at end (p))))");
+  EXPECT_EQ(c.what, "d.pddl:3:25: expected a number, got 'nan'");
   c = domain_error("(define (domain d) (:requirements :action-costs) (:predicates (p)) (:functions (total-cost))\n"
                    "(:action a :parameters () :effect (and (p) (increase (total-cost) inf))))");
-  EXPECT_EQ(c.what, "d.pddl:2:67: expected a finite action cost, found inf");
+  EXPECT_EQ(c.what, "d.pddl:2:67: expected a number, got 'inf'");
+  // A variable or an expression is still a duration proxnav does not support (exit 3).
+  c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters (?x)\n"
+                   " :duration (= ?duration ?x) :effect (at end (p))))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.feature, "non-constant duration");
+
+  const auto d = std::make_shared<Domain>(parse_domain(
+      "(define (domain n) (:requirements :strips :typing :equality :durative-actions) (:types person)\n"
+      " (:constants nan bob - person) (:predicates (greeted ?p - person))\n"
+      " (:durative-action greet :parameters (?p - person) :duration (= ?duration 16)\n"
+      "  :condition (at start (not (= ?p nan))) :effect (at end (greeted ?p))))",
+      "n.pddl"));
+  EXPECT_EQ(d->actions[0].duration_s, 16.0);
+  EXPECT_EQ(d->constants.size(), 2u);
+  EXPECT_EQ(d->constants[0].name, "nan");
+  auto p = std::make_shared<Problem>(parse_problem(
+      *d, "(define (problem q) (:domain n) (:objects inf infinity 1e5x - person) (:goal (and (greeted bob) (greeted inf))))",
+      "q.pddl"));
+  EXPECT_EQ(p->objects.size(), 5u);
+  const SolveResult r = solve(d, p);
+  ASSERT_EQ(r.status, SearchStatus::Solved) << r.reason;
+  EXPECT_EQ(r.plan.steps.size(), 2u);
+  c = problem_error(*d, "(define (problem q) (:domain n) (:goal (not (greeted nan))))");
+  EXPECT_FALSE(c.thrown) << c.what;
 }
 
 TEST(PddlReader, TypeHierarchyDepthAndCycles) {

@@ -91,9 +91,27 @@ TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
   EXPECT_EQ(what("0.0: (a b"), "plan.txt:1:10: expected ')' to close the action");
   EXPECT_EQ(what("0.0: (a b) [5"), "plan.txt:1:14: expected ']' after the duration");
   EXPECT_EQ(what("()"), "plan.txt:1:3: expected an action name after '('");
-  // Non-finite numbers (strtod reads nan, inf and overflowing exponents).
-  EXPECT_EQ(what("nan: (a b) [5]"), "plan.txt:1:1: expected a finite start time");
+  // Overflowing exponents are not finite.
+  EXPECT_EQ(what("1e999: (a b) [5]"), "plan.txt:1:1: expected a finite start time");
   EXPECT_EQ(what("0.0: (a b) [1e999]"), "plan.txt:1:13: expected a finite duration");
+  // Numbers are decimals. Until session 24 they were read with strtod, which also took hex
+  // (0x1A: was a start time of 26 s, [0x10] a duration of 16 s), nan, inf and infinity.
+  EXPECT_EQ(what("0x1A: (a b) [5]"), "plan.txt:1:1: expected a start time such as '0.000:', got '0x1A'");
+  EXPECT_EQ(what("1.5.2: (a b) [5]"), "plan.txt:1:1: expected a start time such as '0.000:', got '1.5.2'");
+  EXPECT_EQ(what("nan: (a b) [5]"), "plan.txt:1:1: expected '(' or a start time such as '0.000:'");
+  EXPECT_EQ(what("infinity: (a b) [5]"), "plan.txt:1:1: expected '(' or a start time such as '0.000:'");
+  EXPECT_EQ(what("0: (a b) [0x10]"), "plan.txt:1:11: expected a duration number, got '0x10'");
+  EXPECT_EQ(what("0: (a b) [inf]"), "plan.txt:1:11: expected a duration number, got 'inf'");
+  EXPECT_EQ(what("0: (a b) []"), "plan.txt:1:11: expected a duration number");
+  // Still read: a sign, a leading or trailing '.', an exponent.
+  const auto lines = parse_plan_text("+1.5: (a) [.5]\n2.: (b) [1e1]\n3E0: (c) [10.]\n", "plan.txt");
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(*lines[0].start_s, 1.5);
+  EXPECT_EQ(*lines[0].duration_s, 0.5);
+  EXPECT_EQ(*lines[1].start_s, 2.0);
+  EXPECT_EQ(*lines[1].duration_s, 10.0);
+  EXPECT_EQ(*lines[2].start_s, 3.0);
+  EXPECT_EQ(*lines[2].duration_s, 10.0);
   // At the time as written (a negative one was reported at the '(' after it, column 11 here).
   EXPECT_EQ(what("  -5.000: (a b) [5]"), "plan.txt:1:3: expected a non-negative start time");
 }

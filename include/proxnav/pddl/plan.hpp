@@ -66,6 +66,14 @@ struct PlanLine {
   int column = 0;  ///< 1-based column of '('
 };
 
+/// Length of the number that starts `s` (0 if none): an optional sign, then digits with an
+/// optional '.' and more digits, or '.' and digits, then an optional exponent (e or E, optional
+/// sign, digits). PDDL's numbers are decimals; strtod also read hex (0x10), nan, inf and
+/// infinity, so an object named nan was taken for a number and [0x10] for a duration.
+std::size_t number_prefix(std::string_view s);
+/// `s` as a number when all of it is one (number_prefix), else nullopt. Out of range is +-inf.
+std::optional<double> parse_number(std::string_view s);
+
 /// Reads plan text (';' comments and blank lines ignored; names lower-cased). Throws LoadError
 /// with file:line:col on a malformed line, on a plan that gives start times for some steps but
 /// not for others, and on a time or duration beyond kMaxPlanTime.
