@@ -174,7 +174,9 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
       const double d = *d_read;
       if (!std::isfinite(d)) fail("expected a finite duration");
       if (d > kMaxPlanTime) fail("expected a duration of at most 1e9 s (" + too_long + ")");
-      if (const auto dot = written.find('.'); dot != std::string_view::npos &&
+      // "[10.]" gives no decimal, as "[10]" does: both are checked to the microsecond (a trailing
+      // '.' counted as 0 decimals, which allowed +-0.5 s).
+      if (const auto dot = written.find('.'); dot != std::string_view::npos && dot + 1 < written.size() &&
                                               written.find_first_of("eE") == std::string_view::npos)
         pl.duration_decimals = static_cast<int>(written.size() - dot - 1);
       i += written.size();

@@ -211,6 +211,11 @@ TEST(PddlValidator, DurationsAreComparedToTheirWrittenPrecision) {
   EXPECT_EQ(verdict("0.000: (s)  [0.3333]"), "valid");
   EXPECT_EQ(verdict("0.000: (s)  [0.3334]"), "step 1 (s): duration 0.3334 differs from the domain's 0.333333");
   EXPECT_EQ(verdict("0.000: (s)  [0]"), "step 1 (s): duration 0.000 differs from the domain's 0.333333");
+  // "[0.]" is "[0]": no decimal written, so to the microsecond. Until session 24 a trailing '.'
+  // counted as 0 decimals, +-0.5 s, and [0.] passed for 0.3333333 s ([10.] for 10.4 s).
+  EXPECT_EQ(parse_plan_text("0: (s) [10.]")[0].duration_decimals, -1);
+  EXPECT_EQ(verdict("0.000: (s)  [0.]"), "step 1 (s): duration 0.000 differs from the domain's 0.333333");
+  EXPECT_EQ(verdict("0.000: (s)  [0.3]"), "valid");  // one decimal written: +-0.05 s
 }
 
 // A condition that is not one literal is named by its place in the file it is written in: the

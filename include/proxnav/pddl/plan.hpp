@@ -59,8 +59,9 @@ struct PlanLine {
   std::vector<std::string> args;
   std::optional<double> start_s;
   std::optional<double> duration_s;
-  /// Digits after the duration's decimal point as written ("[0.333]" 3), or -1 (none written, or
-  /// an exponent form such as "[1e-3]"): a popf plan rounds durations to three decimals.
+  /// Digits after the duration's decimal point as written ("[0.333]" 3), or -1 (none written,
+  /// "[10]" and "[10.]" alike, or an exponent form such as "[1e-3]"): a popf plan rounds
+  /// durations to three decimals.
   int duration_decimals = -1;
   int line = 0;    ///< 1-based line in the file
   int column = 0;  ///< 1-based column of '('
