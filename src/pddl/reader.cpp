@@ -13,14 +13,23 @@
 namespace proxnav::pddl {
 namespace {
 
-// Requirement flags we accept when declared. Declaring a flag is harmless; only constructs that
-// are actually used and not supported are rejected (at their location).
+// Requirement flags we accept when declared: every standard one of PDDL 1.2, 2.1 (and PDDL+'s
+// :time), 2.2, 3.0 and 3.1. Declaring a flag is harmless; only constructs that are actually used
+// and not supported are rejected (at their location). Until session 24 the PDDL 1.2-only flags
+// (:ucpop, :domain-axioms, ...) and :time were "unknown requirement" errors.
 const std::set<std::string> kKnownRequirements = {
-    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
-    ":existential-preconditions", ":universal-preconditions", ":quantified-preconditions",
-    ":conditional-effects", ":fluents", ":numeric-fluents", ":object-fluents", ":adl",
-    ":durative-actions", ":duration-inequalities", ":continuous-effects", ":derived-predicates",
-    ":timed-initial-literals", ":preferences", ":constraints", ":action-costs"};
+    // PDDL 1.2
+    ":strips", ":typing", ":disjunctive-preconditions", ":equality", ":existential-preconditions",
+    ":universal-preconditions", ":quantified-preconditions", ":conditional-effects", ":action-expansions",
+    ":foreach-expansions", ":dag-expansions", ":domain-axioms", ":subgoals-through-axioms",
+    ":safety-constraints", ":expression-evaluation", ":fluents", ":open-world", ":true-negation", ":adl",
+    ":ucpop",
+    // PDDL 2.1 and PDDL+
+    ":negative-preconditions", ":durative-actions", ":duration-inequalities", ":continuous-effects", ":time",
+    // PDDL 2.2
+    ":derived-predicates", ":timed-initial-literals",
+    // PDDL 3.0 and 3.1
+    ":preferences", ":constraints", ":numeric-fluents", ":object-fluents", ":action-costs"};
 
 /// Limits that keep type checks cheap (each walks the hierarchy).
 constexpr int kMaxTypeDepth = 100;              ///< parent chain length from a type to object

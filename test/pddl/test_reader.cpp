@@ -190,6 +190,30 @@ TEST(PddlReader, ASectionGivenTwiceIsRefused) {
   EXPECT_EQ(c.what, "p.pddl:2:1: second (:domain ...) section (the first is at line 1:21)");
 }
 
+// Every standard requirement flag may be declared; using what it allows and proxnav does not
+// support is still refused where it is used. Until session 24 :time, :ucpop, :domain-axioms and
+// the other PDDL 1.2-only flags were "unknown requirement" errors (exit 2).
+TEST(PddlReader, EveryStandardRequirementMayBeDeclared) {
+  const std::string all =
+      ":strips :typing :disjunctive-preconditions :equality :existential-preconditions :universal-preconditions "
+      ":quantified-preconditions :conditional-effects :action-expansions :foreach-expansions :dag-expansions "
+      ":domain-axioms :subgoals-through-axioms :safety-constraints :expression-evaluation :fluents :open-world "
+      ":true-negation :adl :ucpop :negative-preconditions :durative-actions :duration-inequalities "
+      ":continuous-effects :time :derived-predicates :timed-initial-literals :preferences :constraints "
+      ":numeric-fluents :object-fluents :action-costs";
+  const Domain d = parse_domain("(define (domain d) (:requirements " + all + ") (:predicates (p)))", "d.pddl");
+  EXPECT_EQ(d.requirements.size(), 32u);
+  EXPECT_EQ(d.requirements[24], ":time");
+  const Problem p = parse_problem(d, "(define (problem q) (:domain d) (:requirements :time :ucpop) (:goal (p)))");
+  EXPECT_EQ(p.name, "q");
+  Caught c = domain_error("(define (domain d) (:requirements :strips :time :domain-axioms) (:predicates (p))\n"
+                          "(:action a :parameters () :effect (when (p) (p))))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:2:35: unsupported feature: conditional effect 'when'");
+  c = domain_error("(define (domain d) (:requirements :time :strips :teleport))");
+  EXPECT_EQ(c.what, "d.pddl:1:49: unknown requirement ':teleport'");
+}
+
 TEST(PddlReader, NonFiniteNumbersAreRejected) {
   // An overflowing exponent: a duration or an action cost must still be a finite number.
   Caught c = domain_error("(define (domain d) (:predicates (p))\n(:durative-action a :parameters ()\n"
