@@ -167,6 +167,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
     if (i < line.size()) {
       if (line[i] != '[') fail("expected '[DURATION]' or end of line");
       ++i;
+      skip_ws();  // "[ 10.000 ]": blanks on both sides, as around the action's words
       const std::string_view rest = line.substr(i);
       const std::string_view written = rest.substr(0, std::min(rest.find_first_of("] \t\r\v\f"), rest.size()));
       const auto d_read = parse_number(written);
@@ -180,6 +181,7 @@ std::vector<PlanLine> parse_plan_text(std::string_view text, const std::string& 
                                               written.find_first_of("eE") == std::string_view::npos)
         pl.duration_decimals = static_cast<int>(written.size() - dot - 1);
       i += written.size();
+      skip_ws();
       if (i >= line.size() || line[i] != ']') fail("expected ']' after the duration");
       ++i;
       skip_ws();

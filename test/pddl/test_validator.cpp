@@ -103,6 +103,16 @@ TEST(PddlPlanText, ErrorsHaveLineAndColumn) {
   EXPECT_EQ(what("0: (a b) [0x10]"), "plan.txt:1:11: expected a duration number, got '0x10'");
   EXPECT_EQ(what("0: (a b) [inf]"), "plan.txt:1:11: expected a duration number, got 'inf'");
   EXPECT_EQ(what("0: (a b) []"), "plan.txt:1:11: expected a duration number");
+  // Blanks inside the brackets, on either side. Until session 24 "[10.000 ]" was "expected ']'
+  // after the duration" while "[ 10.000]" was read.
+  for (const char* text : {"0: (a) [ 10.000]", "0: (a) [10.000 ]", "0: (a) [\t10.000\t]", "0: (a) [  10.000  ]  "}) {
+    const auto l = parse_plan_text(text, "plan.txt");
+    ASSERT_EQ(l.size(), 1u) << text;
+    EXPECT_EQ(*l[0].duration_s, 10.0) << text;
+    EXPECT_EQ(l[0].duration_decimals, 3) << text;
+  }
+  EXPECT_EQ(what("0: (a) [10 0]"), "plan.txt:1:12: expected ']' after the duration");
+  EXPECT_EQ(what("0: (a) [ ]"), "plan.txt:1:10: expected a duration number");
   // Still read: a sign, a leading or trailing '.', an exponent.
   const auto lines = parse_plan_text("+1.5: (a) [.5]\n2.: (b) [1e1]\n3E0: (c) [10.]\n", "plan.txt");
   ASSERT_EQ(lines.size(), 3u);
