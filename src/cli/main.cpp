@@ -29,12 +29,17 @@ namespace {
 /// says so and turns a success into exit 1: the command's result is lost, and exit 0 told a
 /// script that read it that all was well. A command that already failed keeps its code.
 int check_stdout(int rc) {
+  // A write that failed during the command (output beyond the stdio buffer) left its reason in
+  // errno; C calls that succeed since do not clear it. Kept, then the final flushes' own.
+  const int earlier = errno;
   errno = 0;
   std::cout.flush();
-  // std::cout goes through C's stdout (synced), where printf output waits too.
-  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  // std::cout goes through C's stdout (synced), where printf output waits too: both are flushed.
+  const bool stream_bad = !std::cout;
+  const bool flush_failed = std::fflush(stdout) != 0;
+  const bool failed = stream_bad || flush_failed || std::ferror(stdout) != 0;
   if (!failed) return rc;
-  const int err = errno;
+  const int err = errno != 0 ? errno : earlier;
   std::cerr << "error: cannot write to standard output: " << (err != 0 ? std::strerror(err) : "write error") << "\n";
   return rc != 0 ? rc : proxnav::cli::kExitFailure;
 }

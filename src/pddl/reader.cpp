@@ -57,6 +57,10 @@ class Reader {
   Reader(std::string file, const Domain& domain, Domain* mut)
       : file_(std::move(file)), d_(domain), dm_(mut) {}
   Domain& m() const { return *dm_; }
+  /// A declared function's name (a bare 0-ary function is a numeric fluent, not a typo).
+  bool is_function(const std::string& name) const {
+    return std::find(m().functions.begin(), m().functions.end(), name) != m().functions.end();
+  }
 
   [[noreturn]] void fail(const SExpr& e, const std::string& msg) const {
     throw LoadError(file_, e.line, e.column, msg);
@@ -123,6 +127,10 @@ class Reader {
     for (std::size_t k = 1; k < sec.items.size(); ++k) {
       const std::string& r = symbol(sec.items[k], "a requirement such as :strips");
       if (!kKnownRequirements.count(r)) fail(sec.items[k], "unknown requirement '" + r + "'");
+      // These change what every negation means (an open world: unknown is not false), with no
+      // construct to refuse where it is used; planned closed-world they gave wrong plans.
+      if (r == ":open-world" || r == ":true-negation")
+        unsupported(sec.items[k], "requirement '" + r + "' (proxnav plans under the closed-world assumption)");
       if (out) out->push_back(r);
     }
   }
@@ -453,7 +461,8 @@ class Reader {
     if (op == "increase") {
       if (e.items.size() == 3 && e.items[1].has_head("total-cost") && e.items[1].items.size() == 1) {
         double v = 0;
-        if (!e.items[2].is_list && e.items[2].atom[0] != '?' && !is_number(e.items[2].atom, &v))
+        if (!e.items[2].is_list && e.items[2].atom[0] != '?' && !is_function(e.items[2].atom) &&
+            !is_number(e.items[2].atom, &v))
           fail(e.items[2], "expected a number, got '" + e.items[2].atom + "'");
         if (e.items[2].is_list || !is_number(e.items[2].atom, &v))
           unsupported(e.items[2], "non-constant action cost", "expected a number");
@@ -589,7 +598,9 @@ class Reader {
     if (op != "=" || !d->items[1].is_atom("?duration"))
       fail(*d, "expected (= ?duration NUMBER), found " + describe(*d));
     double v = 0;
-    if (!d->items[2].is_list && d->items[2].atom[0] != '?' && !is_number(d->items[2].atom, &v))
+    // A bare 0-ary function (PDDL 3.1's <f-head> ::= <function-symbol>) is a fluent: unsupported.
+    if (!d->items[2].is_list && d->items[2].atom[0] != '?' && !is_function(d->items[2].atom) &&
+        !is_number(d->items[2].atom, &v))
       fail(d->items[2], "expected a number, got '" + d->items[2].atom + "'");
     if (d->items[2].is_list || !is_number(d->items[2].atom, &v))
       unsupported(d->items[2], "non-constant duration", "expected a number");
@@ -671,6 +682,11 @@ class Reader {
       else if (h == ":durative-action") action(sec, true);
       else if (h == ":derived") unsupported(sec, "derived predicates");
       else if (h == ":constraints") unsupported(sec, "constraints");
+      // PDDL+ (:time) and PDDL 1.2 axioms (:domain-axioms) may be declared; their sections are
+      // unsupported (exit 3), not unknown.
+      else if (h == ":process") unsupported(sec, "PDDL+ processes");
+      else if (h == ":event") unsupported(sec, "PDDL+ events");
+      else if (h == ":axiom") unsupported(sec, "axioms");
       else
         fail(sec, "expected :requirements, :types, :constants, :predicates, :functions, :action or "
                   ":durative-action, found '" + h + "'");

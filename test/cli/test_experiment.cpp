@@ -134,8 +134,11 @@ TEST(ExperimentCli, ClaimsOnRunsThatSawNoOneAreNotJudgedAndTheCsvHasNoInf) {
   std::map<std::string, nlohmann::json> held;
   for (const auto& c : j["claims"]) held[c["id"].get<std::string>()] = c["held"];
   for (const char* id : {"psi_personal_drop", "d_min_closer", "d_min_band", "psi_intimate_proposed_zero",
-                         "tau_within", "d_t_within"})
+                         "tau_within", "d_t_within"}) {
+    ASSERT_EQ(held.count(id), 1u) << id;  // present, and then not judged (null)
     EXPECT_TRUE(held[id].is_null()) << id << ": " << held[id];
+  }
+  EXPECT_EQ(held.size(), 8u);
   EXPECT_EQ(held["success_all"], false);
   EXPECT_EQ(held["no_collisions"], true);
   EXPECT_NE(r.out.find("- **not judged** — Ψ intimate (ruler) is 0 under proposed: n/a: no person was seen under "

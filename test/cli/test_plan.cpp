@@ -286,7 +286,10 @@ TEST(CliPlan, AFailedWriteToStandardOutputExitsOne) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   write_text(tmp / "plan.txt", r.out);
   for (const std::string& args : std::vector<std::string>{" plan " + files, " plan " + files + " --json", " plan " + files + " --format classical",
-                                 " validate " + files + " " + (tmp / "plan.txt").string()}) {
+                                 " validate " + files + " " + (tmp / "plan.txt").string(),
+                                 // Written during the command (std::endl), not at the final flush:
+                                 // the reason is the failed write's (it printed "write error").
+                                 " --version", " profiles --json"}) {
     r = run_command(exe() + args + " >/dev/full");
     EXPECT_EQ(r.exit_code, 1) << args;
     EXPECT_EQ(r.err, "error: cannot write to standard output: No space left on device\n") << args;

@@ -197,13 +197,13 @@ TEST(PddlReader, EveryStandardRequirementMayBeDeclared) {
   const std::string all =
       ":strips :typing :disjunctive-preconditions :equality :existential-preconditions :universal-preconditions "
       ":quantified-preconditions :conditional-effects :action-expansions :foreach-expansions :dag-expansions "
-      ":domain-axioms :subgoals-through-axioms :safety-constraints :expression-evaluation :fluents :open-world "
-      ":true-negation :adl :ucpop :negative-preconditions :durative-actions :duration-inequalities "
+      ":domain-axioms :subgoals-through-axioms :safety-constraints :expression-evaluation :fluents "
+      ":adl :ucpop :negative-preconditions :durative-actions :duration-inequalities "
       ":continuous-effects :time :derived-predicates :timed-initial-literals :preferences :constraints "
       ":numeric-fluents :object-fluents :action-costs";
   const Domain d = parse_domain("(define (domain d) (:requirements " + all + ") (:predicates (p)))", "d.pddl");
-  EXPECT_EQ(d.requirements.size(), 32u);
-  EXPECT_EQ(d.requirements[24], ":time");
+  EXPECT_EQ(d.requirements.size(), 30u);
+  EXPECT_EQ(d.requirements[22], ":time");
   const Problem p = parse_problem(d, "(define (problem q) (:domain d) (:requirements :time :ucpop) (:goal (p)))");
   EXPECT_EQ(p.name, "q");
   Caught c = domain_error("(define (domain d) (:requirements :strips :time :domain-axioms) (:predicates (p))\n"
@@ -212,6 +212,17 @@ TEST(PddlReader, EveryStandardRequirementMayBeDeclared) {
   EXPECT_EQ(c.what, "d.pddl:2:35: unsupported feature: conditional effect 'when'");
   c = domain_error("(define (domain d) (:requirements :time :strips :teleport))");
   EXPECT_EQ(c.what, "d.pddl:1:49: unknown requirement ':teleport'");
+  // An open world changes what every negation means, with no construct to refuse: refused as
+  // declared (planned closed-world, (not (q)) held in the initial state).
+  c = domain_error("(define (domain d) (:requirements :strips :open-world) (:predicates (p)))");
+  EXPECT_TRUE(c.unsupported);
+  EXPECT_EQ(c.what, "d.pddl:1:43: unsupported feature: requirement ':open-world' (proxnav plans under the "
+                    "closed-world assumption)");
+  // The sections the newly accepted flags allow are unsupported (exit 3), not unknown (exit 2).
+  for (const char* sec : {"(:process p :parameters ())", "(:event e :parameters ())", "(:axiom :vars ())"}) {
+    c = domain_error(std::string("(define (domain d) (:requirements :time :domain-axioms) (:predicates (p)) ") + sec + ")");
+    EXPECT_TRUE(c.unsupported) << sec << ": " << c.what;
+  }
 }
 
 TEST(PddlReader, NonFiniteNumbersAreRejected) {
@@ -243,6 +254,16 @@ TEST(PddlReader, NumbersAreDecimalsAndNanIsAName) {
                    " :duration (= ?duration ?x) :effect (at end (p))))");
   EXPECT_TRUE(c.unsupported);
   EXPECT_EQ(c.feature, "non-constant duration");
+  // So is a bare 0-ary function (PDDL 3.1's <f-head> ::= <function-symbol>): a fluent, not a
+  // typo for a number (review of session 24: it had become "expected a number", exit 2).
+  c = domain_error("(define (domain d) (:predicates (p)) (:functions (dur))\n(:durative-action a :parameters ()\n"
+                   " :duration (= ?duration dur) :effect (at end (p))))");
+  EXPECT_TRUE(c.unsupported) << c.what;
+  EXPECT_EQ(c.feature, "non-constant duration");
+  c = domain_error("(define (domain d) (:requirements :action-costs) (:predicates (p)) (:functions (total-cost) (c))\n"
+                   "(:action a :parameters () :effect (and (p) (increase (total-cost) c))))");
+  EXPECT_TRUE(c.unsupported) << c.what;
+  EXPECT_EQ(c.feature, "non-constant action cost");
 
   const auto d = std::make_shared<Domain>(parse_domain(
       "(define (domain n) (:requirements :strips :typing :equality :durative-actions) (:types person)\n"
