@@ -146,7 +146,7 @@ void read_boxes(const Reader& r, const YAML::Node& n, const std::string& path,
 
 void read_walls_file(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
   const fs::path p = r.existing_file(n, path);
-  const auto segments = all_segments(load_walls(p));
+  const auto segments = all_segments(load_walls(p, /*for_raster=*/false));
   s.world.walls.insert(s.world.walls.end(), segments.begin(), segments.end());
   s.walls_file = p;
 }

@@ -55,7 +55,7 @@ std::vector<double> wall_numbers(const std::string& file, const YAML::Node& n, c
 
 }  // namespace
 
-WallsFile parse_walls(const std::string& text, const std::string& file) {
+WallsFile parse_walls(const std::string& text, const std::string& file, bool for_raster) {
   const YAML::Node root = load_yaml_single_document(text, file, "a walls file");
   if (!root.IsMap()) throw error_at(file, root, "expected a mapping with resolution, origin, size, walls");
   WallsFile w;
@@ -140,6 +140,7 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
                                    " cells of the map in all (thick or map-wide ones overlap); use fewer, thinner "
                                    "or smaller ones");
   };
+  if (!for_raster) return w;
   const double h = 0.5 * w.wall_thickness;
   for (std::size_t i = 0; i < w.walls.size(); ++i) {
     const auto& sg = w.walls[i];
@@ -151,8 +152,8 @@ WallsFile parse_walls(const std::string& text, const std::string& file) {
   return w;
 }
 
-WallsFile load_walls(const std::filesystem::path& path) {
-  return parse_walls(read_file_limited(path, kMaxTextFileBytes, "walls file"), path.string());
+WallsFile load_walls(const std::filesystem::path& path, bool for_raster) {
+  return parse_walls(read_file_limited(path, kMaxTextFileBytes, "walls file"), path.string(), for_raster);
 }
 
 std::vector<geometry::Segment> box_edges(const Box& b) {

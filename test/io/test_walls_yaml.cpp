@@ -89,6 +89,8 @@ TEST(WallsYaml, Errors) {
   EXPECT_EQ(error_of(thick),
             "w.yaml:16:5: wall: the walls and boxes up to here cover more than 1000000000 cells of the map in all "
             "(thick or map-wide ones overlap); use fewer, thinner or smaller ones");
+  // Read for its segments only (a scenario's walls file), thickness plays no part: no budget.
+  EXPECT_EQ(parse_walls(thick, "w.yaml", /*for_raster=*/false).walls.size(), 11u);
   EXPECT_EQ(error_of("origin: [0, 0]\nsize: [1, 1]\n"), "w.yaml: resolution: missing required key [m/cell]");
   EXPECT_EQ(error_of("resolution: 0.1\norigin: [0, 0]\nsize: [1, 1]\ndoors: []\n"),
             "w.yaml:4:1: unknown key 'doors' (expected resolution, origin, size, wall_thickness, walls, boxes)");

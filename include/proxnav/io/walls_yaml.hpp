@@ -41,10 +41,12 @@ inline constexpr std::size_t kMaxWallElements = 100000;
 /// times the largest map; about 2 s): a few KB of thick, map-wide walls ran for hours.
 inline constexpr long long kMaxRasterVisits = 1000000000;
 
-/// Reads a walls file. Throws LoadError (file:line:col and what was expected).
-WallsFile load_walls(const std::filesystem::path& path);
+/// Reads a walls file. Throws LoadError (file:line:col and what was expected). `for_raster`:
+/// it will be rasterised (map-from-walls), so the raster budget (kMaxRasterVisits) applies; a
+/// scenario's walls file is read for its segments only, where wall_thickness plays no part.
+WallsFile load_walls(const std::filesystem::path& path, bool for_raster = true);
 /// Parses walls YAML text; `file` names it in errors.
-WallsFile parse_walls(const std::string& text, const std::string& file);
+WallsFile parse_walls(const std::string& text, const std::string& file, bool for_raster = true);
 
 /// The four edges of a box, counter-clockwise from (min.x, min.y).
 std::vector<geometry::Segment> box_edges(const Box& b);
