@@ -150,6 +150,17 @@ class ApproachAction final : public PersonAction {
         blocked = "goal " + goal_.label + " blocked (cost " + std::to_string(*c) + ")";
       }
     }
+    // Someone came to stand by it (a bystander, or the person herself by less than the reselect
+    // distance): under 252 the map shows no body, and the guard would hold the robot short.
+    if (have_goal_ && !moved && blocked.empty()) {
+      for (const PersonKeepOut& k : ctx_.keep_outs()) {
+        const double r = std::max(0.0, k.radius_m - 1e-9);
+        if ((goal_.pose.position() - k.centre).squaredNorm() < r * r) {
+          blocked = "goal " + goal_.label + " inside " + k.id + "'s keep-out";
+          break;
+        }
+      }
+    }
     if (moved || !blocked.empty()) {
       // A goal inside the person's keep-out is one the motion guard never lets the robot reach.
       // So is one on a bystander (under 252 nothing on the map marks her body).

@@ -323,6 +323,29 @@ TEST(MissionRunner, ThePassableIntimateZoneOfTheReferenceIsApproachedToRiPlusRob
   ASSERT_TRUE(by.success) << by.reason;
   EXPECT_EQ(by.plans.size(), 1u);
   EXPECT_GT(min_distance(by), 0.47 - 1e-3);
+
+  // She steps there at t = 3 s, after the goal 0.62 m in front of p1 was chosen: the approach
+  // chooses again (the map shows no body under 252; the guard would have held the robot short
+  // until "stuck").
+  auto later = passable(room_mission(kPi));
+  simulation::PersonSpec p3 = later.world.people[0];
+  p3.id = "p2";
+  p3.pose = {0.0, -4.5, 0.0};  // out of the way at first
+  p3.activity = "following";
+  later.world.people.push_back(p3);
+  MissionEvent step_in;
+  step_in.kind = MissionEvent::Kind::kSetPose;
+  step_in.trigger.time_s = 3.0;
+  step_in.person = "p2";
+  step_in.pose = {2.5 - 0.62, -3.42, -kPi / 2};
+  later.events.push_back(step_in);
+  const MissionResult moved_in = MissionRunner(std::move(later), 7).run();
+  ASSERT_TRUE(moved_in.success) << moved_in.reason;
+  EXPECT_EQ(moved_in.plans.size(), 1u);
+  bool chose_again = false;
+  for (const auto& e : moved_in.events)
+    chose_again |= e.text.find("goal front r_i+r_robot 0.62 inside p2's keep-out") != std::string::npos;
+  EXPECT_TRUE(chose_again);
 }
 
 // Walkers keep the robot's body out of the run's r_i unless the scenario sets keep_robot_out.
