@@ -72,6 +72,11 @@ Verdict judge(std::uint8_t cost, std::uint8_t threshold) {
 }
 }  // namespace
 
+bool inside(const KeepOutDisc& disc, const Vec2& point) {
+  const double r = std::max(0.0, disc.radius - 1e-9);
+  return disc.radius > 0.0 && (point - disc.centre).squaredNorm() < r * r;
+}
+
 Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candidate> candidates,
                               double max_nudge_m, bool accept_cheapest,
                               const ReachabilityCheck& reachable, std::span<const KeepOutDisc> keep_outs) {
@@ -82,13 +87,9 @@ Selection evaluate_candidates(const costmap::Costmap2D& map, std::vector<Candida
                                   num(k.centre.x()) + ", " + num(k.centre.y()) + "), radius " + num(k.radius));
     }
   }
-  // The points the guard lets the robot's centre reach; 1 nm of slack for a point on the edge
-  // (r_i + r_robot, computed as the keep-out is).
   auto inside_keep_out = [&](const Pose2D& pose) {
-    return std::any_of(keep_outs.begin(), keep_outs.end(), [&](const KeepOutDisc& k) {
-      const double r = std::max(0.0, k.radius - 1e-9);
-      return k.radius > 0.0 && (pose.position() - k.centre).squaredNorm() < r * r;
-    });
+    return std::any_of(keep_outs.begin(), keep_outs.end(),
+                       [&](const KeepOutDisc& k) { return inside(k, pose.position()); });
   };
   for (const Candidate& c : candidates) {
     if (!std::isfinite(c.pose.x) || !std::isfinite(c.pose.y) || !std::isfinite(c.pose.yaw) ||

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "proxnav/actions/heading_filter.hpp"
 #include "proxnav/costmap/cost_values.hpp"
@@ -152,10 +153,10 @@ class ApproachAction final : public PersonAction {
     }
     // Someone came to stand by it (a bystander, or the person herself by less than the reselect
     // distance): under 252 the map shows no body, and the guard would hold the robot short.
+    const std::vector<PersonKeepOut> keep_outs = ctx_.keep_outs();
     if (have_goal_ && !moved && blocked.empty()) {
-      for (const PersonKeepOut& k : ctx_.keep_outs()) {
-        const double r = std::max(0.0, k.radius_m - 1e-9);
-        if ((goal_.pose.position() - k.centre).squaredNorm() < r * r) {
+      for (const PersonKeepOut& k : keep_outs) {
+        if (inside(KeepOutDisc{k.centre, k.radius_m}, goal_.pose.position())) {
           blocked = "goal " + goal_.label + " inside " + k.id + "'s keep-out";
           break;
         }
@@ -166,7 +167,7 @@ class ApproachAction final : public PersonAction {
       // So is one on a bystander (under 252 nothing on the map marks her body).
       SelectorParams selector = p_.selector;
       selector.keep_out_radius = std::max(selector.keep_out_radius, person.keep_out_radius_m);
-      for (const PersonKeepOut& k : ctx_.keep_outs())
+      for (const PersonKeepOut& k : keep_outs)
         if (k.id != person.id) selector.other_keep_outs.push_back({k.centre, k.radius_m});
       const Selection s = select_approach_goal(ctx_.costmap(), person.pose, selector,
                                                [this](const Pose2D& g) { return ctx_.reachable(g); });
@@ -184,9 +185,9 @@ class ApproachAction final : public PersonAction {
       if (const auto cell = map.world_to_map(goal_.pose.x, goal_.pose.y)) {
         const auto c = map.map_to_world(cell->x, cell->y);
         const bool centre_kept_out =
-            (c - person.pose.position()).norm() < selector.keep_out_radius ||
+            inside({person.pose.position(), selector.keep_out_radius}, c) ||
             std::any_of(selector.other_keep_outs.begin(), selector.other_keep_outs.end(),
-                        [&](const KeepOutDisc& k) { return (c - k.centre).norm() < k.radius; });
+                        [&](const KeepOutDisc& k) { return inside(k, c); });
         if (!centre_kept_out) {
           goal_.pose.x = c.x();
           goal_.pose.y = c.y();

@@ -701,18 +701,23 @@ class MissionRunner::Impl final : public actions::ActionContext {
   /// the social layer forbids (r_i + robot radius for its lethal intimate zone; nothing more for
   /// the reference's passable 252, whose robot may put its body inside r_i).
   double keep_out_radius(const simulation::PersonState& p) const {
-    const double bodies = p.radius_m + world_.robot().radius_m;
-    // Under `default` the social layers are disabled (prepare); a mission may disable or leave
-    // out its own: then only the bodies (until session 24 a disabled or absent layer's r_i, or
-    // the defaults' 0.45 m, still held the robot off).
-    for (const auto& l : spec_.costmap.layers) {
+    return std::max(p.radius_m + world_.robot().radius_m, social_keep_out_);
+  }
+
+  /// What the first enabled social layer forbids the robot's centre (forbidden_centre_radius,
+  /// with the robot's own radius: its body stays out of r_i). Under `default` the social layers
+  /// are disabled (prepare); a mission may disable or leave out its own: then 0, the bodies
+  /// only (until session 24 a disabled or absent layer's r_i, or the defaults' 0.45 m, still
+  /// held the robot off).
+  static double social_keep_out(const MissionSpec& spec) {
+    for (const auto& l : spec.costmap.layers) {
       const auto* sp = std::get_if<proxemics::SocialLayer::Params>(&l.params);
       if (!sp || !l.enabled) continue;
       auto social = *sp;
-      social.robot_radius = world_.robot().radius_m;  // the robot's own body stays out of r_i
-      return std::max(bodies, proxemics::forbidden_centre_radius(social));
+      social.robot_radius = spec.world.robot.radius_m;
+      return proxemics::forbidden_centre_radius(social);
     }
-    return bodies;
+    return 0.0;
   }
 
   /// The motion guard (collision monitor) on the command: walls from the static map, people as
@@ -823,6 +828,7 @@ class MissionRunner::Impl final : public actions::ActionContext {
   navigation::NavCommand last_nav_;
   navigation::MotionGuard guard_{guard_params(spec_)};
   static constexpr int kMaxBrakingTicks = 40;  // the chain checked per command (2 s at 20 Hz)
+  const double social_keep_out_ = social_keep_out(spec_);  ///< see keep_out_radius
   std::vector<navigation::KeepOut> keep_out_, last_keep_out_, braking_keep_out_;
   std::vector<geometry::Vec2> keep_out_velocity_;  ///< each keep-out's person's velocity [m/s]
   navigation::GuardAction last_guard_ = navigation::GuardAction::kPass;

@@ -76,6 +76,10 @@ struct KeepOutDisc {
   double radius = 0.0;  ///< [m]; 0 = no disc
 };
 
+/// True when `point` lies inside `disc`, more than 1 nm within its edge: a point on the edge
+/// (r_i + r_robot, computed as the keep-out is) is one the guard lets the robot's centre reach.
+bool inside(const KeepOutDisc& disc, const geometry::Vec2& point);
+
 struct SelectorParams {
   double robot_radius = 0.22;     ///< [m], finite, >= 0
   double intimate_radius = 0.4;   ///< r_i [m], finite, >= 0
